@@ -1,0 +1,59 @@
+#include "dem/contact_parameters.h"
+
+#include "dem/assert.h"
+
+#include <cmath>
+
+namespace femxdem::dem
+{
+  namespace
+  {
+    void
+    require_in(const char  *name,
+               const double value,
+               const double lower,
+               const double upper,
+               const bool   lower_open)
+    {
+      DEM_REQUIRE(std::isfinite(value), "parameter '" << name
+                                                      << "' is not finite: "
+                                                      << value);
+      const bool lower_ok = lower_open ? value > lower : value >= lower;
+      DEM_REQUIRE(lower_ok && value <= upper,
+                  "parameter '" << name << "' = " << value
+                                << " is outside " << (lower_open ? "(" : "[")
+                                << lower << ", " << upper << "]");
+    }
+  } // namespace
+
+  void
+  ContactParameters::validate() const
+  {
+    constexpr double inf = HUGE_VAL;
+    require_in("density", density, 0., inf, true);
+    require_in("local damping", local_damping, 0., 1., false);
+    require_in("particle modulus", particle_modulus, 0., inf, true);
+    require_in("stiffness ratio", stiffness_ratio, 0., inf, true);
+    require_in("friction coefficient", friction_coefficient, 0., inf, false);
+    require_in("shape factor", shape_factor, 0., 1., false);
+    require_in("crushing parameter", crushing_parameter, 0., inf, false);
+    require_in("van der Waals force", van_der_waals_force, 0., inf, false);
+    require_in("bond modulus", bond_modulus, 0., inf, true);
+    require_in("bond modulus reduction", bond_modulus_reduction, 0., 1., true);
+    require_in("bond stiffness ratio", bond_stiffness_ratio, 0., inf, true);
+    require_in("bond compressive strength",
+               bond_compressive_strength,
+               0.,
+               inf,
+               true);
+    require_in("bond strength ratio", bond_strength_ratio, 0., 1., true);
+    require_in("bond radius multiplier", bond_radius_multiplier, 0., 1., true);
+    require_in("bond gap threshold", bond_gap_threshold, 0., inf, false);
+    require_in("size effect c1", size_effect_c1, 0., inf, true);
+    require_in("size effect c2", size_effect_c2, -inf, inf, false);
+    require_in("size effect c3", size_effect_c3, -inf, inf, false);
+    require_in("envelope shear", envelope_shear, 0., inf, true);
+    require_in("envelope rolling", envelope_rolling, 0., inf, true);
+    require_in("envelope twisting", envelope_twisting, 0., inf, true);
+  }
+} // namespace femxdem::dem
