@@ -15,6 +15,19 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# deal_ii_initialize_cached_variables() empties the per-configuration flags
+# (deal_ii_setup_target adds deal.II's own); targets that do not link deal.II
+# (femxdem_dem, its tests, benchmarks) get the usual ones here.
+if(NOT CMAKE_CXX_FLAGS_RELEASE)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+endif()
+if(NOT CMAKE_CXX_FLAGS_RELWITHDEBINFO)
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+endif()
+if(NOT CMAKE_CXX_FLAGS_DEBUG)
+  set(CMAKE_CXX_FLAGS_DEBUG "-O0 -g")
+endif()
+
 option(FEMXDEM_NATIVE "Compile the DEM kernels with -march=native" OFF)
 option(FEMXDEM_BUILD_TESTS "Build the test suite" ON)
 option(FEMXDEM_BUILD_BENCHMARKS "Build the benchmarks" ON)

@@ -3,6 +3,10 @@ add_library(femxdem_dem
   conventions.cc
   contact_parameters.cc
   laws/bonded_rolling_twisting.cc
+  neighbor_search.cc
+  periodic_cell.cc
+  rve.cc
+  sample_generation.cc
 )
 target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(femxdem_dem PUBLIC Eigen3::Eigen)

@@ -1,0 +1,183 @@
+#ifndef femxdem_dem_rve_h
+#define femxdem_dem_rve_h
+
+/**
+ * @file
+ * Periodic bonded DEM RVE: the PFC3D-equivalent cycle of spec 2.1 in a
+ * periodic cell driven by mixed strain-rate/stress control (spec 2.8-2.9).
+ *
+ * Per step: (i) neighbour rebuild if a particle moved more than half the
+ * skin (fluctuating displacement plus the affine change of the cell since
+ * the last rebuild); (ii) contact law (dem/laws/bonded_rolling_twisting.h)
+ * for every pair, forces scattered, Love-Weber stress accumulated; (iii) cell
+ * velocity gradient from the control; (iv) leapfrog (spec N1-N2) with
+ * Cundall local damping of the fluctuating motion (spec N3, YADE's
+ * mid-step-velocity form); (v) positions and cell.
+ *
+ * The contact loop is instantiated for each ContactFeatures combination and
+ * the one matching the scene is chosen once per rebuild (no bonds left,
+ * beta = 0, F_v = 0 each remove their work at compile time).
+ */
+
+#include "dem/contact_parameters.h"
+#include "dem/neighbor_search.h"
+#include "dem/rve_state.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace femxdem::dem
+{
+  /** Numerical parameters of an RVE run, with the contact model. */
+  struct RveParameters
+  {
+    ContactParameters contact;
+    /** Verlet skin as a fraction of the smallest radius [-]. */
+    double skin_factor = 0.3;
+    /** Fixed time step [s]; 0 = automatic (spec 2.4, at each rebuild). */
+    double time_step = 0.;
+    /** Safety factor f_s of the automatic time step (spec N4) [-]. */
+    double time_step_safety = 0.5;
+    /** Multiplier of the inertial masses (density scaling, spec 2.5) [-]. */
+    double density_scaling = 1.;
+    /** A step moving a particle more than this fraction of its radius is a blow-up [-]. */
+    double max_step_displacement = 0.1;
+
+    void
+    validate() const;
+  };
+
+  /**
+   * Build an RVE state from Cartesian positions @p positions [m] and radii
+   * @p radii [m] in the cell with base vectors (columns of) @p h [m].
+   * Checks every value (finite, positive radius, proper cell) and throws
+   * dem::Error naming the particle and value otherwise.
+   */
+  RveState
+  make_rve_state(const Eigen::Matrix3d              &h,
+                 const std::vector<Eigen::Vector3d> &positions,
+                 const std::vector<double>          &radii,
+                 const RveParameters                &parameters);
+
+  /** A periodic RVE: state + parameters + control + reusable workspace. */
+  class PeriodicRve
+  {
+  public:
+    PeriodicRve(const RveParameters &parameters, const RveState &state);
+
+    /** Set the control applied from the next step on. */
+    void
+    set_control(const CellControl &control);
+
+    const CellControl &
+    control() const
+    {
+      return cell_control;
+    }
+
+    /** Advance @p n_steps steps. Throws dem::Error on a blow-up. */
+    void
+    run(const std::uint64_t n_steps);
+
+    /**
+     * Install bonds between every pair whose surface gap is below g_c R_b
+     * (spec 1.8), stress-free, then refresh the measurements. Returns the
+     * number of bonds installed. Replaces any earlier bonds.
+     */
+    std::size_t
+    install_bonds();
+
+    /**
+     * Recompute forces and measurements of the current configuration
+     * without moving anything (used after loading a state or installing
+     * bonds). Contact histories advance by a zero increment only.
+     */
+    void
+    refresh_measurements();
+
+    const RveState &
+    state() const
+    {
+      return current;
+    }
+
+    /** Replace the state (copy into the existing buffers). */
+    void
+    set_state(const RveState &state);
+
+    const RveParameters &
+    parameters() const
+    {
+      return rve_parameters;
+    }
+
+    /** Change the contact parameters (e.g. preparation friction). */
+    void
+    set_contact_parameters(const ContactParameters &contact);
+
+    const Measurements &
+    measurements() const
+    {
+      return current.measurements;
+    }
+
+    /** Verlet skin [m]. */
+    double
+    skin() const
+    {
+      return skin_distance;
+    }
+
+    /** Critical time step of the current network (spec N4), unscaled by safety [s]. */
+    double
+    critical_time_step() const;
+
+  private:
+    template <class Features>
+    void
+    run_steps(const std::uint64_t n_steps);
+
+    template <class Features>
+    void
+    compute_forces(const double dt);
+
+    void
+    rebuild_neighbor_list();
+    void
+    update_velocity_gradient(const double dt);
+    void
+    integrate(const double dt);
+    bool
+    rebuild_needed() const;
+    void
+    select_features();
+
+    RveParameters rve_parameters;
+    RveState      current;
+    CellControl   cell_control;
+    double        skin_distance = 0.;
+    double        solid_volume  = 0.;
+    double        mean_diameter = 0.;
+    double        min_radius    = 0.;
+
+    /** Which instantiation of run_steps the scene uses. */
+    int feature_index = 0;
+
+    // Workspace: not part of the state, reused to avoid allocation.
+    NeighborSearch             search;
+    std::vector<PairCandidate> candidates;
+    RveState                   scratch;
+    std::vector<double>         stiffness_translational;
+    std::vector<double>         stiffness_rotational;
+    Eigen::Matrix<double, 6, 1> servo_stiffness = Eigen::Matrix<double, 6, 1>::Zero();
+    bool                        servo_active    = false;
+    Eigen::Matrix3d             next_velocity_gradient = Eigen::Matrix3d::Zero();
+    double                      interaction_range = 0.;
+    double                      max_displacement_squared = 0.;
+    std::uint64_t               remaining_steps = 0;
+  };
+} // namespace femxdem::dem
+
+#endif

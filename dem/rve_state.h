@@ -1,0 +1,113 @@
+#ifndef femxdem_dem_rve_state_h
+#define femxdem_dem_rve_state_h
+
+/**
+ * @file
+ * The whole state of a periodic RVE as one value (DESIGN: "RVE state is a
+ * value"): particles, cell, pair list with history, bonds, neighbour-list
+ * bookkeeping, counters and the measurements of the last step. Copying a
+ * state into another reuses its storage; two states compare equal only if
+ * every bit that influences the continuation is equal, so a restored state
+ * continues exactly as the original.
+ */
+
+#include "dem/contact_list.h"
+#include "dem/particles.h"
+#include "dem/periodic_cell.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace femxdem::dem
+{
+  /**
+   * Quantities measured at the last step (spec 2.10, paper eqs. 17-25).
+   * Stresses are tension positive (dem/conventions.h).
+   */
+  struct Measurements
+  {
+    /** Love-Weber stress of all contacts, eq. 23 [Pa]. */
+    Eigen::Matrix3d stress = Eigen::Matrix3d::Zero();
+    /** Part carried by contacts with an intact bond [Pa]. */
+    Eigen::Matrix3d stress_bonded = Eigen::Matrix3d::Zero();
+    /** Part carried by contacts without an intact bond, sigma^(d) of eq. 25 [Pa]. */
+    Eigen::Matrix3d stress_unbonded = Eigen::Matrix3d::Zero();
+    /** Contacts that touch (overlap >= 0) or have an intact bond (AMBIG-10). */
+    std::uint64_t n_active_contacts = 0;
+    /** Active contacts with an intact bond. */
+    std::uint64_t n_bonded_contacts = 0;
+    /** Contacts that touch. */
+    std::uint64_t n_touching_contacts = 0;
+    std::uint64_t n_intact_bonds = 0;
+    std::uint64_t n_broken_bonds = 0;
+    /** B_N = N^d / N over active contacts, eq. 24 [-]. */
+    double bond_degradation_number = 0.;
+    /** B_0 = tr sigma^(d) / tr sigma, eq. 25 with AMBIG-7 [-]. */
+    double bond_degradation_stress = 0.;
+    /** 2 N_active / N_particles [-]. */
+    double coordination_number = 0.;
+    /** e = V / V_s - 1 (M4) [-]. */
+    double void_ratio = 0.;
+    /** Mean |net force| over particles / mean |contact force| [-]. */
+    double unbalanced_force_ratio = 0.;
+    /** Mean |contact force| over active contacts [N]. */
+    double mean_contact_force = 0.;
+    /** Translational + rotational kinetic energy of the fluctuations [J]. */
+    double kinetic_energy = 0.;
+    /** I = |D| d_mean sqrt(rho/p), |D| the Frobenius norm (spec 2.5) [-]. */
+    double inertial_number = 0.;
+
+    bool
+    operator==(const Measurements &o) const
+    {
+      return stress == o.stress && stress_bonded == o.stress_bonded
+             && stress_unbonded == o.stress_unbonded
+             && n_active_contacts == o.n_active_contacts
+             && n_bonded_contacts == o.n_bonded_contacts
+             && n_touching_contacts == o.n_touching_contacts
+             && n_intact_bonds == o.n_intact_bonds
+             && n_broken_bonds == o.n_broken_bonds
+             && kinetic_energy == o.kinetic_energy
+             && unbalanced_force_ratio == o.unbalanced_force_ratio;
+    }
+  };
+
+  /** Everything that defines the continuation of an RVE run. */
+  struct RveState
+  {
+    ParticleArrays particles;
+    PeriodicCell   cell;
+    PairList       pairs;
+    /** 1 if the pair touched or was bonded in the last step. */
+    std::vector<std::uint8_t> pair_active;
+    BondList                  bonds;
+
+    /** Fluctuating displacement of each particle since the last rebuild [m]. */
+    std::vector<Eigen::Vector3d> displacement_since_rebuild;
+    /** H at the last rebuild (affine part of the rebuild criterion). */
+    Eigen::Matrix3d h_at_rebuild = Eigen::Matrix3d::Identity();
+    bool            needs_rebuild = true;
+
+    std::uint64_t step       = 0;
+    double        time       = 0.;   ///< [s]
+    double        time_step  = 0.;   ///< [s], 0 until the first step
+    std::uint64_t n_rebuilds = 0;
+    Measurements  measurements;
+
+    bool
+    operator==(const RveState &o) const
+    {
+      return particles == o.particles && cell == o.cell && pairs == o.pairs
+             && pair_active == o.pair_active && bonds == o.bonds
+             && displacement_since_rebuild == o.displacement_since_rebuild
+             && h_at_rebuild == o.h_at_rebuild
+             && needs_rebuild == o.needs_rebuild && step == o.step
+             && time == o.time && time_step == o.time_step
+             && n_rebuilds == o.n_rebuilds && measurements == o.measurements;
+    }
+  };
+} // namespace femxdem::dem
+
+#endif

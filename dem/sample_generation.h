@@ -1,0 +1,97 @@
+#ifndef femxdem_dem_sample_generation_h
+#define femxdem_dem_sample_generation_h
+
+/**
+ * @file
+ * Periodic sample preparation (spec 4.3): a loose "gas" of spheres with the
+ * paper's grain-size distribution, then isotropic compaction by the stress
+ * servo of the periodic cell. Reproducible from a seed: the generator is a
+ * SplitMix64 stream (Steele, Lea & Flood 2014) with a fixed mapping to
+ * doubles, so samples are identical across compilers and standard libraries.
+ */
+
+#include "dem/rve.h"
+
+#include <cstdint>
+
+namespace femxdem::dem
+{
+  /** SplitMix64 pseudo-random stream with uniform doubles in [0, 1). */
+  class RandomStream
+  {
+  public:
+    explicit RandomStream(const std::uint64_t seed)
+      : state(seed)
+    {}
+
+    std::uint64_t
+    next()
+    {
+      std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+      z               = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z               = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      return z ^ (z >> 31);
+    }
+
+    double
+    uniform()
+    {
+      return static_cast<double>(next() >> 11) * 0x1.0p-53;
+    }
+
+  private:
+    std::uint64_t state;
+  };
+
+  /**
+   * Diameter drawn from the mass-uniform distribution on [@p d_min, @p d_max]
+   * (mass fraction linear in d, spec 4.2: number density ~ d^-3) for a
+   * uniform variate @p u in [0, 1) [m].
+   */
+  double
+  mass_uniform_diameter(const double u, const double d_min, const double d_max);
+
+  /** Parameters of a loose periodic gas. */
+  struct GasParameters
+  {
+    std::uint64_t n_particles    = 500;
+    double        min_diameter   = 15e-6; ///< [m]
+    double        max_diameter   = 25e-6; ///< [m]
+    double        solid_fraction = 0.2;   ///< of the initial gas [-]
+    std::uint64_t seed           = 1;
+  };
+
+  /**
+   * Non-overlapping spheres in a cubic periodic cell: a jittered simple-cubic
+   * lattice of spacing (V/N)^{1/3} with randomly drawn, randomly placed
+   * diameters. Throws if the solid fraction is too high for the lattice to
+   * hold the largest sphere without overlap.
+   */
+  RveState
+  generate_periodic_gas(const GasParameters &gas,
+                        const RveParameters &parameters);
+
+  /** Outcome of a compaction or equilibration run. */
+  struct EquilibriumResult
+  {
+    bool          converged = false;
+    std::uint64_t steps     = 0;
+  };
+
+  /**
+   * Compact isotropically to mean stress @p pressure (compression positive)
+   * [Pa] with the stress servo, until |p - p*| <= @p tolerance p* and the
+   * unbalanced-force ratio is <= @p unbalanced_tolerance, checking every
+   * @p check_interval steps, at most @p max_steps steps.
+   */
+  EquilibriumResult
+  compact_isotropically(PeriodicRve        &rve,
+                        const double        pressure,
+                        const double        max_strain_rate,
+                        const double        tolerance,
+                        const double        unbalanced_tolerance,
+                        const std::uint64_t max_steps,
+                        const std::uint64_t check_interval = 200);
+} // namespace femxdem::dem
+
+#endif
