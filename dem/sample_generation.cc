@@ -38,11 +38,14 @@ namespace femxdem::dem
                                         gas.max_diameter);
         solid += 4. / 3. * M_PI * r * r * r;
       }
-    const double side = std::cbrt(solid / gas.solid_fraction);
-    const auto   per_side =
+    const auto per_side =
       static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n))));
+    const double r_max = *std::max_element(radii.begin(), radii.end());
+    // The lattice must hold the largest sphere with some play; when N is not
+    // a cube the requested solid fraction is lowered to allow for that.
+    const double side    = std::max(std::cbrt(solid / gas.solid_fraction),
+                                 per_side * 2.2 * r_max);
     const double spacing = side / per_side;
-    const double r_max   = *std::max_element(radii.begin(), radii.end());
     const double play    = 0.5 * spacing - r_max;
     DEM_REQUIRE(play > 0.,
                 "gas solid fraction " << gas.solid_fraction

@@ -64,8 +64,9 @@ namespace femxdem::dem
   /**
    * Non-overlapping spheres in a cubic periodic cell: a jittered simple-cubic
    * lattice of spacing (V/N)^{1/3} with randomly drawn, randomly placed
-   * diameters. Throws if the solid fraction is too high for the lattice to
-   * hold the largest sphere without overlap.
+   * diameters. Where the lattice cannot hold the largest sphere at the
+   * requested solid fraction (N not a cube), the cell is enlarged so that the
+   * lattice spacing is 1.1 times the largest diameter.
    */
   RveState
   generate_periodic_gas(const GasParameters &gas,

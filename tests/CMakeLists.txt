@@ -10,6 +10,8 @@ function(femxdem_add_gtest name label)
 endfunction()
 
 femxdem_add_gtest(contact_law_test dem dem/contact_law_test.cc)
+femxdem_add_gtest(neighbor_search_test dem dem/neighbor_search_test.cc)
+femxdem_add_gtest(rve_test rve dem/rve_test.cc)
 
 # Layering: dem/ must not include deal.II, fem/ or coupling/ headers;
 # fem/ must not name DEM types.
