@@ -98,6 +98,9 @@ namespace femxdem::dem
       }
 
     pairs.clear();
+    // Room for about 8 neighbours per particle before the first growth.
+    if (pairs.capacity() < 8 * n)
+      pairs.reserve(8 * n);
     for (std::size_t i = 0; i < n; ++i)
       {
         const std::size_t      segment = pairs.size();

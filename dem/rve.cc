@@ -174,7 +174,10 @@ namespace femxdem::dem
   {
     const ParticleArrays    &p = current.particles;
     const ContactParameters &c = rve_parameters.contact;
-    std::vector<double>      k_tr(p.size(), 0.), k_rot(p.size(), 0.);
+    std::vector<double>     &k_tr  = stiffness_translational;
+    std::vector<double>     &k_rot = stiffness_rotational;
+    k_tr.assign(p.size(), 0.);
+    k_rot.assign(p.size(), 0.);
     for (std::size_t k = 0; k < current.pairs.size(); ++k)
       {
         const std::uint32_t i  = key_first(current.pairs.keys[k]);
@@ -283,6 +286,18 @@ namespace femxdem::dem
     std::vector<std::uint8_t> &fresh_active = scratch.pair_active;
     fresh.clear();
     fresh_active.clear();
+    // Grow with 25 % headroom so that later rebuilds do not allocate.
+    if (fresh.keys.capacity() < candidates.size())
+      {
+        const std::size_t c = candidates.size() + candidates.size() / 4;
+        fresh.keys.reserve(c);
+        fresh.image_shift.reserve(c);
+        fresh.normal.reserve(c);
+        fresh.history.reserve(c);
+        fresh.bond.reserve(c);
+        fresh.force.reserve(c);
+        fresh_active.reserve(c);
+      }
     std::size_t o = 0;
     for (const PairCandidate &c : candidates)
       {

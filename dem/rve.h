@@ -169,8 +169,8 @@ namespace femxdem::dem
     NeighborSearch             search;
     std::vector<PairCandidate> candidates;
     RveState                   scratch;
-    std::vector<double>         stiffness_translational;
-    std::vector<double>         stiffness_rotational;
+    mutable std::vector<double> stiffness_translational;
+    mutable std::vector<double> stiffness_rotational;
     Eigen::Matrix<double, 6, 1> servo_stiffness = Eigen::Matrix<double, 6, 1>::Zero();
     bool                        servo_active    = false;
     Eigen::Matrix3d             next_velocity_gradient = Eigen::Matrix3d::Zero();

@@ -12,6 +12,8 @@ endfunction()
 femxdem_add_gtest(contact_law_test dem dem/contact_law_test.cc)
 femxdem_add_gtest(neighbor_search_test dem dem/neighbor_search_test.cc)
 femxdem_add_gtest(rve_test rve dem/rve_test.cc)
+femxdem_add_gtest(allocation_test rve dem/allocation_test.cc)
+femxdem_add_gtest(packing_text_test dem dem/packing_text_test.cc)
 
 # Layering: dem/ must not include deal.II, fem/ or coupling/ headers;
 # fem/ must not name DEM types.

@@ -1,0 +1,64 @@
+// Plain-text packings: round trip and clear errors on bad files.
+#include "dem/assert.h"
+#include "dem/io/packing_text.h"
+#include "dem/sample_generation.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+using namespace femxdem::dem;
+
+namespace
+{
+  std::string
+  write_file(const std::string &name, const std::string &text)
+  {
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  void
+  expect_error(const std::string &path, const std::string &needle)
+  {
+    try
+      {
+        read_packing_text(path);
+        ADD_FAILURE() << "no error for " << path;
+      }
+    catch (const Error &e)
+      {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      }
+  }
+} // namespace
+
+TEST(PackingText, RoundTripIsExact)
+{
+  RveParameters parameters;
+  GasParameters gas;
+  gas.n_particles = 50;
+  const RveState    state = generate_periodic_gas(gas, parameters);
+  const Packing     out   = packing_of(state);
+  const std::string path  = ::testing::TempDir() + "round_trip.txt";
+  write_packing_text(path, out);
+  const Packing in = read_packing_text(path);
+  EXPECT_EQ(in.h, out.h);
+  EXPECT_EQ(in.positions, out.positions);
+  EXPECT_EQ(in.radii, out.radii);
+  EXPECT_FALSE(std::ifstream(path + ".part").good()) << "temporary file left behind";
+}
+
+TEST(PackingText, BadFilesAreRejectedWithLineAndValue)
+{
+  const std::string cell = "cell 1e-4 0 0 0 1e-4 0 0 0 1e-4\n";
+  expect_error(write_file("nan.txt", cell + "1e-5 2e-5 nan 5e-6\n"), "line 2: value 'nan' is not finite");
+  expect_error(write_file("neg.txt", cell + "1e-5 2e-5 3e-5 -5e-6\n"), "line 2: radius -5e-06 is not positive");
+  expect_error(write_file("short.txt", cell + "1e-5 2e-5 3e-5\n"), "line 2: expected 'x y z radius', found 3");
+  expect_error(write_file("word.txt", cell + "1e-5 abc 3e-5 1e-6\n"), "'abc' is not a number");
+  expect_error(write_file("nocell.txt", "1e-5 2e-5 3e-5 1e-6\n"), "has no 'cell' line");
+  expect_error(write_file("flat.txt", "cell 1e-4 0 0 0 0 0 0 0 1e-4\n1e-5 2e-5 3e-5 1e-6\n"), "is not positive");
+  expect_error(::testing::TempDir() + "does_not_exist.txt", "cannot open packing file");
+}
