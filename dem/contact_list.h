@@ -123,7 +123,11 @@ namespace femxdem::dem
               || p.twisting_stiffness != q.twisting_stiffness
               || p.radius != q.radius || p.thickness != q.thickness
               || p.compressive_capacity != q.compressive_capacity
-              || p.tensile_capacity != q.tensile_capacity)
+              || p.tensile_capacity != q.tensile_capacity
+              || p.inverse_capacity_range != q.inverse_capacity_range
+              || p.shear_factor != q.shear_factor
+              || p.rolling_factor != q.rolling_factor
+              || p.twisting_factor != q.twisting_factor)
             return false;
         }
       return true;

@@ -70,6 +70,14 @@ namespace femxdem::dem
     b.compressive_capacity = chi_c * parameters.bond_compressive_strength * area;
     b.tensile_capacity     = parameters.bond_strength_ratio
                          * parameters.bond_compressive_strength * area; // eq. 14
+    const double range       = b.compressive_capacity + b.tensile_capacity;
+    b.inverse_capacity_range = 1. / range;
+    const double ms = parameters.envelope_shear * range;
+    const double mr = parameters.envelope_rolling * range * b.radius;
+    const double mt = parameters.envelope_twisting * range * b.radius;
+    b.shear_factor    = 1. / (ms * ms);
+    b.rolling_factor  = 1. / (mr * mr);
+    b.twisting_factor = 1. / (mt * mt);
     return b;
   }
 } // namespace femxdem::dem

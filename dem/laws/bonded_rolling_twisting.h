@@ -116,6 +116,12 @@ namespace femxdem::dem
     double compressive_capacity;
     /** R_nt^b = sigma_t^b pi R_b^2, sigma_t^b = eta_sigma sigma_c^b [N] (eq. 14). */
     double tensile_capacity;
+    /** 1 / (R_nc + R_nt) [1/N], precomputed for the failure test. */
+    double inverse_capacity_range;
+    /** 1/(m_s (R_nc+R_nt))^2, 1/(m_r (R_nc+R_nt) R_b)^2, 1/(m_t (R_nc+R_nt) R_b)^2. */
+    double shear_factor;
+    double rolling_factor;
+    double twisting_factor;
   };
 
   /** Series compliances of the bond (spec B5-B7) for one particle side [m/N]. */
@@ -230,11 +236,46 @@ namespace femxdem::dem
     Eigen::Vector3d shear_increment;   ///< Delta delta_s of 2 wrt 1 [m] (K5)
     double          twisting_increment; ///< Delta theta_t [rad] (K6)
     Eigen::Vector3d rolling_increment; ///< Delta theta_r [rad] (K6)
-    Eigen::Vector3d frame_rotation;    ///< n_old x n_new (spec 2.6)
-    double          frame_twist;       ///< 1/2 dt (w1 + w2) . n_new (spec 2.6)
+    /**
+     * Rotation carrying stored tangential vectors with the contact frame
+     * (spec K7, 2.6), see frame_rotation_matrix().
+     */
+    Eigen::Matrix3d frame_rotation;
     Eigen::Vector3d lever_1;           ///< x_c - x_1 [m] (K4)
     Eigen::Vector3d lever_2;           ///< x_c - x_2 [m] (K4)
   };
+
+  /**
+   * The two steps of the Cundall-Thornton frame update (spec 2.6) as one
+   * rotation: rotation vector theta = n_old x n_new + twist n_new (the
+   * tilt of the normal plus the twist by the mean spin,
+   * twist = 1/2 dt (w1 + w2) . n_new), applied in Cayley form
+   * R = I + g ([q]x + [q]x^2), q = theta/2, g = 2/(1 + |q|^2). R is exactly
+   * orthogonal (no magnitude drift, no rescale needed) and matches the true
+   * rotation to O(|theta|^3) per step, where the first-order form
+   * F - F x theta of YADE/PFC errs at O(|theta|^2) and needs a rescale: over
+   * a quarter turn at 1e-3 rad per step this keeps a rigidly rotated contact
+   * objective to ~1e-6 instead of ~1e-4 (test
+   * BondedContactLaw.RigidRotationIsObjective). Built once per contact, it
+   * serves the four stored vectors of a bonded contact.
+   */
+  inline Eigen::Matrix3d
+  frame_rotation_matrix(const Eigen::Vector3d &old_normal,
+                        const Eigen::Vector3d &new_normal,
+                        const double           twist)
+  {
+    const Eigen::Vector3d q =
+      0.5 * (old_normal.cross(new_normal) + twist * new_normal);
+    const double    s = q.squaredNorm();
+    const double    g = 2. / (1. + s);
+    Eigen::Matrix3d r;
+    r << 1. + g * (q[0] * q[0] - s), g * (q[0] * q[1] - q[2]),
+      g * (q[0] * q[2] + q[1]), g * (q[1] * q[0] + q[2]),
+      1. + g * (q[1] * q[1] - s), g * (q[1] * q[2] - q[0]),
+      g * (q[2] * q[0] - q[1]), g * (q[2] * q[1] + q[0]),
+      1. + g * (q[2] * q[2] - s);
+    return r;
+  }
 
   /**
    * Kinematics of a pair (spec K1-K6).
@@ -271,48 +312,24 @@ namespace femxdem::dem
       (angular_velocity_2 - angular_velocity_1) * dt;
     k.twisting_increment = rotation.dot(k.normal);
     k.rolling_increment  = rotation - k.twisting_increment * k.normal;
-    k.frame_rotation     = old_normal.cross(k.normal);
-    k.frame_twist =
-      0.5 * dt * (angular_velocity_1 + angular_velocity_2).dot(k.normal);
+    k.frame_rotation     = frame_rotation_matrix(
+      old_normal,
+      k.normal,
+      0.5 * dt * (angular_velocity_1 + angular_velocity_2).dot(k.normal));
     return k;
   }
 
   /**
-   * Carry a tangential vector with the contact frame (spec K7, 2.6). The two
-   * steps of Cundall-Thornton are done as exact rotations instead of their
-   * first-order forms: the minimal rotation taking n_old to n_new (Rodrigues
-   * form with c = n_old . n_new, a = n_old x n_new, no trigonometry), then the
-   * twist about n_new by the mean spin (Cayley form with t = phi/2, exactly
-   * orthogonal). A final projection onto the tangent plane and a rescale to
-   * the old magnitude remove round-off drift. This keeps a rigidly rotated
-   * contact objective to O(dt) over a quarter turn (test
-   * BondedContactLaw.RigidRotationIsObjective), where the first-order form
-   * drifts by O(1e-4).
+   * Carry a tangential vector with the contact frame (spec K7, 2.6): apply
+   * the frame rotation and project onto the new tangent plane (removing
+   * round-off drift only, since the rotation is orthogonal).
    */
   inline Eigen::Vector3d
   rotate_tangential(const Eigen::Vector3d   &vector,
                     const ContactKinematics &kinematics)
   {
-    const double magnitude_squared = vector.squaredNorm();
-    if (magnitude_squared == 0.)
-      return vector;
-    const Eigen::Vector3d &n = kinematics.normal;
-    const Eigen::Vector3d &a = kinematics.frame_rotation;
-    // n_old . n_new = sqrt(1 - |a|^2) for the small rotations of one step.
-    const double    c = std::sqrt(std::max(0., 1. - a.squaredNorm()));
-    Eigen::Vector3d rotated =
-      c * vector + a.cross(vector) + (a.dot(vector) / (1. + c)) * a;
-    const double t = 0.5 * kinematics.frame_twist;
-    if (t != 0.)
-      {
-        const Eigen::Vector3d nxv  = n.cross(rotated);
-        const Eigen::Vector3d nxnv = n.cross(nxv);
-        rotated += (2. / (1. + t * t)) * (t * nxv + t * t * nxnv);
-      }
-    rotated -= rotated.dot(n) * n;
-    const double new_squared = rotated.squaredNorm();
-    if (new_squared > 0.)
-      rotated *= std::sqrt(magnitude_squared / new_squared);
+    Eigen::Vector3d rotated = kinematics.frame_rotation * vector;
+    rotated -= rotated.dot(kinematics.normal) * kinematics.normal;
     return rotated;
   }
 
@@ -467,23 +484,16 @@ namespace femxdem::dem
           const BondProperties    &bond,
           const BondHistory       &h) noexcept
     {
-      const double total = bond.compressive_capacity + bond.tensile_capacity;
-      const double f_n   = (h.normal_force + bond.tensile_capacity) / total;
+      (void)parameters; // the envelope constants are folded into @p bond
+      const double f_n =
+        (h.normal_force + bond.tensile_capacity) * bond.inverse_capacity_range;
       if (!(f_n > 0. && f_n < 1.))
         return true;
       // Eq. 16 written as Q >= g(f_n)^2 with g = f (ln 1/f)^{3/5}.
-      const double shear =
-        h.shear_force.squaredNorm()
-        / (parameters.envelope_shear * parameters.envelope_shear);
-      const double rolling =
-        h.rolling_moment.squaredNorm()
-        / (parameters.envelope_rolling * parameters.envelope_rolling
-           * bond.radius * bond.radius);
-      const double twisting =
-        h.twisting_moment * h.twisting_moment
-        / (parameters.envelope_twisting * parameters.envelope_twisting
-           * bond.radius * bond.radius);
-      const double load = (shear + rolling + twisting) / (total * total);
+      const double load =
+        h.shear_force.squaredNorm() * bond.shear_factor
+        + h.rolling_moment.squaredNorm() * bond.rolling_factor
+        + h.twisting_moment * h.twisting_moment * bond.twisting_factor;
       const double lower_bound = f_n * (1. - f_n);
       if (load < lower_bound * lower_bound)
         return false;

@@ -38,8 +38,7 @@ namespace
     k.shear_increment    = shear_increment;
     k.rolling_increment  = rolling_increment;
     k.twisting_increment = twisting_increment;
-    k.frame_rotation     = Eigen::Vector3d::Zero();
-    k.frame_twist        = 0.;
+    k.frame_rotation     = Eigen::Matrix3d::Identity();
     k.lever_1            = (R10 - 0.5 * overlap) * k.normal;
     k.lever_2            = -k.lever_1;
     return k;
