@@ -358,7 +358,9 @@ namespace femxdem::dem
     ParticleArrays          &p     = current.particles;
     PairList                &pairs = current.pairs;
     BondList                &bonds = current.bonds;
-    const ContactParameters &c     = rve_parameters.contact;
+    // A local copy: the compiler can then keep the parameters (and the
+    // divisions by them) in registers across the stores of the loop.
+    const ContactParameters  c     = rve_parameters.contact;
     const Eigen::Matrix3d   &h     = current.cell.h;
     const Eigen::Matrix3d   &L     = current.cell.velocity_gradient;
     const std::size_t        n     = p.size();

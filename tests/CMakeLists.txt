@@ -20,3 +20,23 @@ femxdem_add_gtest(packing_text_test dem dem/packing_text_test.cc)
 add_test(NAME meta.layering
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(meta.layering PROPERTIES LABELS meta)
+
+# App regression runs (label app).
+add_test(NAME app.rve_demo.regression
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_demo.sh
+                 $<TARGET_FILE:femxdem-rve-demo> ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.reference)
+# Bad input: the message names the key and value, and the exit code is non-zero.
+set(expect_failure bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_failure.sh)
+add_test(NAME app.rve_demo.unknown_option
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve-demo> --particles 100 --bogus 1)
+set_tests_properties(app.rve_demo.unknown_option PROPERTIES
+                     PASS_REGULAR_EXPRESSION "unknown option '--bogus'" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.rve_demo.bad_value
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve-demo> --particles abc)
+set_tests_properties(app.rve_demo.bad_value PROPERTIES
+                     PASS_REGULAR_EXPRESSION "option --particles: 'abc' is not a number"
+                     FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.rve_demo.help COMMAND femxdem-rve-demo --help)
+set_tests_properties(app.rve_demo.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-rve-demo")
+set_tests_properties(app.rve_demo.regression app.rve_demo.unknown_option app.rve_demo.bad_value
+                     app.rve_demo.help PROPERTIES LABELS app)

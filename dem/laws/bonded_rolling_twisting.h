@@ -84,10 +84,11 @@ namespace femxdem::dem
                  const double             radius_1,
                  const double             radius_2)
   {
-    PairStiffness  k;
-    const double   R = common_radius(radius_1, radius_2);
-    k.normal         = M_PI * R * R * parameters.particle_modulus
-               / (radius_1 + radius_2);
+    // One division: R = 2 R1 R2 / (R1 + R2), k_n = pi R^2 E* / (R1 + R2).
+    PairStiffness k;
+    const double  inverse_sum = 1. / (radius_1 + radius_2);
+    const double  R           = 2. * radius_1 * radius_2 * inverse_sum;
+    k.normal         = M_PI * R * R * parameters.particle_modulus * inverse_sum;
     k.shear          = k.normal / parameters.stiffness_ratio;
     k.contact_radius = parameters.shape_factor * R;
     k.rolling        = 0.25 * k.normal * k.contact_radius * k.contact_radius;
