@@ -312,3 +312,37 @@ TEST(PeriodicRve, AutomaticTimeStepFollowsCriticalValue)
   const double        dt_rot = std::sqrt(inertia / (6. * (k.shear * R * R + k.rolling + k.twisting)));
   EXPECT_NEAR(rve.state().time_step, 0.5 * std::min(dt_tr, dt_rot), 1e-12 * dt_tr);
 }
+
+TEST(PeriodicRve, DensityScalingScalesMassesAndTimeStep)
+{
+  RveParameters parameters;
+  PeriodicRve   plain(parameters, cubic_lattice(4, 2. * R, parameters));
+  plain.run(1);
+  parameters.density_scaling = 100.;
+  PeriodicRve scaled(parameters, cubic_lattice(4, 2. * R, parameters));
+  scaled.run(1);
+  EXPECT_DOUBLE_EQ(scaled.state().particles.mass[0], 100. * plain.state().particles.mass[0]);
+  EXPECT_NEAR(scaled.state().time_step, 10. * plain.state().time_step, 1e-12 * scaled.state().time_step);
+}
+
+TEST(PeriodicRve, AffineFieldIsNotDamped)
+{
+  // A gas without contacts under a prescribed velocity gradient: particles
+  // follow the cell exactly (reduced positions fixed), because damping acts
+  // on the fluctuating velocity only.
+  RveParameters parameters;
+  GasParameters gas;
+  gas.n_particles    = 27;
+  gas.solid_fraction = 0.05;
+  PeriodicRve     rve(parameters, generate_periodic_gas(gas, parameters));
+  const RveState  start = rve.state();
+  Eigen::Matrix3d L;
+  L << -500., 200., 0., 200., 300., 0., 0., 0., 100.;
+  rve.set_control(CellControl::velocity_gradient_control(L));
+  rve.run(2000);
+  EXPECT_EQ(rve.measurements().n_active_contacts, 0u);
+  for (std::size_t i = 0; i < start.particles.size(); ++i)
+    EXPECT_LT((rve.state().particles.reduced_position[i] - start.particles.reduced_position[i]).norm(), 1e-14);
+  EXPECT_GT((rve.state().cell.h - start.cell.h).norm(), 1e-3 * start.cell.h.norm());
+  EXPECT_NEAR(rve.state().cell.strain(0, 1), 200. * rve.state().time, 1e-12);
+}
