@@ -59,6 +59,9 @@ namespace femxdem::dem
     for (std::size_t k = sites.size() - 1; k > 0; --k)
       std::swap(sites[k],
                 sites[static_cast<std::size_t>(random.uniform() * (k + 1))]);
+    // Particles numbered in lattice order: neighbours in space are close in
+    // memory, which keeps the contact loop cache friendly.
+    std::sort(sites.begin(), sites.begin() + n);
     std::vector<Eigen::Vector3d> positions(n);
     for (std::size_t i = 0; i < n; ++i)
       {

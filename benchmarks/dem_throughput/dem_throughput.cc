@@ -32,6 +32,16 @@ namespace
     const std::string file = cache_dir + "/dense_" + std::to_string(n) + ".txt";
     if (std::ifstream(file).good())
       return read_packing_text(file);
+    if (n % 8 == 0 && n >= 16000)
+      {
+        // Large packings: 2 x 2 x 2 copies of the n/8 packing (a valid dense
+        // periodic packing, compacted once at the small size).
+        Packing tiled = tile_packing(dense_packing(n / 8, cache_dir), 2);
+        sort_packing_spatially(tiled, 50e-6);
+        std::cerr << "# " << n << " particles: 2x2x2 tiling of the " << n / 8 << "-particle packing\n";
+        write_packing_text(file, tiled);
+        return tiled;
+      }
     RveParameters parameters;
     parameters.contact.friction_coefficient = 0.;
     parameters.contact.shape_factor         = 0.;
@@ -47,7 +57,8 @@ namespace
               << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
               << " s, Z = " << rve.measurements().coordination_number << ", e = "
               << rve.measurements().void_ratio << (c.converged ? "" : " (NOT converged)") << "\n";
-    const Packing packing = packing_of(rve.state());
+    Packing packing = packing_of(rve.state());
+    sort_packing_spatially(packing, 50e-6);
     write_packing_text(file, packing);
     return packing;
   }
@@ -82,7 +93,7 @@ main(int argc, char **argv)
 {
   try
     {
-      std::vector<std::uint64_t> sizes = {1000, 4000, 32000};
+      std::vector<std::uint64_t> sizes = {1000, 4000, 32000}; // 32000 = 8 x 4000 tiled
       double                     particle_steps = 2e7, rate = 1.;
       std::string                cache_dir = ".", only_case;
       bool                       lammps = false;

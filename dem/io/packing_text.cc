@@ -2,7 +2,10 @@
 
 #include "dem/assert.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -108,6 +111,59 @@ namespace femxdem::dem
     }
     DEM_REQUIRE(std::rename(temporary.c_str(), file_name.c_str()) == 0,
                 "cannot rename '" << temporary << "' to '" << file_name << "'");
+  }
+
+  void
+  sort_packing_spatially(Packing &packing, const double bin_size)
+  {
+    DEM_REQUIRE(bin_size > 0., "bin size " << bin_size << " must be positive");
+    const Eigen::Matrix3d h_inverse = packing.h.inverse();
+    const Eigen::Vector3d widths(packing.h.col(0).norm(),
+                                 packing.h.col(1).norm(),
+                                 packing.h.col(2).norm());
+    const std::size_t     n = packing.radii.size();
+    std::vector<std::pair<std::uint64_t, std::size_t>> order(n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        Eigen::Vector3d s = h_inverse * packing.positions[i];
+        s -= s.array().floor().matrix();
+        std::uint64_t key = 0;
+        for (int d = 2; d >= 0; --d)
+          {
+            const auto bins = static_cast<std::uint64_t>(
+              std::max(1.0, std::floor(widths[d] / bin_size)));
+            key = key * bins + std::min<std::uint64_t>(
+                                 static_cast<std::uint64_t>(s[d] * bins), bins - 1);
+          }
+        order[i] = {key, i};
+      }
+    std::sort(order.begin(), order.end());
+    Packing sorted;
+    sorted.h = packing.h;
+    for (const auto &entry : order)
+      {
+        sorted.positions.push_back(packing.positions[entry.second]);
+        sorted.radii.push_back(packing.radii[entry.second]);
+      }
+    packing = std::move(sorted);
+  }
+
+  Packing
+  tile_packing(const Packing &packing, const unsigned int copies)
+  {
+    DEM_REQUIRE(copies >= 1, "tile copies must be >= 1");
+    Packing tiled;
+    tiled.h = copies * packing.h;
+    for (unsigned int k = 0; k < copies; ++k)
+      for (unsigned int j = 0; j < copies; ++j)
+        for (unsigned int i = 0; i < copies; ++i)
+          for (std::size_t p = 0; p < packing.radii.size(); ++p)
+            {
+              tiled.positions.push_back(packing.positions[p]
+                                        + packing.h * Eigen::Vector3d(i, j, k));
+              tiled.radii.push_back(packing.radii[p]);
+            }
+    return tiled;
   }
 
   Packing

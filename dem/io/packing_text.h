@@ -43,6 +43,18 @@ namespace femxdem::dem
   void
   write_packing_text(const std::string &file_name, const Packing &packing);
 
+  /**
+   * Renumber the spheres of @p packing in the order of bins of side about
+   * @p bin_size (z, then y, then x; positions wrapped into the cell), so that
+   * spatial neighbours are close in memory (faster contact loops).
+   */
+  void
+  sort_packing_spatially(Packing &packing, const double bin_size);
+
+  /** @p packing repeated @p copies times along each base vector. */
+  Packing
+  tile_packing(const Packing &packing, const unsigned int copies);
+
   /** Packing (Cartesian positions, radii, cell) of an RVE state. */
   Packing
   packing_of(const RveState &state);

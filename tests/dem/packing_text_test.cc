@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -61,4 +62,23 @@ TEST(PackingText, BadFilesAreRejectedWithLineAndValue)
   expect_error(write_file("nocell.txt", "1e-5 2e-5 3e-5 1e-6\n"), "has no 'cell' line");
   expect_error(write_file("flat.txt", "cell 1e-4 0 0 0 0 0 0 0 1e-4\n1e-5 2e-5 3e-5 1e-6\n"), "is not positive");
   expect_error(::testing::TempDir() + "does_not_exist.txt", "cannot open packing file");
+}
+
+TEST(PackingText, SpatialSortAndTilingKeepTheSpheres)
+{
+  RveParameters parameters;
+  GasParameters gas;
+  gas.n_particles = 64;
+  Packing packing = packing_of(generate_periodic_gas(gas, parameters));
+  Packing sorted  = packing;
+  sort_packing_spatially(sorted, 30e-6);
+  ASSERT_EQ(sorted.radii.size(), packing.radii.size());
+  std::vector<double> a = packing.radii, b = sorted.radii;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(a, b);
+  const Packing tiled = tile_packing(packing, 2);
+  EXPECT_EQ(tiled.radii.size(), 8 * packing.radii.size());
+  EXPECT_DOUBLE_EQ(tiled.h.determinant(), 8. * packing.h.determinant());
+  EXPECT_EQ(tiled.positions[packing.radii.size()], packing.positions[0] + packing.h.col(0));
 }
