@@ -52,7 +52,7 @@ namespace femxdem::dem
     /** Periodic image of particle 2: x2 + H shift, integer-valued [-]. */
     std::vector<Eigen::Vector3d> image_shift;
     /** Contact normal of the previous step. */
-    std::vector<Eigen::Vector3d> normal;
+    std::vector<Eigen::Vector3d>        normal;
     std::vector<ParticleContactHistory> history;
     /** Index into BondList of the intact bond of this pair, or no_bond. */
     std::vector<std::int32_t> bond;
@@ -115,21 +115,21 @@ namespace femxdem::dem
             && properties.size() == other.properties.size()))
         return false;
       for (std::size_t b = 0; b < properties.size(); ++b)
-        {
-          const BondProperties &p = properties[b], &q = other.properties[b];
-          if (p.normal_stiffness != q.normal_stiffness
-              || p.shear_stiffness != q.shear_stiffness
-              || p.rolling_stiffness != q.rolling_stiffness
-              || p.twisting_stiffness != q.twisting_stiffness
-              || p.radius != q.radius || p.thickness != q.thickness
-              || p.compressive_capacity != q.compressive_capacity
-              || p.tensile_capacity != q.tensile_capacity
-              || p.inverse_capacity_range != q.inverse_capacity_range
-              || p.shear_factor != q.shear_factor
-              || p.rolling_factor != q.rolling_factor
-              || p.twisting_factor != q.twisting_factor)
-            return false;
-        }
+      {
+        const BondProperties &p = properties[b], &q = other.properties[b];
+        if (p.normal_stiffness != q.normal_stiffness
+            || p.shear_stiffness != q.shear_stiffness
+            || p.rolling_stiffness != q.rolling_stiffness
+            || p.twisting_stiffness != q.twisting_stiffness
+            || p.radius != q.radius || p.thickness != q.thickness
+            || p.compressive_capacity != q.compressive_capacity
+            || p.tensile_capacity != q.tensile_capacity
+            || p.inverse_capacity_range != q.inverse_capacity_range
+            || p.shear_factor != q.shear_factor
+            || p.rolling_factor != q.rolling_factor
+            || p.twisting_factor != q.twisting_factor)
+          return false;
+      }
       return true;
     }
   };

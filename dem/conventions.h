@@ -29,13 +29,14 @@
 namespace femxdem::dem
 {
   /** Voigt index pairs in the order xx, yy, zz, yz, xz, xy. */
-  inline constexpr std::array<std::array<int, 2>, 6> voigt_pairs = {
-    {{{0, 0}}, {{1, 1}}, {{2, 2}}, {{1, 2}}, {{0, 2}}, {{0, 1}}}};
+  inline constexpr std::array<std::array<int, 2>, 6> voigt_pairs
+    = {{{{0, 0}}, {{1, 1}}, {{2, 2}}, {{1, 2}}, {{0, 2}}, {{0, 1}}}};
 
   /** Soil-mechanics invariants of a stress, compression positive. */
   struct SoilStress
   {
-    /** Principal stresses, compression positive, sigma_1 >= sigma_2 >= sigma_3 [Pa]. */
+    /** Principal stresses, compression positive, sigma_1 >= sigma_2 >= sigma_3
+     * [Pa]. */
     std::array<double, 3> principal;
     /** Mean effective stress p = (s1+s2+s3)/3, paper eq. 17 [Pa]. */
     double p;

@@ -38,10 +38,10 @@ namespace femxdem::dem
      * @pre reduced positions are wrapped into [0, 1).
      */
     void
-    find_pairs(const ParticleArrays        &particles,
-               const PeriodicCell          &cell,
-               const double                 skin,
-               std::vector<PairCandidate>  &pairs);
+    find_pairs(const ParticleArrays       &particles,
+               const PeriodicCell         &cell,
+               const double                skin,
+               std::vector<PairCandidate> &pairs);
 
     /** True if the last find_pairs used linked cells (not O(N^2)). */
     bool

@@ -79,7 +79,7 @@ namespace femxdem::dem
   struct CellControl
   {
     bool            prescribe_velocity_gradient = false;
-    Eigen::Matrix3d velocity_gradient = Eigen::Matrix3d::Zero(); ///< [1/s]
+    Eigen::Matrix3d velocity_gradient    = Eigen::Matrix3d::Zero(); ///< [1/s]
     std::array<ComponentControl, 6> mode = {ComponentControl::strain_rate,
                                             ComponentControl::strain_rate,
                                             ComponentControl::strain_rate,
@@ -96,7 +96,8 @@ namespace femxdem::dem
     /** Control that imposes L = @p L (FEM coupling). */
     static CellControl
     velocity_gradient_control(const Eigen::Matrix3d &L);
-    /** All six components stress-controlled at an isotropic stress (tension positive). */
+    /** All six components stress-controlled at an isotropic stress (tension
+     * positive). */
     static CellControl
     isotropic_stress(const double stress, const double max_rate);
 

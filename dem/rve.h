@@ -42,7 +42,8 @@ namespace femxdem::dem
     double time_step_safety = 0.5;
     /** Multiplier of the inertial masses (density scaling, spec 2.5) [-]. */
     double density_scaling = 1.;
-    /** A step moving a particle more than this fraction of its radius is a blow-up [-]. */
+    /** A step moving a particle more than this fraction of its radius is a
+     * blow-up [-]. */
     double max_step_displacement = 0.1;
 
     void
@@ -130,7 +131,8 @@ namespace femxdem::dem
       return skin_distance;
     }
 
-    /** Critical time step of the current network (spec N4), unscaled by safety [s]. */
+    /** Critical time step of the current network (spec N4), unscaled by safety
+     * [s]. */
     double
     critical_time_step() const;
 
@@ -166,17 +168,18 @@ namespace femxdem::dem
     int feature_index = 0;
 
     // Workspace: not part of the state, reused to avoid allocation.
-    NeighborSearch             search;
-    std::vector<PairCandidate> candidates;
-    RveState                   scratch;
+    NeighborSearch              search;
+    std::vector<PairCandidate>  candidates;
+    RveState                    scratch;
     mutable std::vector<double> stiffness_translational;
     mutable std::vector<double> stiffness_rotational;
-    Eigen::Matrix<double, 6, 1> servo_stiffness = Eigen::Matrix<double, 6, 1>::Zero();
-    bool                        servo_active    = false;
-    Eigen::Matrix3d             next_velocity_gradient = Eigen::Matrix3d::Zero();
-    double                      interaction_range = 0.;
-    double                      max_displacement_squared = 0.;
-    std::uint64_t               remaining_steps = 0;
+    Eigen::Matrix<double, 6, 1> servo_stiffness
+      = Eigen::Matrix<double, 6, 1>::Zero();
+    bool            servo_active             = false;
+    Eigen::Matrix3d next_velocity_gradient   = Eigen::Matrix3d::Zero();
+    double          interaction_range        = 0.;
+    double          max_displacement_squared = 0.;
+    std::uint64_t   remaining_steps          = 0;
   };
 } // namespace femxdem::dem
 

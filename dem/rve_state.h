@@ -32,7 +32,8 @@ namespace femxdem::dem
     Eigen::Matrix3d stress = Eigen::Matrix3d::Zero();
     /** Part carried by contacts with an intact bond [Pa]. */
     Eigen::Matrix3d stress_bonded = Eigen::Matrix3d::Zero();
-    /** Part carried by contacts without an intact bond, sigma^(d) of eq. 25 [Pa]. */
+    /** Part carried by contacts without an intact bond, sigma^(d) of eq. 25
+     * [Pa]. */
     Eigen::Matrix3d stress_unbonded = Eigen::Matrix3d::Zero();
     /** Contacts that touch (overlap >= 0) or have an intact bond (AMBIG-10). */
     std::uint64_t n_active_contacts = 0;
@@ -40,8 +41,8 @@ namespace femxdem::dem
     std::uint64_t n_bonded_contacts = 0;
     /** Contacts that touch. */
     std::uint64_t n_touching_contacts = 0;
-    std::uint64_t n_intact_bonds = 0;
-    std::uint64_t n_broken_bonds = 0;
+    std::uint64_t n_intact_bonds      = 0;
+    std::uint64_t n_broken_bonds      = 0;
     /** B_N = N^d / N over active contacts, eq. 24 [-]. */
     double bond_degradation_number = 0.;
     /** B_0 = tr sigma^(d) / tr sigma, eq. 25 with AMBIG-7 [-]. */
@@ -87,12 +88,12 @@ namespace femxdem::dem
     /** Fluctuating displacement of each particle since the last rebuild [m]. */
     std::vector<Eigen::Vector3d> displacement_since_rebuild;
     /** H at the last rebuild (affine part of the rebuild criterion). */
-    Eigen::Matrix3d h_at_rebuild = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d h_at_rebuild  = Eigen::Matrix3d::Identity();
     bool            needs_rebuild = true;
 
     std::uint64_t step       = 0;
-    double        time       = 0.;   ///< [s]
-    double        time_step  = 0.;   ///< [s], 0 until the first step
+    double        time       = 0.; ///< [s]
+    double        time_step  = 0.; ///< [s], 0 until the first step
     std::uint64_t n_rebuilds = 0;
     Measurements  measurements;
 

@@ -21,8 +21,9 @@ namespace femxdem::dem
   {
   public:
     explicit RandomStream(const std::uint64_t seed)
-      : state(seed)
-    {}
+        : state(seed)
+    {
+    }
 
     std::uint64_t
     next()

@@ -8,8 +8,9 @@
  * starts a comment):
  * @code
  * # femxdem packing 1
- * cell  h00 h01 h02  h10 h11 h12  h20 h21 h22   # H row by row, columns = base vectors [m]
- * x y z radius                                  # one sphere per line [m]
+ * cell  h00 h01 h02  h10 h11 h12  h20 h21 h22   # H row by row, columns = base
+ * vectors [m] x y z radius                                  # one sphere per
+ * line [m]
  * @endcode
  */
 

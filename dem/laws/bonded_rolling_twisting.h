@@ -23,9 +23,9 @@
  * Rotations are incremental: stored shear forces and rolling moments are
  * carried with the contact frame (spec K7, 2.6, Cundall-Thornton two-step
  * rotation followed by a projection onto the tangent plane and a rescale to
- * the old magnitude, as LAMMPS gk_rotate_rescale_vec does) and then incremented.
- * The total (quaternion) form is not used because the particle part is
- * plastic (YADE warns that plasticity with the total form is wrong).
+ * the old magnitude, as LAMMPS gk_rotate_rescale_vec does) and then
+ * incremented. The total (quaternion) form is not used because the particle
+ * part is plastic (YADE warns that plasticity with the total form is wrong).
  *
  * The functions here are pure: old history in, new history out, so that a
  * trial RVE run can be thrown away. The compile-time switches select which
@@ -78,7 +78,8 @@ namespace femxdem::dem
     return 2. * radius_1 * radius_2 / (radius_1 + radius_2);
   }
 
-  /** Stiffnesses of the particle interaction of spheres @p radius_1, @p radius_2. */
+  /** Stiffnesses of the particle interaction of spheres @p radius_1, @p
+   * radius_2. */
   inline PairStiffness
   pair_stiffness(const ContactParameters &parameters,
                  const double             radius_1,
@@ -115,17 +116,20 @@ namespace femxdem::dem
     double thickness;
     /** R_nc^b = chi_c sigma_c^b pi R_b^2 [N] (eq. 13). */
     double compressive_capacity;
-    /** R_nt^b = sigma_t^b pi R_b^2, sigma_t^b = eta_sigma sigma_c^b [N] (eq. 14). */
+    /** R_nt^b = sigma_t^b pi R_b^2, sigma_t^b = eta_sigma sigma_c^b [N] (eq.
+     * 14). */
     double tensile_capacity;
     /** 1 / (R_nc + R_nt) [1/N], precomputed for the failure test. */
     double inverse_capacity_range;
-    /** 1/(m_s (R_nc+R_nt))^2, 1/(m_r (R_nc+R_nt) R_b)^2, 1/(m_t (R_nc+R_nt) R_b)^2. */
+    /** 1/(m_s (R_nc+R_nt))^2, 1/(m_r (R_nc+R_nt) R_b)^2, 1/(m_t (R_nc+R_nt)
+     * R_b)^2. */
     double shear_factor;
     double rolling_factor;
     double twisting_factor;
   };
 
-  /** Series compliances of the bond (spec B5-B7) for one particle side [m/N]. */
+  /** Series compliances of the bond (spec B5-B7) for one particle side [m/N].
+   */
   struct BondCompliances
   {
     double core;  ///< delta_A: particle core up to the cap plane
@@ -164,7 +168,8 @@ namespace femxdem::dem
            * std::pow(-std::log(normalized_normal_force), 0.6);
   }
 
-  /** Shear, rolling and twisting strengths of a bond at a given F_n^b (eq. 15). */
+  /** Shear, rolling and twisting strengths of a bond at a given F_n^b (eq. 15).
+   */
   struct BondStrengths
   {
     double shear;    ///< R_s^b [N]
@@ -181,9 +186,8 @@ namespace femxdem::dem
                  const BondProperties    &bond,
                  const double             normal_force)
   {
-    const double total =
-      bond.compressive_capacity + bond.tensile_capacity;
-    const double f_n = (normal_force + bond.tensile_capacity) / total;
+    const double total = bond.compressive_capacity + bond.tensile_capacity;
+    const double f_n   = (normal_force + bond.tensile_capacity) / total;
     if (!(f_n > 0. && f_n < 1.))
       return {0., 0., 0.};
     const double shape = bond_envelope_shape(f_n) * total;
@@ -195,9 +199,10 @@ namespace femxdem::dem
   /** History of the particle interaction of one contact (spec P4-P7). */
   struct ParticleContactHistory
   {
-    Eigen::Vector3d shear_force    = Eigen::Vector3d::Zero(); ///< F_s^p on 2 [N]
-    Eigen::Vector3d rolling_moment = Eigen::Vector3d::Zero(); ///< M_r^p on 2 [N m]
-    double          twisting_moment = 0.; ///< M_t^p on 2 about n [N m]
+    Eigen::Vector3d shear_force = Eigen::Vector3d::Zero(); ///< F_s^p on 2 [N]
+    Eigen::Vector3d rolling_moment
+      = Eigen::Vector3d::Zero(); ///< M_r^p on 2 [N m]
+    double twisting_moment = 0.; ///< M_t^p on 2 about n [N m]
 
     bool
     operator==(const ParticleContactHistory &other) const
@@ -212,9 +217,10 @@ namespace femxdem::dem
   struct BondHistory
   {
     double          normal_force = 0.; ///< F_n^b, compression positive [N]
-    Eigen::Vector3d shear_force    = Eigen::Vector3d::Zero(); ///< F_s^b on 2 [N]
-    Eigen::Vector3d rolling_moment = Eigen::Vector3d::Zero(); ///< M_r^b on 2 [N m]
-    double          twisting_moment = 0.; ///< M_t^b on 2 about n [N m]
+    Eigen::Vector3d shear_force  = Eigen::Vector3d::Zero(); ///< F_s^b on 2 [N]
+    Eigen::Vector3d rolling_moment
+      = Eigen::Vector3d::Zero(); ///< M_r^b on 2 [N m]
+    double twisting_moment = 0.; ///< M_t^b on 2 about n [N m]
 
     bool
     operator==(const BondHistory &other) const
@@ -231,19 +237,19 @@ namespace femxdem::dem
    */
   struct ContactKinematics
   {
-    Eigen::Vector3d normal;            ///< n from 1 to 2 (K1)
-    double          overlap;           ///< delta_n = R1 + R2 - |x2 - x1| [m] (K2)
-    double          normal_increment;  ///< Delta delta_n, > 0 opening [m] (K5)
-    Eigen::Vector3d shear_increment;   ///< Delta delta_s of 2 wrt 1 [m] (K5)
+    Eigen::Vector3d normal;  ///< n from 1 to 2 (K1)
+    double          overlap; ///< delta_n = R1 + R2 - |x2 - x1| [m] (K2)
+    double          normal_increment;   ///< Delta delta_n, > 0 opening [m] (K5)
+    Eigen::Vector3d shear_increment;    ///< Delta delta_s of 2 wrt 1 [m] (K5)
     double          twisting_increment; ///< Delta theta_t [rad] (K6)
-    Eigen::Vector3d rolling_increment; ///< Delta theta_r [rad] (K6)
+    Eigen::Vector3d rolling_increment;  ///< Delta theta_r [rad] (K6)
     /**
      * Rotation carrying stored tangential vectors with the contact frame
      * (spec K7, 2.6), see frame_rotation_matrix().
      */
     Eigen::Matrix3d frame_rotation;
-    Eigen::Vector3d lever_1;           ///< x_c - x_1 [m] (K4)
-    Eigen::Vector3d lever_2;           ///< x_c - x_2 [m] (K4)
+    Eigen::Vector3d lever_1; ///< x_c - x_1 [m] (K4)
+    Eigen::Vector3d lever_2; ///< x_c - x_2 [m] (K4)
   };
 
   /**
@@ -265,8 +271,8 @@ namespace femxdem::dem
                         const Eigen::Vector3d &new_normal,
                         const double           twist)
   {
-    const Eigen::Vector3d q =
-      0.5 * (old_normal.cross(new_normal) + twist * new_normal);
+    const Eigen::Vector3d q
+      = 0.5 * (old_normal.cross(new_normal) + twist * new_normal);
     const double    s = q.squaredNorm();
     const double    g = 2. / (1. + s);
     Eigen::Matrix3d r;
@@ -301,16 +307,16 @@ namespace femxdem::dem
     const double      distance = branch.norm();
     k.normal                   = branch / distance;
     k.overlap                  = radius_1 + radius_2 - distance;
-    k.lever_1 = (radius_1 - 0.5 * k.overlap) * k.normal;
-    k.lever_2 = k.lever_1 - branch;
-    const Eigen::Vector3d contact_velocity =
-      relative_velocity + angular_velocity_2.cross(k.lever_2)
-      - angular_velocity_1.cross(k.lever_1);
+    k.lever_1                  = (radius_1 - 0.5 * k.overlap) * k.normal;
+    k.lever_2                  = k.lever_1 - branch;
+    const Eigen::Vector3d contact_velocity
+      = relative_velocity + angular_velocity_2.cross(k.lever_2)
+        - angular_velocity_1.cross(k.lever_1);
     const Eigen::Vector3d increment = contact_velocity * dt;
     k.normal_increment              = increment.dot(k.normal);
-    k.shear_increment    = increment - k.normal_increment * k.normal;
-    const Eigen::Vector3d rotation =
-      (angular_velocity_2 - angular_velocity_1) * dt;
+    k.shear_increment               = increment - k.normal_increment * k.normal;
+    const Eigen::Vector3d rotation
+      = (angular_velocity_2 - angular_velocity_1) * dt;
     k.twisting_increment = rotation.dot(k.normal);
     k.rolling_increment  = rotation - k.twisting_increment * k.normal;
     k.frame_rotation     = frame_rotation_matrix(
@@ -339,7 +345,7 @@ namespace femxdem::dem
   {
     double          normal_force = 0.; ///< along n, > 0 repulsive [N]
     Eigen::Vector3d shear_force  = Eigen::Vector3d::Zero(); ///< tangential [N]
-    Eigen::Vector3d moment       = Eigen::Vector3d::Zero(); ///< M_r + M_t n [N m]
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero(); ///< M_r + M_t n [N m]
 
     /** Total force on particle 2. */
     Eigen::Vector3d
@@ -394,39 +400,38 @@ namespace femxdem::dem
       ParticleContactResult result;
       // k_n delta_n = F_n^p + F_v is the base of every limit (spec V3).
       const double limit_base = stiffness.normal * kinematics.overlap;
-      result.force.normal_force =
-        Features::adhesion ? limit_base - parameters.van_der_waals_force
-                           : limit_base;
+      result.force.normal_force
+        = Features::adhesion ? limit_base - parameters.van_der_waals_force
+                             : limit_base;
 
       // Eq. 2 with Coulomb limit.
-      Eigen::Vector3d shear =
-        rotate_tangential(old_history.shear_force, kinematics)
-        - stiffness.shear * kinematics.shear_increment;
+      Eigen::Vector3d shear
+        = rotate_tangential(old_history.shear_force, kinematics)
+          - stiffness.shear * kinematics.shear_increment;
       cap_magnitude(shear, parameters.friction_coefficient * limit_base);
       result.history.shear_force = shear;
       result.force.shear_force   = shear;
 
       if constexpr (Features::rolling)
-        {
-          // Eq. 3, limit 0.25 zeta_c R_c (F_n^p + F_v).
-          Eigen::Vector3d rolling =
-            rotate_tangential(old_history.rolling_moment, kinematics)
+      {
+        // Eq. 3, limit 0.25 zeta_c R_c (F_n^p + F_v).
+        Eigen::Vector3d rolling
+          = rotate_tangential(old_history.rolling_moment, kinematics)
             - stiffness.rolling * kinematics.rolling_increment;
-          cap_magnitude(rolling,
-                        0.25 * parameters.crushing_parameter
-                          * stiffness.contact_radius * limit_base);
-          // Eq. 4, limit 0.65 mu R_c (F_n^p + F_v).
-          double       twisting = old_history.twisting_moment
-                            - stiffness.twisting * kinematics.twisting_increment;
-          const double twisting_limit = 0.65 * parameters.friction_coefficient
-                                        * stiffness.contact_radius
-                                        * limit_base;
-          if (std::abs(twisting) > twisting_limit)
-            twisting = std::copysign(twisting_limit, twisting);
-          result.history.rolling_moment  = rolling;
-          result.history.twisting_moment = twisting;
-          result.force.moment = rolling + twisting * kinematics.normal;
-        }
+        cap_magnitude(rolling,
+                      0.25 * parameters.crushing_parameter
+                        * stiffness.contact_radius * limit_base);
+        // Eq. 4, limit 0.65 mu R_c (F_n^p + F_v).
+        double twisting = old_history.twisting_moment
+                          - stiffness.twisting * kinematics.twisting_increment;
+        const double twisting_limit = 0.65 * parameters.friction_coefficient
+                                      * stiffness.contact_radius * limit_base;
+        if (std::abs(twisting) > twisting_limit)
+          twisting = std::copysign(twisting_limit, twisting);
+        result.history.rolling_moment  = rolling;
+        result.history.twisting_moment = twisting;
+        result.force.moment            = rolling + twisting * kinematics.normal;
+      }
       return result;
     }
   };
@@ -454,23 +459,23 @@ namespace femxdem::dem
                        - bond.normal_stiffness * kinematics.normal_increment;
       h.shear_force = rotate_tangential(old_history.shear_force, kinematics)
                       - bond.shear_stiffness * kinematics.shear_increment;
-      h.rolling_moment =
-        rotate_tangential(old_history.rolling_moment, kinematics)
-        - bond.rolling_stiffness * kinematics.rolling_increment;
-      h.twisting_moment = old_history.twisting_moment
-                          - bond.twisting_stiffness
-                              * kinematics.twisting_increment;
+      h.rolling_moment
+        = rotate_tangential(old_history.rolling_moment, kinematics)
+          - bond.rolling_stiffness * kinematics.rolling_increment;
+      h.twisting_moment
+        = old_history.twisting_moment
+          - bond.twisting_stiffness * kinematics.twisting_increment;
 
       if (fails(parameters, bond, h))
-        {
-          result.broken  = true;
-          result.history = BondHistory();
-          return result;
-        }
+      {
+        result.broken  = true;
+        result.history = BondHistory();
+        return result;
+      }
       result.force.normal_force = h.normal_force;
       result.force.shear_force  = h.shear_force;
-      result.force.moment =
-        h.rolling_moment + h.twisting_moment * kinematics.normal;
+      result.force.moment
+        = h.rolling_moment + h.twisting_moment * kinematics.normal;
       return result;
     }
 
@@ -486,15 +491,15 @@ namespace femxdem::dem
           const BondHistory       &h) noexcept
     {
       (void)parameters; // the envelope constants are folded into @p bond
-      const double f_n =
-        (h.normal_force + bond.tensile_capacity) * bond.inverse_capacity_range;
+      const double f_n = (h.normal_force + bond.tensile_capacity)
+                         * bond.inverse_capacity_range;
       if (!(f_n > 0. && f_n < 1.))
         return true;
       // Eq. 16 written as Q >= g(f_n)^2 with g = f (ln 1/f)^{3/5}.
-      const double load =
-        h.shear_force.squaredNorm() * bond.shear_factor
-        + h.rolling_moment.squaredNorm() * bond.rolling_factor
-        + h.twisting_moment * h.twisting_moment * bond.twisting_factor;
+      const double load
+        = h.shear_force.squaredNorm() * bond.shear_factor
+          + h.rolling_moment.squaredNorm() * bond.rolling_factor
+          + h.twisting_moment * h.twisting_moment * bond.twisting_factor;
       const double lower_bound = f_n * (1. - f_n);
       if (load < lower_bound * lower_bound)
         return false;
@@ -514,9 +519,9 @@ namespace femxdem::dem
   {
     struct Result
     {
-      ContactForce           force;            ///< total force on particle 2
-      ParticleContactHistory particle_history; ///< new particle history
-      BondHistory            bond_history;     ///< new bond history
+      ContactForce           force;               ///< total force on particle 2
+      ParticleContactHistory particle_history;    ///< new particle history
+      BondHistory            bond_history;        ///< new bond history
       bool                   touching    = false; ///< overlap >= 0
       bool                   bond_broken = false; ///< failed in this step
     };
@@ -531,29 +536,29 @@ namespace femxdem::dem
     {
       Result result;
       if (kinematics.overlap >= 0.)
-        {
-          const ParticleContactResult particle =
-            ParticleInteractionLaw<Features>::compute(parameters,
+      {
+        const ParticleContactResult particle
+          = ParticleInteractionLaw<Features>::compute(parameters,
                                                       stiffness,
                                                       kinematics,
                                                       old_particle_history);
-          result.force            = particle.force;
-          result.particle_history = particle.history;
-          result.touching         = true;
-        }
+        result.force            = particle.force;
+        result.particle_history = particle.history;
+        result.touching         = true;
+      }
       if constexpr (Features::bonds)
         if (bond != nullptr)
-          {
-            const BondResult b = CementationBondLaw::compute(parameters,
-                                                             *bond,
-                                                             kinematics,
-                                                             old_bond_history);
-            result.bond_history = b.history;
-            result.bond_broken  = b.broken;
-            result.force.normal_force += b.force.normal_force;
-            result.force.shear_force += b.force.shear_force;
-            result.force.moment += b.force.moment;
-          }
+        {
+          const BondResult b  = CementationBondLaw::compute(parameters,
+                                                           *bond,
+                                                           kinematics,
+                                                           old_bond_history);
+          result.bond_history = b.history;
+          result.bond_broken  = b.broken;
+          result.force.normal_force += b.force.normal_force;
+          result.force.shear_force += b.force.shear_force;
+          result.force.moment += b.force.moment;
+        }
       return result;
     }
   };

@@ -43,7 +43,8 @@ TEST(PeriodicRve, StepsAllocateNothingInSteadyState)
   GasParameters gas;
   gas.n_particles = 200;
   PeriodicRve rve(parameters, generate_periodic_gas(gas, parameters));
-  ASSERT_TRUE(compact_isotropically(rve, 50e3, 1000., 0.02, 1e-2, 300000).converged);
+  ASSERT_TRUE(
+    compact_isotropically(rve, 50e3, 1000., 0.02, 1e-2, 300000).converged);
   rve.install_bonds();
   CellControl control = CellControl::isotropic_stress(-50e3, 200.);
   control.mode[2]     = ComponentControl::strain_rate;
@@ -54,6 +55,7 @@ TEST(PeriodicRve, StepsAllocateNothingInSteadyState)
   const std::size_t   before   = n_allocations.load();
   const std::uint64_t rebuilds = rve.state().n_rebuilds;
   rve.run(20000);
-  EXPECT_GT(rve.state().n_rebuilds, rebuilds) << "the window must contain neighbour rebuilds";
+  EXPECT_GT(rve.state().n_rebuilds, rebuilds)
+    << "the window must contain neighbour rebuilds";
   EXPECT_EQ(n_allocations.load() - before, 0u);
 }

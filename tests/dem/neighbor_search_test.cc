@@ -1,8 +1,8 @@
 // The linked-cell search must find exactly the pairs (and periodic images) of
 // the O(N^2) minimum-image search, for cubic and sheared cells.
+#include "dem/assert.h"
 #include "dem/contact_list.h"
 #include "dem/neighbor_search.h"
-#include "dem/assert.h"
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
 
@@ -13,29 +13,35 @@ using namespace femxdem::dem;
 namespace
 {
   ParticleArrays
-  random_particles(const std::size_t n, const Eigen::Matrix3d &h, const std::uint64_t seed)
+  random_particles(const std::size_t      n,
+                   const Eigen::Matrix3d &h,
+                   const std::uint64_t    seed)
   {
     RandomStream   random(seed);
     ParticleArrays p;
     for (std::size_t i = 0; i < n; ++i)
-      {
-        const Eigen::Vector3d s(random.uniform(), random.uniform(), random.uniform());
-        const double          r = 0.5 * mass_uniform_diameter(random.uniform(), 15e-6, 25e-6);
-        p.add(s, r, 1.);
-        p.position.back() = h * s;
-      }
+    {
+      const Eigen::Vector3d s(random.uniform(),
+                              random.uniform(),
+                              random.uniform());
+      const double          r
+        = 0.5 * mass_uniform_diameter(random.uniform(), 15e-6, 25e-6);
+      p.add(s, r, 1.);
+      p.position.back() = h * s;
+    }
     return p;
   }
 
   void
-  expect_same_pairs(const std::vector<PairCandidate> &a, const std::vector<PairCandidate> &b)
+  expect_same_pairs(const std::vector<PairCandidate> &a,
+                    const std::vector<PairCandidate> &b)
   {
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t k = 0; k < a.size(); ++k)
-      {
-        EXPECT_EQ(a[k].key, b[k].key);
-        EXPECT_EQ(a[k].image_shift, b[k].image_shift) << "pair " << k;
-      }
+    {
+      EXPECT_EQ(a[k].key, b[k].key);
+      EXPECT_EQ(a[k].image_shift, b[k].image_shift) << "pair " << k;
+    }
   }
 } // namespace
 
@@ -45,20 +51,20 @@ TEST(NeighborSearch, LinkedCellsEqualBruteForceInCubicCell)
   PeriodicCell          cell;
   cell.set_matrix(h);
   for (const std::uint64_t seed : {1u, 2u, 3u})
-    {
-      const ParticleArrays       p = random_particles(600, h, seed);
-      NeighborSearch             search;
-      std::vector<PairCandidate> cells, brute;
-      search.find_pairs(p, cell, 3e-6, cells);
-      EXPECT_TRUE(search.used_cells());
-      find_pairs_brute_force(p, cell, 3e-6, brute);
-      EXPECT_GT(brute.size(), 100u);
-      expect_same_pairs(cells, brute);
-      std::size_t across = 0;
-      for (const PairCandidate &c : brute)
-        across += c.image_shift.squaredNorm() > 0.;
-      EXPECT_GT(across, 10u) << "test must include pairs across images";
-    }
+  {
+    const ParticleArrays       p = random_particles(600, h, seed);
+    NeighborSearch             search;
+    std::vector<PairCandidate> cells, brute;
+    search.find_pairs(p, cell, 3e-6, cells);
+    EXPECT_TRUE(search.used_cells());
+    find_pairs_brute_force(p, cell, 3e-6, brute);
+    EXPECT_GT(brute.size(), 100u);
+    expect_same_pairs(cells, brute);
+    std::size_t across = 0;
+    for (const PairCandidate &c : brute)
+      across += c.image_shift.squaredNorm() > 0.;
+    EXPECT_GT(across, 10u) << "test must include pairs across images";
+  }
 }
 
 TEST(NeighborSearch, LinkedCellsEqualBruteForceInShearedCell)

@@ -25,14 +25,15 @@ namespace
   expect_error(const std::string &path, const std::string &needle)
   {
     try
-      {
-        read_packing_text(path);
-        ADD_FAILURE() << "no error for " << path;
-      }
+    {
+      read_packing_text(path);
+      ADD_FAILURE() << "no error for " << path;
+    }
     catch (const Error &e)
-      {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-      }
+    {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+        << e.what();
+    }
   }
 } // namespace
 
@@ -40,7 +41,7 @@ TEST(PackingText, RoundTripIsExact)
 {
   RveParameters parameters;
   GasParameters gas;
-  gas.n_particles = 50;
+  gas.n_particles         = 50;
   const RveState    state = generate_periodic_gas(gas, parameters);
   const Packing     out   = packing_of(state);
   const std::string path  = ::testing::TempDir() + "round_trip.txt";
@@ -49,19 +50,29 @@ TEST(PackingText, RoundTripIsExact)
   EXPECT_EQ(in.h, out.h);
   EXPECT_EQ(in.positions, out.positions);
   EXPECT_EQ(in.radii, out.radii);
-  EXPECT_FALSE(std::ifstream(path + ".part").good()) << "temporary file left behind";
+  EXPECT_FALSE(std::ifstream(path + ".part").good())
+    << "temporary file left behind";
 }
 
 TEST(PackingText, BadFilesAreRejectedWithLineAndValue)
 {
   const std::string cell = "cell 1e-4 0 0 0 1e-4 0 0 0 1e-4\n";
-  expect_error(write_file("nan.txt", cell + "1e-5 2e-5 nan 5e-6\n"), "line 2: value 'nan' is not finite");
-  expect_error(write_file("neg.txt", cell + "1e-5 2e-5 3e-5 -5e-6\n"), "line 2: radius -5e-06 is not positive");
-  expect_error(write_file("short.txt", cell + "1e-5 2e-5 3e-5\n"), "line 2: expected 'x y z radius', found 3");
-  expect_error(write_file("word.txt", cell + "1e-5 abc 3e-5 1e-6\n"), "'abc' is not a number");
-  expect_error(write_file("nocell.txt", "1e-5 2e-5 3e-5 1e-6\n"), "has no 'cell' line");
-  expect_error(write_file("flat.txt", "cell 1e-4 0 0 0 0 0 0 0 1e-4\n1e-5 2e-5 3e-5 1e-6\n"), "is not positive");
-  expect_error(::testing::TempDir() + "does_not_exist.txt", "cannot open packing file");
+  expect_error(write_file("nan.txt", cell + "1e-5 2e-5 nan 5e-6\n"),
+               "line 2: value 'nan' is not finite");
+  expect_error(write_file("neg.txt", cell + "1e-5 2e-5 3e-5 -5e-6\n"),
+               "line 2: radius -5e-06 is not positive");
+  expect_error(write_file("short.txt", cell + "1e-5 2e-5 3e-5\n"),
+               "line 2: expected 'x y z radius', found 3");
+  expect_error(write_file("word.txt", cell + "1e-5 abc 3e-5 1e-6\n"),
+               "'abc' is not a number");
+  expect_error(write_file("nocell.txt", "1e-5 2e-5 3e-5 1e-6\n"),
+               "has no 'cell' line");
+  expect_error(
+    write_file("flat.txt",
+               "cell 1e-4 0 0 0 0 0 0 0 1e-4\n1e-5 2e-5 3e-5 1e-6\n"),
+    "is not positive");
+  expect_error(::testing::TempDir() + "does_not_exist.txt",
+               "cannot open packing file");
 }
 
 TEST(PackingText, SpatialSortAndTilingKeepTheSpheres)
@@ -80,5 +91,6 @@ TEST(PackingText, SpatialSortAndTilingKeepTheSpheres)
   const Packing tiled = tile_packing(packing, 2);
   EXPECT_EQ(tiled.radii.size(), 8 * packing.radii.size());
   EXPECT_DOUBLE_EQ(tiled.h.determinant(), 8. * packing.h.determinant());
-  EXPECT_EQ(tiled.positions[packing.radii.size()], packing.positions[0] + packing.h.col(0));
+  EXPECT_EQ(tiled.positions[packing.radii.size()],
+            packing.positions[0] + packing.h.col(0));
 }

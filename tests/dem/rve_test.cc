@@ -24,11 +24,14 @@ namespace
     for (int k = 0; k < n; ++k)
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-          {
-            x.emplace_back((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a);
-            r.push_back(R);
-          }
-    return make_rve_state(n * a * Eigen::Matrix3d::Identity(), x, r, parameters);
+        {
+          x.emplace_back((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a);
+          r.push_back(R);
+        }
+    return make_rve_state(n * a * Eigen::Matrix3d::Identity(),
+                          x,
+                          r,
+                          parameters);
   }
 
   RveParameters
@@ -48,16 +51,20 @@ namespace
     double e = 0.;
     for (std::size_t i = 0; i < s.particles.size(); ++i)
       e += 0.5 * s.particles.mass[i] * s.particles.velocity[i].squaredNorm()
-           + 0.5 * s.particles.inertia[i] * s.particles.angular_velocity[i].squaredNorm();
+           + 0.5 * s.particles.inertia[i]
+               * s.particles.angular_velocity[i].squaredNorm();
     return e;
   }
 
   RveState
   two_particle_collision(const RveParameters &parameters)
   {
-    const std::vector<Eigen::Vector3d> x = {{50e-6, 60e-6, 60e-6},
-                                            {50e-6 + 2 * R + 0.1e-6, 60.5e-6, 60e-6}};
-    RveState s = make_rve_state(120e-6 * Eigen::Matrix3d::Identity(), x, {R, R}, parameters);
+    const std::vector<Eigen::Vector3d> x
+      = {{50e-6, 60e-6, 60e-6}, {50e-6 + 2 * R + 0.1e-6, 60.5e-6, 60e-6}};
+    RveState s = make_rve_state(120e-6 * Eigen::Matrix3d::Identity(),
+                                x,
+                                {R, R},
+                                parameters);
     s.particles.velocity[0] = Eigen::Vector3d(0.5, 0., 0.);
     s.particles.velocity[1] = Eigen::Vector3d(-0.5, 0., 0.);
     return s;
@@ -68,21 +75,22 @@ TEST(PeriodicRve, UndampedFrictionlessCollisionConservesEnergy)
 {
   RveParameters parameters = frictionless_elastic();
   parameters.time_step     = 2e-11; // ~1/3000 of the contact duration
-  PeriodicRve    rve(parameters, two_particle_collision(parameters));
-  const double   before = kinetic_energy(rve.state());
-  std::uint64_t  touched = 0;
+  PeriodicRve   rve(parameters, two_particle_collision(parameters));
+  const double  before  = kinetic_energy(rve.state());
+  std::uint64_t touched = 0;
   for (int k = 0; k < 200; ++k)
-    {
-      rve.run(100);
-      touched += rve.measurements().n_touching_contacts;
-    }
+  {
+    rve.run(100);
+    touched += rve.measurements().n_touching_contacts;
+  }
   EXPECT_GT(touched, 10u) << "the particles must collide";
   EXPECT_EQ(rve.measurements().n_touching_contacts, 0u) << "and separate again";
   const double after = kinetic_energy(rve.state());
   EXPECT_LT(std::abs(after - before) / before, 1e-6);
   // Momentum is conserved exactly by the pairwise forces.
-  const Eigen::Vector3d momentum = rve.state().particles.mass[0] * rve.state().particles.velocity[0]
-                                   + rve.state().particles.mass[1] * rve.state().particles.velocity[1];
+  const Eigen::Vector3d momentum
+    = rve.state().particles.mass[0] * rve.state().particles.velocity[0]
+      + rve.state().particles.mass[1] * rve.state().particles.velocity[1];
   EXPECT_LT(momentum.norm(), 1e-12 * rve.state().particles.mass[0]);
 }
 
@@ -106,19 +114,19 @@ TEST(PeriodicRve, SimpleCubicModuliMatchAnalyticalValues)
   RveParameters parameters                = frictionless_elastic();
   parameters.contact.friction_coefficient = 10.; // no sliding
   parameters.contact.local_damping        = 0.7;
-  const double a                          = 2. * R * (1. - 1e-4);
-  PeriodicRve  rve(parameters, cubic_lattice(4, a, parameters));
+  const double        a                   = 2. * R * (1. - 1e-4);
+  PeriodicRve         rve(parameters, cubic_lattice(4, a, parameters));
   const PairStiffness k = pair_stiffness(parameters.contact, R, R);
   rve.refresh_measurements();
-  const Eigen::Matrix3d sigma0 = rve.measurements().stress;
-  const double prestress = k.normal * 2e-4 * R / (a * a);
+  const Eigen::Matrix3d sigma0    = rve.measurements().stress;
+  const double          prestress = k.normal * 2e-4 * R / (a * a);
   EXPECT_NEAR(sigma0(0, 0), -prestress, 1e-9 * prestress);
 
   const double    strain = 1e-5;
   const int       n      = 1000;
-  const double    dt     = rve.state().time_step > 0 ? rve.state().time_step : 1e-9;
-  Eigen::Matrix3d L      = Eigen::Matrix3d::Zero();
-  L(0, 0)                = -strain / (n * dt);
+  const double    dt = rve.state().time_step > 0 ? rve.state().time_step : 1e-9;
+  Eigen::Matrix3d L  = Eigen::Matrix3d::Zero();
+  L(0, 0)            = -strain / (n * dt);
   L(0, 1) = L(1, 0) = 0.5 * strain / (n * dt);
   rve.set_control(CellControl::velocity_gradient_control(L));
   rve.run(1); // first step sets the automatic time step
@@ -126,12 +134,17 @@ TEST(PeriodicRve, SimpleCubicModuliMatchAnalyticalValues)
   L *= dt / dt_used;
   rve.set_control(CellControl::velocity_gradient_control(L));
   rve.run(n - 1);
-  rve.set_control(CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  rve.set_control(
+    CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
   rve.run(2000);
   const Eigen::Matrix3d eps   = rve.state().cell.strain;
   const Eigen::Matrix3d sigma = rve.measurements().stress - sigma0;
-  EXPECT_NEAR(sigma(0, 0), k.normal / a * eps(0, 0), 1e-3 * std::abs(k.normal / a * eps(0, 0)));
-  EXPECT_NEAR(sigma(0, 1), k.shear / a * eps(0, 1), 1e-3 * std::abs(k.shear / a * eps(0, 1)));
+  EXPECT_NEAR(sigma(0, 0),
+              k.normal / a * eps(0, 0),
+              1e-3 * std::abs(k.normal / a * eps(0, 0)));
+  EXPECT_NEAR(sigma(0, 1),
+              k.shear / a * eps(0, 1),
+              1e-3 * std::abs(k.shear / a * eps(0, 1)));
   // Lateral: zero up to the prestress times the volume change.
   EXPECT_NEAR(sigma(1, 1), 0., 1.1 * prestress * std::abs(eps(0, 0)));
   EXPECT_NEAR(sigma(2, 2), 0., 1.1 * prestress * std::abs(eps(0, 0)));
@@ -145,7 +158,8 @@ TEST(PeriodicRve, MixedControlHoldsLateralStress)
   gas.n_particles = 250;
   gas.seed        = 3;
   PeriodicRve rve(parameters, generate_periodic_gas(gas, parameters));
-  const EquilibriumResult c = compact_isotropically(rve, 50e3, 1000., 0.01, 1e-3, 300000);
+  const EquilibriumResult c
+    = compact_isotropically(rve, 50e3, 1000., 0.01, 1e-3, 300000);
   ASSERT_TRUE(c.converged);
   EXPECT_NEAR(-rve.measurements().stress.trace() / 3., 50e3, 500.);
 
@@ -158,7 +172,9 @@ TEST(PeriodicRve, MixedControlHoldsLateralStress)
   const double zz0 = rve.state().cell.strain(2, 2);
   rve.run(30000);
   const Eigen::Matrix3d &s = rve.measurements().stress;
-  EXPECT_NEAR(rve.state().cell.strain(2, 2) - zz0, -50. * rve.state().time - (-50. * 0.), 1.);
+  EXPECT_NEAR(rve.state().cell.strain(2, 2) - zz0,
+              -50. * rve.state().time - (-50. * 0.),
+              1.);
   EXPECT_NEAR(s(0, 0), -50e3, 0.03 * 50e3);
   EXPECT_NEAR(s(1, 1), -50e3, 0.03 * 50e3);
   EXPECT_LT(s(2, 2), s(0, 0)) << "axial stress exceeds the confinement";
@@ -169,11 +185,12 @@ TEST(PeriodicRve, MixedControlHoldsLateralStress)
 
 TEST(PeriodicRve, BondsInstalledBelowGapThresholdAndKeptThroughRebuilds)
 {
-  RveParameters parameters;
+  RveParameters            parameters;
   const ContactParameters &c = parameters.contact;
-  const double threshold     = c.bond_gap_threshold * c.bond_radius_multiplier * R;
+  const double threshold = c.bond_gap_threshold * c.bond_radius_multiplier * R;
   {
-    PeriodicRve rve(parameters, cubic_lattice(4, 2. * R + 0.9 * threshold, parameters));
+    PeriodicRve rve(parameters,
+                    cubic_lattice(4, 2. * R + 0.9 * threshold, parameters));
     EXPECT_EQ(rve.install_bonds(), 3u * 64u);
     const BondProperties &b = rve.state().bonds.properties[0];
     EXPECT_NEAR(b.thickness, 0.9 * threshold, 1e-12 * R);
@@ -182,7 +199,8 @@ TEST(PeriodicRve, BondsInstalledBelowGapThresholdAndKeptThroughRebuilds)
     EXPECT_DOUBLE_EQ(rve.measurements().bond_degradation_number, 0.);
   }
   {
-    PeriodicRve rve(parameters, cubic_lattice(4, 2. * R + 1.1 * threshold, parameters));
+    PeriodicRve rve(parameters,
+                    cubic_lattice(4, 2. * R + 1.1 * threshold, parameters));
     EXPECT_EQ(rve.install_bonds(), 0u);
   }
   // A random sample sheared through many rebuilds: every intact bond stays
@@ -190,7 +208,8 @@ TEST(PeriodicRve, BondsInstalledBelowGapThresholdAndKeptThroughRebuilds)
   GasParameters gas;
   gas.n_particles = 200;
   PeriodicRve rve(parameters, generate_periodic_gas(gas, parameters));
-  ASSERT_TRUE(compact_isotropically(rve, 50e3, 1000., 0.02, 1e-2, 300000).converged);
+  ASSERT_TRUE(
+    compact_isotropically(rve, 50e3, 1000., 0.02, 1e-2, 300000).converged);
   const std::size_t n_bonds = rve.install_bonds();
   EXPECT_GT(n_bonds, 200u);
   Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
@@ -203,16 +222,18 @@ TEST(PeriodicRve, BondsInstalledBelowGapThresholdAndKeptThroughRebuilds)
   std::size_t     attached = 0;
   for (std::size_t k = 0; k < s.pairs.size(); ++k)
     if (s.pairs.bond[k] != no_bond)
-      {
-        ++attached;
-        EXPECT_EQ(s.bonds.keys[s.pairs.bond[k]], s.pairs.keys[k]);
-        EXPECT_TRUE(s.bonds.intact[s.pairs.bond[k]]);
-      }
+    {
+      ++attached;
+      EXPECT_EQ(s.bonds.keys[s.pairs.bond[k]], s.pairs.keys[k]);
+      EXPECT_TRUE(s.bonds.intact[s.pairs.bond[k]]);
+    }
   EXPECT_EQ(attached, s.bonds.n_intact);
   EXPECT_GT(s.bonds.n_broken(), 0u) << "shear to 3 % must break some bonds";
   const Measurements &m = rve.measurements();
   EXPECT_EQ(m.n_intact_bonds + m.n_broken_bonds, n_bonds);
-  EXPECT_NEAR((m.stress_bonded + m.stress_unbonded - m.stress).norm(), 0., 1e-9 * m.stress.norm());
+  EXPECT_NEAR((m.stress_bonded + m.stress_unbonded - m.stress).norm(),
+              0.,
+              1e-9 * m.stress.norm());
   EXPECT_GT(m.bond_degradation_number, 0.);
   EXPECT_LE(m.bond_degradation_number, 1.);
 }
@@ -250,33 +271,63 @@ TEST(PeriodicRve, CopiedStateContinuesIdentically)
 
 TEST(PeriodicRve, BadInputIsRejectedWithTheValue)
 {
-  RveParameters parameters;
-  const std::vector<Eigen::Vector3d> x = {{1e-5, 1e-5, 1e-5}, {5e-5, 5e-5, 5e-5}};
-  const Eigen::Matrix3d              h = 200e-6 * Eigen::Matrix3d::Identity();
-  auto expect_message = [](auto &&f, const std::string &needle) {
+  RveParameters                      parameters;
+  const std::vector<Eigen::Vector3d> x
+    = {{1e-5, 1e-5, 1e-5}, {5e-5, 5e-5, 5e-5}};
+  const Eigen::Matrix3d h              = 200e-6 * Eigen::Matrix3d::Identity();
+  auto                  expect_message = [](auto &&f, const std::string &needle)
+  {
     try
-      {
-        f();
-        ADD_FAILURE() << "no exception, expected '" << needle << "'";
-      }
+    {
+      f();
+      ADD_FAILURE() << "no exception, expected '" << needle << "'";
+    }
     catch (const Error &e)
-      {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-      }
+    {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+        << e.what();
+    }
   };
-  expect_message([&] { make_rve_state(h, x, {R, -R}, parameters); }, "radius -1e-05");
-  expect_message([&] { make_rve_state(h, {{1e-5, NAN, 0.}, x[1]}, {R, R}, parameters); },
-                 "particle 0 has a non-finite position");
-  expect_message([&] { make_rve_state(-h, x, {R, R}, parameters); }, "non-positive volume");
-  expect_message([&] { make_rve_state(30e-6 * Eigen::Matrix3d::Identity(), x, {R, R}, parameters);
-                       PeriodicRve rve(parameters, make_rve_state(30e-6 * Eigen::Matrix3d::Identity(), x, {R, R}, parameters)); },
-                 "periodic cell too small");
-  RveParameters zero_density = parameters;
+  expect_message(
+    [&] {
+      make_rve_state(h, x, {R, -R}, parameters);
+    },
+    "radius -1e-05");
+  expect_message(
+    [&] {
+      make_rve_state(h, {{1e-5, NAN, 0.}, x[1]}, {R, R}, parameters);
+    },
+    "particle 0 has a non-finite position");
+  expect_message(
+    [&] {
+      make_rve_state(-h, x, {R, R}, parameters);
+    },
+    "non-positive volume");
+  expect_message(
+    [&]
+    {
+      make_rve_state(30e-6 * Eigen::Matrix3d::Identity(),
+                     x,
+                     {R, R},
+                     parameters);
+      PeriodicRve rve(parameters,
+                      make_rve_state(30e-6 * Eigen::Matrix3d::Identity(),
+                                     x,
+                                     {R, R},
+                                     parameters));
+    },
+    "periodic cell too small");
+  RveParameters zero_density   = parameters;
   zero_density.contact.density = 0.;
-  expect_message([&] { make_rve_state(h, x, {R, R}, zero_density); }, "'density' = 0");
-  RveParameters bad_friction = parameters;
+  expect_message(
+    [&] {
+      make_rve_state(h, x, {R, R}, zero_density);
+    },
+    "'density' = 0");
+  RveParameters bad_friction                = parameters;
   bad_friction.contact.friction_coefficient = -0.1;
-  expect_message([&] { bad_friction.validate(); }, "'friction coefficient' = -0.1");
+  expect_message([&] { bad_friction.validate(); },
+                 "'friction coefficient' = -0.1");
 }
 
 TEST(PeriodicRve, BlowUpStopsWithAnError)
@@ -284,19 +335,25 @@ TEST(PeriodicRve, BlowUpStopsWithAnError)
   RveParameters parameters = frictionless_elastic();
   parameters.time_step     = 2e-7; // ~40x the critical time step
   // Overlapping pair: the explicit scheme is unstable and must be caught.
-  const std::vector<Eigen::Vector3d> x = {{50e-6, 60e-6, 60e-6}, {50e-6 + 1.9 * R, 60e-6, 60e-6}};
-  PeriodicRve rve(parameters, make_rve_state(120e-6 * Eigen::Matrix3d::Identity(), x, {R, R}, parameters));
+  const std::vector<Eigen::Vector3d> x
+    = {{50e-6, 60e-6, 60e-6}, {50e-6 + 1.9 * R, 60e-6, 60e-6}};
+  PeriodicRve rve(parameters,
+                  make_rve_state(120e-6 * Eigen::Matrix3d::Identity(),
+                                 x,
+                                 {R, R},
+                                 parameters));
   try
-    {
-      rve.run(100000);
-      FAIL() << "unstable run did not throw";
-    }
+  {
+    rve.run(100000);
+    FAIL() << "unstable run did not throw";
+  }
   catch (const Error &e)
-    {
-      const std::string what = e.what();
-      EXPECT_TRUE(what.find("unstable at step") != std::string::npos
-                  || what.find("blew up") != std::string::npos) << what;
-    }
+  {
+    const std::string what = e.what();
+    EXPECT_TRUE(what.find("unstable at step") != std::string::npos
+                || what.find("blew up") != std::string::npos)
+      << what;
+  }
 }
 
 TEST(PeriodicRve, AutomaticTimeStepFollowsCriticalValue)
@@ -305,12 +362,15 @@ TEST(PeriodicRve, AutomaticTimeStepFollowsCriticalValue)
   PeriodicRve   rve(parameters, cubic_lattice(4, 2. * R, parameters));
   rve.run(1);
   // Simple cubic: 6 contacts, k_tr = 6 k_n.
-  const PairStiffness k    = pair_stiffness(parameters.contact, R, R);
-  const double        mass = rve.state().particles.mass[0];
+  const PairStiffness k       = pair_stiffness(parameters.contact, R, R);
+  const double        mass    = rve.state().particles.mass[0];
   const double        inertia = rve.state().particles.inertia[0];
-  const double        dt_tr  = std::sqrt(mass / (6. * k.normal));
-  const double        dt_rot = std::sqrt(inertia / (6. * (k.shear * R * R + k.rolling + k.twisting)));
-  EXPECT_NEAR(rve.state().time_step, 0.5 * std::min(dt_tr, dt_rot), 1e-12 * dt_tr);
+  const double        dt_tr   = std::sqrt(mass / (6. * k.normal));
+  const double        dt_rot
+    = std::sqrt(inertia / (6. * (k.shear * R * R + k.rolling + k.twisting)));
+  EXPECT_NEAR(rve.state().time_step,
+              0.5 * std::min(dt_tr, dt_rot),
+              1e-12 * dt_tr);
 }
 
 TEST(PeriodicRve, DensityScalingScalesMassesAndTimeStep)
@@ -321,8 +381,11 @@ TEST(PeriodicRve, DensityScalingScalesMassesAndTimeStep)
   parameters.density_scaling = 100.;
   PeriodicRve scaled(parameters, cubic_lattice(4, 2. * R, parameters));
   scaled.run(1);
-  EXPECT_DOUBLE_EQ(scaled.state().particles.mass[0], 100. * plain.state().particles.mass[0]);
-  EXPECT_NEAR(scaled.state().time_step, 10. * plain.state().time_step, 1e-12 * scaled.state().time_step);
+  EXPECT_DOUBLE_EQ(scaled.state().particles.mass[0],
+                   100. * plain.state().particles.mass[0]);
+  EXPECT_NEAR(scaled.state().time_step,
+              10. * plain.state().time_step,
+              1e-12 * scaled.state().time_step);
 }
 
 TEST(PeriodicRve, AffineFieldIsNotDamped)
@@ -342,7 +405,11 @@ TEST(PeriodicRve, AffineFieldIsNotDamped)
   rve.run(2000);
   EXPECT_EQ(rve.measurements().n_active_contacts, 0u);
   for (std::size_t i = 0; i < start.particles.size(); ++i)
-    EXPECT_LT((rve.state().particles.reduced_position[i] - start.particles.reduced_position[i]).norm(), 1e-14);
-  EXPECT_GT((rve.state().cell.h - start.cell.h).norm(), 1e-3 * start.cell.h.norm());
+    EXPECT_LT((rve.state().particles.reduced_position[i]
+               - start.particles.reduced_position[i])
+                .norm(),
+              1e-14);
+  EXPECT_GT((rve.state().cell.h - start.cell.h).norm(),
+            1e-3 * start.cell.h.norm());
   EXPECT_NEAR(rve.state().cell.strain(0, 1), 200. * rve.state().time, 1e-12);
 }
