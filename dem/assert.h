@@ -35,28 +35,28 @@ namespace femxdem::dem
 } // namespace femxdem::dem
 
 /** Always-on check: throws dem::Error with @p message (a stream expression). */
-#define DEM_REQUIRE(cond, message)                                      \
-  do                                                                    \
-  {                                                                     \
-    if (!(cond))                                                        \
-    {                                                                   \
-      std::ostringstream dem_require_stream_;                           \
-      dem_require_stream_ << message;                                   \
-      ::femxdem::dem::internal::throw_error(__FILE__,                   \
-                                            __LINE__,                   \
-                                            dem_require_stream_.str()); \
-    }                                                                   \
+#define DEM_REQUIRE(cond, message)                                          \
+  do                                                                        \
+    {                                                                       \
+      if (!(cond))                                                          \
+        {                                                                   \
+          std::ostringstream dem_require_stream_;                           \
+          dem_require_stream_ << message;                                   \
+          ::femxdem::dem::internal::throw_error(__FILE__,                   \
+                                                __LINE__,                   \
+                                                dem_require_stream_.str()); \
+        }                                                                   \
   } while (false)
 
 /** Debug-only check of an internal invariant, compiled out with NDEBUG. */
 #ifdef NDEBUG
-#define DEM_ASSERT(cond, message) \
-  do                              \
-  {                               \
-  } while (false)
+#  define DEM_ASSERT(cond, message) \
+    do                              \
+      {                             \
+    } while (false)
 #else
-#define DEM_ASSERT(cond, message) \
-  DEM_REQUIRE(cond, "internal error: " << message)
+#  define DEM_ASSERT(cond, message) \
+    DEM_REQUIRE(cond, "internal error: " << message)
 #endif
 
 #endif

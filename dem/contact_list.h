@@ -79,9 +79,9 @@ namespace femxdem::dem
     bool
     operator==(const PairList &other) const
     {
-      return keys == other.keys && image_shift == other.image_shift
-             && normal == other.normal && history == other.history
-             && bond == other.bond && force == other.force;
+      return keys == other.keys && image_shift == other.image_shift &&
+             normal == other.normal && history == other.history &&
+             bond == other.bond && force == other.force;
     }
   };
 
@@ -110,26 +110,26 @@ namespace femxdem::dem
     bool
     operator==(const BondList &other) const
     {
-      if (!(keys == other.keys && history == other.history
-            && intact == other.intact && n_intact == other.n_intact
-            && properties.size() == other.properties.size()))
+      if (!(keys == other.keys && history == other.history &&
+            intact == other.intact && n_intact == other.n_intact &&
+            properties.size() == other.properties.size()))
         return false;
       for (std::size_t b = 0; b < properties.size(); ++b)
-      {
-        const BondProperties &p = properties[b], &q = other.properties[b];
-        if (p.normal_stiffness != q.normal_stiffness
-            || p.shear_stiffness != q.shear_stiffness
-            || p.rolling_stiffness != q.rolling_stiffness
-            || p.twisting_stiffness != q.twisting_stiffness
-            || p.radius != q.radius || p.thickness != q.thickness
-            || p.compressive_capacity != q.compressive_capacity
-            || p.tensile_capacity != q.tensile_capacity
-            || p.inverse_capacity_range != q.inverse_capacity_range
-            || p.shear_factor != q.shear_factor
-            || p.rolling_factor != q.rolling_factor
-            || p.twisting_factor != q.twisting_factor)
-          return false;
-      }
+        {
+          const BondProperties &p = properties[b], &q = other.properties[b];
+          if (p.normal_stiffness != q.normal_stiffness ||
+              p.shear_stiffness != q.shear_stiffness ||
+              p.rolling_stiffness != q.rolling_stiffness ||
+              p.twisting_stiffness != q.twisting_stiffness ||
+              p.radius != q.radius || p.thickness != q.thickness ||
+              p.compressive_capacity != q.compressive_capacity ||
+              p.tensile_capacity != q.tensile_capacity ||
+              p.inverse_capacity_range != q.inverse_capacity_range ||
+              p.shear_factor != q.shear_factor ||
+              p.rolling_factor != q.rolling_factor ||
+              p.twisting_factor != q.twisting_factor)
+            return false;
+        }
       return true;
     }
   };

@@ -40,8 +40,11 @@ namespace femxdem::dem
     require_in("bond modulus", bond_modulus, 0., inf, true);
     require_in("bond modulus reduction", bond_modulus_reduction, 0., 1., true);
     require_in("bond stiffness ratio", bond_stiffness_ratio, 0., inf, true);
-    require_in(
-      "bond compressive strength", bond_compressive_strength, 0., inf, true);
+    require_in("bond compressive strength",
+               bond_compressive_strength,
+               0.,
+               inf,
+               true);
     require_in("bond strength ratio", bond_strength_ratio, 0., 1., true);
     require_in("bond radius multiplier", bond_radius_multiplier, 0., 1., true);
     require_in("bond gap threshold", bond_gap_threshold, 0., inf, false);

@@ -29,8 +29,8 @@
 namespace femxdem::dem
 {
   /** Voigt index pairs in the order xx, yy, zz, yz, xz, xy. */
-  inline constexpr std::array<std::array<int, 2>, 6> voigt_pairs
-    = {{{{0, 0}}, {{1, 1}}, {{2, 2}}, {{1, 2}}, {{0, 2}}, {{0, 1}}}};
+  inline constexpr std::array<std::array<int, 2>, 6> voigt_pairs = {
+    {{{0, 0}}, {{1, 1}}, {{2, 2}}, {{1, 2}}, {{0, 2}}, {{0, 1}}}};
 
   /** Soil-mechanics invariants of a stress, compression positive. */
   struct SoilStress

@@ -50,19 +50,19 @@ namespace femxdem::dem
       torque.push_back(Eigen::Vector3d::Zero());
       radius.push_back(particle_radius);
       mass.push_back(particle_mass);
-      inertia.push_back(0.4 * particle_mass * particle_radius
-                        * particle_radius);
+      inertia.push_back(0.4 * particle_mass * particle_radius *
+                        particle_radius);
     }
 
     bool
     operator==(const ParticleArrays &other) const
     {
-      return reduced_position == other.reduced_position
-             && position == other.position && velocity == other.velocity
-             && angular_velocity == other.angular_velocity
-             && force == other.force && torque == other.torque
-             && radius == other.radius && mass == other.mass
-             && inertia == other.inertia;
+      return reduced_position == other.reduced_position &&
+             position == other.position && velocity == other.velocity &&
+             angular_velocity == other.angular_velocity &&
+             force == other.force && torque == other.torque &&
+             radius == other.radius && mass == other.mass &&
+             inertia == other.inertia;
     }
   };
 } // namespace femxdem::dem

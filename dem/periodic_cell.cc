@@ -54,10 +54,10 @@ namespace femxdem::dem
   {
     CellControl control;
     for (int c = 0; c < 3; ++c)
-    {
-      control.mode[c]   = ComponentControl::stress;
-      control.target[c] = stress;
-    }
+      {
+        control.mode[c]   = ComponentControl::stress;
+        control.target[c] = stress;
+      }
     control.max_strain_rate = max_rate;
     return control;
   }

@@ -57,9 +57,9 @@ namespace femxdem::dem
     bool
     operator==(const PeriodicCell &other) const
     {
-      return h == other.h && h_inverse == other.h_inverse
-             && velocity_gradient == other.velocity_gradient
-             && strain == other.strain && reference_h == other.reference_h;
+      return h == other.h && h_inverse == other.h_inverse &&
+             velocity_gradient == other.velocity_gradient &&
+             strain == other.strain && reference_h == other.reference_h;
     }
   };
 

@@ -40,23 +40,23 @@ namespace femxdem::dem
     DEM_REQUIRE(!positions.empty(), "an RVE needs at least one particle");
     RveState state;
     state.cell.set_matrix(h);
-    const double density
-      = parameters.contact.density * parameters.density_scaling;
+    const double density =
+      parameters.contact.density * parameters.density_scaling;
     for (std::size_t i = 0; i < positions.size(); ++i)
-    {
-      DEM_REQUIRE(positions[i].allFinite(),
-                  "particle " << i << " has a non-finite position ("
-                              << positions[i].transpose() << ")");
-      DEM_REQUIRE(std::isfinite(radii[i]) && radii[i] > 0.,
-                  "particle " << i << " has radius " << radii[i]
-                              << " m (must be positive)");
-      Eigen::Vector3d s = state.cell.h_inverse * positions[i];
-      s -= s.array().floor().matrix();
-      const double mass
-        = density * 4. / 3. * M_PI * radii[i] * radii[i] * radii[i];
-      state.particles.add(s, radii[i], mass);
-      state.particles.position.back() = state.cell.h * s;
-    }
+      {
+        DEM_REQUIRE(positions[i].allFinite(),
+                    "particle " << i << " has a non-finite position ("
+                                << positions[i].transpose() << ")");
+        DEM_REQUIRE(std::isfinite(radii[i]) && radii[i] > 0.,
+                    "particle " << i << " has radius " << radii[i]
+                                << " m (must be positive)");
+        Eigen::Vector3d s = state.cell.h_inverse * positions[i];
+        s -= s.array().floor().matrix();
+        const double mass =
+          density * 4. / 3. * M_PI * radii[i] * radii[i] * radii[i];
+        state.particles.add(s, radii[i], mass);
+        state.particles.position.back() = state.cell.h * s;
+      }
     state.displacement_since_rebuild.assign(positions.size(),
                                             Eigen::Vector3d::Zero());
     return state;
@@ -64,7 +64,7 @@ namespace femxdem::dem
 
   PeriodicRve::PeriodicRve(const RveParameters &parameters,
                            const RveState      &state)
-      : rve_parameters(parameters)
+    : rve_parameters(parameters)
   {
     rve_parameters.validate();
     set_state(state);
@@ -76,39 +76,40 @@ namespace femxdem::dem
     const ParticleArrays &p = state.particles;
     const std::size_t     n = p.size();
     DEM_REQUIRE(n > 0, "RVE state has no particles");
-    DEM_REQUIRE(p.reduced_position.size() == n && p.position.size() == n
-                  && p.velocity.size() == n && p.angular_velocity.size() == n
-                  && p.force.size() == n && p.torque.size() == n
-                  && p.mass.size() == n && p.inertia.size() == n
-                  && state.displacement_since_rebuild.size() == n,
+    DEM_REQUIRE(p.reduced_position.size() == n && p.position.size() == n &&
+                  p.velocity.size() == n && p.angular_velocity.size() == n &&
+                  p.force.size() == n && p.torque.size() == n &&
+                  p.mass.size() == n && p.inertia.size() == n &&
+                  state.displacement_since_rebuild.size() == n,
                 "RVE state arrays have inconsistent lengths");
     DEM_REQUIRE(state.cell.volume() > 0. && state.cell.h.allFinite(),
                 "RVE cell has non-positive volume " << state.cell.volume());
     double r_min = HUGE_VAL, r_max = 0., volume = 0., diameter = 0.;
     for (std::size_t i = 0; i < n; ++i)
-    {
-      DEM_REQUIRE(std::isfinite(p.radius[i]) && p.radius[i] > 0.,
-                  "particle " << i << " has radius " << p.radius[i]
-                              << " m (must be positive)");
-      DEM_REQUIRE(std::isfinite(p.mass[i]) && p.mass[i] > 0.,
-                  "particle " << i << " has mass " << p.mass[i]
-                              << " kg (zero density?)");
-      DEM_REQUIRE(p.reduced_position[i].allFinite() && p.velocity[i].allFinite()
-                    && p.angular_velocity[i].allFinite(),
-                  "particle " << i << " has a non-finite position or "
-                              << "velocity");
-      r_min = std::min(r_min, p.radius[i]);
-      r_max = std::max(r_max, p.radius[i]);
-      volume += 4. / 3. * M_PI * std::pow(p.radius[i], 3);
-      diameter += 2. * p.radius[i];
-    }
+      {
+        DEM_REQUIRE(std::isfinite(p.radius[i]) && p.radius[i] > 0.,
+                    "particle " << i << " has radius " << p.radius[i]
+                                << " m (must be positive)");
+        DEM_REQUIRE(std::isfinite(p.mass[i]) && p.mass[i] > 0.,
+                    "particle " << i << " has mass " << p.mass[i]
+                                << " kg (zero density?)");
+        DEM_REQUIRE(p.reduced_position[i].allFinite() &&
+                      p.velocity[i].allFinite() &&
+                      p.angular_velocity[i].allFinite(),
+                    "particle " << i << " has a non-finite position or "
+                                << "velocity");
+        r_min = std::min(r_min, p.radius[i]);
+        r_max = std::max(r_max, p.radius[i]);
+        volume += 4. / 3. * M_PI * std::pow(p.radius[i], 3);
+        diameter += 2. * p.radius[i];
+      }
     const std::size_t n_pairs = state.pairs.size();
-    DEM_REQUIRE(state.pairs.image_shift.size() == n_pairs
-                  && state.pairs.normal.size() == n_pairs
-                  && state.pairs.history.size() == n_pairs
-                  && state.pairs.bond.size() == n_pairs
-                  && state.pairs.force.size() == n_pairs
-                  && state.pair_active.size() == n_pairs,
+    DEM_REQUIRE(state.pairs.image_shift.size() == n_pairs &&
+                  state.pairs.normal.size() == n_pairs &&
+                  state.pairs.history.size() == n_pairs &&
+                  state.pairs.bond.size() == n_pairs &&
+                  state.pairs.force.size() == n_pairs &&
+                  state.pair_active.size() == n_pairs,
                 "RVE pair list arrays have inconsistent lengths");
     DEM_REQUIRE(std::is_sorted(state.pairs.keys.begin(),
                                state.pairs.keys.end()),
@@ -130,8 +131,8 @@ namespace femxdem::dem
                   << interaction_range << " m (largest diameter + skin)");
     max_displacement_squared = 0.;
     for (const Eigen::Vector3d &d : current.displacement_since_rebuild)
-      max_displacement_squared
-        = std::max(max_displacement_squared, d.squaredNorm());
+      max_displacement_squared =
+        std::max(max_displacement_squared, d.squaredNorm());
     stiffness_translational.resize(n);
     stiffness_rotational.resize(n);
     select_features();
@@ -176,36 +177,37 @@ namespace femxdem::dem
     k_tr.assign(p.size(), 0.);
     k_rot.assign(p.size(), 0.);
     for (std::size_t k = 0; k < current.pairs.size(); ++k)
-    {
-      const std::uint32_t i = key_first(current.pairs.keys[k]);
-      const std::uint32_t j = key_second(current.pairs.keys[k]);
-      const PairStiffness s = pair_stiffness(c, p.radius[i], p.radius[j]);
-      double kn = s.normal, ks = s.shear, kr = s.rolling + s.twisting;
-      const std::int32_t b = current.pairs.bond[k];
-      if (b != no_bond)
       {
-        const BondProperties &bp = current.bonds.properties[b];
-        kn += bp.normal_stiffness;
-        ks += bp.shear_stiffness;
-        kr += bp.rolling_stiffness + bp.twisting_stiffness;
+        const std::uint32_t i = key_first(current.pairs.keys[k]);
+        const std::uint32_t j = key_second(current.pairs.keys[k]);
+        const PairStiffness s = pair_stiffness(c, p.radius[i], p.radius[j]);
+        double kn = s.normal, ks = s.shear, kr = s.rolling + s.twisting;
+        const std::int32_t b = current.pairs.bond[k];
+        if (b != no_bond)
+          {
+            const BondProperties &bp = current.bonds.properties[b];
+            kn += bp.normal_stiffness;
+            ks += bp.shear_stiffness;
+            kr += bp.rolling_stiffness + bp.twisting_stiffness;
+          }
+        k_tr[i] += kn;
+        k_tr[j] += kn;
+        k_rot[i] += ks * p.radius[i] * p.radius[i] + kr;
+        k_rot[j] += ks * p.radius[j] * p.radius[j] + kr;
       }
-      k_tr[i] += kn;
-      k_tr[j] += kn;
-      k_rot[i] += ks * p.radius[i] * p.radius[i] + kr;
-      k_rot[j] += ks * p.radius[j] * p.radius[j] + kr;
-    }
     double dt = HUGE_VAL;
     for (std::size_t i = 0; i < p.size(); ++i)
-    {
-      if (k_tr[i] == 0.)
       {
-        const PairStiffness s = pair_stiffness(c, p.radius[i], p.radius[i]);
-        k_tr[i]               = s.normal;
-        k_rot[i] = s.shear * p.radius[i] * p.radius[i] + s.rolling + s.twisting;
+        if (k_tr[i] == 0.)
+          {
+            const PairStiffness s = pair_stiffness(c, p.radius[i], p.radius[i]);
+            k_tr[i]               = s.normal;
+            k_rot[i] =
+              s.shear * p.radius[i] * p.radius[i] + s.rolling + s.twisting;
+          }
+        dt = std::min(dt, std::sqrt(p.mass[i] / k_tr[i]));
+        dt = std::min(dt, std::sqrt(p.inertia[i] / k_rot[i]));
       }
-      dt = std::min(dt, std::sqrt(p.mass[i] / k_tr[i]));
-      dt = std::min(dt, std::sqrt(p.inertia[i] / k_rot[i]));
-    }
     return dt;
   }
 
@@ -214,11 +216,11 @@ namespace femxdem::dem
   {
     if (current.needs_rebuild)
       return true;
-    const Eigen::Matrix3d affine
-      = current.cell.h * current.h_at_rebuild.inverse()
-        - Eigen::Matrix3d::Identity();
-    const double moved = 2. * std::sqrt(max_displacement_squared)
-                         + affine.norm() * interaction_range;
+    const Eigen::Matrix3d affine =
+      current.cell.h * current.h_at_rebuild.inverse() -
+      Eigen::Matrix3d::Identity();
+    const double moved = 2. * std::sqrt(max_displacement_squared) +
+                         affine.norm() * interaction_range;
     return moved > skin_distance;
   }
 
@@ -229,16 +231,16 @@ namespace femxdem::dem
     const std::size_t      n = p.size();
     const Eigen::Matrix3d &h = current.cell.h;
     for (std::size_t i = 0; i < n; ++i)
-    {
-      Eigen::Vector3d &s = p.reduced_position[i];
-      s -= s.array().floor().matrix();
-      // floor() of a value within round-off below 1 can leave s == 1.
-      for (int d = 0; d < 3; ++d)
-        if (s[d] >= 1.)
-          s[d] = 0.;
-      p.position[i] = h * s;
-      current.displacement_since_rebuild[i].setZero();
-    }
+      {
+        Eigen::Vector3d &s = p.reduced_position[i];
+        s -= s.array().floor().matrix();
+        // floor() of a value within round-off below 1 can leave s == 1.
+        for (int d = 0; d < 3; ++d)
+          if (s[d] >= 1.)
+            s[d] = 0.;
+        p.position[i] = h * s;
+        current.displacement_since_rebuild[i].setZero();
+      }
     max_displacement_squared = 0.;
     current.h_at_rebuild     = h;
 
@@ -249,28 +251,31 @@ namespace femxdem::dem
     bool              appended = false;
     const std::size_t n_found  = candidates.size();
     for (std::size_t b = 0; b < bonds.size(); ++b)
-    {
-      if (!bonds.intact[b])
-        continue;
-      const auto it
-        = std::lower_bound(candidates.begin(),
+      {
+        if (!bonds.intact[b])
+          continue;
+        const auto it =
+          std::lower_bound(candidates.begin(),
                            candidates.begin() + n_found,
                            bonds.keys[b],
-                           [](const PairCandidate &c, const std::uint64_t key)
-                           { return c.key < key; });
-      if (it != candidates.begin() + n_found && it->key == bonds.keys[b])
-        continue;
-      const std::uint32_t   i  = key_first(bonds.keys[b]);
-      const std::uint32_t   j  = key_second(bonds.keys[b]);
-      const Eigen::Vector3d ds = p.reduced_position[j] - p.reduced_position[i];
-      candidates.push_back({bonds.keys[b], -ds.array().round().matrix()});
-      appended = true;
-    }
+                           [](const PairCandidate &c, const std::uint64_t key) {
+                             return c.key < key;
+                           });
+        if (it != candidates.begin() + n_found && it->key == bonds.keys[b])
+          continue;
+        const std::uint32_t   i = key_first(bonds.keys[b]);
+        const std::uint32_t   j = key_second(bonds.keys[b]);
+        const Eigen::Vector3d ds =
+          p.reduced_position[j] - p.reduced_position[i];
+        candidates.push_back({bonds.keys[b], -ds.array().round().matrix()});
+        appended = true;
+      }
     if (appended)
       std::sort(candidates.begin(),
                 candidates.end(),
-                [](const PairCandidate &a, const PairCandidate &b)
-                { return a.key < b.key; });
+                [](const PairCandidate &a, const PairCandidate &b) {
+                  return a.key < b.key;
+                });
 
     // Merge with the old list in linear time, keeping histories.
     const PairList            &old          = current.pairs;
@@ -280,53 +285,54 @@ namespace femxdem::dem
     fresh_active.clear();
     // Grow with 25 % headroom so that later rebuilds do not allocate.
     if (fresh.keys.capacity() < candidates.size())
-    {
-      const std::size_t c = candidates.size() + candidates.size() / 4;
-      fresh.keys.reserve(c);
-      fresh.image_shift.reserve(c);
-      fresh.normal.reserve(c);
-      fresh.history.reserve(c);
-      fresh.bond.reserve(c);
-      fresh.force.reserve(c);
-      fresh_active.reserve(c);
-    }
+      {
+        const std::size_t c = candidates.size() + candidates.size() / 4;
+        fresh.keys.reserve(c);
+        fresh.image_shift.reserve(c);
+        fresh.normal.reserve(c);
+        fresh.history.reserve(c);
+        fresh.bond.reserve(c);
+        fresh.force.reserve(c);
+        fresh_active.reserve(c);
+      }
     std::size_t o = 0;
     for (const PairCandidate &c : candidates)
-    {
-      while (o < old.size() && old.keys[o] < c.key)
-        ++o;
-      fresh.keys.push_back(c.key);
-      fresh.image_shift.push_back(c.image_shift);
-      fresh.bond.push_back(no_bond);
-      fresh.force.push_back(Eigen::Vector3d::Zero());
-      if (o < old.size() && old.keys[o] == c.key)
       {
-        fresh.normal.push_back(old.normal[o]);
-        fresh.history.push_back(old.history[o]);
-        fresh.force.back() = old.force[o];
-        fresh_active.push_back(current.pair_active[o]);
+        while (o < old.size() && old.keys[o] < c.key)
+          ++o;
+        fresh.keys.push_back(c.key);
+        fresh.image_shift.push_back(c.image_shift);
+        fresh.bond.push_back(no_bond);
+        fresh.force.push_back(Eigen::Vector3d::Zero());
+        if (o < old.size() && old.keys[o] == c.key)
+          {
+            fresh.normal.push_back(old.normal[o]);
+            fresh.history.push_back(old.history[o]);
+            fresh.force.back() = old.force[o];
+            fresh_active.push_back(current.pair_active[o]);
+          }
+        else
+          {
+            const std::uint32_t   i = key_first(c.key), j = key_second(c.key);
+            const Eigen::Vector3d branch =
+              h *
+              (p.reduced_position[j] + c.image_shift - p.reduced_position[i]);
+            fresh.normal.push_back(branch.normalized());
+            fresh.history.emplace_back();
+            fresh_active.push_back(0);
+          }
       }
-      else
-      {
-        const std::uint32_t   i = key_first(c.key), j = key_second(c.key);
-        const Eigen::Vector3d branch
-          = h * (p.reduced_position[j] + c.image_shift - p.reduced_position[i]);
-        fresh.normal.push_back(branch.normalized());
-        fresh.history.emplace_back();
-        fresh_active.push_back(0);
-      }
-    }
     // Attach intact bonds (both lists sorted).
     std::size_t k = 0;
     for (std::size_t b = 0; b < bonds.size(); ++b)
-    {
-      if (!bonds.intact[b])
-        continue;
-      while (fresh.keys[k] < bonds.keys[b])
-        ++k;
-      DEM_ASSERT(fresh.keys[k] == bonds.keys[b], "bond lost in rebuild");
-      fresh.bond[k] = static_cast<std::int32_t>(b);
-    }
+      {
+        if (!bonds.intact[b])
+          continue;
+        while (fresh.keys[k] < bonds.keys[b])
+          ++k;
+        DEM_ASSERT(fresh.keys[k] == bonds.keys[b], "bond lost in rebuild");
+        fresh.bond[k] = static_cast<std::int32_t>(b);
+      }
     DEM_ASSERT(std::is_sorted(fresh.keys.begin(), fresh.keys.end()),
                "pair list not sorted after merge");
     std::swap(current.pairs, scratch.pairs);
@@ -337,8 +343,8 @@ namespace femxdem::dem
     if (rve_parameters.time_step > 0.)
       current.time_step = rve_parameters.time_step;
     else
-      current.time_step
-        = rve_parameters.time_step_safety * critical_time_step();
+      current.time_step =
+        rve_parameters.time_step_safety * critical_time_step();
   }
 
   template <class Features>
@@ -357,10 +363,10 @@ namespace femxdem::dem
     const std::size_t       n = p.size();
 
     for (std::size_t i = 0; i < n; ++i)
-    {
-      p.force[i].setZero();
-      p.torque[i].setZero();
-    }
+      {
+        p.force[i].setZero();
+        p.torque[i].setZero();
+      }
     Eigen::Matrix3d sum_bonded   = Eigen::Matrix3d::Zero();
     Eigen::Matrix3d sum_unbonded = Eigen::Matrix3d::Zero();
     double          sum_force    = 0.;
@@ -369,33 +375,33 @@ namespace femxdem::dem
     static const BondHistory no_bond_history;
 
     for (std::size_t k = 0; k < pairs.size(); ++k)
-    {
-      const std::uint32_t i      = key_first(pairs.keys[k]);
-      const std::uint32_t j      = key_second(pairs.keys[k]);
-      Eigen::Vector3d     branch = p.position[j] - p.position[i];
-      if (pairs.image_shift[k][0] != 0. || pairs.image_shift[k][1] != 0.
-          || pairs.image_shift[k][2] != 0.)
-        branch += h * pairs.image_shift[k];
-      const std::int32_t b  = Features::bonds ? pairs.bond[k] : no_bond;
-      const double       ri = p.radius[i], rj = p.radius[j];
-      if (b == no_bond)
       {
-        const double reach = ri + rj;
-        if (branch.squaredNorm() > reach * reach)
-        {
-          if (current.pair_active[k])
+        const std::uint32_t i      = key_first(pairs.keys[k]);
+        const std::uint32_t j      = key_second(pairs.keys[k]);
+        Eigen::Vector3d     branch = p.position[j] - p.position[i];
+        if (pairs.image_shift[k][0] != 0. || pairs.image_shift[k][1] != 0. ||
+            pairs.image_shift[k][2] != 0.)
+          branch += h * pairs.image_shift[k];
+        const std::int32_t b  = Features::bonds ? pairs.bond[k] : no_bond;
+        const double       ri = p.radius[i], rj = p.radius[j];
+        if (b == no_bond)
           {
-            pairs.history[k]       = ParticleContactHistory();
-            pairs.force[k]         = Eigen::Vector3d::Zero();
-            current.pair_active[k] = 0;
+            const double reach = ri + rj;
+            if (branch.squaredNorm() > reach * reach)
+              {
+                if (current.pair_active[k])
+                  {
+                    pairs.history[k]       = ParticleContactHistory();
+                    pairs.force[k]         = Eigen::Vector3d::Zero();
+                    current.pair_active[k] = 0;
+                  }
+                continue;
+              }
           }
-          continue;
-        }
-      }
-      const Eigen::Vector3d relative_velocity
-        = p.velocity[j] - p.velocity[i] + L * branch;
-      const ContactKinematics kin
-        = compute_contact_kinematics(branch,
+        const Eigen::Vector3d relative_velocity =
+          p.velocity[j] - p.velocity[i] + L * branch;
+        const ContactKinematics kin =
+          compute_contact_kinematics(branch,
                                      relative_velocity,
                                      p.angular_velocity[i],
                                      p.angular_velocity[j],
@@ -403,85 +409,84 @@ namespace femxdem::dem
                                      rj,
                                      pairs.normal[k],
                                      dt);
-      const PairStiffness   stiffness = pair_stiffness(c, ri, rj);
-      const BondProperties *bond
-        = b == no_bond ? nullptr : &bonds.properties[b];
-      const auto r
-        = Law::compute(c,
+        const PairStiffness   stiffness = pair_stiffness(c, ri, rj);
+        const BondProperties *bond =
+          b == no_bond ? nullptr : &bonds.properties[b];
+        const auto r =
+          Law::compute(c,
                        stiffness,
                        kin,
                        pairs.history[k],
                        bond,
                        b == no_bond ? no_bond_history : bonds.history[b]);
-      pairs.history[k] = r.particle_history;
-      pairs.normal[k]  = kin.normal;
-      bool bonded      = b != no_bond;
-      if (bonded)
-      {
-        if (r.bond_broken)
-        {
-          bonds.intact[b]  = 0;
-          bonds.history[b] = BondHistory();
-          --bonds.n_intact;
-          pairs.bond[k] = no_bond;
-          bonded        = false;
-        }
-        else
-          bonds.history[b] = r.bond_history;
-      }
-      const bool active      = bonded || r.touching;
-      current.pair_active[k] = active;
-      if (!active)
-      {
-        pairs.force[k].setZero();
-        continue;
-      }
-      const Eigen::Vector3d f2 = r.force.force(kin.normal);
-      pairs.force[k]           = f2;
-      p.force[j] += f2;
-      p.force[i] -= f2;
-      p.torque[j] += kin.lever_2.cross(f2) + r.force.moment;
-      p.torque[i] -= kin.lever_1.cross(f2) + r.force.moment;
-      if (bonded)
-        sum_bonded.noalias() += f2 * branch.transpose();
-      else
-        sum_unbonded.noalias() += f2 * branch.transpose();
-      sum_force += f2.norm();
-      ++n_active;
-      n_bonded += bonded;
-      n_touching += r.touching;
-
-      if (servo_active)
-      {
-        double k_n = r.touching ? stiffness.normal : 0.;
-        double k_t = r.touching ? stiffness.shear : 0.;
+        pairs.history[k] = r.particle_history;
+        pairs.normal[k]  = kin.normal;
+        bool bonded      = b != no_bond;
         if (bonded)
-        {
-          k_n += bond->normal_stiffness;
-          k_t += bond->shear_stiffness;
-        }
-        const double          l2 = branch.squaredNorm();
-        const Eigen::Vector3d n2 = kin.normal.cwiseProduct(kin.normal);
-        for (int a = 0; a < 3; ++a)
-          servo_stiffness[a]
-            += l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
-        for (int v = 3; v < 6; ++v)
-        {
-          const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
-          const double cross = n2[a] * n2[d];
-          servo_stiffness[v]
-            += l2
-               * (2. * k_n * cross
-                  + k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
-        }
+          {
+            if (r.bond_broken)
+              {
+                bonds.intact[b]  = 0;
+                bonds.history[b] = BondHistory();
+                --bonds.n_intact;
+                pairs.bond[k] = no_bond;
+                bonded        = false;
+              }
+            else
+              bonds.history[b] = r.bond_history;
+          }
+        const bool active      = bonded || r.touching;
+        current.pair_active[k] = active;
+        if (!active)
+          {
+            pairs.force[k].setZero();
+            continue;
+          }
+        const Eigen::Vector3d f2 = r.force.force(kin.normal);
+        pairs.force[k]           = f2;
+        p.force[j] += f2;
+        p.force[i] -= f2;
+        p.torque[j] += kin.lever_2.cross(f2) + r.force.moment;
+        p.torque[i] -= kin.lever_1.cross(f2) + r.force.moment;
+        if (bonded)
+          sum_bonded.noalias() += f2 * branch.transpose();
+        else
+          sum_unbonded.noalias() += f2 * branch.transpose();
+        sum_force += f2.norm();
+        ++n_active;
+        n_bonded += bonded;
+        n_touching += r.touching;
+
+        if (servo_active)
+          {
+            double k_n = r.touching ? stiffness.normal : 0.;
+            double k_t = r.touching ? stiffness.shear : 0.;
+            if (bonded)
+              {
+                k_n += bond->normal_stiffness;
+                k_t += bond->shear_stiffness;
+              }
+            const double          l2 = branch.squaredNorm();
+            const Eigen::Vector3d n2 = kin.normal.cwiseProduct(kin.normal);
+            for (int a = 0; a < 3; ++a)
+              servo_stiffness[a] +=
+                l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
+            for (int v = 3; v < 6; ++v)
+              {
+                const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
+                const double cross = n2[a] * n2[d];
+                servo_stiffness[v] +=
+                  l2 * (2. * k_n * cross +
+                        k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
+              }
+          }
       }
-    }
 
     const double  volume = current.cell.volume();
     Measurements &m      = current.measurements;
     m.stress_bonded = -0.5 / volume * (sum_bonded + sum_bonded.transpose());
-    m.stress_unbonded
-      = -0.5 / volume * (sum_unbonded + sum_unbonded.transpose());
+    m.stress_unbonded =
+      -0.5 / volume * (sum_unbonded + sum_unbonded.transpose());
     m.stress              = m.stress_bonded + m.stress_unbonded;
     m.n_active_contacts   = n_active;
     m.n_bonded_contacts   = n_bonded;
@@ -491,11 +496,11 @@ namespace femxdem::dem
     m.mean_contact_force  = n_active > 0 ? sum_force / n_active : 0.;
     m.coordination_number = 2. * n_active / n;
     m.void_ratio          = volume / solid_volume - 1.;
-    m.bond_degradation_number
-      = n_active > 0 ? double(n_active - n_bonded) / n_active : 0.;
+    m.bond_degradation_number =
+      n_active > 0 ? double(n_active - n_bonded) / n_active : 0.;
     const double trace = m.stress.trace();
-    m.bond_degradation_stress
-      = trace != 0. ? m.stress_unbonded.trace() / trace : 0.;
+    m.bond_degradation_stress =
+      trace != 0. ? m.stress_unbonded.trace() / trace : 0.;
     servo_stiffness /= volume;
   }
 
@@ -503,31 +508,32 @@ namespace femxdem::dem
   PeriodicRve::update_velocity_gradient(const double dt)
   {
     if (cell_control.prescribe_velocity_gradient)
-    {
-      next_velocity_gradient = cell_control.velocity_gradient;
-      return;
-    }
+      {
+        next_velocity_gradient = cell_control.velocity_gradient;
+        return;
+      }
     const Eigen::Matrix3d &stress = current.measurements.stress;
     Eigen::Matrix3d        D      = Eigen::Matrix3d::Zero();
     for (int v = 0; v < 6; ++v)
-    {
-      const int a = voigt_pairs[v][0], b = voigt_pairs[v][1];
-      double    rate;
-      if (cell_control.mode[v] == ComponentControl::strain_rate)
-        rate = cell_control.target[v];
-      else
       {
-        // Spec MC1 in the tension-positive convention: d sigma = C D dt.
-        const double error = cell_control.target[v] - stress(a, b);
-        const double cap   = cell_control.max_strain_rate;
-        rate               = servo_stiffness[v] > 0.
-                               ? cell_control.servo_gain * error / (servo_stiffness[v] * dt)
-                               : (error > 0. ? cap : (error < 0. ? -cap : 0.));
-        rate               = std::clamp(rate, -cap, cap);
+        const int a = voigt_pairs[v][0], b = voigt_pairs[v][1];
+        double    rate;
+        if (cell_control.mode[v] == ComponentControl::strain_rate)
+          rate = cell_control.target[v];
+        else
+          {
+            // Spec MC1 in the tension-positive convention: d sigma = C D dt.
+            const double error = cell_control.target[v] - stress(a, b);
+            const double cap   = cell_control.max_strain_rate;
+            rate =
+              servo_stiffness[v] > 0. ?
+                cell_control.servo_gain * error / (servo_stiffness[v] * dt) :
+                (error > 0. ? cap : (error < 0. ? -cap : 0.));
+            rate = std::clamp(rate, -cap, cap);
+          }
+        D(a, b) = rate;
+        D(b, a) = rate;
       }
-      D(a, b) = rate;
-      D(b, a) = rate;
-    }
     next_velocity_gradient = D;
   }
 
@@ -543,56 +549,55 @@ namespace femxdem::dem
     std::size_t worst      = 0;
     const std::size_t n    = p.size();
     auto              damp = [alpha, dt](Eigen::Vector3d       &acceleration,
-                            const Eigen::Vector3d &velocity)
-    {
+                            const Eigen::Vector3d &velocity) {
       // Cundall local damping on the predicted mid-step velocity (spec N3).
       for (int d = 0; d < 3; ++d)
-      {
-        const double x
-          = acceleration[d] * (velocity[d] + 0.5 * dt * acceleration[d]);
-        acceleration[d] *= 1. - alpha * ((x > 0.) - (x < 0.));
-      }
+        {
+          const double x =
+            acceleration[d] * (velocity[d] + 0.5 * dt * acceleration[d]);
+          acceleration[d] *= 1. - alpha * ((x > 0.) - (x < 0.));
+        }
     };
     for (std::size_t i = 0; i < n; ++i)
-    {
-      sum_net_force += p.force[i].norm();
-      Eigen::Vector3d a = p.force[i] / p.mass[i];
-      Eigen::Vector3d w = p.torque[i] / p.inertia[i];
-      if (alpha > 0.)
       {
-        damp(a, p.velocity[i]);
-        damp(w, p.angular_velocity[i]);
+        sum_net_force += p.force[i].norm();
+        Eigen::Vector3d a = p.force[i] / p.mass[i];
+        Eigen::Vector3d w = p.torque[i] / p.inertia[i];
+        if (alpha > 0.)
+          {
+            damp(a, p.velocity[i]);
+            damp(w, p.angular_velocity[i]);
+          }
+        p.velocity[i] += dt * a;
+        p.angular_velocity[i] += dt * w;
+        const Eigen::Vector3d step = dt * p.velocity[i];
+        p.reduced_position[i] += h_inv * step;
+        p.position[i] = h * p.reduced_position[i];
+        current.displacement_since_rebuild[i] += step;
+        max_disp =
+          std::max(max_disp,
+                   current.displacement_since_rebuild[i].squaredNorm());
+        const double step2 = step.squaredNorm() / (p.radius[i] * p.radius[i]);
+        if (step2 > max_step)
+          {
+            max_step = step2;
+            worst    = i;
+          }
+        kinetic += 0.5 * p.mass[i] * p.velocity[i].squaredNorm() +
+                   0.5 * p.inertia[i] * p.angular_velocity[i].squaredNorm();
       }
-      p.velocity[i] += dt * a;
-      p.angular_velocity[i] += dt * w;
-      const Eigen::Vector3d step = dt * p.velocity[i];
-      p.reduced_position[i] += h_inv * step;
-      p.position[i] = h * p.reduced_position[i];
-      current.displacement_since_rebuild[i] += step;
-      max_disp           = std::max(max_disp,
-                          current.displacement_since_rebuild[i].squaredNorm());
-      const double step2 = step.squaredNorm() / (p.radius[i] * p.radius[i]);
-      if (step2 > max_step)
-      {
-        max_step = step2;
-        worst    = i;
-      }
-      kinetic += 0.5 * p.mass[i] * p.velocity[i].squaredNorm()
-                 + 0.5 * p.inertia[i] * p.angular_velocity[i].squaredNorm();
-    }
     max_displacement_squared = max_disp;
     Measurements &m          = current.measurements;
     m.kinetic_energy         = kinetic;
-    m.unbalanced_force_ratio = m.mean_contact_force > 0.
-                                 ? sum_net_force / n / m.mean_contact_force
-                                 : 0.;
-    const Eigen::Matrix3d D
-      = 0.5 * (next_velocity_gradient + next_velocity_gradient.transpose());
+    m.unbalanced_force_ratio =
+      m.mean_contact_force > 0. ? sum_net_force / n / m.mean_contact_force : 0.;
+    const Eigen::Matrix3d D =
+      0.5 * (next_velocity_gradient + next_velocity_gradient.transpose());
     const double pressure = -m.stress.trace() / 3.;
-    m.inertial_number
-      = pressure > 0. ? D.norm() * mean_diameter
-                          * std::sqrt(rve_parameters.contact.density / pressure)
-                      : 0.;
+    m.inertial_number =
+      pressure > 0. ? D.norm() * mean_diameter *
+                        std::sqrt(rve_parameters.contact.density / pressure) :
+                      0.;
     DEM_REQUIRE(std::isfinite(kinetic),
                 "RVE blew up at step " << current.step
                                        << ": kinetic energy is not finite");
@@ -611,41 +616,41 @@ namespace femxdem::dem
   {
     const int my_features = feature_index;
     for (std::uint64_t k = 0; k < n_steps; ++k)
-    {
-      if (rebuild_needed())
       {
-        rebuild_neighbor_list();
-        select_features();
-        if (feature_index != my_features)
-        {
-          remaining_steps = n_steps - k;
-          return;
-        }
+        if (rebuild_needed())
+          {
+            rebuild_neighbor_list();
+            select_features();
+            if (feature_index != my_features)
+              {
+                remaining_steps = n_steps - k;
+                return;
+              }
+          }
+        const double dt = current.time_step;
+        compute_forces<Features>(dt);
+        // A bond broken in this step may change the feature set; the
+        // remaining work of this step is identical, so switch afterwards.
+        update_velocity_gradient(dt);
+        integrate(dt);
+        ++current.step;
+        current.time += dt;
+        if constexpr (Features::bonds)
+          if (current.bonds.n_intact == 0)
+            {
+              select_features();
+              remaining_steps = n_steps - k - 1;
+              return;
+            }
       }
-      const double dt = current.time_step;
-      compute_forces<Features>(dt);
-      // A bond broken in this step may change the feature set; the
-      // remaining work of this step is identical, so switch afterwards.
-      update_velocity_gradient(dt);
-      integrate(dt);
-      ++current.step;
-      current.time += dt;
-      if constexpr (Features::bonds)
-        if (current.bonds.n_intact == 0)
-        {
-          select_features();
-          remaining_steps = n_steps - k - 1;
-          return;
-        }
-    }
     remaining_steps = 0;
   }
 
   namespace
   {
     template <int index>
-    using FeaturesOf
-      = ContactFeatures<(index & 4) != 0, (index & 2) != 0, (index & 1) != 0>;
+    using FeaturesOf =
+      ContactFeatures<(index & 4) != 0, (index & 2) != 0, (index & 1) != 0>;
   }
 
   void
@@ -654,77 +659,77 @@ namespace femxdem::dem
     cell_control.validate();
     remaining_steps = n_steps;
     while (remaining_steps > 0)
-    {
-      const std::uint64_t n = remaining_steps;
-      switch (feature_index)
       {
-        case 0:
-          run_steps<FeaturesOf<0>>(n);
-          break;
-        case 1:
-          run_steps<FeaturesOf<1>>(n);
-          break;
-        case 2:
-          run_steps<FeaturesOf<2>>(n);
-          break;
-        case 3:
-          run_steps<FeaturesOf<3>>(n);
-          break;
-        case 4:
-          run_steps<FeaturesOf<4>>(n);
-          break;
-        case 5:
-          run_steps<FeaturesOf<5>>(n);
-          break;
-        case 6:
-          run_steps<FeaturesOf<6>>(n);
-          break;
-        case 7:
-          run_steps<FeaturesOf<7>>(n);
-          break;
-        default:
-          DEM_REQUIRE(false, "bad feature index " << feature_index);
+        const std::uint64_t n = remaining_steps;
+        switch (feature_index)
+          {
+            case 0:
+              run_steps<FeaturesOf<0>>(n);
+              break;
+            case 1:
+              run_steps<FeaturesOf<1>>(n);
+              break;
+            case 2:
+              run_steps<FeaturesOf<2>>(n);
+              break;
+            case 3:
+              run_steps<FeaturesOf<3>>(n);
+              break;
+            case 4:
+              run_steps<FeaturesOf<4>>(n);
+              break;
+            case 5:
+              run_steps<FeaturesOf<5>>(n);
+              break;
+            case 6:
+              run_steps<FeaturesOf<6>>(n);
+              break;
+            case 7:
+              run_steps<FeaturesOf<7>>(n);
+              break;
+            default:
+              DEM_REQUIRE(false, "bad feature index " << feature_index);
+          }
       }
-    }
   }
 
   void
   PeriodicRve::refresh_measurements()
   {
     if (rebuild_needed())
-    {
-      rebuild_neighbor_list();
-      select_features();
-    }
+      {
+        rebuild_neighbor_list();
+        select_features();
+      }
     switch (feature_index)
-    {
-      case 0:
-        compute_forces<FeaturesOf<0>>(0.);
-        break;
-      case 1:
-        compute_forces<FeaturesOf<1>>(0.);
-        break;
-      case 2:
-        compute_forces<FeaturesOf<2>>(0.);
-        break;
-      case 3:
-        compute_forces<FeaturesOf<3>>(0.);
-        break;
-      case 4:
-        compute_forces<FeaturesOf<4>>(0.);
-        break;
-      case 5:
-        compute_forces<FeaturesOf<5>>(0.);
-        break;
-      case 6:
-        compute_forces<FeaturesOf<6>>(0.);
-        break;
-      case 7:
-        compute_forces<FeaturesOf<7>>(0.);
-        break;
-      default:
-        DEM_REQUIRE(false, "bad feature index " << feature_index);
-    }
+      {
+        case 0:
+          compute_forces<FeaturesOf<0>>(0.);
+          break;
+        case 1:
+          compute_forces<FeaturesOf<1>>(0.);
+          break;
+        case 2:
+          compute_forces<FeaturesOf<2>>(0.);
+          break;
+        case 3:
+          compute_forces<FeaturesOf<3>>(0.);
+          break;
+        case 4:
+          compute_forces<FeaturesOf<4>>(0.);
+          break;
+        case 5:
+          compute_forces<FeaturesOf<5>>(0.);
+          break;
+        case 6:
+          compute_forces<FeaturesOf<6>>(0.);
+          break;
+        case 7:
+          compute_forces<FeaturesOf<7>>(0.);
+          break;
+        default:
+          DEM_REQUIRE(false, "bad feature index " << feature_index);
+      }
     select_features();
   }
 
@@ -737,17 +742,17 @@ namespace femxdem::dem
     for (const double r : p.radius)
       r_max = std::max(r_max, r);
     // Largest gap that can be bonded: g_c R_b <= g_c lambda_b R_max.
-    const double threshold
-      = c.bond_gap_threshold * c.bond_radius_multiplier * r_max;
+    const double threshold =
+      c.bond_gap_threshold * c.bond_radius_multiplier * r_max;
     for (std::size_t i = 0; i < p.size(); ++i)
-    {
-      Eigen::Vector3d &s = current.particles.reduced_position[i];
-      s -= s.array().floor().matrix();
-      for (int d = 0; d < 3; ++d)
-        if (s[d] >= 1.)
-          s[d] = 0.;
-      current.particles.position[i] = current.cell.h * s;
-    }
+      {
+        Eigen::Vector3d &s = current.particles.reduced_position[i];
+        s -= s.array().floor().matrix();
+        for (int d = 0; d < 3; ++d)
+          if (s[d] >= 1.)
+            s[d] = 0.;
+        current.particles.position[i] = current.cell.h * s;
+      }
     search.find_pairs(p,
                       current.cell,
                       std::max(skin_distance, 1.01 * threshold),
@@ -755,23 +760,23 @@ namespace femxdem::dem
     BondList &bonds = current.bonds;
     bonds           = BondList();
     for (const PairCandidate &pc : candidates)
-    {
-      const std::uint32_t   i = key_first(pc.key), j = key_second(pc.key);
-      const Eigen::Vector3d branch
-        = current.cell.h
-          * (p.reduced_position[j] + pc.image_shift - p.reduced_position[i]);
-      const double gap = branch.norm() - p.radius[i] - p.radius[j];
-      const double bond_radius
-        = c.bond_radius_multiplier * common_radius(p.radius[i], p.radius[j]);
-      if (gap < c.bond_gap_threshold * bond_radius)
       {
-        bonds.keys.push_back(pc.key);
-        bonds.properties.push_back(
-          bond_properties(c, p.radius[i], p.radius[j], gap));
-        bonds.history.emplace_back();
-        bonds.intact.push_back(1);
+        const std::uint32_t   i = key_first(pc.key), j = key_second(pc.key);
+        const Eigen::Vector3d branch =
+          current.cell.h *
+          (p.reduced_position[j] + pc.image_shift - p.reduced_position[i]);
+        const double gap = branch.norm() - p.radius[i] - p.radius[j];
+        const double bond_radius =
+          c.bond_radius_multiplier * common_radius(p.radius[i], p.radius[j]);
+        if (gap < c.bond_gap_threshold * bond_radius)
+          {
+            bonds.keys.push_back(pc.key);
+            bonds.properties.push_back(
+              bond_properties(c, p.radius[i], p.radius[j], gap));
+            bonds.history.emplace_back();
+            bonds.intact.push_back(1);
+          }
       }
-    }
     bonds.n_intact        = bonds.size();
     current.needs_rebuild = true;
     refresh_measurements();

@@ -173,8 +173,8 @@ namespace femxdem::dem
     RveState                    scratch;
     mutable std::vector<double> stiffness_translational;
     mutable std::vector<double> stiffness_rotational;
-    Eigen::Matrix<double, 6, 1> servo_stiffness
-      = Eigen::Matrix<double, 6, 1>::Zero();
+    Eigen::Matrix<double, 6, 1> servo_stiffness =
+      Eigen::Matrix<double, 6, 1>::Zero();
     bool            servo_active             = false;
     Eigen::Matrix3d next_velocity_gradient   = Eigen::Matrix3d::Zero();
     double          interaction_range        = 0.;

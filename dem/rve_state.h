@@ -63,15 +63,15 @@ namespace femxdem::dem
     bool
     operator==(const Measurements &o) const
     {
-      return stress == o.stress && stress_bonded == o.stress_bonded
-             && stress_unbonded == o.stress_unbonded
-             && n_active_contacts == o.n_active_contacts
-             && n_bonded_contacts == o.n_bonded_contacts
-             && n_touching_contacts == o.n_touching_contacts
-             && n_intact_bonds == o.n_intact_bonds
-             && n_broken_bonds == o.n_broken_bonds
-             && kinetic_energy == o.kinetic_energy
-             && unbalanced_force_ratio == o.unbalanced_force_ratio;
+      return stress == o.stress && stress_bonded == o.stress_bonded &&
+             stress_unbonded == o.stress_unbonded &&
+             n_active_contacts == o.n_active_contacts &&
+             n_bonded_contacts == o.n_bonded_contacts &&
+             n_touching_contacts == o.n_touching_contacts &&
+             n_intact_bonds == o.n_intact_bonds &&
+             n_broken_bonds == o.n_broken_bonds &&
+             kinetic_energy == o.kinetic_energy &&
+             unbalanced_force_ratio == o.unbalanced_force_ratio;
     }
   };
 
@@ -100,13 +100,13 @@ namespace femxdem::dem
     bool
     operator==(const RveState &o) const
     {
-      return particles == o.particles && cell == o.cell && pairs == o.pairs
-             && pair_active == o.pair_active && bonds == o.bonds
-             && displacement_since_rebuild == o.displacement_since_rebuild
-             && h_at_rebuild == o.h_at_rebuild
-             && needs_rebuild == o.needs_rebuild && step == o.step
-             && time == o.time && time_step == o.time_step
-             && n_rebuilds == o.n_rebuilds && measurements == o.measurements;
+      return particles == o.particles && cell == o.cell && pairs == o.pairs &&
+             pair_active == o.pair_active && bonds == o.bonds &&
+             displacement_since_rebuild == o.displacement_since_rebuild &&
+             h_at_rebuild == o.h_at_rebuild &&
+             needs_rebuild == o.needs_rebuild && step == o.step &&
+             time == o.time && time_step == o.time_step &&
+             n_rebuilds == o.n_rebuilds && measurements == o.measurements;
     }
   };
 } // namespace femxdem::dem

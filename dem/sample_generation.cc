@@ -32,20 +32,19 @@ namespace femxdem::dem
     std::vector<double> radii(n);
     double              solid = 0.;
     for (double &r : radii)
-    {
-      r = 0.5
-          * mass_uniform_diameter(random.uniform(),
-                                  gas.min_diameter,
-                                  gas.max_diameter);
-      solid += 4. / 3. * M_PI * r * r * r;
-    }
-    const auto per_side
-      = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n))));
+      {
+        r = 0.5 * mass_uniform_diameter(random.uniform(),
+                                        gas.min_diameter,
+                                        gas.max_diameter);
+        solid += 4. / 3. * M_PI * r * r * r;
+      }
+    const auto per_side =
+      static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n))));
     const double r_max = *std::max_element(radii.begin(), radii.end());
     // The lattice must hold the largest sphere with some play; when N is not
     // a cube the requested solid fraction is lowered to allow for that.
-    const double side
-      = std::max(std::cbrt(solid / gas.solid_fraction), per_side * 2.2 * r_max);
+    const double side =
+      std::max(std::cbrt(solid / gas.solid_fraction), per_side * 2.2 * r_max);
     const double spacing = side / per_side;
     const double play    = 0.5 * spacing - r_max;
     DEM_REQUIRE(play > 0.,
@@ -64,17 +63,18 @@ namespace femxdem::dem
     std::sort(sites.begin(), sites.begin() + n);
     std::vector<Eigen::Vector3d> positions(n);
     for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t     s = sites[i];
-      const Eigen::Vector3d lattice((s % per_side + 0.5) * spacing,
-                                    ((s / per_side) % per_side + 0.5) * spacing,
-                                    (s / (per_side * per_side) + 0.5)
-                                      * spacing);
-      Eigen::Vector3d       jitter;
-      for (int d = 0; d < 3; ++d)
-        jitter[d] = (2. * random.uniform() - 1.) * 0.99 * play;
-      positions[i] = lattice + jitter;
-    }
+      {
+        const std::size_t     s = sites[i];
+        const Eigen::Vector3d lattice((s % per_side + 0.5) * spacing,
+                                      ((s / per_side) % per_side + 0.5) *
+                                        spacing,
+                                      (s / (per_side * per_side) + 0.5) *
+                                        spacing);
+        Eigen::Vector3d       jitter;
+        for (int d = 0; d < 3; ++d)
+          jitter[d] = (2. * random.uniform() - 1.) * 0.99 * play;
+        positions[i] = lattice + jitter;
+      }
     return make_rve_state(side * Eigen::Matrix3d::Identity(),
                           positions,
                           radii,
@@ -95,20 +95,20 @@ namespace femxdem::dem
     rve.set_control(CellControl::isotropic_stress(-pressure, max_strain_rate));
     EquilibriumResult result;
     while (result.steps < max_steps)
-    {
-      const std::uint64_t n
-        = std::min(check_interval, max_steps - result.steps);
-      rve.run(n);
-      result.steps += n;
-      const Measurements &m = rve.measurements();
-      const double        p = -m.stress.trace() / 3.;
-      if (std::abs(p - pressure) <= tolerance * pressure
-          && m.unbalanced_force_ratio <= unbalanced_tolerance)
       {
-        result.converged = true;
-        break;
+        const std::uint64_t n =
+          std::min(check_interval, max_steps - result.steps);
+        rve.run(n);
+        result.steps += n;
+        const Measurements &m = rve.measurements();
+        const double        p = -m.stress.trace() / 3.;
+        if (std::abs(p - pressure) <= tolerance * pressure &&
+            m.unbalanced_force_ratio <= unbalanced_tolerance)
+          {
+            result.converged = true;
+            break;
+          }
       }
-    }
     return result;
   }
 } // namespace femxdem::dem

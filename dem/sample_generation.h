@@ -21,9 +21,8 @@ namespace femxdem::dem
   {
   public:
     explicit RandomStream(const std::uint64_t seed)
-        : state(seed)
-    {
-    }
+      : state(seed)
+    {}
 
     std::uint64_t
     next()

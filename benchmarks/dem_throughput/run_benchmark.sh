@@ -17,9 +17,13 @@ if command -v lmp >/dev/null; then
   IFS=, read -ra list <<< "$sizes"
   for n in "${list[@]}"; do
     steps=$(/usr/bin/python3 -c "print(max(200, int(float('$psteps')/$n)))")
-    out=$(cd "$cache" && OMP_NUM_THREADS=1 lmp -in "$here/lammps_granular.in" \
-          -var data "dense_$n.data" -var steps "$steps" -var dt 2.6e-9 -log none -echo none)
-    loop=$(echo "$out" | grep "Loop time" | tail -1 | awk '{print $4}')
+    loop=""
+    for repeat in 1 2 3; do  # best of 3, as for femxdem
+      out=$(cd "$cache" && OMP_NUM_THREADS=1 lmp -in "$here/lammps_granular.in" \
+            -var data "dense_$n.data" -var steps "$steps" -var dt 2.6e-9 -log none -echo none)
+      t=$(echo "$out" | grep "Loop time" | tail -1 | awk '{print $4}')
+      loop=$(/usr/bin/python3 -c "print(min(float('$t'), float('${loop:-inf}')))")
+    done
     contacts=$(echo "$out" | awk '/^ +[0-9]+ +[0-9]+ *$/{c=$2} END{print int(c/2)}')
     /usr/bin/python3 -c "n=$n; s=$steps; t=$loop; c=$contacts; print(f'case=lammps_granular particles={n} contacts={c} particle_steps_per_s={n*s/t:.4g} ns_per_contact_step={1e9*t/(s*c):.4g} steps={s}')"
   done

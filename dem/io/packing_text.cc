@@ -23,66 +23,66 @@ namespace femxdem::dem
     std::string line;
     std::size_t line_number = 0;
     while (std::getline(in, line))
-    {
-      ++line_number;
-      const std::size_t hash = line.find('#');
-      if (hash != std::string::npos)
-        line.erase(hash);
-      std::istringstream words(line);
-      std::string        first;
-      if (!(words >> first))
-        continue;
-      std::vector<double> values;
-      auto                parse = [&](const std::string &word)
       {
-        char        *end = nullptr;
-        const double x   = std::strtod(word.c_str(), &end);
-        DEM_REQUIRE(end != word.c_str() && *end == '\0',
+        ++line_number;
+        const std::size_t hash = line.find('#');
+        if (hash != std::string::npos)
+          line.erase(hash);
+        std::istringstream words(line);
+        std::string        first;
+        if (!(words >> first))
+          continue;
+        std::vector<double> values;
+        auto                parse = [&](const std::string &word) {
+          char        *end = nullptr;
+          const double x   = std::strtod(word.c_str(), &end);
+          DEM_REQUIRE(end != word.c_str() && *end == '\0',
+                      "packing file '" << file_name << "', line " << line_number
+                                       << ": '" << word << "' is not a number");
+          DEM_REQUIRE(std::isfinite(x),
+                      "packing file '" << file_name << "', line " << line_number
+                                       << ": value '" << word
+                                       << "' is not finite");
+          values.push_back(x);
+        };
+        const bool is_cell = first == "cell";
+        if (!is_cell)
+          parse(first);
+        std::string word;
+        while (words >> word)
+          parse(word);
+        if (is_cell)
+          {
+            DEM_REQUIRE(!have_cell,
+                        "packing file '" << file_name << "', line "
+                                         << line_number
+                                         << ": second 'cell' line");
+            DEM_REQUIRE(values.size() == 9,
+                        "packing file '" << file_name << "', line "
+                                         << line_number << ": 'cell' needs 9 "
+                                         << "numbers, found " << values.size());
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c)
+                packing.h(r, c) = values[3 * r + c];
+            DEM_REQUIRE(packing.h.determinant() > 0.,
+                        "packing file '" << file_name << "', line "
+                                         << line_number << ": cell volume "
+                                         << packing.h.determinant()
+                                         << " m^3 is not positive");
+            have_cell = true;
+            continue;
+          }
+        DEM_REQUIRE(values.size() == 4,
                     "packing file '" << file_name << "', line " << line_number
-                                     << ": '" << word << "' is not a number");
-        DEM_REQUIRE(std::isfinite(x),
+                                     << ": expected 'x y z radius', found "
+                                     << values.size() << " numbers");
+        DEM_REQUIRE(values[3] > 0.,
                     "packing file '" << file_name << "', line " << line_number
-                                     << ": value '" << word
-                                     << "' is not finite");
-        values.push_back(x);
-      };
-      const bool is_cell = first == "cell";
-      if (!is_cell)
-        parse(first);
-      std::string word;
-      while (words >> word)
-        parse(word);
-      if (is_cell)
-      {
-        DEM_REQUIRE(!have_cell,
-                    "packing file '" << file_name << "', line " << line_number
-                                     << ": second 'cell' line");
-        DEM_REQUIRE(values.size() == 9,
-                    "packing file '" << file_name << "', line " << line_number
-                                     << ": 'cell' needs 9 "
-                                     << "numbers, found " << values.size());
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c)
-            packing.h(r, c) = values[3 * r + c];
-        DEM_REQUIRE(packing.h.determinant() > 0.,
-                    "packing file '" << file_name << "', line " << line_number
-                                     << ": cell volume "
-                                     << packing.h.determinant()
-                                     << " m^3 is not positive");
-        have_cell = true;
-        continue;
+                                     << ": radius " << values[3]
+                                     << " is not positive");
+        packing.positions.emplace_back(values[0], values[1], values[2]);
+        packing.radii.push_back(values[3]);
       }
-      DEM_REQUIRE(values.size() == 4,
-                  "packing file '" << file_name << "', line " << line_number
-                                   << ": expected 'x y z radius', found "
-                                   << values.size() << " numbers");
-      DEM_REQUIRE(values[3] > 0.,
-                  "packing file '" << file_name << "', line " << line_number
-                                   << ": radius " << values[3]
-                                   << " is not positive");
-      packing.positions.emplace_back(values[0], values[1], values[2]);
-      packing.radii.push_back(values[3]);
-    }
     DEM_REQUIRE(have_cell,
                 "packing file '" << file_name << "' has no 'cell' line");
     DEM_REQUIRE(!packing.radii.empty(),
@@ -125,28 +125,29 @@ namespace femxdem::dem
     const std::size_t     n = packing.radii.size();
     std::vector<std::pair<std::uint64_t, std::size_t>> order(n);
     for (std::size_t i = 0; i < n; ++i)
-    {
-      Eigen::Vector3d s = h_inverse * packing.positions[i];
-      s -= s.array().floor().matrix();
-      std::uint64_t key = 0;
-      for (int d = 2; d >= 0; --d)
       {
-        const auto bins = static_cast<std::uint64_t>(
-          std::max(1.0, std::floor(widths[d] / bin_size)));
-        key = key * bins
-              + std::min<std::uint64_t>(static_cast<std::uint64_t>(s[d] * bins),
-                                        bins - 1);
+        Eigen::Vector3d s = h_inverse * packing.positions[i];
+        s -= s.array().floor().matrix();
+        std::uint64_t key = 0;
+        for (int d = 2; d >= 0; --d)
+          {
+            const auto bins = static_cast<std::uint64_t>(
+              std::max(1.0, std::floor(widths[d] / bin_size)));
+            key =
+              key * bins +
+              std::min<std::uint64_t>(static_cast<std::uint64_t>(s[d] * bins),
+                                      bins - 1);
+          }
+        order[i] = {key, i};
       }
-      order[i] = {key, i};
-    }
     std::sort(order.begin(), order.end());
     Packing sorted;
     sorted.h = packing.h;
     for (const auto &entry : order)
-    {
-      sorted.positions.push_back(packing.positions[entry.second]);
-      sorted.radii.push_back(packing.radii[entry.second]);
-    }
+      {
+        sorted.positions.push_back(packing.positions[entry.second]);
+        sorted.radii.push_back(packing.radii[entry.second]);
+      }
     packing = std::move(sorted);
   }
 
@@ -160,11 +161,11 @@ namespace femxdem::dem
       for (unsigned int j = 0; j < copies; ++j)
         for (unsigned int i = 0; i < copies; ++i)
           for (std::size_t p = 0; p < packing.radii.size(); ++p)
-          {
-            tiled.positions.push_back(packing.positions[p]
-                                      + packing.h * Eigen::Vector3d(i, j, k));
-            tiled.radii.push_back(packing.radii[p]);
-          }
+            {
+              tiled.positions.push_back(packing.positions[p] +
+                                        packing.h * Eigen::Vector3d(i, j, k));
+              tiled.radii.push_back(packing.radii[p]);
+            }
     return tiled;
   }
 
@@ -174,11 +175,11 @@ namespace femxdem::dem
     Packing packing;
     packing.h = state.cell.h;
     for (std::size_t i = 0; i < state.particles.size(); ++i)
-    {
-      packing.positions.push_back(state.cell.h
-                                  * state.particles.reduced_position[i]);
-      packing.radii.push_back(state.particles.radius[i]);
-    }
+      {
+        packing.positions.push_back(state.cell.h *
+                                    state.particles.reduced_position[i]);
+        packing.radii.push_back(state.particles.radius[i]);
+      }
     return packing;
   }
 } // namespace femxdem::dem

@@ -164,8 +164,8 @@ namespace femxdem::dem
   inline double
   bond_envelope_shape(const double normalized_normal_force)
   {
-    return normalized_normal_force
-           * std::pow(-std::log(normalized_normal_force), 0.6);
+    return normalized_normal_force *
+           std::pow(-std::log(normalized_normal_force), 0.6);
   }
 
   /** Shear, rolling and twisting strengths of a bond at a given F_n^b (eq. 15).
@@ -200,16 +200,16 @@ namespace femxdem::dem
   struct ParticleContactHistory
   {
     Eigen::Vector3d shear_force = Eigen::Vector3d::Zero(); ///< F_s^p on 2 [N]
-    Eigen::Vector3d rolling_moment
-      = Eigen::Vector3d::Zero(); ///< M_r^p on 2 [N m]
+    Eigen::Vector3d rolling_moment =
+      Eigen::Vector3d::Zero();   ///< M_r^p on 2 [N m]
     double twisting_moment = 0.; ///< M_t^p on 2 about n [N m]
 
     bool
     operator==(const ParticleContactHistory &other) const
     {
-      return shear_force == other.shear_force
-             && rolling_moment == other.rolling_moment
-             && twisting_moment == other.twisting_moment;
+      return shear_force == other.shear_force &&
+             rolling_moment == other.rolling_moment &&
+             twisting_moment == other.twisting_moment;
     }
   };
 
@@ -218,17 +218,17 @@ namespace femxdem::dem
   {
     double          normal_force = 0.; ///< F_n^b, compression positive [N]
     Eigen::Vector3d shear_force  = Eigen::Vector3d::Zero(); ///< F_s^b on 2 [N]
-    Eigen::Vector3d rolling_moment
-      = Eigen::Vector3d::Zero(); ///< M_r^b on 2 [N m]
+    Eigen::Vector3d rolling_moment =
+      Eigen::Vector3d::Zero();   ///< M_r^b on 2 [N m]
     double twisting_moment = 0.; ///< M_t^b on 2 about n [N m]
 
     bool
     operator==(const BondHistory &other) const
     {
-      return normal_force == other.normal_force
-             && shear_force == other.shear_force
-             && rolling_moment == other.rolling_moment
-             && twisting_moment == other.twisting_moment;
+      return normal_force == other.normal_force &&
+             shear_force == other.shear_force &&
+             rolling_moment == other.rolling_moment &&
+             twisting_moment == other.twisting_moment;
     }
   };
 
@@ -271,8 +271,8 @@ namespace femxdem::dem
                         const Eigen::Vector3d &new_normal,
                         const double           twist)
   {
-    const Eigen::Vector3d q
-      = 0.5 * (old_normal.cross(new_normal) + twist * new_normal);
+    const Eigen::Vector3d q =
+      0.5 * (old_normal.cross(new_normal) + twist * new_normal);
     const double    s = q.squaredNorm();
     const double    g = 2. / (1. + s);
     Eigen::Matrix3d r;
@@ -309,14 +309,14 @@ namespace femxdem::dem
     k.overlap                  = radius_1 + radius_2 - distance;
     k.lever_1                  = (radius_1 - 0.5 * k.overlap) * k.normal;
     k.lever_2                  = k.lever_1 - branch;
-    const Eigen::Vector3d contact_velocity
-      = relative_velocity + angular_velocity_2.cross(k.lever_2)
-        - angular_velocity_1.cross(k.lever_1);
+    const Eigen::Vector3d contact_velocity =
+      relative_velocity + angular_velocity_2.cross(k.lever_2) -
+      angular_velocity_1.cross(k.lever_1);
     const Eigen::Vector3d increment = contact_velocity * dt;
     k.normal_increment              = increment.dot(k.normal);
     k.shear_increment               = increment - k.normal_increment * k.normal;
-    const Eigen::Vector3d rotation
-      = (angular_velocity_2 - angular_velocity_1) * dt;
+    const Eigen::Vector3d rotation =
+      (angular_velocity_2 - angular_velocity_1) * dt;
     k.twisting_increment = rotation.dot(k.normal);
     k.rolling_increment  = rotation - k.twisting_increment * k.normal;
     k.frame_rotation     = frame_rotation_matrix(
@@ -400,38 +400,38 @@ namespace femxdem::dem
       ParticleContactResult result;
       // k_n delta_n = F_n^p + F_v is the base of every limit (spec V3).
       const double limit_base = stiffness.normal * kinematics.overlap;
-      result.force.normal_force
-        = Features::adhesion ? limit_base - parameters.van_der_waals_force
-                             : limit_base;
+      result.force.normal_force =
+        Features::adhesion ? limit_base - parameters.van_der_waals_force :
+                             limit_base;
 
       // Eq. 2 with Coulomb limit.
-      Eigen::Vector3d shear
-        = rotate_tangential(old_history.shear_force, kinematics)
-          - stiffness.shear * kinematics.shear_increment;
+      Eigen::Vector3d shear =
+        rotate_tangential(old_history.shear_force, kinematics) -
+        stiffness.shear * kinematics.shear_increment;
       cap_magnitude(shear, parameters.friction_coefficient * limit_base);
       result.history.shear_force = shear;
       result.force.shear_force   = shear;
 
       if constexpr (Features::rolling)
-      {
-        // Eq. 3, limit 0.25 zeta_c R_c (F_n^p + F_v).
-        Eigen::Vector3d rolling
-          = rotate_tangential(old_history.rolling_moment, kinematics)
-            - stiffness.rolling * kinematics.rolling_increment;
-        cap_magnitude(rolling,
-                      0.25 * parameters.crushing_parameter
-                        * stiffness.contact_radius * limit_base);
-        // Eq. 4, limit 0.65 mu R_c (F_n^p + F_v).
-        double twisting = old_history.twisting_moment
-                          - stiffness.twisting * kinematics.twisting_increment;
-        const double twisting_limit = 0.65 * parameters.friction_coefficient
-                                      * stiffness.contact_radius * limit_base;
-        if (std::abs(twisting) > twisting_limit)
-          twisting = std::copysign(twisting_limit, twisting);
-        result.history.rolling_moment  = rolling;
-        result.history.twisting_moment = twisting;
-        result.force.moment            = rolling + twisting * kinematics.normal;
-      }
+        {
+          // Eq. 3, limit 0.25 zeta_c R_c (F_n^p + F_v).
+          Eigen::Vector3d rolling =
+            rotate_tangential(old_history.rolling_moment, kinematics) -
+            stiffness.rolling * kinematics.rolling_increment;
+          cap_magnitude(rolling,
+                        0.25 * parameters.crushing_parameter *
+                          stiffness.contact_radius * limit_base);
+          // Eq. 4, limit 0.65 mu R_c (F_n^p + F_v).
+          double twisting = old_history.twisting_moment -
+                            stiffness.twisting * kinematics.twisting_increment;
+          const double twisting_limit = 0.65 * parameters.friction_coefficient *
+                                        stiffness.contact_radius * limit_base;
+          if (std::abs(twisting) > twisting_limit)
+            twisting = std::copysign(twisting_limit, twisting);
+          result.history.rolling_moment  = rolling;
+          result.history.twisting_moment = twisting;
+          result.force.moment = rolling + twisting * kinematics.normal;
+        }
       return result;
     }
   };
@@ -455,27 +455,27 @@ namespace femxdem::dem
     {
       BondResult   result;
       BondHistory &h = result.history;
-      h.normal_force = old_history.normal_force
-                       - bond.normal_stiffness * kinematics.normal_increment;
-      h.shear_force = rotate_tangential(old_history.shear_force, kinematics)
-                      - bond.shear_stiffness * kinematics.shear_increment;
-      h.rolling_moment
-        = rotate_tangential(old_history.rolling_moment, kinematics)
-          - bond.rolling_stiffness * kinematics.rolling_increment;
-      h.twisting_moment
-        = old_history.twisting_moment
-          - bond.twisting_stiffness * kinematics.twisting_increment;
+      h.normal_force = old_history.normal_force -
+                       bond.normal_stiffness * kinematics.normal_increment;
+      h.shear_force = rotate_tangential(old_history.shear_force, kinematics) -
+                      bond.shear_stiffness * kinematics.shear_increment;
+      h.rolling_moment =
+        rotate_tangential(old_history.rolling_moment, kinematics) -
+        bond.rolling_stiffness * kinematics.rolling_increment;
+      h.twisting_moment =
+        old_history.twisting_moment -
+        bond.twisting_stiffness * kinematics.twisting_increment;
 
       if (fails(parameters, bond, h))
-      {
-        result.broken  = true;
-        result.history = BondHistory();
-        return result;
-      }
+        {
+          result.broken  = true;
+          result.history = BondHistory();
+          return result;
+        }
       result.force.normal_force = h.normal_force;
       result.force.shear_force  = h.shear_force;
-      result.force.moment
-        = h.rolling_moment + h.twisting_moment * kinematics.normal;
+      result.force.moment =
+        h.rolling_moment + h.twisting_moment * kinematics.normal;
       return result;
     }
 
@@ -491,15 +491,15 @@ namespace femxdem::dem
           const BondHistory       &h) noexcept
     {
       (void)parameters; // the envelope constants are folded into @p bond
-      const double f_n = (h.normal_force + bond.tensile_capacity)
-                         * bond.inverse_capacity_range;
+      const double f_n =
+        (h.normal_force + bond.tensile_capacity) * bond.inverse_capacity_range;
       if (!(f_n > 0. && f_n < 1.))
         return true;
       // Eq. 16 written as Q >= g(f_n)^2 with g = f (ln 1/f)^{3/5}.
-      const double load
-        = h.shear_force.squaredNorm() * bond.shear_factor
-          + h.rolling_moment.squaredNorm() * bond.rolling_factor
-          + h.twisting_moment * h.twisting_moment * bond.twisting_factor;
+      const double load =
+        h.shear_force.squaredNorm() * bond.shear_factor +
+        h.rolling_moment.squaredNorm() * bond.rolling_factor +
+        h.twisting_moment * h.twisting_moment * bond.twisting_factor;
       const double lower_bound = f_n * (1. - f_n);
       if (load < lower_bound * lower_bound)
         return false;
@@ -536,29 +536,29 @@ namespace femxdem::dem
     {
       Result result;
       if (kinematics.overlap >= 0.)
-      {
-        const ParticleContactResult particle
-          = ParticleInteractionLaw<Features>::compute(parameters,
+        {
+          const ParticleContactResult particle =
+            ParticleInteractionLaw<Features>::compute(parameters,
                                                       stiffness,
                                                       kinematics,
                                                       old_particle_history);
-        result.force            = particle.force;
-        result.particle_history = particle.history;
-        result.touching         = true;
-      }
+          result.force            = particle.force;
+          result.particle_history = particle.history;
+          result.touching         = true;
+        }
       if constexpr (Features::bonds)
         if (bond != nullptr)
-        {
-          const BondResult b  = CementationBondLaw::compute(parameters,
-                                                           *bond,
-                                                           kinematics,
-                                                           old_bond_history);
-          result.bond_history = b.history;
-          result.bond_broken  = b.broken;
-          result.force.normal_force += b.force.normal_force;
-          result.force.shear_force += b.force.shear_force;
-          result.force.moment += b.force.moment;
-        }
+          {
+            const BondResult b  = CementationBondLaw::compute(parameters,
+                                                             *bond,
+                                                             kinematics,
+                                                             old_bond_history);
+            result.bond_history = b.history;
+            result.bond_broken  = b.broken;
+            result.force.normal_force += b.force.normal_force;
+            result.force.shear_force += b.force.shear_force;
+            result.force.moment += b.force.moment;
+          }
       return result;
     }
   };

@@ -146,8 +146,8 @@ TEST(BondedContactLaw, EnvelopeShapePeak)
   // f_n at F_n^b = 0 (spec section 0).
   const ContactParameters p;
   const BondProperties    b = bond_properties(p, R10, R10, 0.);
-  expect_4_digits(b.tensile_capacity
-                    / (b.tensile_capacity + b.compressive_capacity),
+  expect_4_digits(b.tensile_capacity /
+                    (b.tensile_capacity + b.compressive_capacity),
                   0.05473);
 }
 
@@ -163,29 +163,30 @@ TEST(BondedContactLaw, PureTensionBreaksAtTensileCapacity)
   double                  last_force = 0.;
   bool                    broken     = false;
   for (int i = 0; i < 100000 && !broken; ++i)
-  {
-    overlap -= step;
-    const auto r = FullLaw::compute(p,
-                                    k,
-                                    kinematics_along_x(overlap,
-                                                       step,
-                                                       Eigen::Vector3d::Zero(),
-                                                       Eigen::Vector3d::Zero(),
-                                                       0.),
-                                    particle,
-                                    &b,
-                                    bond);
-    EXPECT_FALSE(r.touching);
-    if (r.bond_broken)
     {
-      broken = true;
-      EXPECT_EQ(r.force.normal_force, 0.);
+      overlap -= step;
+      const auto r =
+        FullLaw::compute(p,
+                         k,
+                         kinematics_along_x(overlap,
+                                            step,
+                                            Eigen::Vector3d::Zero(),
+                                            Eigen::Vector3d::Zero(),
+                                            0.),
+                         particle,
+                         &b,
+                         bond);
+      EXPECT_FALSE(r.touching);
+      if (r.bond_broken)
+        {
+          broken = true;
+          EXPECT_EQ(r.force.normal_force, 0.);
+        }
+      else
+        last_force = r.force.normal_force;
+      bond     = r.bond_history;
+      particle = r.particle_history;
     }
-    else
-      last_force = r.force.normal_force;
-    bond     = r.bond_history;
-    particle = r.particle_history;
-  }
   ASSERT_TRUE(broken);
   EXPECT_NEAR(last_force, -b.tensile_capacity, b.normal_stiffness * step);
 }
@@ -201,9 +202,9 @@ TEST(BondedContactLaw, PureShearBreaksAtShearStrength)
   bool                    broken     = false;
   // Gap of 1 nm: the particle interaction is off, the bond alone is sheared.
   for (int i = 0; i < 1000000 && !broken; ++i)
-  {
-    const auto r
-      = FullLaw::compute(p,
+    {
+      const auto r =
+        FullLaw::compute(p,
                          k,
                          kinematics_along_x(-1e-9,
                                             0.,
@@ -213,11 +214,11 @@ TEST(BondedContactLaw, PureShearBreaksAtShearStrength)
                          {},
                          &b,
                          bond);
-    broken = r.bond_broken;
-    if (!broken)
-      last_shear = r.force.shear_force.norm();
-    bond = r.bond_history;
-  }
+      broken = r.bond_broken;
+      if (!broken)
+        last_shear = r.force.shear_force.norm();
+      bond = r.bond_history;
+    }
   ASSERT_TRUE(broken);
   EXPECT_NEAR(last_shear,
               bond_strengths(p, b, 0.).shear,
@@ -231,36 +232,36 @@ TEST(BondedContactLaw, ShearAndRollingFailOnEquation16Ellipse)
   const BondProperties    b = bond_properties(p, R10, R10, 0.);
   const BondStrengths     s = bond_strengths(p, b, 0.);
   for (const double angle : {0.2, 0.5, 0.785, 1.1, 1.4})
-  {
-    // Proportional path: F_s/R_s = cos(angle) t, M_r/R_r = sin(angle) t.
-    const int    n       = 20000;
-    const double d_shear = std::cos(angle) * s.shear / b.shear_stiffness / n;
-    const double d_roll = std::sin(angle) * s.rolling / b.rolling_stiffness / n;
-    BondHistory  bond;
-    int          failed_at = -1;
-    for (int i = 1; i <= 2 * n && failed_at < 0; ++i)
     {
-      const auto r
-        = FullLaw::compute(p,
-                           k,
-                           kinematics_along_x(-1e-9,
-                                              0.,
-                                              d_shear
-                                                * Eigen::Vector3d::UnitZ(),
-                                              d_roll * Eigen::Vector3d::UnitY(),
-                                              0.),
-                           {},
-                           &b,
-                           bond);
-      if (r.bond_broken)
-        failed_at = i;
-      bond = r.bond_history;
+      // Proportional path: F_s/R_s = cos(angle) t, M_r/R_r = sin(angle) t.
+      const int    n       = 20000;
+      const double d_shear = std::cos(angle) * s.shear / b.shear_stiffness / n;
+      const double d_roll =
+        std::sin(angle) * s.rolling / b.rolling_stiffness / n;
+      BondHistory bond;
+      int         failed_at = -1;
+      for (int i = 1; i <= 2 * n && failed_at < 0; ++i)
+        {
+          const auto r = FullLaw::compute(
+            p,
+            k,
+            kinematics_along_x(-1e-9,
+                               0.,
+                               d_shear * Eigen::Vector3d::UnitZ(),
+                               d_roll * Eigen::Vector3d::UnitY(),
+                               0.),
+            {},
+            &b,
+            bond);
+          if (r.bond_broken)
+            failed_at = i;
+          bond = r.bond_history;
+        }
+      // The path reaches the ellipse at t = 1, i.e. after n steps (n + 1
+      // when round-off leaves the sum of squares just below 1).
+      EXPECT_GE(failed_at, n) << "angle " << angle;
+      EXPECT_LE(failed_at, n + 1) << "angle " << angle;
     }
-    // The path reaches the ellipse at t = 1, i.e. after n steps (n + 1
-    // when round-off leaves the sum of squares just below 1).
-    EXPECT_GE(failed_at, n) << "angle " << angle;
-    EXPECT_LE(failed_at, n + 1) << "angle " << angle;
-  }
 }
 
 TEST(BondedContactLaw, ForceDropsToParticlePartAfterFailure)
@@ -274,9 +275,9 @@ TEST(BondedContactLaw, ForceDropsToParticlePartAfterFailure)
   const double            step   = 1e-11;
   bool                    broken = false;
   for (int i = 0; i < 100000 && !broken; ++i)
-  {
-    const auto r
-      = FullLaw::compute(p,
+    {
+      const auto r =
+        FullLaw::compute(p,
                          k,
                          kinematics_along_x(overlap,
                                             0.,
@@ -286,21 +287,21 @@ TEST(BondedContactLaw, ForceDropsToParticlePartAfterFailure)
                          particle,
                          &b,
                          bond);
-    EXPECT_TRUE(r.touching);
-    if (r.bond_broken)
-    {
-      broken = true;
-      // Only the particle part remains: F_n = k_n delta - F_v and a
-      // shear force at the Coulomb limit.
-      EXPECT_DOUBLE_EQ(r.force.normal_force,
-                       k.normal * overlap - p.van_der_waals_force);
-      EXPECT_NEAR(r.force.shear_force.norm(),
-                  p.friction_coefficient * k.normal * overlap,
-                  1e-15);
+      EXPECT_TRUE(r.touching);
+      if (r.bond_broken)
+        {
+          broken = true;
+          // Only the particle part remains: F_n = k_n delta - F_v and a
+          // shear force at the Coulomb limit.
+          EXPECT_DOUBLE_EQ(r.force.normal_force,
+                           k.normal * overlap - p.van_der_waals_force);
+          EXPECT_NEAR(r.force.shear_force.norm(),
+                      p.friction_coefficient * k.normal * overlap,
+                      1e-15);
+        }
+      bond     = r.bond_history;
+      particle = r.particle_history;
     }
-    bond     = r.bond_history;
-    particle = r.particle_history;
-  }
   EXPECT_TRUE(broken);
 }
 
@@ -341,19 +342,19 @@ TEST(BondedContactLaw, AdhesiveContactCapacityAndCoulombLimit)
   const double           overlap = 1e-9;
   ParticleContactHistory h;
   for (int i = 0; i < 1000; ++i)
-  {
-    r = FullLaw::compute(p,
-                         k,
-                         kinematics_along_x(overlap,
-                                            0.,
-                                            1e-12 * Eigen::Vector3d::UnitZ(),
-                                            Eigen::Vector3d::Zero(),
-                                            0.),
-                         h,
-                         nullptr,
-                         {});
-    h = r.particle_history;
-  }
+    {
+      r = FullLaw::compute(p,
+                           k,
+                           kinematics_along_x(overlap,
+                                              0.,
+                                              1e-12 * Eigen::Vector3d::UnitZ(),
+                                              Eigen::Vector3d::Zero(),
+                                              0.),
+                           h,
+                           nullptr,
+                           {});
+      h = r.particle_history;
+    }
   EXPECT_NEAR(r.force.shear_force.norm(),
               p.friction_coefficient * k.normal * overlap,
               1e-15);
@@ -368,19 +369,19 @@ TEST(BondedContactLaw, RollingAndTwistingSaturateAtLimits)
   ParticleContactHistory  h;
   FullLaw::Result         r;
   for (int i = 0; i < 2000; ++i)
-  {
-    r = FullLaw::compute(p,
-                         k,
-                         kinematics_along_x(overlap,
-                                            0.,
-                                            Eigen::Vector3d::Zero(),
-                                            1e-5 * Eigen::Vector3d::UnitY(),
-                                            1e-5),
-                         h,
-                         nullptr,
-                         {});
-    h = r.particle_history;
-  }
+    {
+      r = FullLaw::compute(p,
+                           k,
+                           kinematics_along_x(overlap,
+                                              0.,
+                                              Eigen::Vector3d::Zero(),
+                                              1e-5 * Eigen::Vector3d::UnitY(),
+                                              1e-5),
+                           h,
+                           nullptr,
+                           {});
+      h = r.particle_history;
+    }
   const double base = k.normal * overlap;
   EXPECT_NEAR(h.rolling_moment.norm(),
               0.25 * 2.1 * 2.1e-6 * base,
@@ -390,37 +391,37 @@ TEST(BondedContactLaw, RollingAndTwistingSaturateAtLimits)
               1e-12 * 0.65 * 0.5 * 2.1e-6 * base);
   EXPECT_LT(h.twisting_moment, 0.);
   // Elastic before the limit: one increment gives -k_r dtheta.
-  const auto first
-    = FullLaw::compute(p,
-                       k,
-                       kinematics_along_x(overlap,
-                                          0.,
-                                          Eigen::Vector3d::Zero(),
-                                          1e-9 * Eigen::Vector3d::UnitY(),
-                                          0.),
-                       {},
-                       nullptr,
-                       {});
+  const auto first =
+    FullLaw::compute(p,
+                     k,
+                     kinematics_along_x(overlap,
+                                        0.,
+                                        Eigen::Vector3d::Zero(),
+                                        1e-9 * Eigen::Vector3d::UnitY(),
+                                        0.),
+                     {},
+                     nullptr,
+                     {});
   EXPECT_DOUBLE_EQ(first.force.moment.y(), -k.rolling * 1e-9);
 }
 
 TEST(BondedContactLaw, NoRollingFeatureSkipsMoments)
 {
-  using NoRolling
-    = BondedRollingTwistingLaw<ContactFeatures<false, false, false>>;
+  using NoRolling =
+    BondedRollingTwistingLaw<ContactFeatures<false, false, false>>;
   const ContactParameters p;
   const PairStiffness     k = pair_stiffness(p, R10, R10);
-  const auto              r
-    = NoRolling::compute(p,
-                         k,
-                         kinematics_along_x(1e-9,
-                                            0.,
-                                            Eigen::Vector3d::Zero(),
-                                            1e-5 * Eigen::Vector3d::UnitY(),
-                                            1e-5),
-                         {},
-                         nullptr,
-                         {});
+  const auto              r =
+    NoRolling::compute(p,
+                       k,
+                       kinematics_along_x(1e-9,
+                                          0.,
+                                          Eigen::Vector3d::Zero(),
+                                          1e-5 * Eigen::Vector3d::UnitY(),
+                                          1e-5),
+                       {},
+                       nullptr,
+                       {});
   EXPECT_EQ(r.force.moment.norm(), 0.);
   EXPECT_DOUBLE_EQ(r.force.normal_force, k.normal * 1e-9); // no F_v
 }
@@ -443,35 +444,41 @@ TEST(BondedContactLaw, RigidRotationIsObjective)
   bond.shear_force    = Eigen::Vector3d(0., 4e-6, 0.);
   bond.rolling_moment = Eigen::Vector3d(0., 0., 5e-12);
 
-  const Eigen::Vector3d omega
-    = Eigen::Vector3d(0.3, 0.5, 1.).normalized() * 1e3;
+  const Eigen::Vector3d omega =
+    Eigen::Vector3d(0.3, 0.5, 1.).normalized() * 1e3;
   const double                 dt        = 1e-6; // 1e-3 rad per step
   const int                    n         = 1571; // ~ pi/2
   const ParticleContactHistory particle0 = particle;
   const BondHistory            bond0     = bond;
   for (int i = 0; i < n; ++i)
-  {
-    const Eigen::Matrix3d rotation
-      = Eigen::AngleAxisd(omega.norm() * dt, omega.normalized())
+    {
+      const Eigen::Matrix3d rotation =
+        Eigen::AngleAxisd(omega.norm() * dt, omega.normalized())
           .toRotationMatrix();
-    const Eigen::Vector3d new_branch = rotation * branch;
-    // Velocities of the two centres in a rigid rotation about centre 1.
-    const Eigen::Vector3d   relative_velocity = omega.cross(new_branch);
-    const ContactKinematics kin               = compute_contact_kinematics(
-      new_branch, relative_velocity, omega, omega, R10, R10, normal, dt);
-    const auto r = FullLaw::compute(p, k, kin, particle, &b, bond);
-    ASSERT_FALSE(r.bond_broken);
-    particle = r.particle_history;
-    bond     = r.bond_history;
-    branch   = new_branch;
-    normal   = kin.normal;
-  }
-  const Eigen::Matrix3d total
-    = Eigen::AngleAxisd(omega.norm() * dt * n, omega.normalized())
-        .toRotationMatrix();
-  auto expect_rotated
-    = [&](const Eigen::Vector3d &now, const Eigen::Vector3d &before)
-  {
+      const Eigen::Vector3d new_branch = rotation * branch;
+      // Velocities of the two centres in a rigid rotation about centre 1.
+      const Eigen::Vector3d   relative_velocity = omega.cross(new_branch);
+      const ContactKinematics kin =
+        compute_contact_kinematics(new_branch,
+                                   relative_velocity,
+                                   omega,
+                                   omega,
+                                   R10,
+                                   R10,
+                                   normal,
+                                   dt);
+      const auto r = FullLaw::compute(p, k, kin, particle, &b, bond);
+      ASSERT_FALSE(r.bond_broken);
+      particle = r.particle_history;
+      bond     = r.bond_history;
+      branch   = new_branch;
+      normal   = kin.normal;
+    }
+  const Eigen::Matrix3d total =
+    Eigen::AngleAxisd(omega.norm() * dt * n, omega.normalized())
+      .toRotationMatrix();
+  auto expect_rotated = [&](const Eigen::Vector3d &now,
+                            const Eigen::Vector3d &before) {
     EXPECT_LT((now - total * before).norm(), 1e-5 * before.norm())
       << now.transpose() << " vs " << (total * before).transpose();
   };

@@ -20,15 +20,15 @@ namespace
     RandomStream   random(seed);
     ParticleArrays p;
     for (std::size_t i = 0; i < n; ++i)
-    {
-      const Eigen::Vector3d s(random.uniform(),
-                              random.uniform(),
-                              random.uniform());
-      const double          r
-        = 0.5 * mass_uniform_diameter(random.uniform(), 15e-6, 25e-6);
-      p.add(s, r, 1.);
-      p.position.back() = h * s;
-    }
+      {
+        const Eigen::Vector3d s(random.uniform(),
+                                random.uniform(),
+                                random.uniform());
+        const double          r =
+          0.5 * mass_uniform_diameter(random.uniform(), 15e-6, 25e-6);
+        p.add(s, r, 1.);
+        p.position.back() = h * s;
+      }
     return p;
   }
 
@@ -38,10 +38,10 @@ namespace
   {
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t k = 0; k < a.size(); ++k)
-    {
-      EXPECT_EQ(a[k].key, b[k].key);
-      EXPECT_EQ(a[k].image_shift, b[k].image_shift) << "pair " << k;
-    }
+      {
+        EXPECT_EQ(a[k].key, b[k].key);
+        EXPECT_EQ(a[k].image_shift, b[k].image_shift) << "pair " << k;
+      }
   }
 } // namespace
 
@@ -51,20 +51,20 @@ TEST(NeighborSearch, LinkedCellsEqualBruteForceInCubicCell)
   PeriodicCell          cell;
   cell.set_matrix(h);
   for (const std::uint64_t seed : {1u, 2u, 3u})
-  {
-    const ParticleArrays       p = random_particles(600, h, seed);
-    NeighborSearch             search;
-    std::vector<PairCandidate> cells, brute;
-    search.find_pairs(p, cell, 3e-6, cells);
-    EXPECT_TRUE(search.used_cells());
-    find_pairs_brute_force(p, cell, 3e-6, brute);
-    EXPECT_GT(brute.size(), 100u);
-    expect_same_pairs(cells, brute);
-    std::size_t across = 0;
-    for (const PairCandidate &c : brute)
-      across += c.image_shift.squaredNorm() > 0.;
-    EXPECT_GT(across, 10u) << "test must include pairs across images";
-  }
+    {
+      const ParticleArrays       p = random_particles(600, h, seed);
+      NeighborSearch             search;
+      std::vector<PairCandidate> cells, brute;
+      search.find_pairs(p, cell, 3e-6, cells);
+      EXPECT_TRUE(search.used_cells());
+      find_pairs_brute_force(p, cell, 3e-6, brute);
+      EXPECT_GT(brute.size(), 100u);
+      expect_same_pairs(cells, brute);
+      std::size_t across = 0;
+      for (const PairCandidate &c : brute)
+        across += c.image_shift.squaredNorm() > 0.;
+      EXPECT_GT(across, 10u) << "test must include pairs across images";
+    }
 }
 
 TEST(NeighborSearch, LinkedCellsEqualBruteForceInShearedCell)

@@ -25,15 +25,15 @@ namespace
   expect_error(const std::string &path, const std::string &needle)
   {
     try
-    {
-      read_packing_text(path);
-      ADD_FAILURE() << "no error for " << path;
-    }
+      {
+        read_packing_text(path);
+        ADD_FAILURE() << "no error for " << path;
+      }
     catch (const Error &e)
-    {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-        << e.what();
-    }
+      {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+          << e.what();
+      }
   }
 } // namespace
 

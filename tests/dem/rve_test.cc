@@ -24,10 +24,10 @@ namespace
     for (int k = 0; k < n; ++k)
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-        {
-          x.emplace_back((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a);
-          r.push_back(R);
-        }
+          {
+            x.emplace_back((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a);
+            r.push_back(R);
+          }
     return make_rve_state(n * a * Eigen::Matrix3d::Identity(),
                           x,
                           r,
@@ -50,17 +50,19 @@ namespace
   {
     double e = 0.;
     for (std::size_t i = 0; i < s.particles.size(); ++i)
-      e += 0.5 * s.particles.mass[i] * s.particles.velocity[i].squaredNorm()
-           + 0.5 * s.particles.inertia[i]
-               * s.particles.angular_velocity[i].squaredNorm();
+      e += 0.5 * s.particles.mass[i] * s.particles.velocity[i].squaredNorm() +
+           0.5 * s.particles.inertia[i] *
+             s.particles.angular_velocity[i].squaredNorm();
     return e;
   }
 
   RveState
   two_particle_collision(const RveParameters &parameters)
   {
-    const std::vector<Eigen::Vector3d> x
-      = {{50e-6, 60e-6, 60e-6}, {50e-6 + 2 * R + 0.1e-6, 60.5e-6, 60e-6}};
+    const std::vector<Eigen::Vector3d> x = {{50e-6, 60e-6, 60e-6},
+                                            {50e-6 + 2 * R + 0.1e-6,
+                                             60.5e-6,
+                                             60e-6}};
     RveState s = make_rve_state(120e-6 * Eigen::Matrix3d::Identity(),
                                 x,
                                 {R, R},
@@ -79,18 +81,18 @@ TEST(PeriodicRve, UndampedFrictionlessCollisionConservesEnergy)
   const double  before  = kinetic_energy(rve.state());
   std::uint64_t touched = 0;
   for (int k = 0; k < 200; ++k)
-  {
-    rve.run(100);
-    touched += rve.measurements().n_touching_contacts;
-  }
+    {
+      rve.run(100);
+      touched += rve.measurements().n_touching_contacts;
+    }
   EXPECT_GT(touched, 10u) << "the particles must collide";
   EXPECT_EQ(rve.measurements().n_touching_contacts, 0u) << "and separate again";
   const double after = kinetic_energy(rve.state());
   EXPECT_LT(std::abs(after - before) / before, 1e-6);
   // Momentum is conserved exactly by the pairwise forces.
-  const Eigen::Vector3d momentum
-    = rve.state().particles.mass[0] * rve.state().particles.velocity[0]
-      + rve.state().particles.mass[1] * rve.state().particles.velocity[1];
+  const Eigen::Vector3d momentum =
+    rve.state().particles.mass[0] * rve.state().particles.velocity[0] +
+    rve.state().particles.mass[1] * rve.state().particles.velocity[1];
   EXPECT_LT(momentum.norm(), 1e-12 * rve.state().particles.mass[0]);
 }
 
@@ -158,8 +160,8 @@ TEST(PeriodicRve, MixedControlHoldsLateralStress)
   gas.n_particles = 250;
   gas.seed        = 3;
   PeriodicRve rve(parameters, generate_periodic_gas(gas, parameters));
-  const EquilibriumResult c
-    = compact_isotropically(rve, 50e3, 1000., 0.01, 1e-3, 300000);
+  const EquilibriumResult c =
+    compact_isotropically(rve, 50e3, 1000., 0.01, 1e-3, 300000);
   ASSERT_TRUE(c.converged);
   EXPECT_NEAR(-rve.measurements().stress.trace() / 3., 50e3, 500.);
 
@@ -222,11 +224,11 @@ TEST(PeriodicRve, BondsInstalledBelowGapThresholdAndKeptThroughRebuilds)
   std::size_t     attached = 0;
   for (std::size_t k = 0; k < s.pairs.size(); ++k)
     if (s.pairs.bond[k] != no_bond)
-    {
-      ++attached;
-      EXPECT_EQ(s.bonds.keys[s.pairs.bond[k]], s.pairs.keys[k]);
-      EXPECT_TRUE(s.bonds.intact[s.pairs.bond[k]]);
-    }
+      {
+        ++attached;
+        EXPECT_EQ(s.bonds.keys[s.pairs.bond[k]], s.pairs.keys[k]);
+        EXPECT_TRUE(s.bonds.intact[s.pairs.bond[k]]);
+      }
   EXPECT_EQ(attached, s.bonds.n_intact);
   EXPECT_GT(s.bonds.n_broken(), 0u) << "shear to 3 % must break some bonds";
   const Measurements &m = rve.measurements();
@@ -272,21 +274,20 @@ TEST(PeriodicRve, CopiedStateContinuesIdentically)
 TEST(PeriodicRve, BadInputIsRejectedWithTheValue)
 {
   RveParameters                      parameters;
-  const std::vector<Eigen::Vector3d> x
-    = {{1e-5, 1e-5, 1e-5}, {5e-5, 5e-5, 5e-5}};
-  const Eigen::Matrix3d h              = 200e-6 * Eigen::Matrix3d::Identity();
-  auto                  expect_message = [](auto &&f, const std::string &needle)
-  {
+  const std::vector<Eigen::Vector3d> x = {{1e-5, 1e-5, 1e-5},
+                                          {5e-5, 5e-5, 5e-5}};
+  const Eigen::Matrix3d              h = 200e-6 * Eigen::Matrix3d::Identity();
+  auto expect_message = [](auto &&f, const std::string &needle) {
     try
-    {
-      f();
-      ADD_FAILURE() << "no exception, expected '" << needle << "'";
-    }
+      {
+        f();
+        ADD_FAILURE() << "no exception, expected '" << needle << "'";
+      }
     catch (const Error &e)
-    {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-        << e.what();
-    }
+      {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+          << e.what();
+      }
   };
   expect_message(
     [&] {
@@ -304,8 +305,7 @@ TEST(PeriodicRve, BadInputIsRejectedWithTheValue)
     },
     "non-positive volume");
   expect_message(
-    [&]
-    {
+    [&] {
       make_rve_state(30e-6 * Eigen::Matrix3d::Identity(),
                      x,
                      {R, R},
@@ -335,25 +335,25 @@ TEST(PeriodicRve, BlowUpStopsWithAnError)
   RveParameters parameters = frictionless_elastic();
   parameters.time_step     = 2e-7; // ~40x the critical time step
   // Overlapping pair: the explicit scheme is unstable and must be caught.
-  const std::vector<Eigen::Vector3d> x
-    = {{50e-6, 60e-6, 60e-6}, {50e-6 + 1.9 * R, 60e-6, 60e-6}};
-  PeriodicRve rve(parameters,
+  const std::vector<Eigen::Vector3d> x = {{50e-6, 60e-6, 60e-6},
+                                          {50e-6 + 1.9 * R, 60e-6, 60e-6}};
+  PeriodicRve                        rve(parameters,
                   make_rve_state(120e-6 * Eigen::Matrix3d::Identity(),
                                  x,
                                  {R, R},
                                  parameters));
   try
-  {
-    rve.run(100000);
-    FAIL() << "unstable run did not throw";
-  }
+    {
+      rve.run(100000);
+      FAIL() << "unstable run did not throw";
+    }
   catch (const Error &e)
-  {
-    const std::string what = e.what();
-    EXPECT_TRUE(what.find("unstable at step") != std::string::npos
-                || what.find("blew up") != std::string::npos)
-      << what;
-  }
+    {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("unstable at step") != std::string::npos ||
+                  what.find("blew up") != std::string::npos)
+        << what;
+    }
 }
 
 TEST(PeriodicRve, AutomaticTimeStepFollowsCriticalValue)
@@ -366,8 +366,8 @@ TEST(PeriodicRve, AutomaticTimeStepFollowsCriticalValue)
   const double        mass    = rve.state().particles.mass[0];
   const double        inertia = rve.state().particles.inertia[0];
   const double        dt_tr   = std::sqrt(mass / (6. * k.normal));
-  const double        dt_rot
-    = std::sqrt(inertia / (6. * (k.shear * R * R + k.rolling + k.twisting)));
+  const double        dt_rot =
+    std::sqrt(inertia / (6. * (k.shear * R * R + k.rolling + k.twisting)));
   EXPECT_NEAR(rve.state().time_step,
               0.5 * std::min(dt_tr, dt_rot),
               1e-12 * dt_tr);
@@ -405,8 +405,8 @@ TEST(PeriodicRve, AffineFieldIsNotDamped)
   rve.run(2000);
   EXPECT_EQ(rve.measurements().n_active_contacts, 0u);
   for (std::size_t i = 0; i < start.particles.size(); ++i)
-    EXPECT_LT((rve.state().particles.reduced_position[i]
-               - start.particles.reduced_position[i])
+    EXPECT_LT((rve.state().particles.reduced_position[i] -
+               start.particles.reduced_position[i])
                 .norm(),
               1e-14);
   EXPECT_GT((rve.state().cell.h - start.cell.h).norm(),
