@@ -16,3 +16,12 @@ target_compile_options(femxdem_dem PRIVATE ${FEMXDEM_WARNINGS})
 if(FEMXDEM_NATIVE)
   target_compile_options(femxdem_dem PUBLIC -march=native)
 endif()
+
+# femxdem_dem_io: HDF5 storage of RVE states (samples, checkpoints). Separate
+# from femxdem_dem because the HDF5 that deal.II uses is Debian's Open MPI
+# build, whose headers pull in mpi.h; the engine itself stays MPI-free.
+add_library(femxdem_dem_io io/rve_state_hdf5.cc)
+target_link_libraries(femxdem_dem_io PUBLIC femxdem_dem ${HDF5_C_LIBRARIES} MPI::MPI_CXX)
+target_include_directories(femxdem_dem_io PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(femxdem_dem_io PUBLIC ${HDF5_C_DEFINITIONS})
+target_compile_options(femxdem_dem_io PRIVATE ${FEMXDEM_WARNINGS})

@@ -1,0 +1,654 @@
+#include "dem/io/rve_state_hdf5.h"
+
+#include "dem/assert.h"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+namespace femxdem::dem
+{
+  namespace
+  {
+    /** Owner of an HDF5 identifier, closed with @p close. */
+    class Handle
+    {
+    public:
+      Handle(const hid_t id, herr_t (*close)(hid_t))
+        : id(id)
+        , close(close)
+      {}
+      Handle(const Handle &) = delete;
+      Handle &
+      operator=(const Handle &) = delete;
+      ~Handle()
+      {
+        if (id >= 0)
+          close(id);
+      }
+      operator hid_t() const
+      {
+        return id;
+      }
+      bool
+      valid() const
+      {
+        return id >= 0;
+      }
+
+    private:
+      hid_t id;
+      herr_t (*close)(hid_t);
+    };
+
+    /** The library never prints: HDF5's own error stack printing is off. */
+    void
+    silence_hdf5()
+    {
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    }
+
+    struct Writer
+    {
+      const std::string &file;
+
+      void
+      dataset(const hid_t       group,
+              const char       *name,
+              const hid_t       type,
+              const void       *data,
+              const std::size_t rows,
+              const std::size_t columns) const
+      {
+        const hsize_t dims[2] = {rows, columns};
+        Handle space(H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr),
+                     H5Sclose);
+        Handle set(H5Dcreate2(group,
+                              name,
+                              type,
+                              space,
+                              H5P_DEFAULT,
+                              H5P_DEFAULT,
+                              H5P_DEFAULT),
+                   H5Dclose);
+        DEM_REQUIRE(set.valid(),
+                    "cannot create dataset '" << name << "' in '" << file
+                                              << "'");
+        if (rows * columns > 0)
+          DEM_REQUIRE(
+            H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0,
+            "cannot write dataset '" << name << "' to '" << file << "'");
+      }
+
+      void
+      vectors(const hid_t                         group,
+              const char                         *name,
+              const std::vector<Eigen::Vector3d> &v) const
+      {
+        dataset(group, name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 3);
+      }
+
+      void
+      doubles(const hid_t                group,
+              const char                *name,
+              const std::vector<double> &v) const
+      {
+        dataset(group, name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 1);
+      }
+
+      void
+      matrix(const hid_t            group,
+             const char            *name,
+             const Eigen::Matrix3d &m) const
+      {
+        const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> row_major = m;
+        dataset(group, name, H5T_NATIVE_DOUBLE, row_major.data(), 3, 3);
+      }
+
+      void
+      attribute(const hid_t object,
+                const char *name,
+                const hid_t type,
+                const void *value) const
+      {
+        Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+        Handle attr(
+          H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT),
+          H5Aclose);
+        DEM_REQUIRE(attr.valid() && H5Awrite(attr, type, value) >= 0,
+                    "cannot write attribute '" << name << "' to '" << file
+                                               << "'");
+      }
+
+      void
+      string_attribute(const hid_t        object,
+                       const std::string &name,
+                       const std::string &value) const
+      {
+        Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(type, value.size() + 1);
+        attribute(object, name.c_str(), type, value.c_str());
+      }
+    };
+
+    struct Reader
+    {
+      const std::string &file;
+
+      /** Size (rows, columns) of dataset @p name, which must exist. */
+      std::pair<std::size_t, std::size_t>
+      shape(const hid_t group, const char *name) const
+      {
+        DEM_REQUIRE(H5Lexists(group, name, H5P_DEFAULT) > 0,
+                    "file '" << file << "' has no dataset '" << name << "'");
+        Handle    set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+        Handle    space(H5Dget_space(set), H5Sclose);
+        hsize_t   dims[2] = {0, 1};
+        const int rank    = H5Sget_simple_extent_ndims(space);
+        DEM_REQUIRE(rank == 1 || rank == 2,
+                    "dataset '" << name << "' in '" << file << "' has rank "
+                                << rank);
+        H5Sget_simple_extent_dims(space, dims, nullptr);
+        return {dims[0], rank == 2 ? dims[1] : 1};
+      }
+
+      void
+      dataset(const hid_t       group,
+              const char       *name,
+              const hid_t       type,
+              void             *data,
+              const std::size_t rows,
+              const std::size_t columns) const
+      {
+        const auto [r, c] = shape(group, name);
+        DEM_REQUIRE(r == rows && c == columns,
+                    "dataset '" << name << "' in '" << file << "' is " << r
+                                << " x " << c << ", expected " << rows << " x "
+                                << columns);
+        if (rows * columns == 0)
+          return;
+        Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+        DEM_REQUIRE(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >=
+                      0,
+                    "cannot read dataset '" << name << "' from '" << file
+                                            << "'");
+      }
+
+      void
+      vectors(const hid_t                   group,
+              const char                   *name,
+              const std::size_t             n,
+              std::vector<Eigen::Vector3d> &v) const
+      {
+        v.resize(n);
+        dataset(group, name, H5T_NATIVE_DOUBLE, v.data(), n, 3);
+      }
+
+      void
+      doubles(const hid_t          group,
+              const char          *name,
+              const std::size_t    n,
+              std::vector<double> &v) const
+      {
+        v.resize(n);
+        dataset(group, name, H5T_NATIVE_DOUBLE, v.data(), n, 1);
+      }
+
+      Eigen::Matrix3d
+      matrix(const hid_t group, const char *name) const
+      {
+        Eigen::Matrix<double, 3, 3, Eigen::RowMajor> m;
+        dataset(group, name, H5T_NATIVE_DOUBLE, m.data(), 3, 3);
+        return m;
+      }
+
+      void
+      attribute(const hid_t object,
+                const char *name,
+                const hid_t type,
+                void       *value) const
+      {
+        DEM_REQUIRE(H5Aexists(object, name) > 0,
+                    "file '" << file << "' has no attribute '" << name << "'");
+        Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+        DEM_REQUIRE(H5Aread(attr, type, value) >= 0,
+                    "cannot read attribute '" << name << "' from '" << file
+                                              << "'");
+      }
+
+      std::string
+      string_attribute(const hid_t object, const char *name) const
+      {
+        DEM_REQUIRE(H5Aexists(object, name) > 0,
+                    "file '" << file << "' has no attribute '" << name << "'");
+        Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+        Handle type(H5Aget_type(attr), H5Tclose);
+        DEM_REQUIRE(H5Tget_class(type) == H5T_STRING,
+                    "attribute '" << name << "' in '" << file
+                                  << "' is not a string");
+        std::vector<char> buffer(H5Tget_size(type) + 1, '\0');
+        Handle            memory(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(memory, buffer.size());
+        DEM_REQUIRE(H5Aread(attr, memory, buffer.data()) >= 0,
+                    "cannot read attribute '" << name << "' from '" << file
+                                              << "'");
+        return std::string(buffer.data());
+      }
+    };
+
+    // The contact parameters as (name, member) pairs, for both directions.
+    template <class Parameters, class Function>
+    void
+    for_each_parameter(Parameters &p, const Function &f)
+    {
+      f("density", p.density);
+      f("local_damping", p.local_damping);
+      f("particle_modulus", p.particle_modulus);
+      f("stiffness_ratio", p.stiffness_ratio);
+      f("friction_coefficient", p.friction_coefficient);
+      f("shape_factor", p.shape_factor);
+      f("crushing_parameter", p.crushing_parameter);
+      f("van_der_waals_force", p.van_der_waals_force);
+      f("bond_modulus", p.bond_modulus);
+      f("bond_modulus_reduction", p.bond_modulus_reduction);
+      f("bond_stiffness_ratio", p.bond_stiffness_ratio);
+      f("bond_compressive_strength", p.bond_compressive_strength);
+      f("bond_strength_ratio", p.bond_strength_ratio);
+      f("bond_radius_multiplier", p.bond_radius_multiplier);
+      f("bond_gap_threshold", p.bond_gap_threshold);
+      f("size_effect_c1", p.size_effect_c1);
+      f("size_effect_c2", p.size_effect_c2);
+      f("size_effect_c3", p.size_effect_c3);
+      f("envelope_shear", p.envelope_shear);
+      f("envelope_rolling", p.envelope_rolling);
+      f("envelope_twisting", p.envelope_twisting);
+    }
+
+    template <class M, class Function>
+    void
+    for_each_measurement_scalar(M &m, const Function &f)
+    {
+      f("bond_degradation_number", m.bond_degradation_number);
+      f("bond_degradation_stress", m.bond_degradation_stress);
+      f("coordination_number", m.coordination_number);
+      f("void_ratio", m.void_ratio);
+      f("unbalanced_force_ratio", m.unbalanced_force_ratio);
+      f("mean_contact_force", m.mean_contact_force);
+      f("kinetic_energy", m.kinetic_energy);
+      f("inertial_number", m.inertial_number);
+    }
+
+    template <class M, class Function>
+    void
+    for_each_measurement_count(M &m, const Function &f)
+    {
+      f("n_active_contacts", m.n_active_contacts);
+      f("n_bonded_contacts", m.n_bonded_contacts);
+      f("n_touching_contacts", m.n_touching_contacts);
+      f("n_intact_bonds", m.n_intact_bonds);
+      f("n_broken_bonds", m.n_broken_bonds);
+    }
+
+    constexpr int bond_property_count = 12;
+
+    void
+    pack(const BondProperties &b, double *out)
+    {
+      const double values[bond_property_count] = {b.normal_stiffness,
+                                                  b.shear_stiffness,
+                                                  b.rolling_stiffness,
+                                                  b.twisting_stiffness,
+                                                  b.radius,
+                                                  b.thickness,
+                                                  b.compressive_capacity,
+                                                  b.tensile_capacity,
+                                                  b.inverse_capacity_range,
+                                                  b.shear_factor,
+                                                  b.rolling_factor,
+                                                  b.twisting_factor};
+      std::memcpy(out, values, sizeof(values));
+    }
+
+    BondProperties
+    unpack(const double *in)
+    {
+      return {in[0],
+              in[1],
+              in[2],
+              in[3],
+              in[4],
+              in[5],
+              in[6],
+              in[7],
+              in[8],
+              in[9],
+              in[10],
+              in[11]};
+    }
+  } // namespace
+
+  void
+  write_rve_state_hdf5(const std::string                        &file_name,
+                       const RveState                           &s,
+                       const ContactParameters                  &parameters,
+                       const std::map<std::string, std::string> &metadata)
+  {
+    silence_hdf5();
+    const std::string temporary = file_name + ".part";
+    {
+      Handle file(
+        H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+        H5Fclose);
+      DEM_REQUIRE(file.valid(), "cannot create '" << temporary << "'");
+      const Writer w{file_name};
+      w.string_attribute(file, "format", "femxdem-rve-state");
+      const int version = rve_state_format_version;
+      w.attribute(file, "version", H5T_NATIVE_INT, &version);
+
+      auto group = [&](const char *name) {
+        return H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      };
+      {
+        Handle                g(group("particles"), H5Gclose);
+        const ParticleArrays &p = s.particles;
+        w.vectors(g, "reduced_position", p.reduced_position);
+        w.vectors(g, "position", p.position);
+        w.vectors(g, "velocity", p.velocity);
+        w.vectors(g, "angular_velocity", p.angular_velocity);
+        w.vectors(g, "force", p.force);
+        w.vectors(g, "torque", p.torque);
+        w.doubles(g, "radius", p.radius);
+        w.doubles(g, "mass", p.mass);
+        w.doubles(g, "inertia", p.inertia);
+      }
+      {
+        Handle g(group("cell"), H5Gclose);
+        w.matrix(g, "h", s.cell.h);
+        w.matrix(g, "h_inverse", s.cell.h_inverse);
+        w.matrix(g, "velocity_gradient", s.cell.velocity_gradient);
+        w.matrix(g, "strain", s.cell.strain);
+        w.matrix(g, "reference_h", s.cell.reference_h);
+      }
+      {
+        Handle                       g(group("pairs"), H5Gclose);
+        const PairList              &pl = s.pairs;
+        const std::size_t            m  = pl.size();
+        std::vector<Eigen::Vector3d> shear(m), rolling(m);
+        std::vector<double>          twisting(m);
+        for (std::size_t k = 0; k < m; ++k)
+          {
+            shear[k]    = pl.history[k].shear_force;
+            rolling[k]  = pl.history[k].rolling_moment;
+            twisting[k] = pl.history[k].twisting_moment;
+          }
+        w.dataset(g, "keys", H5T_NATIVE_UINT64, pl.keys.data(), m, 1);
+        w.vectors(g, "image_shift", pl.image_shift);
+        w.vectors(g, "normal", pl.normal);
+        w.vectors(g, "shear_force", shear);
+        w.vectors(g, "rolling_moment", rolling);
+        w.doubles(g, "twisting_moment", twisting);
+        w.dataset(g, "bond", H5T_NATIVE_INT32, pl.bond.data(), m, 1);
+        w.vectors(g, "force", pl.force);
+        w.dataset(g, "active", H5T_NATIVE_UINT8, s.pair_active.data(), m, 1);
+      }
+      {
+        Handle              g(group("bonds"), H5Gclose);
+        const BondList     &bl = s.bonds;
+        const std::size_t   n  = bl.size();
+        std::vector<double> properties(n * bond_property_count),
+          normal_force(n), twisting(n);
+        std::vector<Eigen::Vector3d> shear(n), rolling(n);
+        for (std::size_t b = 0; b < n; ++b)
+          {
+            pack(bl.properties[b], &properties[b * bond_property_count]);
+            normal_force[b] = bl.history[b].normal_force;
+            shear[b]        = bl.history[b].shear_force;
+            rolling[b]      = bl.history[b].rolling_moment;
+            twisting[b]     = bl.history[b].twisting_moment;
+          }
+        w.dataset(g, "keys", H5T_NATIVE_UINT64, bl.keys.data(), n, 1);
+        w.dataset(g,
+                  "properties",
+                  H5T_NATIVE_DOUBLE,
+                  properties.data(),
+                  n,
+                  bond_property_count);
+        w.string_attribute(
+          g,
+          "properties_columns",
+          "normal_stiffness shear_stiffness rolling_stiffness "
+          "twisting_stiffness radius thickness compressive_capacity "
+          "tensile_capacity inverse_capacity_range shear_factor "
+          "rolling_factor twisting_factor");
+        w.doubles(g, "normal_force", normal_force);
+        w.vectors(g, "shear_force", shear);
+        w.vectors(g, "rolling_moment", rolling);
+        w.doubles(g, "twisting_moment", twisting);
+        w.dataset(g, "intact", H5T_NATIVE_UINT8, bl.intact.data(), n, 1);
+        const std::uint64_t n_intact = bl.n_intact;
+        w.attribute(g, "n_intact", H5T_NATIVE_UINT64, &n_intact);
+      }
+      {
+        Handle g(group("bookkeeping"), H5Gclose);
+        w.vectors(g,
+                  "displacement_since_rebuild",
+                  s.displacement_since_rebuild);
+        w.matrix(g, "h_at_rebuild", s.h_at_rebuild);
+        const std::uint8_t needs_rebuild = s.needs_rebuild;
+        w.attribute(g, "needs_rebuild", H5T_NATIVE_UINT8, &needs_rebuild);
+        w.attribute(g, "step", H5T_NATIVE_UINT64, &s.step);
+        w.attribute(g, "time", H5T_NATIVE_DOUBLE, &s.time);
+        w.attribute(g, "time_step", H5T_NATIVE_DOUBLE, &s.time_step);
+        w.attribute(g, "n_rebuilds", H5T_NATIVE_UINT64, &s.n_rebuilds);
+      }
+      {
+        Handle              g(group("measurements"), H5Gclose);
+        const Measurements &m = s.measurements;
+        w.matrix(g, "stress", m.stress);
+        w.matrix(g, "stress_bonded", m.stress_bonded);
+        w.matrix(g, "stress_unbonded", m.stress_unbonded);
+        for_each_measurement_scalar(m, [&](const char *name, const double &v) {
+          w.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
+        });
+        for_each_measurement_count(
+          m,
+          [&](const char *name, const std::uint64_t &v) {
+            w.attribute(g, name, H5T_NATIVE_UINT64, &v);
+          });
+      }
+      {
+        Handle g(group("parameters"), H5Gclose);
+        for_each_parameter(parameters, [&](const char *name, const double &v) {
+          w.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
+        });
+      }
+      {
+        Handle g(group("metadata"), H5Gclose);
+        for (const auto &[key, value] : metadata)
+          w.string_attribute(g, key, value);
+      }
+      DEM_REQUIRE(H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0,
+                  "cannot flush '" << temporary << "'");
+    }
+    DEM_REQUIRE(std::rename(temporary.c_str(), file_name.c_str()) == 0,
+                "cannot rename '" << temporary << "' to '" << file_name << "'");
+  }
+
+  RveStateFileContents
+  read_rve_state_hdf5(const std::string &file_name)
+  {
+    silence_hdf5();
+    DEM_REQUIRE(std::ifstream(file_name).good() &&
+                  H5Fis_hdf5(file_name.c_str()) > 0,
+                "'" << file_name << "' is missing or not an HDF5 file");
+    Handle file(H5Fopen(file_name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+                H5Fclose);
+    DEM_REQUIRE(file.valid(), "cannot open '" << file_name << "'");
+    const Reader r{file_name};
+    DEM_REQUIRE(H5Aexists(file, "format") > 0 &&
+                  r.string_attribute(file, "format") == "femxdem-rve-state",
+                "'" << file_name << "' is not a femxdem RVE state file "
+                    << "(no format attribute 'femxdem-rve-state')");
+    int version = 0;
+    r.attribute(file, "version", H5T_NATIVE_INT, &version);
+    DEM_REQUIRE(version == rve_state_format_version,
+                "'" << file_name << "' has format version " << version
+                    << ", this build reads version "
+                    << rve_state_format_version);
+
+    auto group = [&](const char *name) {
+      DEM_REQUIRE(H5Lexists(file, name, H5P_DEFAULT) > 0,
+                  "file '" << file_name << "' has no group '" << name << "'");
+      return H5Gopen2(file, name, H5P_DEFAULT);
+    };
+    RveStateFileContents contents;
+    RveState            &s = contents.state;
+    {
+      Handle            g(group("particles"), H5Gclose);
+      ParticleArrays   &p = s.particles;
+      const std::size_t n = r.shape(g, "radius").first;
+      r.vectors(g, "reduced_position", n, p.reduced_position);
+      r.vectors(g, "position", n, p.position);
+      r.vectors(g, "velocity", n, p.velocity);
+      r.vectors(g, "angular_velocity", n, p.angular_velocity);
+      r.vectors(g, "force", n, p.force);
+      r.vectors(g, "torque", n, p.torque);
+      r.doubles(g, "radius", n, p.radius);
+      r.doubles(g, "mass", n, p.mass);
+      r.doubles(g, "inertia", n, p.inertia);
+      for (std::size_t i = 0; i < n; ++i)
+        DEM_REQUIRE(std::isfinite(p.radius[i]) && p.radius[i] > 0. &&
+                      p.reduced_position[i].allFinite() &&
+                      p.velocity[i].allFinite(),
+                    "'" << file_name << "': particle " << i
+                        << " has a non-finite or non-positive value");
+    }
+    {
+      Handle g(group("cell"), H5Gclose);
+      s.cell.h                 = r.matrix(g, "h");
+      s.cell.h_inverse         = r.matrix(g, "h_inverse");
+      s.cell.velocity_gradient = r.matrix(g, "velocity_gradient");
+      s.cell.strain            = r.matrix(g, "strain");
+      s.cell.reference_h       = r.matrix(g, "reference_h");
+    }
+    {
+      Handle            g(group("pairs"), H5Gclose);
+      PairList         &pl = s.pairs;
+      const std::size_t m  = r.shape(g, "keys").first;
+      pl.keys.resize(m);
+      r.dataset(g, "keys", H5T_NATIVE_UINT64, pl.keys.data(), m, 1);
+      r.vectors(g, "image_shift", m, pl.image_shift);
+      r.vectors(g, "normal", m, pl.normal);
+      std::vector<Eigen::Vector3d> shear, rolling;
+      std::vector<double>          twisting;
+      r.vectors(g, "shear_force", m, shear);
+      r.vectors(g, "rolling_moment", m, rolling);
+      r.doubles(g, "twisting_moment", m, twisting);
+      pl.history.resize(m);
+      for (std::size_t k = 0; k < m; ++k)
+        pl.history[k] = {shear[k], rolling[k], twisting[k]};
+      pl.bond.resize(m);
+      r.dataset(g, "bond", H5T_NATIVE_INT32, pl.bond.data(), m, 1);
+      r.vectors(g, "force", m, pl.force);
+      s.pair_active.resize(m);
+      r.dataset(g, "active", H5T_NATIVE_UINT8, s.pair_active.data(), m, 1);
+    }
+    {
+      Handle            g(group("bonds"), H5Gclose);
+      BondList         &bl = s.bonds;
+      const std::size_t n  = r.shape(g, "keys").first;
+      bl.keys.resize(n);
+      r.dataset(g, "keys", H5T_NATIVE_UINT64, bl.keys.data(), n, 1);
+      std::vector<double> properties(n * bond_property_count);
+      r.dataset(g,
+                "properties",
+                H5T_NATIVE_DOUBLE,
+                properties.data(),
+                n,
+                bond_property_count);
+      std::vector<double>          normal_force, twisting;
+      std::vector<Eigen::Vector3d> shear, rolling;
+      r.doubles(g, "normal_force", n, normal_force);
+      r.vectors(g, "shear_force", n, shear);
+      r.vectors(g, "rolling_moment", n, rolling);
+      r.doubles(g, "twisting_moment", n, twisting);
+      bl.properties.resize(n);
+      bl.history.resize(n);
+      for (std::size_t b = 0; b < n; ++b)
+        {
+          bl.properties[b] = unpack(&properties[b * bond_property_count]);
+          bl.history[b] = {normal_force[b], shear[b], rolling[b], twisting[b]};
+        }
+      bl.intact.resize(n);
+      r.dataset(g, "intact", H5T_NATIVE_UINT8, bl.intact.data(), n, 1);
+      std::uint64_t n_intact = 0;
+      r.attribute(g, "n_intact", H5T_NATIVE_UINT64, &n_intact);
+      bl.n_intact         = n_intact;
+      std::size_t counted = 0;
+      for (const std::uint8_t flag : bl.intact)
+        counted += flag != 0;
+      DEM_REQUIRE(counted == bl.n_intact,
+                  "'" << file_name << "': bonds/n_intact = " << bl.n_intact
+                      << " but " << counted << " bonds are flagged intact");
+    }
+    {
+      Handle            g(group("bookkeeping"), H5Gclose);
+      const std::size_t n = s.particles.size();
+      r.vectors(g,
+                "displacement_since_rebuild",
+                n,
+                s.displacement_since_rebuild);
+      s.h_at_rebuild             = r.matrix(g, "h_at_rebuild");
+      std::uint8_t needs_rebuild = 0;
+      r.attribute(g, "needs_rebuild", H5T_NATIVE_UINT8, &needs_rebuild);
+      s.needs_rebuild = needs_rebuild != 0;
+      r.attribute(g, "step", H5T_NATIVE_UINT64, &s.step);
+      r.attribute(g, "time", H5T_NATIVE_DOUBLE, &s.time);
+      r.attribute(g, "time_step", H5T_NATIVE_DOUBLE, &s.time_step);
+      r.attribute(g, "n_rebuilds", H5T_NATIVE_UINT64, &s.n_rebuilds);
+    }
+    {
+      Handle        g(group("measurements"), H5Gclose);
+      Measurements &m   = s.measurements;
+      m.stress          = r.matrix(g, "stress");
+      m.stress_bonded   = r.matrix(g, "stress_bonded");
+      m.stress_unbonded = r.matrix(g, "stress_unbonded");
+      for_each_measurement_scalar(m, [&](const char *name, double &v) {
+        r.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
+      });
+      for_each_measurement_count(m, [&](const char *name, std::uint64_t &v) {
+        r.attribute(g, name, H5T_NATIVE_UINT64, &v);
+      });
+    }
+    {
+      Handle g(group("parameters"), H5Gclose);
+      for_each_parameter(contents.parameters, [&](const char *name, double &v) {
+        r.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
+      });
+    }
+    if (H5Lexists(file, "metadata", H5P_DEFAULT) > 0)
+      {
+        Handle     g(H5Gopen2(file, "metadata", H5P_DEFAULT), H5Gclose);
+        H5O_info_t info; // HDF5 1.10 API (Debian 12)
+        H5Oget_info2(g, &info, H5O_INFO_NUM_ATTRS);
+        for (hsize_t a = 0; a < info.num_attrs; ++a)
+          {
+            char name[256] = {0};
+            H5Aget_name_by_idx(g,
+                               ".",
+                               H5_INDEX_NAME,
+                               H5_ITER_INC,
+                               a,
+                               name,
+                               sizeof(name),
+                               H5P_DEFAULT);
+            contents.metadata[name] = r.string_attribute(g, name);
+          }
+      }
+    return contents;
+  }
+} // namespace femxdem::dem

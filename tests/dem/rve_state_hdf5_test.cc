@@ -1,0 +1,124 @@
+// HDF5 RVE states: bit-exact round trip, identical continuation, and clear
+// refusal of missing, foreign, truncated or inconsistent files.
+#include "dem/assert.h"
+#include "dem/io/rve_state_hdf5.h"
+#include "dem/rve.h"
+#include "dem/sample_generation.h"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cstdio>
+#include <fstream>
+
+using namespace femxdem::dem;
+
+namespace
+{
+  PeriodicRve
+  sheared_bonded_sample(const RveParameters &parameters)
+  {
+    GasParameters gas;
+    gas.n_particles = 120;
+    gas.seed        = 9;
+    PeriodicRve rve(parameters, generate_periodic_gas(gas, parameters));
+    compact_isotropically(rve, 50e3, 1000., 0.05, 1e-1, 40000);
+    rve.install_bonds();
+    Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+    L(0, 1)           = 300.;
+    L(2, 2)           = -100.;
+    rve.set_control(CellControl::velocity_gradient_control(L));
+    rve.run(3000);
+    return rve;
+  }
+
+  void
+  expect_error(const std::string &path, const std::string &needle)
+  {
+    try
+      {
+        read_rve_state_hdf5(path);
+        ADD_FAILURE() << "no error reading " << path;
+      }
+    catch (const Error &e)
+      {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+          << e.what();
+      }
+  }
+} // namespace
+
+TEST(RveStateHdf5, RoundTripIsBitExactAndContinuesIdentically)
+{
+  RveParameters parameters;
+  parameters.contact.bond_compressive_strength = 25e6;
+  PeriodicRve       rve  = sheared_bonded_sample(parameters);
+  const std::string path = ::testing::TempDir() + "state.h5";
+  write_rve_state_hdf5(path,
+                       rve.state(),
+                       parameters.contact,
+                       {{"seed", "9"}, {"sample", "II"}});
+  EXPECT_FALSE(std::ifstream(path + ".part").good());
+
+  const RveStateFileContents in = read_rve_state_hdf5(path);
+  EXPECT_TRUE(in.state == rve.state());
+  EXPECT_EQ(in.parameters.bond_compressive_strength, 25e6);
+  EXPECT_EQ(in.parameters.van_der_waals_force,
+            parameters.contact.van_der_waals_force);
+  EXPECT_EQ(in.metadata.at("seed"), "9");
+  EXPECT_EQ(in.metadata.at("sample"), "II");
+  EXPECT_GT(in.state.bonds.size(), 0u);
+
+  PeriodicRve reloaded(parameters, in.state);
+  reloaded.set_control(rve.control());
+  rve.run(2000);
+  reloaded.run(2000);
+  EXPECT_TRUE(reloaded.state() == rve.state());
+}
+
+TEST(RveStateHdf5, BadFilesAreRefused)
+{
+  RveParameters parameters;
+  GasParameters gas;
+  gas.n_particles         = 30;
+  const RveState    state = generate_periodic_gas(gas, parameters);
+  const std::string dir   = ::testing::TempDir();
+
+  expect_error(dir + "no_such_file.h5", "is missing or not an HDF5 file");
+
+  std::ofstream(dir + "text.h5") << "not hdf5\n";
+  expect_error(dir + "text.h5", "is missing or not an HDF5 file");
+
+  // A valid file, then truncated: refused, never read half.
+  write_rve_state_hdf5(dir + "good.h5", state, parameters.contact);
+  {
+    std::ifstream     in(dir + "good.h5", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)),
+                            std::istreambuf_iterator<char>());
+    std::ofstream(dir + "truncated.h5", std::ios::binary)
+      << bytes.substr(0, bytes.size() / 2);
+  }
+  try
+    {
+      read_rve_state_hdf5(dir + "truncated.h5");
+      ADD_FAILURE() << "truncated file accepted";
+    }
+  catch (const Error &)
+    {}
+
+  // An HDF5 file of another kind.
+  {
+    const hid_t f = H5Fcreate((dir + "foreign.h5").c_str(),
+                              H5F_ACC_TRUNC,
+                              H5P_DEFAULT,
+                              H5P_DEFAULT);
+    H5Fclose(f);
+  }
+  expect_error(dir + "foreign.h5", "is not a femxdem RVE state file");
+
+  // Inconsistent sizes (a state whose arrays disagree).
+  RveState broken = state;
+  broken.particles.mass.pop_back();
+  write_rve_state_hdf5(dir + "broken.h5", broken, parameters.contact);
+  expect_error(dir + "broken.h5", "dataset 'mass'");
+}
