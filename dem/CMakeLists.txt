@@ -7,6 +7,7 @@ add_library(femxdem_dem
   periodic_cell.cc
   rve.cc
   sample_generation.cc
+  loading.cc
   io/packing_text.cc
 )
 target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})

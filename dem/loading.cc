@@ -1,0 +1,178 @@
+#include "dem/loading.h"
+
+#include "dem/assert.h"
+#include "dem/conventions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace femxdem::dem
+{
+  void
+  LoadingStage::validate() const
+  {
+    control.validate();
+    auto check_component = [&](const int c, const char *what) {
+      DEM_REQUIRE(c >= -1 && c < 6,
+                  "stage '" << name << "': " << what << " " << c
+                            << " is not a Voigt index 0..5");
+    };
+    check_component(stop_strain_component, "stop strain component");
+    check_component(stop_stress_component, "stop stress component");
+    DEM_REQUIRE(std::isfinite(stop_strain_increment) &&
+                  std::isfinite(stop_stress),
+                "stage '" << name << "': stop values must be finite");
+    DEM_REQUIRE(stress_tolerance > 0. && unbalanced_tolerance > 0.,
+                "stage '" << name << "': tolerances must be positive");
+    DEM_REQUIRE(check_interval >= 1 && max_steps >= 1,
+                "stage '" << name
+                          << "': check interval and step budget must be >= 1");
+    if (path == StressPath::true_triaxial)
+      {
+        DEM_REQUIRE(mean_stress > 0.,
+                    "stage '" << name << "': true triaxial mean stress "
+                              << mean_stress << " Pa must be > 0");
+        DEM_REQUIRE(intermediate_coefficient >= 0. &&
+                      intermediate_coefficient <= 1.,
+                    "stage '" << name << "': b = " << intermediate_coefficient
+                              << " is outside [0, 1]");
+        for (const int c :
+             {axial_component, intermediate_component, minor_component})
+          DEM_REQUIRE(c >= 0 && c < 3,
+                      "stage '" << name
+                                << "': true triaxial components must be "
+                                << "normal components 0..2, got " << c);
+        DEM_REQUIRE(control.mode[intermediate_component] ==
+                        ComponentControl::stress &&
+                      control.mode[minor_component] == ComponentControl::stress,
+                    "stage '" << name << "': true triaxial lateral components "
+                              << "must be stress-controlled");
+      }
+  }
+
+  std::string
+  to_string(const StageEnd end)
+  {
+    switch (end)
+      {
+        case StageEnd::strain_reached:
+          return "strain reached";
+        case StageEnd::stress_reached:
+          return "stress reached";
+        case StageEnd::equilibrium:
+          return "equilibrium";
+        case StageEnd::step_budget:
+          return "step budget";
+      }
+    return "?";
+  }
+
+  namespace
+  {
+    double
+    component(const Eigen::Matrix3d &m, const int voigt)
+    {
+      return m(voigt_pairs[voigt][0], voigt_pairs[voigt][1]);
+    }
+
+    /** Update the lateral targets of a true triaxial stage (eqs 21-22). */
+    void
+    apply_true_triaxial(const LoadingStage    &stage,
+                        const Eigen::Matrix3d &stress,
+                        CellControl           &control)
+    {
+      const double p      = stage.mean_stress;
+      const double b      = stage.intermediate_coefficient;
+      const double sigma1 = -component(stress, stage.axial_component);
+      const double sigma2 =
+        ((3. - 3. * b) * p - (1. - 2. * b) * sigma1) / (2. - b);
+      const double sigma3 = (3. * p - (1. + b) * sigma1) / (2. - b);
+      control.target[stage.intermediate_component] = -sigma2;
+      control.target[stage.minor_component]        = -sigma3;
+    }
+  } // namespace
+
+  StageResult
+  run_stage(PeriodicRve         &rve,
+            const LoadingStage  &stage,
+            const StageObserver &observer)
+  {
+    stage.validate();
+    CellControl control = stage.control;
+    if (stage.path == StressPath::true_triaxial)
+      apply_true_triaxial(stage, rve.measurements().stress, control);
+    rve.set_control(control);
+
+    const Eigen::Matrix3d strain0 = rve.state().cell.strain;
+    const double          stress0 =
+      stage.stop_stress_component >= 0 ?
+                 component(rve.measurements().stress, stage.stop_stress_component) :
+                 0.;
+    StageResult   result;
+    std::uint64_t since_output = 0;
+    while (result.steps < stage.max_steps)
+      {
+        const std::uint64_t n =
+          std::min(stage.check_interval, stage.max_steps - result.steps);
+        rve.run(n);
+        result.steps += n;
+        since_output += n;
+        const Measurements &m = rve.measurements();
+        if (stage.path == StressPath::true_triaxial)
+          {
+            apply_true_triaxial(stage, m.stress, control);
+            rve.set_control(control);
+          }
+        if (observer && stage.output_interval > 0 &&
+            since_output >= stage.output_interval)
+          {
+            observer(rve);
+            since_output = 0;
+          }
+        if (stage.stop_strain_component >= 0 &&
+            stage.stop_strain_increment != 0.)
+          {
+            const double change = component(rve.state().cell.strain - strain0,
+                                            stage.stop_strain_component);
+            if (change / stage.stop_strain_increment >= 1.)
+              {
+                result.end = StageEnd::strain_reached;
+                break;
+              }
+          }
+        if (stage.stop_stress_component >= 0)
+          {
+            const double s = component(m.stress, stage.stop_stress_component);
+            if ((s - stage.stop_stress) * (stress0 - stage.stop_stress) <= 0.)
+              {
+                result.end = StageEnd::stress_reached;
+                break;
+              }
+          }
+        if (stage.stop_at_equilibrium)
+          {
+            const double scale = std::max(std::abs(m.stress.trace()) / 3., 1.);
+            bool         balanced =
+              m.unbalanced_force_ratio <= stage.unbalanced_tolerance;
+            for (int c = 0; c < 6 && balanced; ++c)
+              if (control.mode[c] == ComponentControl::stress)
+                balanced =
+                  std::abs(component(m.stress, c) - control.target[c]) <=
+                  stage.stress_tolerance *
+                    std::max(std::abs(control.target[c]), scale);
+            if (balanced)
+              {
+                result.end = StageEnd::equilibrium;
+                break;
+              }
+          }
+      }
+    const bool has_stop =
+      (stage.stop_strain_component >= 0 && stage.stop_strain_increment != 0.) ||
+      stage.stop_stress_component >= 0 || stage.stop_at_equilibrium;
+    result.converged = !has_stop || result.end != StageEnd::step_budget;
+    if (observer && stage.output_interval > 0 && since_output > 0)
+      observer(rve);
+    return result;
+  }
+} // namespace femxdem::dem

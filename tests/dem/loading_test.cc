@@ -1,0 +1,155 @@
+// Loading programs: each element-test path holds its prescribed components.
+#include "dem/assert.h"
+#include "dem/conventions.h"
+#include "dem/loading.h"
+#include "dem/sample_generation.h"
+
+#include <gtest/gtest.h>
+
+using namespace femxdem::dem;
+
+namespace
+{
+  class LoadingStageTest : public ::testing::Test
+  {
+  protected:
+    static void
+    SetUpTestSuite()
+    {
+      GasParameters gas;
+      gas.n_particles = 200;
+      gas.seed        = 4;
+      PeriodicRve rve(parameters(), generate_periodic_gas(gas, parameters()));
+      compact_isotropically(rve, 50e3, 1000., 0.01, 1e-3, 300000);
+      rve.install_bonds();
+      sample = new RveState(rve.state());
+    }
+    static void
+    TearDownTestSuite()
+    {
+      delete sample;
+    }
+    static RveParameters
+    parameters()
+    {
+      return RveParameters();
+    }
+    static RveState *sample;
+  };
+  RveState *LoadingStageTest::sample = nullptr;
+} // namespace
+
+TEST_F(LoadingStageTest, TrueTriaxialKeepsMeanStressAndB)
+{
+  PeriodicRve  rve(parameters(), *sample);
+  LoadingStage stage;
+  stage.name                     = "ttt";
+  stage.control.mode[0]          = ComponentControl::stress;
+  stage.control.mode[1]          = ComponentControl::stress;
+  stage.control.target[2]        = -100.; // axial compression rate [1/s]
+  stage.control.max_strain_rate  = 500.;
+  stage.path                     = StressPath::true_triaxial;
+  stage.mean_stress              = 50e3;
+  stage.intermediate_coefficient = 0.5;
+  stage.stop_strain_component    = 2;
+  stage.stop_strain_increment    = -0.01;
+  const StageResult r            = run_stage(rve, stage);
+  EXPECT_EQ(r.end, StageEnd::strain_reached);
+  const SoilStress s = to_soil_stress(rve.measurements().stress);
+  EXPECT_NEAR(s.p, 50e3, 0.03 * 50e3);
+  const double b =
+    (s.principal[1] - s.principal[2]) / (s.principal[0] - s.principal[2]);
+  EXPECT_GT(s.q, 10e3) << "the path must have sheared the sample";
+  EXPECT_NEAR(b, 0.5, 0.08);
+}
+
+TEST_F(LoadingStageTest, ConstantStressRatioIncrementReachesEquilibrium)
+{
+  PeriodicRve  rve(parameters(), *sample);
+  LoadingStage stage;
+  stage.name = "csr";
+  for (int c = 0; c < 3; ++c)
+    stage.control.mode[c] = ComponentControl::stress;
+  stage.control.target = {-0.5 * 100e3, -0.5 * 100e3, -100e3, 0., 0., 0.};
+  stage.control.max_strain_rate = 200.;
+  stage.stop_at_equilibrium     = true;
+  stage.stress_tolerance        = 0.01;
+  stage.unbalanced_tolerance    = 1e-3;
+  stage.max_steps               = 400000;
+  const StageResult r           = run_stage(rve, stage);
+  EXPECT_EQ(r.end, StageEnd::equilibrium);
+  EXPECT_TRUE(r.converged);
+  const Eigen::Matrix3d &s = rve.measurements().stress;
+  EXPECT_NEAR(s(2, 2), -100e3, 1e3);
+  EXPECT_NEAR(s(0, 0) / s(2, 2), 0.5, 0.02);
+  EXPECT_NEAR(s(1, 1) / s(2, 2), 0.5, 0.02);
+  EXPECT_LE(rve.measurements().unbalanced_force_ratio, 1e-3);
+}
+
+TEST_F(LoadingStageTest, OedometricIncrementKeepsLateralStrainZero)
+{
+  PeriodicRve           rve(parameters(), *sample);
+  const Eigen::Matrix3d strain0 = rve.state().cell.strain;
+  LoadingStage          stage;
+  stage.name                    = "1d";
+  stage.control.mode[2]         = ComponentControl::stress;
+  stage.control.target[2]       = -100e3;
+  stage.control.max_strain_rate = 200.;
+  stage.stop_at_equilibrium     = true;
+  stage.unbalanced_tolerance    = 1e-3;
+  stage.max_steps               = 400000;
+  const StageResult r           = run_stage(rve, stage);
+  EXPECT_EQ(r.end, StageEnd::equilibrium);
+  const Eigen::Matrix3d d = rve.state().cell.strain - strain0;
+  EXPECT_EQ(d(0, 0), 0.);
+  EXPECT_EQ(d(1, 1), 0.);
+  EXPECT_LT(d(2, 2), 0.);
+  const double k0 =
+    rve.measurements().stress(0, 0) / rve.measurements().stress(2, 2);
+  EXPECT_GT(k0, 0.);
+  EXPECT_LT(k0, 1.);
+}
+
+TEST_F(LoadingStageTest, StrainStopAndObserver)
+{
+  PeriodicRve  rve(parameters(), *sample);
+  LoadingStage stage;
+  stage.control.target[2]     = -50.;
+  stage.stop_strain_component = 2;
+  stage.stop_strain_increment = -1e-3;
+  stage.output_interval       = 100;
+  int               calls     = 0;
+  const StageResult r =
+    run_stage(rve, stage, [&](const PeriodicRve &) { ++calls; });
+  EXPECT_EQ(r.end, StageEnd::strain_reached);
+  const double expected_steps = 1e-3 / (50. * rve.state().time_step);
+  EXPECT_NEAR(double(r.steps),
+              expected_steps,
+              stage.check_interval + 0.02 * expected_steps);
+  EXPECT_GE(calls, int(r.steps / 100));
+}
+
+TEST_F(LoadingStageTest, InvalidStagesAreRejected)
+{
+  PeriodicRve  rve(parameters(), *sample);
+  LoadingStage stage;
+  stage.name                     = "bad";
+  stage.path                     = StressPath::true_triaxial;
+  stage.mean_stress              = 50e3;
+  stage.intermediate_coefficient = 1.5;
+  stage.control.mode[0] = stage.control.mode[1] = ComponentControl::stress;
+  try
+    {
+      run_stage(rve, stage);
+      FAIL() << "accepted b = 1.5";
+    }
+  catch (const Error &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("b = 1.5 is outside [0, 1]"),
+                std::string::npos)
+        << e.what();
+    }
+  stage.intermediate_coefficient = 0.5;
+  stage.control.mode[1]          = ComponentControl::strain_rate;
+  EXPECT_THROW(run_stage(rve, stage), Error);
+}
