@@ -8,6 +8,7 @@ add_library(femxdem_dem
   rve.cc
   sample_generation.cc
   loading.cc
+  element_tests.cc
   io/packing_text.cc
 )
 target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})

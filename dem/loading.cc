@@ -154,6 +154,12 @@ namespace femxdem::dem
             const double scale = std::max(std::abs(m.stress.trace()) / 3., 1.);
             bool         balanced =
               m.unbalanced_force_ratio <= stage.unbalanced_tolerance;
+            // ... and the servo at rest (a transient pass is no equilibrium).
+            for (int c = 0; c < 6 && balanced; ++c)
+              if (control.mode[c] == ComponentControl::stress)
+                balanced =
+                  std::abs(component(rve.state().cell.velocity_gradient, c)) <=
+                  0.01 * control.max_strain_rate;
             for (int c = 0; c < 6 && balanced; ++c)
               if (control.mode[c] == ComponentControl::stress)
                 balanced =

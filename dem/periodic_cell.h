@@ -80,14 +80,14 @@ namespace femxdem::dem
   {
     bool            prescribe_velocity_gradient = false;
     Eigen::Matrix3d velocity_gradient    = Eigen::Matrix3d::Zero(); ///< [1/s]
-    std::array<ComponentControl, 6> mode = {ComponentControl::strain_rate,
-                                            ComponentControl::strain_rate,
-                                            ComponentControl::strain_rate,
-                                            ComponentControl::strain_rate,
-                                            ComponentControl::strain_rate,
-                                            ComponentControl::strain_rate};
+    std::array<ComponentControl, 6> mode = {{ComponentControl::strain_rate,
+                                             ComponentControl::strain_rate,
+                                             ComponentControl::strain_rate,
+                                             ComponentControl::strain_rate,
+                                             ComponentControl::strain_rate,
+                                             ComponentControl::strain_rate}};
     /** Strain rate [1/s] or stress target [Pa], per Voigt component. */
-    std::array<double, 6> target = {0., 0., 0., 0., 0., 0.};
+    std::array<double, 6> target = {{0., 0., 0., 0., 0., 0.}};
     /** Servo gain alpha of spec MC1 (fraction of the error per step). */
     double servo_gain = 0.1;
     /** Cap on |D_ij| of stress-controlled components [1/s]. */

@@ -102,8 +102,13 @@ namespace femxdem::dem
         result.steps += n;
         const Measurements &m = rve.measurements();
         const double        p = -m.stress.trace() / 3.;
+        // The servo must be at rest too: a loose gas passing through the
+        // target pressure during a collision is not an equilibrium.
+        const double rate =
+          rve.state().cell.velocity_gradient.cwiseAbs().maxCoeff();
         if (std::abs(p - pressure) <= tolerance * pressure &&
-            m.unbalanced_force_ratio <= unbalanced_tolerance)
+            m.unbalanced_force_ratio <= unbalanced_tolerance &&
+            rate <= 0.01 * max_strain_rate)
           {
             result.converged = true;
             break;

@@ -43,3 +43,28 @@ add_test(NAME app.rve_demo.help COMMAND femxdem-rve-demo --help)
 set_tests_properties(app.rve_demo.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-rve-demo")
 set_tests_properties(app.rve_demo.regression app.rve_demo.unknown_option app.rve_demo.bad_value
                      app.rve_demo.help PROPERTIES LABELS app)
+
+# femxdem-rve (RVE mode) regression and input checks (label app).
+add_test(NAME app.rve.ctt_regression
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_ctt.sh $<TARGET_FILE:femxdem-rve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.prm
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.reference)
+add_test(NAME app.rve.print_parameters
+         COMMAND bash -c "$0 --print-parameters all.prm && grep -q 'set Bond compressive strength' all.prm && grep -q 'subsection Element test' all.prm && echo PRINTED"
+                 $<TARGET_FILE:femxdem-rve>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.rve.print_parameters PROPERTIES PASS_REGULAR_EXPRESSION "PRINTED")
+add_test(NAME app.rve.unknown_entry
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/unknown_entry.prm)
+set_tests_properties(app.rve.unknown_entry PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Number of particels" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.rve.bad_value
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_value.prm)
+set_tests_properties(app.rve.bad_value PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Intermediate coefficient" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.rve.missing_file
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> no_such_file.prm)
+set_tests_properties(app.rve.missing_file PROPERTIES
+                     PASS_REGULAR_EXPRESSION "no_such_file.prm" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+set_tests_properties(app.rve.ctt_regression app.rve.print_parameters app.rve.unknown_entry
+                     app.rve.bad_value app.rve.missing_file PROPERTIES LABELS app)

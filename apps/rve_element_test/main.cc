@@ -1,0 +1,418 @@
+// femxdem-rve: standalone RVE mode. One .prm file describes the contact
+// model, the sample (generated or loaded) and one element test of the paper
+// (isotropic, CSR, 1D, CTT, TTT); the run writes a time series with named
+// columns and units, and optionally saves the prepared sample as HDF5.
+//
+//   femxdem-rve case.prm
+//   femxdem-rve --print-parameters all.prm
+#include <deal.II/base/parameter_handler.h>
+
+#include "coupling/dem_parameters.h"
+#include "dem/conventions.h"
+#include "dem/element_tests.h"
+#include "dem/io/packing_text.h"
+#include "dem/io/rve_state_hdf5.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <sys/stat.h>
+
+using namespace dealii;
+namespace dem = femxdem::dem;
+
+namespace
+{
+  void
+  declare_parameters(ParameterHandler &prm)
+  {
+    femxdem::coupling::declare_contact_parameters(prm);
+    femxdem::coupling::declare_rve_numerics(prm);
+    prm.enter_subsection("Sample");
+    prm.declare_entry(
+      "Source",
+      "generate",
+      Patterns::Selection("generate|hdf5|text"),
+      "generate: periodic gas + compaction + bonds; hdf5: a sample saved "
+      "by femxdem-rve (used as is); text: a packing 'cell ...' + 'x y z r' "
+      "lines, compacted and bonded like a generated one");
+    prm.declare_entry("Input file",
+                      "",
+                      Patterns::Anything(),
+                      "Sample file for Source = hdf5|text");
+    prm.declare_entry("Number of particles",
+                      "400",
+                      Patterns::Integer(10),
+                      "Spheres of a generated sample");
+    prm.declare_entry("Seed",
+                      "1",
+                      Patterns::Integer(0),
+                      "Random seed of a generated sample");
+    prm.declare_entry("Minimum diameter",
+                      "15e-6",
+                      Patterns::Double(0.),
+                      "Mass-uniform GSD, smallest d [m]");
+    prm.declare_entry("Maximum diameter",
+                      "25e-6",
+                      Patterns::Double(0.),
+                      "Mass-uniform GSD, largest d [m]");
+    prm.declare_entry("Initial solid fraction",
+                      "0.2",
+                      Patterns::Double(0., 0.5),
+                      "Solid fraction of the gas [-]");
+    prm.declare_entry(
+      "Preparation friction",
+      "0.5",
+      Patterns::Double(0.),
+      "Friction during compaction (higher = looser; spec 4.3) [-]");
+    prm.declare_entry("Preparation pressure",
+                      "12500",
+                      Patterns::Double(0.),
+                      "Isotropic compaction stress before bonding [Pa]");
+    prm.declare_entry("Install bonds",
+                      "true",
+                      Patterns::Bool(),
+                      "Bond pairs with gap < g_c R_b after preparation");
+    prm.declare_entry("Save sample",
+                      "",
+                      Patterns::Anything(),
+                      "HDF5 file to save the prepared sample to (empty: none)");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Element test");
+    prm.declare_entry(
+      "Type",
+      "ctt",
+      Patterns::Selection("isotropic|csr|oedometric|ctt|ttt"),
+      "isotropic / csr / oedometric: stress increments to equilibrium; "
+      "ctt: isotropic to sigma_3 then axial strain; ttt: constant p and b");
+    prm.declare_entry("Stress levels",
+                      "25e3, 50e3, 100e3, 200e3",
+                      Patterns::List(Patterns::Double(0.)),
+                      "sigma_1 levels of the incremental tests [Pa]");
+    prm.declare_entry("Stress ratio",
+                      "0.4",
+                      Patterns::Double(0., 1.),
+                      "CSR = sigma_3/sigma_1 [-]");
+    prm.declare_entry("Confining pressure",
+                      "50e3",
+                      Patterns::Double(0.),
+                      "sigma_3 of the CTT [Pa]");
+    prm.declare_entry("Mean stress",
+                      "50e3",
+                      Patterns::Double(0.),
+                      "p of the TTT [Pa]");
+    prm.declare_entry("Intermediate coefficient",
+                      "0.5",
+                      Patterns::Double(0., 1.),
+                      "b of the TTT [-]");
+    prm.declare_entry("Axial strain rate",
+                      "20",
+                      Patterns::Double(0.),
+                      "Shearing rate [1/s]");
+    prm.declare_entry("Final axial strain",
+                      "0.1",
+                      Patterns::Double(0.),
+                      "End of shearing [-]");
+    prm.declare_entry("Maximum strain rate",
+                      "200",
+                      Patterns::Double(0.),
+                      "Cap of servo strain rates [1/s]");
+    prm.declare_entry("Stress tolerance",
+                      "0.01",
+                      Patterns::Double(0.),
+                      "Equilibrium: relative stress error [-]");
+    prm.declare_entry("Unbalanced force tolerance",
+                      "1e-4",
+                      Patterns::Double(0.),
+                      "Equilibrium: unbalanced-force ratio [-]");
+    prm.declare_entry("Output interval",
+                      "2000",
+                      Patterns::Integer(1),
+                      "DEM steps between series rows");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory",
+                      "output",
+                      Patterns::Anything(),
+                      "Output directory (created)");
+    prm.declare_entry("Test mode",
+                      "false",
+                      Patterns::Bool(),
+                      "No timings in the screen output");
+    prm.leave_subsection();
+  }
+
+  dem::PeriodicRve
+  prepare_sample(ParameterHandler         &prm,
+                 const dem::RveParameters &parameters,
+                 std::ostream             &log)
+  {
+    prm.enter_subsection("Sample");
+    const std::string source = prm.get("Source");
+    const std::string input  = prm.get("Input file");
+    if (source == "hdf5")
+      {
+        AssertThrow(!input.empty(),
+                    ExcMessage(
+                      "Sample: 'Input file' is empty but Source = hdf5"));
+        const dem::RveStateFileContents c = dem::read_rve_state_hdf5(input);
+        log << "sample: " << c.state.particles.size() << " particles, "
+            << c.state.bonds.n_intact << " intact bonds from " << input << "\n";
+        prm.leave_subsection();
+        return dem::PeriodicRve(parameters, c.state);
+      }
+    dem::RveState state;
+    if (source == "text")
+      {
+        AssertThrow(!input.empty(),
+                    ExcMessage(
+                      "Sample: 'Input file' is empty but Source = text"));
+        const dem::Packing p = dem::read_packing_text(input);
+        state = dem::make_rve_state(p.h, p.positions, p.radii, parameters);
+      }
+    else
+      {
+        dem::GasParameters gas;
+        gas.n_particles    = prm.get_integer("Number of particles");
+        gas.seed           = prm.get_integer("Seed");
+        gas.min_diameter   = prm.get_double("Minimum diameter");
+        gas.max_diameter   = prm.get_double("Maximum diameter");
+        gas.solid_fraction = prm.get_double("Initial solid fraction");
+        state              = dem::generate_periodic_gas(gas, parameters);
+      }
+    dem::RveParameters preparation = parameters;
+    preparation.contact.friction_coefficient =
+      prm.get_double("Preparation friction");
+    dem::PeriodicRve rve(preparation, state);
+    const double     pressure = prm.get_double("Preparation pressure");
+    const auto       c =
+      dem::compact_isotropically(rve, pressure, 1000., 0.01, 1e-4, 5000000);
+    rve.set_contact_parameters(parameters.contact);
+    const auto c2 =
+      dem::compact_isotropically(rve, pressure, 1000., 0.01, 1e-4, 5000000);
+    AssertThrow(c.converged && c2.converged,
+                ExcMessage("sample preparation did not reach equilibrium at " +
+                           std::to_string(pressure) + " Pa within 5e6 steps"));
+    std::size_t bonds = 0;
+    if (prm.get_bool("Install bonds"))
+      bonds = rve.install_bonds();
+    log << "sample: " << rve.state().particles.size()
+        << " particles, e = " << rve.measurements().void_ratio
+        << ", Z = " << rve.measurements().coordination_number << ", " << bonds
+        << " bonds after " << c.steps + c2.steps << " preparation steps\n";
+    const std::string save = prm.get("Save sample");
+    if (!save.empty())
+      {
+        std::ostringstream seed;
+        seed << prm.get("Seed");
+        dem::write_rve_state_hdf5(
+          save,
+          rve.state(),
+          parameters.contact,
+          {{"source", source},
+           {"seed", seed.str()},
+           {"preparation_pressure", prm.get("Preparation pressure")},
+           {"preparation_friction", prm.get("Preparation friction")}});
+        log << "sample saved to " << save << "\n";
+      }
+    prm.leave_subsection();
+    return rve;
+  }
+
+  /** Series writer: soil-mechanics columns at the output edge. */
+  class Series
+  {
+  public:
+    Series(const std::string &file, const Eigen::Matrix3d &strain0)
+      : file(file)
+      , out(file + ".part")
+      , strain0(strain0)
+    {
+      AssertThrow(out, ExcMessage("cannot write '" + file + ".part'"));
+      const char *columns[] = {"stage (-)",
+                               "step (-)",
+                               "time (s)",
+                               "epsilon_1 (-)",
+                               "epsilon_2 (-)",
+                               "epsilon_3 (-)",
+                               "epsilon_v (-)",
+                               "epsilon_s (-)",
+                               "sigma_1 (Pa)",
+                               "sigma_2 (Pa)",
+                               "sigma_3 (Pa)",
+                               "p (Pa)",
+                               "q (Pa)",
+                               "void_ratio (-)",
+                               "B_N (-)",
+                               "B_0 (-)",
+                               "coordination_number (-)",
+                               "intact_bonds (-)",
+                               "broken_bonds (-)",
+                               "inertial_number (-)",
+                               "unbalanced_force_ratio (-)"};
+      out
+        << "# femxdem-rve series: compression positive; strains from the start of the test,\n"
+           "# epsilon_1 = axial (z), epsilon_2 = x, epsilon_3 = y; sigma_1 >= sigma_2 >= sigma_3\n";
+      int k = 1;
+      for (const char *c : columns)
+        out << "# " << k++ << ": " << c << "\n";
+      out << std::setprecision(8);
+    }
+
+    void
+    write(const int stage, const dem::PeriodicRve &rve)
+    {
+      const dem::Measurements &m      = rve.measurements();
+      const Eigen::Matrix3d    eps    = rve.state().cell.strain - strain0;
+      const dem::SoilStress    s      = dem::to_soil_stress(m.stress);
+      const dem::SoilStrain    strain = dem::to_soil_strain(eps);
+      out << stage << '\t' << rve.state().step << '\t' << rve.state().time
+          << '\t' << -eps(2, 2) << '\t' << -eps(0, 0) << '\t' << -eps(1, 1)
+          << '\t' << strain.volumetric << '\t' << strain.shear << '\t'
+          << s.principal[0] << '\t' << s.principal[1] << '\t' << s.principal[2]
+          << '\t' << s.p << '\t' << s.q << '\t' << m.void_ratio << '\t'
+          << m.bond_degradation_number << '\t' << m.bond_degradation_stress
+          << '\t' << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
+          << m.n_broken_bonds << '\t' << m.inertial_number << '\t'
+          << m.unbalanced_force_ratio << '\n';
+    }
+
+    void
+    close()
+    {
+      out.close();
+      AssertThrow(out, ExcMessage("error while writing '" + file + ".part'"));
+      AssertThrow(std::rename((file + ".part").c_str(), file.c_str()) == 0,
+                  ExcMessage("cannot rename '" + file + ".part' to '" + file +
+                             "'"));
+    }
+
+  private:
+    std::string     file;
+    std::ofstream   out;
+    Eigen::Matrix3d strain0;
+  };
+
+  int
+  run(const std::string &parameter_file)
+  {
+    ParameterHandler prm;
+    declare_parameters(prm);
+    prm.parse_input(parameter_file);
+
+    dem::RveParameters parameters;
+    parameters.contact = femxdem::coupling::parse_contact_parameters(prm);
+    femxdem::coupling::parse_rve_numerics(prm, parameters);
+
+    prm.enter_subsection("Output");
+    const std::string directory = prm.get("Directory");
+    const bool        test_mode = prm.get_bool("Test mode");
+    prm.leave_subsection();
+    mkdir(directory.c_str(), 0755);
+
+    dem::ElementTestSettings settings;
+    prm.enter_subsection("Element test");
+    settings.test = dem::parse_element_test(prm.get("Type"));
+    settings.stress_levels.clear();
+    for (const std::string &v :
+         Utilities::split_string_list(prm.get("Stress levels")))
+      settings.stress_levels.push_back(Utilities::string_to_double(v));
+    settings.stress_ratio       = prm.get_double("Stress ratio");
+    settings.confining_pressure = prm.get_double("Confining pressure");
+    settings.mean_stress        = prm.get_double("Mean stress");
+    settings.intermediate_coefficient =
+      prm.get_double("Intermediate coefficient");
+    settings.axial_strain_rate  = prm.get_double("Axial strain rate");
+    settings.final_axial_strain = prm.get_double("Final axial strain");
+    settings.max_strain_rate    = prm.get_double("Maximum strain rate");
+    settings.stress_tolerance   = prm.get_double("Stress tolerance");
+    settings.unbalanced_tolerance =
+      prm.get_double("Unbalanced force tolerance");
+    settings.output_interval = prm.get_integer("Output interval");
+    prm.leave_subsection();
+    const std::vector<dem::LoadingStage> stages =
+      dem::make_element_test(settings);
+
+    const auto       start = std::chrono::steady_clock::now();
+    dem::PeriodicRve rve   = prepare_sample(prm, parameters, std::cout);
+
+    Series series(directory + "/series.tsv", rve.state().cell.strain);
+    series.write(0, rve);
+    for (std::size_t k = 0; k < stages.size(); ++k)
+      {
+        const int              stage_number = static_cast<int>(k + 1);
+        const dem::StageResult r =
+          dem::run_stage(rve, stages[k], [&](const dem::PeriodicRve &v) {
+            series.write(stage_number, v);
+          });
+        const dem::SoilStress s =
+          dem::to_soil_stress(rve.measurements().stress);
+        std::cout << "stage " << stage_number << " (" << stages[k].name
+                  << "): " << dem::to_string(r.end) << " after " << r.steps
+                  << " steps; p = " << s.p << " Pa, q = " << s.q
+                  << " Pa, e = " << rve.measurements().void_ratio
+                  << ", B_N = " << rve.measurements().bond_degradation_number
+                  << "\n";
+        AssertThrow(r.converged,
+                    ExcMessage("stage '" + stages[k].name +
+                               "' ended by its step budget of " +
+                               std::to_string(stages[k].max_steps) + " steps"));
+      }
+    series.close();
+    std::cout << "wrote " << directory << "/series.tsv";
+    if (!test_mode)
+      std::cout << " ("
+                << std::chrono::duration<double>(
+                     std::chrono::steady_clock::now() - start)
+                     .count()
+                << " s)";
+    std::cout << "\n";
+    return 0;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  try
+    {
+      const std::string usage =
+        "usage: femxdem-rve <file.prm>\n"
+        "       femxdem-rve --print-parameters <file.prm>  (all entries with docs)\n";
+      if (argc == 2 &&
+          (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h"))
+        {
+          std::cout << usage;
+          return 0;
+        }
+      if (argc == 3 && std::string(argv[1]) == "--print-parameters")
+        {
+          ParameterHandler prm;
+          declare_parameters(prm);
+          std::ofstream out(argv[2]);
+          AssertThrow(out,
+                      ExcMessage(std::string("cannot write '") + argv[2] +
+                                 "'"));
+          prm.print_parameters(out, ParameterHandler::PRM);
+          return 0;
+        }
+      if (argc != 2)
+        {
+          std::cerr << usage;
+          return 1;
+        }
+      return run(argv[1]);
+    }
+  catch (std::exception &exc)
+    {
+      std::cerr << "\n----------------------------------------------------\n"
+                << "femxdem-rve: error: " << exc.what()
+                << "\n----------------------------------------------------\n";
+      return 1;
+    }
+}

@@ -1,0 +1,172 @@
+#include "dem/element_tests.h"
+
+#include "dem/assert.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace femxdem::dem
+{
+  ElementTest
+  parse_element_test(const std::string &name)
+  {
+    if (name == "isotropic")
+      return ElementTest::isotropic;
+    if (name == "csr")
+      return ElementTest::constant_stress_ratio;
+    if (name == "oedometric")
+      return ElementTest::oedometric;
+    if (name == "ctt")
+      return ElementTest::conventional_triaxial;
+    if (name == "ttt")
+      return ElementTest::true_triaxial;
+    DEM_REQUIRE(false,
+                "unknown element test '"
+                  << name << "' (isotropic|csr|oedometric|ctt|ttt)");
+  }
+
+  void
+  ElementTestSettings::validate() const
+  {
+    const bool incremental = test == ElementTest::isotropic ||
+                             test == ElementTest::constant_stress_ratio ||
+                             test == ElementTest::oedometric;
+    if (incremental)
+      {
+        DEM_REQUIRE(!stress_levels.empty(), "element test needs stress levels");
+        for (const double s : stress_levels)
+          DEM_REQUIRE(std::isfinite(s) && s > 0.,
+                      "stress level " << s << " Pa must be positive");
+      }
+    DEM_REQUIRE(stress_ratio > 0. && stress_ratio <= 1.,
+                "stress ratio " << stress_ratio << " is outside (0, 1]");
+    DEM_REQUIRE(confining_pressure > 0. && mean_stress > 0.,
+                "confining pressure and mean stress must be positive");
+    DEM_REQUIRE(intermediate_coefficient >= 0. &&
+                  intermediate_coefficient <= 1.,
+                "b = " << intermediate_coefficient << " is outside [0, 1]");
+    DEM_REQUIRE(axial_strain_rate > 0. && final_axial_strain > 0.,
+                "axial strain rate and final axial strain must be positive");
+    DEM_REQUIRE(max_strain_rate > 0., "maximum strain rate must be positive");
+  }
+
+  namespace
+  {
+    // The paper's walls are frictionless: no shear traction, so the shear
+    // components of the cell are stress-controlled at zero in every stage.
+    void
+    free_shear(LoadingStage &stage)
+    {
+      for (int c = 3; c < 6; ++c)
+        {
+          stage.control.mode[c]   = ComponentControl::stress;
+          stage.control.target[c] = 0.;
+        }
+    }
+
+    LoadingStage
+    equilibrium_stage(const ElementTestSettings &s, const std::string &name)
+    {
+      LoadingStage stage;
+      free_shear(stage);
+      stage.name                    = name;
+      stage.control.max_strain_rate = s.max_strain_rate;
+      stage.stop_at_equilibrium     = true;
+      stage.stress_tolerance        = s.stress_tolerance;
+      stage.unbalanced_tolerance    = s.unbalanced_tolerance;
+      stage.max_steps               = s.max_steps_per_stage;
+      stage.output_interval         = s.output_interval;
+      return stage;
+    }
+
+    LoadingStage
+    isotropic_stage(const ElementTestSettings &s, const double pressure)
+    {
+      std::ostringstream name;
+      name << "isotropic " << pressure << " Pa";
+      LoadingStage stage = equilibrium_stage(s, name.str());
+      for (int c = 0; c < 3; ++c)
+        {
+          stage.control.mode[c]   = ComponentControl::stress;
+          stage.control.target[c] = -pressure;
+        }
+      return stage;
+    }
+
+    LoadingStage
+    shearing_stage(const ElementTestSettings &s, const std::string &name)
+    {
+      LoadingStage stage;
+      free_shear(stage);
+      stage.name                    = name;
+      stage.control.max_strain_rate = s.max_strain_rate;
+      stage.control.target[2]       = -s.axial_strain_rate;
+      stage.stop_strain_component   = 2;
+      stage.stop_strain_increment   = -s.final_axial_strain;
+      stage.max_steps               = s.max_steps_per_stage;
+      stage.output_interval         = s.output_interval;
+      return stage;
+    }
+  } // namespace
+
+  std::vector<LoadingStage>
+  make_element_test(const ElementTestSettings &s)
+  {
+    s.validate();
+    std::vector<LoadingStage> stages;
+    switch (s.test)
+      {
+        case ElementTest::isotropic:
+          for (const double level : s.stress_levels)
+            stages.push_back(isotropic_stage(s, level));
+          break;
+        case ElementTest::constant_stress_ratio:
+          for (const double level : s.stress_levels)
+            {
+              LoadingStage stage = equilibrium_stage(
+                s,
+                "csr " + std::to_string(static_cast<long>(level)) + " Pa");
+              for (int c = 0; c < 3; ++c)
+                stage.control.mode[c] = ComponentControl::stress;
+              stage.control.target[0] = stage.control.target[1] =
+                -s.stress_ratio * level;
+              stage.control.target[2] = -level;
+              stages.push_back(stage);
+            }
+          break;
+        case ElementTest::oedometric:
+          for (const double level : s.stress_levels)
+            {
+              LoadingStage stage = equilibrium_stage(
+                s,
+                "1d " + std::to_string(static_cast<long>(level)) + " Pa");
+              stage.control.mode[2]   = ComponentControl::stress;
+              stage.control.target[2] = -level;
+              stages.push_back(stage);
+            }
+          break;
+          case ElementTest::conventional_triaxial: {
+            stages.push_back(isotropic_stage(s, s.confining_pressure));
+            LoadingStage stage    = shearing_stage(s, "ctt shearing");
+            stage.control.mode[0] = stage.control.mode[1] =
+              ComponentControl::stress;
+            stage.control.target[0] = stage.control.target[1] =
+              -s.confining_pressure;
+            stages.push_back(stage);
+            break;
+          }
+          case ElementTest::true_triaxial: {
+            stages.push_back(isotropic_stage(s, s.mean_stress));
+            LoadingStage stage    = shearing_stage(s, "ttt shearing");
+            stage.control.mode[0] = stage.control.mode[1] =
+              ComponentControl::stress;
+            stage.path                     = StressPath::true_triaxial;
+            stage.mean_stress              = s.mean_stress;
+            stage.intermediate_coefficient = s.intermediate_coefficient;
+            stages.push_back(stage);
+            break;
+          }
+      }
+    return stages;
+  }
+} // namespace femxdem::dem
