@@ -109,6 +109,23 @@ namespace femxdem::dem
     }
   } // namespace
 
+  LoadingStage
+  k0_consolidation_stage(const double vertical_stress,
+                         const double unbalanced_tolerance,
+                         const double max_strain_rate)
+  {
+    DEM_REQUIRE(vertical_stress > 0.,
+                "K0 vertical stress " << vertical_stress << " Pa must be > 0");
+    ElementTestSettings s;
+    s.unbalanced_tolerance  = unbalanced_tolerance;
+    s.max_strain_rate       = max_strain_rate;
+    LoadingStage stage      = equilibrium_stage(s, "K0 preconsolidation");
+    stage.control.mode[2]   = ComponentControl::stress;
+    stage.control.target[2] = -vertical_stress;
+    stage.output_interval   = 0;
+    return stage;
+  }
+
   std::vector<LoadingStage>
   make_element_test(const ElementTestSettings &s)
   {

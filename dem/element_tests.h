@@ -71,6 +71,17 @@ namespace femxdem::dem
     validate() const;
   };
 
+  /**
+   * K0 preconsolidation (paper 2.2.1, spec 4.1 step 3): sigma_zz
+   * servo-controlled to @p vertical_stress (compression) [Pa], zero lateral
+   * strain, zero shear stress, to equilibrium (stress within 1 %,
+   * unbalanced-force ratio <= @p unbalanced_tolerance).
+   */
+  LoadingStage
+  k0_consolidation_stage(const double vertical_stress,
+                         const double unbalanced_tolerance = 1e-4,
+                         const double max_strain_rate      = 200.);
+
   /** The stages of the test described by @p settings. */
   std::vector<LoadingStage>
   make_element_test(const ElementTestSettings &settings);

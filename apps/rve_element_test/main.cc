@@ -69,9 +69,21 @@ namespace
       Patterns::Double(0.),
       "Friction during compaction (higher = looser; spec 4.3) [-]");
     prm.declare_entry("Preparation pressure",
-                      "12500",
+                      "10000",
                       Patterns::Double(0.),
                       "Isotropic compaction stress before bonding [Pa]");
+    prm.declare_entry("K0 vertical stress",
+                      "12500",
+                      Patterns::Double(0.),
+                      "K0 preconsolidation after the isotropic compaction: "
+                      "sigma_zz servo-controlled to this value with zero "
+                      "lateral strain (paper 2.2.1: 12.5 kPa) [Pa]; 0 = skip");
+    prm.declare_entry("Save unbonded sample",
+                      "",
+                      Patterns::Anything(),
+                      "HDF5 file for the prepared sample before bond "
+                      "installation, so that samples I and II can be bonded "
+                      "from the same packing (empty: none)");
     prm.declare_entry("Install bonds",
                       "true",
                       Patterns::Bool(),
@@ -161,10 +173,15 @@ namespace
                     ExcMessage(
                       "Sample: 'Input file' is empty but Source = hdf5"));
         const dem::RveStateFileContents c = dem::read_rve_state_hdf5(input);
-        log << "sample: " << c.state.particles.size() << " particles, "
-            << c.state.bonds.n_intact << " intact bonds from " << input << "\n";
+        dem::PeriodicRve                rve(parameters, c.state);
+        std::size_t                     installed = 0;
+        if (c.state.bonds.size() == 0 && prm.get_bool("Install bonds"))
+          installed = rve.install_bonds();
+        log << "sample: " << c.state.particles.size() << " particles from "
+            << input << ", " << rve.state().bonds.n_intact << " intact bonds"
+            << (installed > 0 ? " (installed now)" : "") << "\n";
         prm.leave_subsection();
-        return dem::PeriodicRve(parameters, c.state);
+        return rve;
       }
     dem::RveState state;
     if (source == "text")
@@ -198,13 +215,42 @@ namespace
     AssertThrow(c.converged && c2.converged,
                 ExcMessage("sample preparation did not reach equilibrium at " +
                            std::to_string(pressure) + " Pa within 5e6 steps"));
+    std::uint64_t k0_steps = 0;
+    double        k0       = 0.;
+    const double  vertical = prm.get_double("K0 vertical stress");
+    if (vertical > 0.)
+      {
+        const dem::StageResult r =
+          dem::run_stage(rve, dem::k0_consolidation_stage(vertical));
+        AssertThrow(r.converged,
+                    ExcMessage("K0 preconsolidation to " +
+                               std::to_string(vertical) +
+                               " Pa did not reach equilibrium"));
+        k0_steps = r.steps;
+        k0 = rve.measurements().stress(0, 0) / rve.measurements().stress(2, 2);
+        log << "K0 preconsolidation: sigma_zz = " << vertical
+            << " Pa, K0 = sigma_xx/sigma_zz = " << k0
+            << ", e = " << rve.measurements().void_ratio << "\n";
+      }
+    const std::string save_unbonded = prm.get("Save unbonded sample");
+    if (!save_unbonded.empty())
+      {
+        dem::write_rve_state_hdf5(save_unbonded,
+                                  rve.state(),
+                                  parameters.contact,
+                                  {{"source", source},
+                                   {"seed", prm.get("Seed")},
+                                   {"K0", std::to_string(k0)}});
+        log << "unbonded sample saved to " << save_unbonded << "\n";
+      }
     std::size_t bonds = 0;
     if (prm.get_bool("Install bonds"))
       bonds = rve.install_bonds();
     log << "sample: " << rve.state().particles.size()
         << " particles, e = " << rve.measurements().void_ratio
         << ", Z = " << rve.measurements().coordination_number << ", " << bonds
-        << " bonds after " << c.steps + c2.steps << " preparation steps\n";
+        << " bonds after " << c.steps + c2.steps + k0_steps
+        << " preparation steps\n";
     const std::string save = prm.get("Save sample");
     if (!save.empty())
       {
@@ -217,7 +263,8 @@ namespace
           {{"source", source},
            {"seed", seed.str()},
            {"preparation_pressure", prm.get("Preparation pressure")},
-           {"preparation_friction", prm.get("Preparation friction")}});
+           {"preparation_friction", prm.get("Preparation friction")},
+           {"K0", std::to_string(k0)}});
         log << "sample saved to " << save << "\n";
       }
     prm.leave_subsection();
