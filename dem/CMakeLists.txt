@@ -9,6 +9,7 @@ add_library(femxdem_dem
   sample_generation.cc
   loading.cc
   element_tests.cc
+  degradation_fits.cc
   io/packing_text.cc
 )
 target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,6 +16,7 @@ femxdem_add_gtest(allocation_test rve dem/allocation_test.cc)
 femxdem_add_gtest(packing_text_test dem dem/packing_text_test.cc)
 femxdem_add_gtest(rve_state_hdf5_test rve dem/rve_state_hdf5_test.cc)
 femxdem_add_gtest(loading_test rve dem/loading_test.cc)
+femxdem_add_gtest(degradation_fits_test dem dem/degradation_fits_test.cc)
 target_link_libraries(rve_state_hdf5_test PRIVATE femxdem_dem_io)
 
 # Layering: dem/ must not include deal.II, fem/ or coupling/ headers;

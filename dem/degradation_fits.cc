@@ -1,0 +1,180 @@
+#include "dem/degradation_fits.h"
+
+#include "dem/assert.h"
+
+#include <unsupported/Eigen/NonLinearOptimization>
+#include <unsupported/Eigen/NumericalDiff>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace femxdem::dem
+{
+  double
+  StrengthEnvelope::failure_stress_ratio(const double p) const
+  {
+    DEM_REQUIRE(p > 0., "eq. 27 needs p > 0, got " << p);
+    const double base = p_c / (p + p_t) - 1.;
+    if (!(base > 0.))
+      return M;
+    return std::max(M * (p + p_t) / p * std::pow(base, 1. / n), M);
+  }
+
+  double
+  stress_path_independent_degradation(const double b0,
+                                      const double eta,
+                                      const double eta_f)
+  {
+    DEM_REQUIRE(eta_f > 0., "eq. 26 needs eta_f > 0, got " << eta_f);
+    const double r = eta / eta_f;
+    return 2. * b0 / (1. + r * r);
+  }
+
+  double
+  exponential_degradation(const double plastic_strain,
+                          const double c_a,
+                          const double c_b)
+  {
+    return 1. - std::exp(-c_a * std::pow(std::max(plastic_strain, 0.), c_b));
+  }
+
+  double
+  hyperbolic_degradation(const double plastic_strain,
+                         const double h_a,
+                         const double h_b)
+  {
+    return plastic_strain / (h_a + h_b * plastic_strain);
+  }
+
+  namespace
+  {
+    using Model = std::function<double(const Eigen::VectorXd &, double)>;
+
+    /** Residual functor of Eigen's Levenberg-Marquardt (log parameters). */
+    struct Residuals
+    {
+      using Scalar       = double;
+      using InputType    = Eigen::VectorXd;
+      using ValueType    = Eigen::VectorXd;
+      using JacobianType = Eigen::MatrixXd;
+      enum
+      {
+        InputsAtCompileTime = Eigen::Dynamic,
+        ValuesAtCompileTime = Eigen::Dynamic
+      };
+
+      const std::vector<double> *x, *y;
+      const Model               *model;
+      int                        n_parameters;
+
+      int
+      inputs() const
+      {
+        return n_parameters;
+      }
+      int
+      values() const
+      {
+        return static_cast<int>(x->size());
+      }
+      int
+      operator()(const Eigen::VectorXd &log_parameters,
+                 Eigen::VectorXd       &residual) const
+      {
+        const Eigen::VectorXd parameters = log_parameters.array().exp();
+        for (std::size_t k = 0; k < x->size(); ++k)
+          {
+            const double value = (*model)(parameters, (*x)[k]);
+            residual[k]        = std::isfinite(value) ? value - (*y)[k] : 1e10;
+          }
+        return 0;
+      }
+    };
+
+    FitResult
+    fit(const std::vector<double> &x,
+        const std::vector<double> &y,
+        const Model               &model,
+        const std::vector<double> &initial)
+    {
+      DEM_REQUIRE(x.size() == y.size(),
+                  "fit: " << x.size() << " abscissae but " << y.size()
+                          << " values");
+      DEM_REQUIRE(x.size() >= initial.size(),
+                  "fit: " << x.size() << " points for " << initial.size()
+                          << " parameters");
+      for (const double v : initial)
+        DEM_REQUIRE(v > 0., "fit: initial parameters must be positive");
+      Residuals functor{&x, &y, &model, static_cast<int>(initial.size())};
+      Eigen::NumericalDiff<Residuals> numerical(functor);
+      Eigen::LevenbergMarquardt<Eigen::NumericalDiff<Residuals>> solver(
+        numerical);
+      solver.parameters.maxfev = 20000;
+      solver.parameters.xtol   = 1e-14;
+      solver.parameters.ftol   = 1e-14;
+      Eigen::VectorXd z(initial.size());
+      for (std::size_t i = 0; i < initial.size(); ++i)
+        z[i] = std::log(initial[i]);
+      const auto status = solver.minimize(z);
+
+      FitResult result;
+      result.converged =
+        status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
+        status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
+        status ==
+          Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
+        status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
+        status == Eigen::LevenbergMarquardtSpace::FtolTooSmall;
+      const Eigen::VectorXd parameters = z.array().exp();
+      result.parameters.assign(parameters.data(),
+                               parameters.data() + parameters.size());
+      double mean = 0.;
+      for (const double v : y)
+        mean += v;
+      mean /= y.size();
+      double ss_res = 0., ss_tot = 0.;
+      for (std::size_t k = 0; k < x.size(); ++k)
+        {
+          const double r = model(parameters, x[k]) - y[k];
+          result.residuals.push_back(r);
+          ss_res += r * r;
+          ss_tot += (y[k] - mean) * (y[k] - mean);
+        }
+      result.r_squared = ss_tot > 0. ? 1. - ss_res / ss_tot : 1.;
+      return result;
+    }
+  } // namespace
+
+  FitResult
+  fit_strength_envelope(const std::vector<double> &p,
+                        const std::vector<double> &q,
+                        const StrengthEnvelope    &initial)
+  {
+    const Model model = [](const Eigen::VectorXd &a, const double pk) {
+      const StrengthEnvelope e{a[0], a[1], a[2], a[3]};
+      return e.failure_stress_ratio(pk) * pk;
+    };
+    return fit(p, q, model, {initial.M, initial.p_t, initial.p_c, initial.n});
+  }
+
+  FitResult
+  fit_exponential_degradation(const std::vector<double> &plastic_strain,
+                              const std::vector<double> &degradation)
+  {
+    const Model model = [](const Eigen::VectorXd &a, const double e) {
+      return exponential_degradation(e, a[0], a[1]);
+    };
+    return fit(plastic_strain, degradation, model, {10., 1.});
+  }
+
+  FitResult
+  fit_hyperbolic_degradation(const std::vector<double> &plastic_strain,
+                             const std::vector<double> &degradation)
+  {
+    const Model model = [](const Eigen::VectorXd &a, const double e) {
+      return hyperbolic_degradation(e, a[0], a[1]);
+    };
+    return fit(plastic_strain, degradation, model, {0.01, 1.});
+  }
+} // namespace femxdem::dem
