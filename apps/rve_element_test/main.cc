@@ -360,7 +360,18 @@ namespace
     const std::string directory = prm.get("Directory");
     const bool        test_mode = prm.get_bool("Test mode");
     prm.leave_subsection();
-    mkdir(directory.c_str(), 0755);
+    // Create the directory and its parents (mkdir -p).
+    for (std::size_t slash = directory.find('/', 1);;
+         slash             = directory.find('/', slash + 1))
+      {
+        mkdir(directory.substr(0, slash).c_str(), 0755);
+        if (slash == std::string::npos)
+          break;
+      }
+    struct stat info;
+    AssertThrow(stat(directory.c_str(), &info) == 0 && S_ISDIR(info.st_mode),
+                ExcMessage("Output: cannot create directory '" + directory +
+                           "'"));
 
     dem::ElementTestSettings settings;
     prm.enter_subsection("Element test");

@@ -11,6 +11,7 @@ prm=$2
 reference=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+here=$(cd "$(dirname "$0")" && pwd)
 cd "$work"
 "$app" "$prm" > log1
 [[ -f series.tsv && -f sample.h5 ]] || { echo "missing output"; cat log1; exit 1; }
@@ -25,6 +26,11 @@ if ! cmp -s series_generated.tsv series.tsv; then
   echo "run from the saved sample differs from the run that generated it:"
   diff series_generated.tsv series.tsv | head -5
   exit 1
+fi
+# The plot script (Debian's matplotlib) reads the series and writes a PNG.
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  /usr/bin/python3 "$here/../../scripts/plot_series.py" series.tsv plot.png > /dev/null
+  [[ -s plot.png ]] || { echo "plot_series.py wrote no PNG"; exit 1; }
 fi
 last=$(grep -v '^#' series.tsv | tail -1)
 /usr/bin/python3 - "$last" "$reference" <<'PY'
