@@ -10,6 +10,7 @@ add_library(femxdem_dem
   loading.cc
   element_tests.cc
   degradation_fits.cc
+  elastic_probe.cc
   io/packing_text.cc
 )
 target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plot a femxdem-rve series (series.tsv) like the paper's Figures 5-9:
 q - axial strain, void ratio - axial strain, e - log p, and the degradation
-variables B_N, B_0 against the shear strain.
+variables B_N, B_0 against the equivalent plastic strain eps_d^p.
 
 Usage: /usr/bin/python3 scripts/plot_series.py series.tsv [out.png] [more series.tsv ...]
 Uses Debian's python3-matplotlib / python3-numpy (run with /usr/bin/python3).
@@ -39,12 +39,13 @@ def main():
         ax[0, 0].plot(100 * s["epsilon_1"], s["q"] / 1e3, label=label)
         ax[0, 1].plot(100 * s["epsilon_1"], s["void_ratio"], label=label)
         ax[1, 0].semilogx(s["p"] / 1e3, s["void_ratio"], label=label)
-        ax[1, 1].plot(100 * s["epsilon_s"], s["B_N"], label=f"B_N {label}")
-        ax[1, 1].plot(100 * s["epsilon_s"], s["B_0"], "--", label=f"B_0 {label}")
+        x = s.get("epsilon_d_p", s["epsilon_s"])
+        ax[1, 1].plot(100 * x, s["B_N"], label=f"B_N {label}")
+        ax[1, 1].plot(100 * x, s["B_0"], "--", label=f"B_0 {label}")
     ax[0, 0].set(xlabel="axial strain (%)", ylabel="q (kPa)")
     ax[0, 1].set(xlabel="axial strain (%)", ylabel="void ratio e")
     ax[1, 0].set(xlabel="p (kPa)", ylabel="void ratio e")
-    ax[1, 1].set(xlabel="shear strain (%)", ylabel="degradation variable", ylim=(0, 1.05))
+    ax[1, 1].set(xlabel="equivalent plastic strain (%)", ylabel="degradation variable", ylim=(0, 1.05))
     for a in ax.flat:
         a.grid(True, alpha=0.3)
     ax[1, 1].legend(fontsize=7)

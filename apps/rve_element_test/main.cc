@@ -9,6 +9,7 @@
 
 #include "coupling/dem_parameters.h"
 #include "dem/conventions.h"
+#include "dem/elastic_probe.h"
 #include "dem/element_tests.h"
 #include "dem/io/packing_text.h"
 #include "dem/io/rve_state_hdf5.h"
@@ -141,6 +142,12 @@ namespace
                       "1e-4",
                       Patterns::Double(0.),
                       "Equilibrium: unbalanced-force ratio [-]");
+    prm.declare_entry("Elastic probe strain",
+                      "1e-5",
+                      Patterns::Double(0., 1e-2),
+                      "Amplitude of the unload-reload probes that measure K "
+                      "and G of the prepared sample (plastic strains, "
+                      "AMBIG-8) [-]");
     prm.declare_entry("Output interval",
                       "2000",
                       Patterns::Integer(1),
@@ -275,10 +282,16 @@ namespace
   class Series
   {
   public:
-    Series(const std::string &file, const Eigen::Matrix3d &strain0)
+    /** Strains and plastic parts are measured from the state of @p start;
+     *  elastic strains from @p moduli (dem/elastic_probe.h, AMBIG-8). */
+    Series(const std::string        &file,
+           const dem::PeriodicRve   &start,
+           const dem::ElasticModuli &moduli)
       : file(file)
       , out(file + ".part")
-      , strain0(strain0)
+      , strain0(start.state().cell.strain)
+      , stress0(dem::to_soil_stress(start.measurements().stress))
+      , moduli(moduli)
     {
       AssertThrow(out, ExcMessage("cannot write '" + file + ".part'"));
       const char *columns[] = {"stage (-)",
@@ -301,10 +314,17 @@ namespace
                                "intact_bonds (-)",
                                "broken_bonds (-)",
                                "inertial_number (-)",
-                               "unbalanced_force_ratio (-)"};
+                               "unbalanced_force_ratio (-)",
+                               "epsilon_v_p (-)",
+                               "epsilon_s_p (-)",
+                               "epsilon_d_p (-)"};
       out
         << "# femxdem-rve series: compression positive; strains from the start of the test,\n"
-           "# epsilon_1 = axial (z), epsilon_2 = x, epsilon_3 = y; sigma_1 >= sigma_2 >= sigma_3\n";
+           "# epsilon_1 = axial (z), epsilon_2 = x, epsilon_3 = y; sigma_1 >= sigma_2 >= sigma_3\n"
+        << "# plastic strains: eps_v^p = eps_v - (p - p0)/K, eps_s^p = eps_s - (q - q0)/(3G),\n"
+        << "# eps_d^p = sqrt(eps_v^p^2 + eps_s^p^2); unload-reload probe moduli K = "
+        << moduli.bulk << " Pa, G = " << moduli.shear
+        << " Pa; p0 = " << stress0.p << " Pa, q0 = " << stress0.q << " Pa\n";
       int k = 1;
       for (const char *c : columns)
         out << "# " << k++ << ": " << c << "\n";
@@ -326,7 +346,12 @@ namespace
           << m.bond_degradation_number << '\t' << m.bond_degradation_stress
           << '\t' << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
           << m.n_broken_bonds << '\t' << m.inertial_number << '\t'
-          << m.unbalanced_force_ratio << '\n';
+          << m.unbalanced_force_ratio;
+      const double ev_p = strain.volumetric - (s.p - stress0.p) / moduli.bulk;
+      const double es_p =
+        strain.shear - (s.q - stress0.q) / (3. * moduli.shear);
+      out << '\t' << ev_p << '\t' << es_p << '\t'
+          << std::sqrt(ev_p * ev_p + es_p * es_p) << '\n';
     }
 
     void
@@ -340,9 +365,11 @@ namespace
     }
 
   private:
-    std::string     file;
-    std::ofstream   out;
-    Eigen::Matrix3d strain0;
+    std::string        file;
+    std::ofstream      out;
+    Eigen::Matrix3d    strain0;
+    dem::SoilStress    stress0;
+    dem::ElasticModuli moduli;
   };
 
   int
@@ -364,8 +391,8 @@ namespace
     for (std::size_t slash = directory.find('/', 1);;
          slash             = directory.find('/', slash + 1))
       {
-        mkdir(directory.substr(0, slash).c_str(), 0755);
-        if (slash == std::string::npos)
+                    mkdir(directory.substr(0, slash).c_str(), 0755);
+                    if (slash == std::string::npos)
           break;
       }
     struct stat info;
@@ -399,7 +426,15 @@ namespace
     const auto       start = std::chrono::steady_clock::now();
     dem::PeriodicRve rve   = prepare_sample(prm, parameters, std::cout);
 
-    Series series(directory + "/series.tsv", rve.state().cell.strain);
+    prm.enter_subsection("Element test");
+    const double probe_strain = prm.get_double("Elastic probe strain");
+    prm.leave_subsection();
+    const dem::ElasticModuli moduli =
+      dem::probe_elastic_moduli(rve, probe_strain);
+    std::cout << "elastic moduli (unload-reload probes of " << probe_strain
+              << "): K = " << moduli.bulk << " Pa, G = " << moduli.shear
+              << " Pa\n";
+    Series series(directory + "/series.tsv", rve, moduli);
     series.write(0, rve);
     for (std::size_t k = 0; k < stages.size(); ++k)
       {

@@ -2,6 +2,7 @@
 // packing, mixed control, bond installation and persistence, exact state
 // copies, input checks and blow-up detection.
 #include "dem/assert.h"
+#include "dem/elastic_probe.h"
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
 
@@ -412,4 +413,23 @@ TEST(PeriodicRve, AffineFieldIsNotDamped)
   EXPECT_GT((rve.state().cell.h - start.cell.h).norm(),
             1e-3 * start.cell.h.norm());
   EXPECT_NEAR(rve.state().cell.strain(0, 1), 200. * rve.state().time, 1e-12);
+}
+
+TEST(PeriodicRve, ElasticProbeMatchesSimpleCubicModuli)
+{
+  // Pre-compressed simple cubic lattice (all contacts closed, no sliding):
+  // K = (C11 + 2 C12)/3 = k_n/(3a); the deviatoric probe diag(1/2, 1/2, -1)
+  // engages the normal springs only: G = (C11 - C12)/2 = k_n/(2a).
+  RveParameters parameters                = frictionless_elastic();
+  parameters.contact.friction_coefficient = 10.;
+  parameters.contact.local_damping        = 0.7;
+  const double a                          = 2. * R * (1. - 1e-4);
+  PeriodicRve  rve(parameters, cubic_lattice(4, a, parameters));
+  rve.refresh_measurements();
+  const RveState      before = rve.state();
+  const ElasticModuli moduli = probe_elastic_moduli(rve, 1e-6, 500, 1500);
+  const double        k_n    = pair_stiffness(parameters.contact, R, R).normal;
+  EXPECT_NEAR(moduli.bulk, k_n / (3. * a), 2e-3 * k_n / (3. * a));
+  EXPECT_NEAR(moduli.shear, k_n / (2. * a), 2e-3 * k_n / (2. * a));
+  EXPECT_TRUE(rve.state() == before) << "the probe must not touch the RVE";
 }
