@@ -5,3 +5,7 @@ target_compile_options(femxdem-rve-demo PRIVATE ${FEMXDEM_WARNINGS})
 add_executable(femxdem-rve rve_element_test/main.cc)
 target_link_libraries(femxdem-rve femxdem_coupling)
 deal_ii_setup_target(femxdem-rve)
+
+add_executable(femxdem-rve-analyze rve_analyze/main.cc)
+target_link_libraries(femxdem-rve-analyze PRIVATE femxdem_dem)
+target_compile_options(femxdem-rve-analyze PRIVATE ${FEMXDEM_WARNINGS})

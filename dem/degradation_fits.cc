@@ -47,6 +47,59 @@ namespace femxdem::dem
     return plastic_strain / (h_a + h_b * plastic_strain);
   }
 
+  double
+  degradation_spread(const std::vector<DegradationPath> &paths,
+                     const unsigned int                  n_bins)
+  {
+    DEM_REQUIRE(n_bins >= 1, "degradation spread needs at least one bin");
+    double upper = HUGE_VAL;
+    for (const DegradationPath &path : paths)
+      {
+        DEM_REQUIRE(path.plastic_strain.size() == path.degradation.size(),
+                    "degradation path with "
+                      << path.plastic_strain.size() << " strains but "
+                      << path.degradation.size() << " values");
+        double largest = 0.;
+        for (const double e : path.plastic_strain)
+          largest = std::max(largest, e);
+        upper = std::min(upper, largest);
+      }
+    if (paths.size() < 2 || !(upper > 0.))
+      return 0.;
+    double       sum    = 0.;
+    unsigned int n_used = 0;
+    for (unsigned int b = 0; b < n_bins; ++b)
+      {
+        const double lo = upper * b / n_bins, hi = upper * (b + 1) / n_bins;
+        std::vector<double> means;
+        for (const DegradationPath &path : paths)
+          {
+            double      total = 0.;
+            std::size_t count = 0;
+            for (std::size_t k = 0; k < path.degradation.size(); ++k)
+              if (path.plastic_strain[k] >= lo && path.plastic_strain[k] <= hi)
+                {
+                  total += path.degradation[k];
+                  ++count;
+                }
+            if (count > 0)
+              means.push_back(total / count);
+          }
+        if (means.size() < 2)
+          continue;
+        double mean = 0.;
+        for (const double m : means)
+          mean += m;
+        mean /= means.size();
+        double variance = 0.;
+        for (const double m : means)
+          variance += (m - mean) * (m - mean);
+        sum += std::sqrt(variance / means.size());
+        ++n_used;
+      }
+    return n_used > 0 ? sum / n_used : 0.;
+  }
+
   namespace
   {
     using Model = std::function<double(const Eigen::VectorXd &, double)>;

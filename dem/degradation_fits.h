@@ -65,6 +65,25 @@ namespace femxdem::dem
   fit_hyperbolic_degradation(const std::vector<double> &plastic_strain,
                              const std::vector<double> &degradation);
 
+  /** A degradation history of one loading path: (eps_d^p, B) pairs. */
+  struct DegradationPath
+  {
+    std::vector<double> plastic_strain;
+    std::vector<double> degradation;
+  };
+
+  /**
+   * Spread across paths of a degradation variable at equal eps_d^p (the
+   * paper's claim that B_sigma is nearly path independent while B_0 is
+   * not): @p n_bins equal bins of eps_d^p up to the smallest of the paths'
+   * largest strains; in each bin where at least two paths have points, the
+   * standard deviation across paths of their bin means. Returns the mean of
+   * those deviations (0 if no bin has two paths).
+   */
+  double
+  degradation_spread(const std::vector<DegradationPath> &paths,
+                     const unsigned int                  n_bins = 10);
+
   /** Eq. 28 evaluated. */
   double
   exponential_degradation(const double plastic_strain,

@@ -69,3 +69,13 @@ set_tests_properties(app.rve.missing_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "no_such_file.prm" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
 set_tests_properties(app.rve.ctt_regression app.rve.print_parameters app.rve.unknown_entry
                      app.rve.bad_value app.rve.missing_file PROPERTIES LABELS app)
+
+# femxdem-rve-analyze on a synthetic campaign with known eq-27/eq-28 parameters.
+add_test(NAME app.rve_analyze.synthetic
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_analyze.py
+                 $<TARGET_FILE:femxdem-rve-analyze> ${CMAKE_CURRENT_BINARY_DIR}/rve_analyze_synthetic)
+add_test(NAME app.rve_analyze.too_few_ctt
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve-analyze> --output x --ctt a.tsv)
+set_tests_properties(app.rve_analyze.too_few_ctt PROPERTIES
+                     PASS_REGULAR_EXPRESSION "at least 4 --ctt" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+set_tests_properties(app.rve_analyze.synthetic app.rve_analyze.too_few_ctt PROPERTIES LABELS app)

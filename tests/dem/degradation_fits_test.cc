@@ -72,3 +72,22 @@ TEST(DegradationFits, EnvelopeFitRecoversParameters)
   EXPECT_NEAR(f.parameters[3], 1.8, 1e-3);
   EXPECT_GT(f.r_squared, 1. - 1e-10);
 }
+
+TEST(DegradationFits, SpreadAcrossPathsAtEqualPlasticStrain)
+{
+  // Two identical paths: no spread; shifted by 0.1: spread 0.05 (std of
+  // two values 0.1 apart).
+  DegradationPath a, b, c;
+  for (int k = 0; k <= 100; ++k)
+    {
+      const double e = 0.001 * k;
+      a.plastic_strain.push_back(e);
+      a.degradation.push_back(exponential_degradation(e, 30., 1.));
+      c.plastic_strain.push_back(e);
+      c.degradation.push_back(exponential_degradation(e, 30., 1.) + 0.1);
+    }
+  b = a;
+  EXPECT_NEAR(degradation_spread({a, b}), 0., 1e-15);
+  EXPECT_NEAR(degradation_spread({a, c}), 0.05, 1e-12);
+  EXPECT_EQ(degradation_spread({a}), 0.);
+}

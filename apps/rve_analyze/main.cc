@@ -1,0 +1,274 @@
+// femxdem-rve-analyze: the paper's degradation analysis (section 3.3) over a
+// campaign of femxdem-rve series files.
+//
+//   femxdem-rve-analyze --output DIR --ctt a.tsv b.tsv ... [--paths c.tsv ...]
+//
+// 1. strength envelope eq. 27 (M, p_t, p_c, n) fitted to the peak (p, q) of
+//    each conventional triaxial series (--ctt, at least 4);
+// 2. B_sigma = 2 B_0 / (1 + (eta/eta_f)^2) (eq. 26) for every row of every
+//    series (CTT and --paths), written to DIR/<name>_bsigma.tsv;
+// 3. eq. 28 and eq. 29 fitted to (eps_d^p, B_sigma) of all series together;
+// 4. the spread across series of B_0 and of B_sigma at equal eps_d^p.
+// DIR/analysis.txt holds one 'key = value' line per result.
+#include "dem/degradation_fits.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace dem = femxdem::dem;
+
+namespace
+{
+  struct Series
+  {
+    std::string                                name;
+    std::map<std::string, std::vector<double>> columns;
+    std::size_t                                rows = 0;
+
+    const std::vector<double> &
+    column(const std::string &key) const
+    {
+      const auto it = columns.find(key);
+      if (it == columns.end())
+        throw std::runtime_error("series '" + name + "' has no column '" + key +
+                                 "' (written by an older femxdem-rve?)");
+      return it->second;
+    }
+  };
+
+  Series
+  read_series(const std::string &file)
+  {
+    std::ifstream in(file);
+    if (!in)
+      throw std::runtime_error("cannot open series '" + file + "'");
+    Series s;
+    s.name = file;
+    std::vector<std::string> names;
+    std::string              line;
+    std::size_t              line_number = 0;
+    while (std::getline(in, line))
+      {
+        ++line_number;
+        if (line.empty())
+          continue;
+        if (line[0] == '#')
+          {
+            // "# N: name (unit)"
+            const std::size_t colon = line.find(':');
+            if (line.size() > 2 && std::isdigit(line[2]) &&
+                colon != std::string::npos)
+              {
+                std::istringstream words(line.substr(colon + 1));
+                std::string        name;
+                words >> name;
+                names.push_back(name);
+                s.columns[name];
+              }
+            continue;
+          }
+        std::istringstream words(line);
+        for (const std::string &name : names)
+          {
+            double v;
+            if (!(words >> v))
+              throw std::runtime_error(
+                "series '" + file + "', line " + std::to_string(line_number) +
+                ": expected " + std::to_string(names.size()) + " numbers");
+            s.columns[name].push_back(v);
+          }
+        ++s.rows;
+      }
+    if (s.rows == 0)
+      throw std::runtime_error("series '" + file + "' has no rows");
+    return s;
+  }
+
+  std::string
+  base_name(const std::string &path)
+  {
+    std::string n = path;
+    for (char &c : n)
+      if (c == '/')
+        c = '_';
+    if (n.size() > 4 && n.substr(n.size() - 4) == ".tsv")
+      n.resize(n.size() - 4);
+    return n;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  try
+    {
+      std::vector<std::string>  ctt, paths;
+      std::string               output;
+      std::vector<std::string> *target = nullptr;
+      for (int a = 1; a < argc; ++a)
+        {
+          const std::string arg = argv[a];
+          if (arg == "--help" || arg == "-h")
+            {
+              std::cout
+                << "usage: femxdem-rve-analyze --output DIR --ctt a.tsv b.tsv c.tsv d.tsv "
+                   "[--paths e.tsv ...]\n";
+              return 0;
+            }
+          if (arg == "--ctt")
+            target = &ctt;
+          else if (arg == "--paths")
+            target = &paths;
+          else if (arg == "--output")
+            {
+              if (a + 1 >= argc)
+                throw std::runtime_error("--output needs a directory");
+              output = argv[++a];
+              target = nullptr;
+            }
+          else if (target != nullptr && arg.rfind("--", 0) != 0)
+            target->push_back(arg);
+          else
+            throw std::runtime_error("unknown argument '" + arg +
+                                     "' (see --help)");
+        }
+      if (output.empty())
+        throw std::runtime_error("--output DIR is required");
+      if (ctt.size() < 4)
+        throw std::runtime_error(
+          "the eq. 27 envelope has 4 parameters: give at least 4 --ctt "
+          "series, got " +
+          std::to_string(ctt.size()));
+      mkdir(output.c_str(), 0755);
+
+      std::vector<Series> all;
+      std::vector<double> peak_p, peak_q;
+      for (const std::string &f : ctt)
+        {
+          all.push_back(read_series(f));
+          const Series &s    = all.back();
+          std::size_t   best = 0;
+          for (std::size_t k = 0; k < s.rows; ++k)
+            if (s.column("q")[k] > s.column("q")[best])
+              best = k;
+          peak_p.push_back(s.column("p")[best]);
+          peak_q.push_back(s.column("q")[best]);
+        }
+      for (const std::string &f : paths)
+        all.push_back(read_series(f));
+
+      double p_max = 0., eta_max = 0.;
+      for (std::size_t k = 0; k < peak_p.size(); ++k)
+        {
+          p_max   = std::max(p_max, peak_p[k]);
+          eta_max = std::max(eta_max, peak_q[k] / peak_p[k]);
+        }
+      const dem::FitResult envelope_fit = dem::fit_strength_envelope(
+        peak_p,
+        peak_q,
+        {0.8 * eta_max, 0.1 * p_max, 3. * p_max, 1.5});
+      const dem::StrengthEnvelope envelope{envelope_fit.parameters[0],
+                                           envelope_fit.parameters[1],
+                                           envelope_fit.parameters[2],
+                                           envelope_fit.parameters[3]};
+
+      std::vector<double>               eps_all, bsigma_all;
+      std::vector<dem::DegradationPath> b0_paths, bsigma_paths;
+      for (const Series &s : all)
+        {
+          dem::DegradationPath b0_path, bs_path;
+          const std::string    file =
+            output + "/" + base_name(s.name) + "_bsigma.tsv";
+          std::ofstream out(file + ".part");
+          out << "# B_sigma (eq. 26) of " << s.name
+              << "\n# 1: epsilon_d_p (-)\n# 2: eta (-)\n"
+              << "# 3: eta_f (-)\n# 4: B_0 (-)\n# 5: B_sigma (-)\n"
+              << std::setprecision(8);
+          for (std::size_t k = 0; k < s.rows; ++k)
+            {
+              const double p = s.column("p")[k];
+              if (!(p > 0.))
+                continue;
+              const double eta   = s.column("q")[k] / p;
+              const double eta_f = envelope.failure_stress_ratio(p);
+              const double b0    = s.column("B_0")[k];
+              const double eps   = s.column("epsilon_d_p")[k];
+              const double bs =
+                dem::stress_path_independent_degradation(b0, eta, eta_f);
+              out << eps << '\t' << eta << '\t' << eta_f << '\t' << b0 << '\t'
+                  << bs << '\n';
+              b0_path.plastic_strain.push_back(eps);
+              b0_path.degradation.push_back(b0);
+              bs_path.plastic_strain.push_back(eps);
+              bs_path.degradation.push_back(bs);
+              if (eps > 0.)
+                {
+                  eps_all.push_back(eps);
+                  bsigma_all.push_back(bs);
+                }
+            }
+          out.close();
+          std::rename((file + ".part").c_str(), file.c_str());
+          b0_paths.push_back(b0_path);
+          bsigma_paths.push_back(bs_path);
+        }
+      const dem::FitResult exponential =
+        dem::fit_exponential_degradation(eps_all, bsigma_all);
+      const dem::FitResult hyperbolic =
+        dem::fit_hyperbolic_degradation(eps_all, bsigma_all);
+      const double spread_b0     = dem::degradation_spread(b0_paths);
+      const double spread_bsigma = dem::degradation_spread(bsigma_paths);
+
+      const std::string file = output + "/analysis.txt";
+      std::ofstream     out(file + ".part");
+      out << std::setprecision(6) << "# femxdem-rve-analyze: " << all.size()
+          << " series, " << ctt.size() << " CTT peaks\n"
+          << "envelope_M = " << envelope.M
+          << "\nenvelope_p_t = " << envelope.p_t
+          << "\nenvelope_p_c = " << envelope.p_c
+          << "\nenvelope_n = " << envelope.n
+          << "\nenvelope_r_squared = " << envelope_fit.r_squared
+          << "\nenvelope_converged = " << envelope_fit.converged;
+      for (std::size_t k = 0; k < peak_p.size(); ++k)
+        out << "\nctt_peak_" << k << " = p " << peak_p[k] << " q " << peak_q[k]
+            << " residual " << envelope_fit.residuals[k];
+      out << "\neq28_c_a = " << exponential.parameters[0]
+          << "\neq28_c_b = " << exponential.parameters[1]
+          << "\neq28_r_squared = " << exponential.r_squared
+          << "\neq29_h_a = " << hyperbolic.parameters[0]
+          << "\neq29_h_b = " << hyperbolic.parameters[1]
+          << "\neq29_r_squared = " << hyperbolic.r_squared
+          << "\nfit_points = " << eps_all.size()
+          << "\nspread_B_0 = " << spread_b0
+          << "\nspread_B_sigma = " << spread_bsigma << "\n";
+      out.close();
+      std::rename((file + ".part").c_str(), file.c_str());
+      std::cout << "envelope M = " << envelope.M << ", p_t = " << envelope.p_t
+                << " Pa, p_c = " << envelope.p_c << " Pa, n = " << envelope.n
+                << " (R^2 = " << envelope_fit.r_squared
+                << ")\neq 28: c_a = " << exponential.parameters[0]
+                << ", c_b = " << exponential.parameters[1]
+                << " (R^2 = " << exponential.r_squared
+                << ")\neq 29: h_a = " << hyperbolic.parameters[0]
+                << ", h_b = " << hyperbolic.parameters[1]
+                << " (R^2 = " << hyperbolic.r_squared
+                << ")\nspread across paths at equal "
+                << "eps_d^p: B_0 " << spread_b0 << ", B_sigma " << spread_bsigma
+                << "\nwrote " << file << "\n";
+    }
+  catch (std::exception &exc)
+    {
+      std::cerr << "femxdem-rve-analyze: error: " << exc.what() << "\n";
+      return 1;
+    }
+  return 0;
+}

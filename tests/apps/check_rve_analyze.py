@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Synthetic campaign for femxdem-rve-analyze: CTT series whose peaks lie on a
+known eq-27 envelope and whose B_0 follows a known eq-28 law of B_sigma
+(B_0 = B_sigma (1 + (eta/eta_f)^2) / 2), plus a constant-eta path. The
+analysis must recover the law and find B_sigma less path-dependent than B_0.
+Usage: check_rve_analyze.py <femxdem-rve-analyze> <work dir>"""
+import math
+import os
+import subprocess
+import sys
+
+app, work = sys.argv[1], sys.argv[2]
+os.makedirs(work, exist_ok=True)
+M, pt, pc, n = 1.1, 15e3, 600e3, 1.8
+ca, cb = 30.0, 0.9
+
+
+def eta_f(p):
+    base = pc / (p + pt) - 1.0
+    return M if base <= 0 else max(M * (p + pt) / p * base ** (1.0 / n), M)
+
+
+def write(name, rows):
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        f.write("# 1: p (Pa)\n# 2: q (Pa)\n# 3: B_0 (-)\n# 4: epsilon_d_p (-)\n")
+        for r in rows:
+            f.write("\t".join(f"{v:.10g}" for v in r) + "\n")
+    return path
+
+
+ctt = []
+for s3 in (25e3, 50e3, 100e3, 200e3, 300e3):
+    # Peak on the envelope: q = eta_f(p) p with p = s3 + q/3 (solve by iteration).
+    q = s3
+    for _ in range(200):
+        p = s3 + q / 3.0
+        q = eta_f(p) * p
+    rows = []
+    for k in range(1, 101):
+        eps = 0.001 * k
+        qk = q * min(1.0, k / 30.0)
+        pk = s3 + qk / 3.0
+        bs = 1.0 - math.exp(-ca * eps ** cb)
+        b0 = bs * (1.0 + (qk / pk / eta_f(pk)) ** 2) / 2.0
+        rows.append((pk, qk, b0, eps))
+    ctt.append(write(f"ctt_{int(s3)}.tsv", rows))
+
+# A compression path at eta = 0.3.
+rows = []
+for k in range(1, 101):
+    eps = 0.001 * k
+    pk = 50e3 + 3e6 * eps
+    bs = 1.0 - math.exp(-ca * eps ** cb)
+    rows.append((pk, 0.3 * pk, bs * (1.0 + (0.3 / eta_f(pk)) ** 2) / 2.0, eps))
+path = write("csr.tsv", rows)
+
+out = os.path.join(work, "analysis")
+subprocess.run([app, "--output", out, "--ctt", *ctt, "--paths", path], check=True)
+result = {}
+for line in open(os.path.join(out, "analysis.txt")):
+    if "=" in line and not line.startswith("#"):
+        k, v = line.split("=", 1)
+        result[k.strip()] = v.strip()
+checks = [
+    ("eq28_c_a", abs(float(result["eq28_c_a"]) - ca) < 0.01 * ca),
+    ("eq28_c_b", abs(float(result["eq28_c_b"]) - cb) < 0.01),
+    ("eq28_r_squared", float(result["eq28_r_squared"]) > 0.9999),
+    ("envelope_M", abs(float(result["envelope_M"]) - M) < 0.02),
+    ("spread", float(result["spread_B_sigma"]) < 0.2 * float(result["spread_B_0"])),
+]
+ok = True
+for name, good in checks:
+    print(f"{name}: {'ok' if good else 'FAIL'} ({result.get(name, '')})")
+    ok &= good
+print("spread B_0", result["spread_B_0"], "B_sigma", result["spread_B_sigma"])
+sys.exit(0 if ok else 1)
