@@ -52,7 +52,7 @@ namespace femxdem::dem
                      const unsigned int                  n_bins)
   {
     DEM_REQUIRE(n_bins >= 1, "degradation spread needs at least one bin");
-    double upper = HUGE_VAL;
+    double upper = 0.;
     for (const DegradationPath &path : paths)
       {
         DEM_REQUIRE(path.plastic_strain.size() == path.degradation.size(),
@@ -62,7 +62,7 @@ namespace femxdem::dem
         double largest = 0.;
         for (const double e : path.plastic_strain)
           largest = std::max(largest, e);
-        upper = std::min(upper, largest);
+        upper = std::max(upper, largest);
       }
     if (paths.size() < 2 || !(upper > 0.))
       return 0.;

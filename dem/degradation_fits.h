@@ -75,9 +75,9 @@ namespace femxdem::dem
   /**
    * Spread across paths of a degradation variable at equal eps_d^p (the
    * paper's claim that B_sigma is nearly path independent while B_0 is
-   * not): @p n_bins equal bins of eps_d^p up to the smallest of the paths'
-   * largest strains; in each bin where at least two paths have points, the
-   * standard deviation across paths of their bin means. Returns the mean of
+   * not): @p n_bins equal bins of eps_d^p up to the largest strain of all
+   * paths; in each bin where at least two paths have points, the standard
+   * deviation across those paths of their bin means. Returns the mean of
    * those deviations (0 if no bin has two paths).
    */
   double
