@@ -651,7 +651,35 @@ namespace femxdem::dem
     template <int index>
     using FeaturesOf =
       ContactFeatures<(index & 4) != 0, (index & 2) != 0, (index & 1) != 0>;
-  }
+
+    /** Call @p f with the ContactFeatures of @p index (0..7), chosen once. */
+    template <class Function>
+    void
+    with_features(const int index, const Function &f)
+    {
+      switch (index)
+        {
+          case 0:
+            return f(FeaturesOf<0>());
+          case 1:
+            return f(FeaturesOf<1>());
+          case 2:
+            return f(FeaturesOf<2>());
+          case 3:
+            return f(FeaturesOf<3>());
+          case 4:
+            return f(FeaturesOf<4>());
+          case 5:
+            return f(FeaturesOf<5>());
+          case 6:
+            return f(FeaturesOf<6>());
+          case 7:
+            return f(FeaturesOf<7>());
+          default:
+            DEM_REQUIRE(false, "bad feature index " << index);
+        }
+    }
+  } // namespace
 
   void
   PeriodicRve::run(const std::uint64_t n_steps)
@@ -661,35 +689,9 @@ namespace femxdem::dem
     while (remaining_steps > 0)
       {
         const std::uint64_t n = remaining_steps;
-        switch (feature_index)
-          {
-            case 0:
-              run_steps<FeaturesOf<0>>(n);
-              break;
-            case 1:
-              run_steps<FeaturesOf<1>>(n);
-              break;
-            case 2:
-              run_steps<FeaturesOf<2>>(n);
-              break;
-            case 3:
-              run_steps<FeaturesOf<3>>(n);
-              break;
-            case 4:
-              run_steps<FeaturesOf<4>>(n);
-              break;
-            case 5:
-              run_steps<FeaturesOf<5>>(n);
-              break;
-            case 6:
-              run_steps<FeaturesOf<6>>(n);
-              break;
-            case 7:
-              run_steps<FeaturesOf<7>>(n);
-              break;
-            default:
-              DEM_REQUIRE(false, "bad feature index " << feature_index);
-          }
+        with_features(feature_index, [this, n](auto features) {
+          run_steps<decltype(features)>(n);
+        });
       }
   }
 
@@ -701,35 +703,9 @@ namespace femxdem::dem
         rebuild_neighbor_list();
         select_features();
       }
-    switch (feature_index)
-      {
-        case 0:
-          compute_forces<FeaturesOf<0>>(0.);
-          break;
-        case 1:
-          compute_forces<FeaturesOf<1>>(0.);
-          break;
-        case 2:
-          compute_forces<FeaturesOf<2>>(0.);
-          break;
-        case 3:
-          compute_forces<FeaturesOf<3>>(0.);
-          break;
-        case 4:
-          compute_forces<FeaturesOf<4>>(0.);
-          break;
-        case 5:
-          compute_forces<FeaturesOf<5>>(0.);
-          break;
-        case 6:
-          compute_forces<FeaturesOf<6>>(0.);
-          break;
-        case 7:
-          compute_forces<FeaturesOf<7>>(0.);
-          break;
-        default:
-          DEM_REQUIRE(false, "bad feature index " << feature_index);
-      }
+    with_features(feature_index, [this](auto features) {
+      compute_forces<decltype(features)>(0.);
+    });
     select_features();
   }
 

@@ -2,6 +2,7 @@
 #include "dem/assert.h"
 #include "dem/io/packing_text.h"
 #include "dem/sample_generation.h"
+#include "expect_error.h"
 
 #include <gtest/gtest.h>
 
@@ -24,16 +25,7 @@ namespace
   void
   expect_error(const std::string &path, const std::string &needle)
   {
-    try
-      {
-        read_packing_text(path);
-        ADD_FAILURE() << "no error for " << path;
-      }
-    catch (const Error &e)
-      {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-          << e.what();
-      }
+    femxdem::testing::expect_error([&] { read_packing_text(path); }, needle);
   }
 } // namespace
 

@@ -4,6 +4,7 @@
 #include "dem/io/rve_state_hdf5.h"
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
+#include "expect_error.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -35,16 +36,7 @@ namespace
   void
   expect_error(const std::string &path, const std::string &needle)
   {
-    try
-      {
-        read_rve_state_hdf5(path);
-        ADD_FAILURE() << "no error reading " << path;
-      }
-    catch (const Error &e)
-      {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-          << e.what();
-      }
+    femxdem::testing::expect_error([&] { read_rve_state_hdf5(path); }, needle);
   }
 } // namespace
 

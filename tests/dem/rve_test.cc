@@ -5,6 +5,7 @@
 #include "dem/elastic_probe.h"
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
+#include "expect_error.h"
 
 #include <gtest/gtest.h>
 
@@ -279,16 +280,7 @@ TEST(PeriodicRve, BadInputIsRejectedWithTheValue)
                                           {5e-5, 5e-5, 5e-5}};
   const Eigen::Matrix3d              h = 200e-6 * Eigen::Matrix3d::Identity();
   auto expect_message = [](auto &&f, const std::string &needle) {
-    try
-      {
-        f();
-        ADD_FAILURE() << "no exception, expected '" << needle << "'";
-      }
-    catch (const Error &e)
-      {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-          << e.what();
-      }
+    femxdem::testing::expect_error(f, needle);
   };
   expect_message(
     [&] {
