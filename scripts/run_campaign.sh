@@ -83,7 +83,7 @@ for sample in I II; do
 done
 printf '%s\n' "${cases[@]}" | xargs -P "$jobs" -I{} sh -c "'$rve' '$out/prm/{}.prm' > '$out/{}.log' 2>&1 || { echo 'case {} failed:'; tail -3 '$out/{}.log'; exit 255; }"
 
-# 3. Analysis and plots per sample.
+# 3. Analysis, plots and the paper-claims check per sample.
 for sample in I II; do
   "$build/apps/femxdem-rve-analyze" --output "$out/analysis_$sample" \
     --ctt "$out/${sample}"_ctt_*/series.tsv \
@@ -96,4 +96,5 @@ for sample in I II; do
     /usr/bin/python3 "$root/scripts/plot_series.py" "$out/${sample}"_ttt_*/series.tsv "$out/ttt_$sample.png"
   fi
 done
+/usr/bin/python3 "$root/scripts/check_paper_claims.py" "$out" | tee "$out/claims.txt"
 echo "campaign: ${#cases[@]} runs + packing in $(( $(date +%s) - start )) s with $jobs jobs; results in $out"

@@ -79,3 +79,9 @@ add_test(NAME app.rve_analyze.too_few_ctt
 set_tests_properties(app.rve_analyze.too_few_ctt PROPERTIES
                      PASS_REGULAR_EXPRESSION "at least 4 --ctt" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
 set_tests_properties(app.rve_analyze.synthetic app.rve_analyze.too_few_ctt PROPERTIES LABELS app)
+
+# The paper-claims checker reports every claim, 'not-run' when its inputs are missing.
+add_test(NAME app.check_paper_claims.empty
+         COMMAND bash -c "mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign | grep -c 'verdict=not-run' | grep -qx 15 && echo ALL_NOT_RUN"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.check_paper_claims.empty PROPERTIES PASS_REGULAR_EXPRESSION "ALL_NOT_RUN" LABELS app)
