@@ -117,3 +117,149 @@ namespace femxdem::dem
     return result;
   }
 } // namespace femxdem::dem
+
+#include "dem/element_tests.h"
+
+namespace femxdem::dem
+{
+  PreparationResult
+  prepare_sample(const RveState            &gas,
+                 const RveParameters       &parameters,
+                 const PreparationSettings &settings,
+                 const double               preparation_friction)
+  {
+    DEM_REQUIRE(preparation_friction >= 0.,
+                "preparation friction " << preparation_friction
+                                        << " must be >= 0");
+    RveParameters preparation                = parameters;
+    preparation.contact.friction_coefficient = preparation_friction;
+    PeriodicRve             rve(preparation, gas);
+    const EquilibriumResult c1 =
+      compact_isotropically(rve,
+                            settings.preparation_pressure,
+                            settings.max_strain_rate,
+                            0.01,
+                            settings.unbalanced_tolerance,
+                            settings.max_steps);
+    rve.set_contact_parameters(parameters.contact);
+    const EquilibriumResult c2 =
+      compact_isotropically(rve,
+                            settings.preparation_pressure,
+                            settings.max_strain_rate,
+                            0.01,
+                            settings.unbalanced_tolerance,
+                            settings.max_steps);
+    PreparationResult result;
+    result.preparation_friction = preparation_friction;
+    result.steps                = c1.steps + c2.steps;
+    result.converged            = c1.converged && c2.converged;
+    if (settings.k0_vertical_stress > 0.)
+      {
+        const StageResult r =
+          run_stage(rve,
+                    k0_consolidation_stage(settings.k0_vertical_stress,
+                                           settings.unbalanced_tolerance));
+        result.steps += r.steps;
+        result.converged = result.converged && r.converged;
+        result.k0 =
+          rve.measurements().stress(0, 0) / rve.measurements().stress(2, 2);
+      }
+    result.void_ratio = rve.measurements().void_ratio;
+    result.state      = rve.state();
+    return result;
+  }
+
+  SearchResult
+  bracketed_search(const std::function<double(double)> &f,
+                   const double                         low,
+                   const double                         high,
+                   const double                         target,
+                   const double                         tolerance,
+                   const int                            max_evaluations)
+  {
+    DEM_REQUIRE(high > low && tolerance > 0. && max_evaluations >= 2,
+                "bracketed search needs low < high, tolerance > 0 and at "
+                "least 2 evaluations");
+    double       lo = low, hi = high;
+    double       f_lo = f(lo), f_hi = f(hi);
+    SearchResult best{lo, f_lo, 2, false};
+    if (std::abs(f_hi - target) < std::abs(f_lo - target))
+      best = {hi, f_hi, 2, false};
+    if (std::abs(best.value - target) <= tolerance)
+      {
+        best.converged = true;
+        return best;
+      }
+    DEM_REQUIRE(f_lo < target && target < f_hi,
+                "target " << target << " is not bracketed: f(" << lo
+                          << ") = " << f_lo << ", f(" << hi << ") = " << f_hi);
+    int evaluations = 2;
+    while (evaluations < max_evaluations)
+      {
+        double x = lo + (target - f_lo) / (f_hi - f_lo) * (hi - lo);
+        x        = std::clamp(x, lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo));
+        const double v = f(x);
+        ++evaluations;
+        if (std::abs(v - target) < std::abs(best.value - target))
+          best = {x, v, evaluations, false};
+        if (std::abs(v - target) <= tolerance)
+          {
+            best.evaluations = evaluations;
+            best.converged   = true;
+            return best;
+          }
+        if (v < target)
+          {
+            lo   = x;
+            f_lo = v;
+          }
+        else
+          {
+            hi   = x;
+            f_hi = v;
+          }
+      }
+    best.evaluations = evaluations;
+    return best;
+  }
+
+  PreparationResult
+  prepare_sample_to_void_ratio(const RveState            &gas,
+                               const RveParameters       &parameters,
+                               const PreparationSettings &settings,
+                               const double               target_void_ratio,
+                               const double               tolerance,
+                               const double               friction_low,
+                               const double               friction_high,
+                               const int                  max_iterations)
+  {
+    DEM_REQUIRE(target_void_ratio > 0. && tolerance > 0.,
+                "target void ratio " << target_void_ratio << " +- " << tolerance
+                                     << " is invalid");
+    DEM_REQUIRE(friction_low >= 0. && friction_high > friction_low,
+                "preparation friction range ["
+                  << friction_low << ", " << friction_high << "] is invalid");
+    // Every preparation is kept so that the best one is returned without
+    // being recomputed.
+    std::vector<PreparationResult> tried;
+    const auto                     void_ratio = [&](const double friction) {
+      tried.push_back(prepare_sample(gas, parameters, settings, friction));
+      return tried.back().converged ? tried.back().void_ratio : HUGE_VAL;
+    };
+    const SearchResult search = bracketed_search(void_ratio,
+                                                 friction_low,
+                                                 friction_high,
+                                                 target_void_ratio,
+                                                 tolerance,
+                                                 max_iterations);
+    for (PreparationResult &r : tried)
+      if (r.preparation_friction == search.x)
+        {
+          PreparationResult result = std::move(r);
+          result.iterations        = search.evaluations;
+          result.converged         = search.converged && result.converged;
+          return result;
+        }
+    DEM_REQUIRE(false, "internal error: best preparation not found");
+  }
+} // namespace femxdem::dem

@@ -1,5 +1,5 @@
 #ifndef femxdem_dem_sample_generation_h
-#define femxdem_dem_sample_generation_h
+#  define femxdem_dem_sample_generation_h
 
 /**
  * @file
@@ -10,9 +10,10 @@
  * doubles, so samples are identical across compilers and standard libraries.
  */
 
-#include "dem/rve.h"
+#  include "dem/rve.h"
 
-#include <cstdint>
+#  include <cstdint>
+#  include <functional>
 
 namespace femxdem::dem
 {
@@ -96,3 +97,83 @@ namespace femxdem::dem
 } // namespace femxdem::dem
 
 #endif
+
+namespace femxdem::dem
+{
+  /** Preparation of a periodic sample from a gas (spec 4.3). */
+  struct PreparationSettings
+  {
+    /** Isotropic compaction stress with the preparation friction [Pa]. */
+    double preparation_pressure = 10e3;
+    /** K0 preconsolidation sigma_zz after the friction reset [Pa]; 0 = skip. */
+    double        k0_vertical_stress   = 12.5e3;
+    double        max_strain_rate      = 1000.;
+    double        unbalanced_tolerance = 1e-4;
+    std::uint64_t max_steps            = 5000000;
+  };
+
+  /** Outcome of a preparation. */
+  struct PreparationResult
+  {
+    RveState state;
+    double   preparation_friction = 0.;
+    double   void_ratio           = 0.;
+    /** sigma_xx / sigma_zz after K0 preconsolidation (0 if skipped). */
+    double        k0         = 0.;
+    std::uint64_t steps      = 0;
+    int           iterations = 1;
+    bool          converged  = false;
+  };
+
+  /**
+   * Compact @p gas isotropically with friction @p preparation_friction,
+   * reset the friction to that of @p parameters, re-equilibrate, then
+   * K0-preconsolidate (spec 4.3). No bonds are installed.
+   */
+  PreparationResult
+  prepare_sample(const RveState            &gas,
+                 const RveParameters       &parameters,
+                 const PreparationSettings &settings,
+                 const double               preparation_friction);
+
+  /** Result of bracketed_search. */
+  struct SearchResult
+  {
+    double x = 0., value = 0.;
+    int    evaluations = 0;
+    bool   converged   = false;
+  };
+
+  /**
+   * Find x in [@p low, @p high] with |f(x) - @p target| <= @p tolerance for
+   * an increasing f, by regula falsi kept 10 % away from the bracket ends
+   * (robust when f is noisy, as e(mu_prep) of a small RVE is). f(low) and
+   * f(high) must bracket the target (else dem::Error naming both values).
+   * Returns the best point found if @p max_evaluations do not suffice.
+   */
+  SearchResult
+  bracketed_search(const std::function<double(double)> &f,
+                   const double                         low,
+                   const double                         high,
+                   const double                         target,
+                   const double                         tolerance,
+                   const int                            max_evaluations);
+
+  /**
+   * prepare_sample with the preparation friction found by bisection on
+   * [@p friction_low, @p friction_high] so that the void ratio after K0
+   * preconsolidation is @p target_void_ratio +- @p tolerance (spec 4.3:
+   * higher friction gives a looser sample). Throws if the target is outside
+   * the range reached at the two ends; returns the closest sample with
+   * converged = false if @p max_iterations do not suffice.
+   */
+  PreparationResult
+  prepare_sample_to_void_ratio(const RveState            &gas,
+                               const RveParameters       &parameters,
+                               const PreparationSettings &settings,
+                               const double               target_void_ratio,
+                               const double               tolerance     = 0.005,
+                               const double               friction_low  = 0.,
+                               const double               friction_high = 1.,
+                               const int                  max_iterations = 12);
+} // namespace femxdem::dem

@@ -73,6 +73,18 @@ namespace
                       "10000",
                       Patterns::Double(0.),
                       "Isotropic compaction stress before bonding [Pa]");
+    prm.declare_entry("Target void ratio",
+                      "0",
+                      Patterns::Double(0.),
+                      "If > 0: choose the preparation friction in [0, 1] "
+                      "(regula falsi) so that e after K0 preconsolidation is "
+                      "this value (paper: 0.945); 0 = use 'Preparation "
+                      "friction'. Small RVEs may jump over it (then an error "
+                      "names the closest e)");
+    prm.declare_entry("Void ratio tolerance",
+                      "0.005",
+                      Patterns::Double(0.),
+                      "Tolerance of 'Target void ratio' [-]");
     prm.declare_entry("K0 vertical stress",
                       "12500",
                       Patterns::Double(0.),
@@ -209,36 +221,40 @@ namespace
         gas.solid_fraction = prm.get_double("Initial solid fraction");
         state              = dem::generate_periodic_gas(gas, parameters);
       }
-    dem::RveParameters preparation = parameters;
-    preparation.contact.friction_coefficient =
-      prm.get_double("Preparation friction");
-    dem::PeriodicRve rve(preparation, state);
-    const double     pressure = prm.get_double("Preparation pressure");
-    const auto       c =
-      dem::compact_isotropically(rve, pressure, 1000., 0.01, 1e-4, 5000000);
-    rve.set_contact_parameters(parameters.contact);
-    const auto c2 =
-      dem::compact_isotropically(rve, pressure, 1000., 0.01, 1e-4, 5000000);
-    AssertThrow(c.converged && c2.converged,
-                ExcMessage("sample preparation did not reach equilibrium at " +
-                           std::to_string(pressure) + " Pa within 5e6 steps"));
-    std::uint64_t k0_steps = 0;
-    double        k0       = 0.;
-    const double  vertical = prm.get_double("K0 vertical stress");
-    if (vertical > 0.)
-      {
-        const dem::StageResult r =
-          dem::run_stage(rve, dem::k0_consolidation_stage(vertical));
-        AssertThrow(r.converged,
-                    ExcMessage("K0 preconsolidation to " +
-                               std::to_string(vertical) +
-                               " Pa did not reach equilibrium"));
-        k0_steps = r.steps;
-        k0 = rve.measurements().stress(0, 0) / rve.measurements().stress(2, 2);
-        log << "K0 preconsolidation: sigma_zz = " << vertical
-            << " Pa, K0 = sigma_xx/sigma_zz = " << k0
-            << ", e = " << rve.measurements().void_ratio << "\n";
-      }
+    dem::PreparationSettings preparation;
+    preparation.preparation_pressure = prm.get_double("Preparation pressure");
+    preparation.k0_vertical_stress   = prm.get_double("K0 vertical stress");
+    const double                 target_e = prm.get_double("Target void ratio");
+    const dem::PreparationResult prepared =
+      target_e > 0. ?
+        dem::prepare_sample_to_void_ratio(state,
+                                          parameters,
+                                          preparation,
+                                          target_e,
+                                          prm.get_double(
+                                            "Void ratio tolerance")) :
+        dem::prepare_sample(state,
+                            parameters,
+                            preparation,
+                            prm.get_double("Preparation friction"));
+    AssertThrow(prepared.converged,
+                ExcMessage(
+                  target_e > 0. ?
+                    "Sample: no preparation friction in [0, 1] gave the target "
+                    "void ratio " +
+                      std::to_string(target_e) + " within " +
+                      std::to_string(prepared.iterations) +
+                      " preparations (closest e = " +
+                      std::to_string(prepared.void_ratio) + " with friction " +
+                      std::to_string(prepared.preparation_friction) + ")" :
+                    "Sample: preparation did not reach equilibrium within " +
+                      std::to_string(preparation.max_steps) + " steps"));
+    dem::PeriodicRve rve(parameters, prepared.state);
+    const double     k0 = prepared.k0;
+    log << "prepared with friction " << prepared.preparation_friction << " ("
+        << prepared.iterations
+        << " preparation(s)): e = " << prepared.void_ratio
+        << ", K0 = sigma_xx/sigma_zz = " << k0 << "\n";
     const std::string save_unbonded = prm.get("Save unbonded sample");
     if (!save_unbonded.empty())
       {
@@ -256,8 +272,7 @@ namespace
     log << "sample: " << rve.state().particles.size()
         << " particles, e = " << rve.measurements().void_ratio
         << ", Z = " << rve.measurements().coordination_number << ", " << bonds
-        << " bonds after " << c.steps + c2.steps + k0_steps
-        << " preparation steps\n";
+        << " bonds after " << prepared.steps << " preparation steps\n";
     const std::string save = prm.get("Save sample");
     if (!save.empty())
       {

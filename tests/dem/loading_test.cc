@@ -153,3 +153,34 @@ TEST_F(LoadingStageTest, InvalidStagesAreRejected)
   stage.control.mode[1]          = ComponentControl::strain_rate;
   EXPECT_THROW(run_stage(rve, stage), Error);
 }
+
+TEST(SamplePreparation, BracketedSearchFindsTarget)
+{
+  int        calls = 0;
+  const auto f     = [&](const double x) {
+    ++calls;
+    return 0.5 + 0.6 * x + 0.1 * x * x; // increasing, like e(mu_prep)
+  };
+  const SearchResult r = bracketed_search(f, 0., 1., 0.945, 0.005, 12);
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.value, 0.945, 0.005);
+  EXPECT_NEAR(f(r.x), r.value, 1e-15);
+  EXPECT_LE(r.evaluations, 6);
+  // Unbracketed targets are refused with both end values.
+  try
+    {
+      bracketed_search(f, 0., 1., 2.0, 0.005, 12);
+      FAIL() << "unbracketed target accepted";
+    }
+  catch (const Error &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("is not bracketed"),
+                std::string::npos);
+    }
+  // A step function (a small RVE whose structure jumps): no convergence,
+  // the best point is returned.
+  const auto         step = [](const double x) { return x < 0.3 ? 0.7 : 1.2; };
+  const SearchResult s    = bracketed_search(step, 0., 1., 0.945, 0.005, 8);
+  EXPECT_FALSE(s.converged);
+  EXPECT_EQ(s.evaluations, 8);
+}
