@@ -48,6 +48,8 @@ namespace femxdem::dem
     DEM_REQUIRE(axial_strain_rate > 0. && final_axial_strain > 0.,
                 "axial strain rate and final axial strain must be positive");
     DEM_REQUIRE(max_strain_rate > 0., "maximum strain rate must be positive");
+    DEM_REQUIRE(unload_fraction >= 0. && unload_fraction < 1.,
+                "unload fraction " << unload_fraction << " is outside [0, 1)");
   }
 
   namespace
@@ -126,11 +128,39 @@ namespace femxdem::dem
     return stage;
   }
 
+  namespace
+  {
+    /** Insert an unload and a reload stage after every stage of @p stages. */
+    std::vector<LoadingStage>
+    with_unload_reload(const std::vector<LoadingStage> &stages,
+                       const double                     fraction)
+    {
+      std::vector<LoadingStage> cycled;
+      for (const LoadingStage &stage : stages)
+        {
+          cycled.push_back(stage);
+          LoadingStage unload = stage;
+          unload.name += " unload";
+          for (int c = 0; c < 3; ++c)
+            if (unload.control.mode[c] == ComponentControl::stress)
+              unload.control.target[c] *= fraction;
+          cycled.push_back(unload);
+          LoadingStage reload = stage;
+          reload.name += " reload";
+          cycled.push_back(reload);
+        }
+      return cycled;
+    }
+  } // namespace
+
   std::vector<LoadingStage>
   make_element_test(const ElementTestSettings &s)
   {
     s.validate();
     std::vector<LoadingStage> stages;
+    const bool                incremental = s.test == ElementTest::isotropic ||
+                             s.test == ElementTest::constant_stress_ratio ||
+                             s.test == ElementTest::oedometric;
     switch (s.test)
       {
         case ElementTest::isotropic:
@@ -184,6 +214,8 @@ namespace femxdem::dem
             break;
           }
       }
+    if (incremental && s.unload_fraction > 0.)
+      return with_unload_reload(stages, s.unload_fraction);
     return stages;
   }
 } // namespace femxdem::dem

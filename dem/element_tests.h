@@ -62,6 +62,12 @@ namespace femxdem::dem
     /** Equilibrium: stress error (relative) and unbalanced-force ratio. */
     double stress_tolerance     = 0.01;
     double unbalanced_tolerance = 1e-4;
+    /**
+     * Incremental tests: after each stress level, unload to this fraction of
+     * the level's stress targets and reload (both to equilibrium), so that
+     * the elastic part of the strain can be read off the series; 0 = none.
+     */
+    double unload_fraction = 0.;
     /** Step budget of one stage. */
     std::uint64_t max_steps_per_stage = 5000000;
     /** Steps between output rows. */

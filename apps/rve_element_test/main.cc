@@ -118,6 +118,11 @@ namespace
                       "25e3, 50e3, 100e3, 200e3",
                       Patterns::List(Patterns::Double(0.)),
                       "sigma_1 levels of the incremental tests [Pa]");
+    prm.declare_entry("Unload fraction",
+                      "0",
+                      Patterns::Double(0., 1.),
+                      "isotropic/csr/oedometric: after each level unload to "
+                      "this fraction of it and reload (0 = no cycles) [-]");
     prm.declare_entry("Stress ratio",
                       "0.4",
                       Patterns::Double(0., 1.),

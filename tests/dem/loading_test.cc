@@ -1,6 +1,7 @@
 // Loading programs: each element-test path holds its prescribed components.
 #include "dem/assert.h"
 #include "dem/conventions.h"
+#include "dem/element_tests.h"
 #include "dem/loading.h"
 #include "dem/sample_generation.h"
 
@@ -183,4 +184,30 @@ TEST(SamplePreparation, BracketedSearchFindsTarget)
   const SearchResult s    = bracketed_search(step, 0., 1., 0.945, 0.005, 8);
   EXPECT_FALSE(s.converged);
   EXPECT_EQ(s.evaluations, 8);
+}
+
+TEST_F(LoadingStageTest, UnloadReloadCyclesOfIncrementalTests)
+{
+  ElementTestSettings settings;
+  settings.test                          = ElementTest::oedometric;
+  settings.stress_levels                 = {80e3};
+  settings.unload_fraction               = 0.5;
+  settings.unbalanced_tolerance          = 1e-3;
+  const std::vector<LoadingStage> stages = make_element_test(settings);
+  ASSERT_EQ(stages.size(), 3u);
+  EXPECT_DOUBLE_EQ(stages[1].control.target[2], -40e3);
+  EXPECT_DOUBLE_EQ(stages[2].control.target[2], -80e3);
+  PeriodicRve rve(parameters(), *sample);
+  double      e[3];
+  for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(run_stage(rve, stages[k]).end, StageEnd::equilibrium);
+      e[k] = rve.measurements().void_ratio;
+    }
+  // Unloading swells a little, reloading comes back close to the loaded state.
+  EXPECT_GT(e[1], e[0]);
+  EXPECT_LT(e[2], e[1]);
+  EXPECT_LT(std::abs(e[2] - e[0]), 0.5 * (e[1] - e[0]) + 1e-4);
+  settings.unload_fraction = 1.2;
+  EXPECT_THROW(make_element_test(settings), Error);
 }
