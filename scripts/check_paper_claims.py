@@ -11,15 +11,7 @@ import sys
 
 import numpy as np
 
-
-def read(path):
-    names = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# ") and ":" in line and line[2].isdigit():
-                names.append(line.split(":", 1)[1].split("(")[0].strip())
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return {n: data[:, i] for i, n in enumerate(names)}
+from series_io import read_series as read
 
 
 def stage_ends(s):

@@ -12,19 +12,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def read_series(path):
-    names = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# ") and ":" in line and line[2].isdigit():
-                names.append(line.split(":", 1)[1].split("(")[0].strip())
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    if data.shape[1] != len(names):
-        sys.exit(f"{path}: {data.shape[1]} columns but {len(names)} names in the header")
-    return {n: data[:, i] for i, n in enumerate(names)}
+import numpy as np  # noqa: E402,F401
+from series_io import read_series  # noqa: E402
 
 
 def main():

@@ -37,14 +37,11 @@ PRM
   done
 done
 printf '%s\n' "${runs[@]}" | xargs -P "${JOBS:-2}" -I{} sh -c "'$build/apps/femxdem-rve' '$out/prm/{}.prm' > '$out/{}.log' 2>&1 || { echo 'run {} failed'; exit 255; }"
-/usr/bin/python3 - "$out" $sizes <<'PY'
+PYTHONPATH="$root/scripts" /usr/bin/python3 - "$out" $sizes <<'PY'
 import sys, os, glob
 import numpy as np
+from series_io import read_series as read
 out, sizes = sys.argv[1], sys.argv[2:]
-def read(path):
-    names = [l.split(":", 1)[1].split("(")[0].strip() for l in open(path) if l.startswith("# ") and ":" in l and l[2].isdigit()]
-    d = np.loadtxt(path, comments="#", ndmin=2)
-    return {n: d[:, i] for i, n in enumerate(names)}
 print(f"{'particles':>9} {'seeds':>5} {'e0 mean':>8} {'q_peak mean (kPa)':>18} {'q_peak std/mean':>15} {'B_N end':>14} {'B_0 end':>14}")
 for n in sizes:
     rows = [read(p) for p in sorted(glob.glob(os.path.join(out, f"n{n}_seed*", "series.tsv")))]
