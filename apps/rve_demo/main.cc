@@ -1,5 +1,5 @@
-// femxdem-rve-demo: a short bonded periodic RVE run, the default main job
-// until the full RVE mode (femxdem-rve) exists. It generates a periodic gas
+// femxdem-rve-demo: a short bonded periodic RVE run from the command line (no
+// parameter file); the RVE mode proper is femxdem-rve. It generates a periodic gas
 // with the paper's grain-size distribution, compacts it isotropically with the
 // preparation friction, installs bonds (spec 1.8), shears it at constant
 // mean-stress confinement and writes a tab-separated time series.
