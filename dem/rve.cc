@@ -135,7 +135,20 @@ namespace femxdem::dem
         std::max(max_displacement_squared, d.squaredNorm());
     stiffness_translational.resize(n);
     stiffness_rotational.resize(n);
+    update_pair_stiffnesses();
     select_features();
+  }
+
+  void
+  PeriodicRve::update_pair_stiffnesses()
+  {
+    const ParticleArrays &p = current.particles;
+    pair_stiffnesses.resize(current.pairs.size());
+    for (std::size_t k = 0; k < current.pairs.size(); ++k)
+      pair_stiffnesses[k] =
+        pair_stiffness(rve_parameters.contact,
+                       p.radius[key_first(current.pairs.keys[k])],
+                       p.radius[key_second(current.pairs.keys[k])]);
   }
 
   void
@@ -143,6 +156,7 @@ namespace femxdem::dem
   {
     contact.validate();
     rve_parameters.contact = contact;
+    update_pair_stiffnesses();
     select_features();
   }
 
@@ -339,6 +353,7 @@ namespace femxdem::dem
     std::swap(current.pair_active, scratch.pair_active);
     current.needs_rebuild = false;
     ++current.n_rebuilds;
+    update_pair_stiffnesses();
 
     if (rve_parameters.time_step > 0.)
       current.time_step = rve_parameters.time_step;
@@ -409,7 +424,7 @@ namespace femxdem::dem
                                      rj,
                                      pairs.normal[k],
                                      dt);
-        const PairStiffness   stiffness = pair_stiffness(c, ri, rj);
+        const PairStiffness  &stiffness = pair_stiffnesses[k];
         const BondProperties *bond =
           b == no_bond ? nullptr : &bonds.properties[b];
         const auto r =

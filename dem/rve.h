@@ -168,9 +168,14 @@ namespace femxdem::dem
     int feature_index = 0;
 
     // Workspace: not part of the state, reused to avoid allocation.
-    NeighborSearch              search;
-    std::vector<PairCandidate>  candidates;
-    RveState                    scratch;
+    NeighborSearch             search;
+    std::vector<PairCandidate> candidates;
+    RveState                   scratch;
+    /** Particle-interaction stiffnesses of each pair (derived from the
+     *  radii and the contact parameters; refreshed with the pair list). */
+    std::vector<PairStiffness> pair_stiffnesses;
+    void
+                                update_pair_stiffnesses();
     mutable std::vector<double> stiffness_translational;
     mutable std::vector<double> stiffness_rotational;
     Eigen::Matrix<double, 6, 1> servo_stiffness =
