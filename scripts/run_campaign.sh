@@ -94,6 +94,7 @@ for sample in I II; do
     /usr/bin/python3 "$root/scripts/plot_series.py" "$out/${sample}"_ctt_*/series.tsv "$out/ctt_$sample.png"
     /usr/bin/python3 "$root/scripts/plot_series.py" "$out/${sample}"_csr_*/series.tsv "$out/${sample}_1d/series.tsv" "$out/compression_$sample.png"
     /usr/bin/python3 "$root/scripts/plot_series.py" "$out/${sample}"_ttt_*/series.tsv "$out/ttt_$sample.png"
+    /usr/bin/python3 "$root/scripts/plot_degradation.py" "$out/analysis_$sample" "$out/degradation_$sample.png"
   fi
 done
 /usr/bin/python3 "$root/scripts/check_paper_claims.py" "$out" | tee "$out/claims.txt"

@@ -74,4 +74,12 @@ for name, good in checks:
     print(f"{name}: {'ok' if good else 'FAIL'} ({result.get(name, '')})")
     ok &= good
 print("spread B_0", result["spread_B_0"], "B_sigma", result["spread_B_sigma"])
+# The Figure 10-12 plot script reads the analysis directory.
+try:
+    import matplotlib  # noqa: F401
+    plot = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "plot_degradation.py")
+    subprocess.run([sys.executable, plot, out, os.path.join(out, "degradation.png")], check=True)
+    ok &= os.path.getsize(os.path.join(out, "degradation.png")) > 0
+except ImportError:
+    print("matplotlib missing: plot_degradation.py not checked")
 sys.exit(0 if ok else 1)
