@@ -342,9 +342,13 @@ namespace femxdem::dem
       {
         if (!bonds.intact[b])
           continue;
-        while (fresh.keys[k] < bonds.keys[b])
+        while (k < fresh.size() && fresh.keys[k] < bonds.keys[b])
           ++k;
-        DEM_ASSERT(fresh.keys[k] == bonds.keys[b], "bond lost in rebuild");
+        // Always on: a lost bond would silently change the physics.
+        DEM_REQUIRE(k < fresh.size() && fresh.keys[k] == bonds.keys[b],
+                    "internal error: bond " << b << " lost in the neighbour "
+                                            << "rebuild at step "
+                                            << current.step);
         fresh.bond[k] = static_cast<std::int32_t>(b);
       }
     DEM_ASSERT(std::is_sorted(fresh.keys.begin(), fresh.keys.end()),
