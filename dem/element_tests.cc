@@ -48,6 +48,15 @@ namespace femxdem::dem
     DEM_REQUIRE(axial_strain_rate > 0. && final_axial_strain > 0.,
                 "axial strain rate and final axial strain must be positive");
     DEM_REQUIRE(max_strain_rate > 0., "maximum strain rate must be positive");
+    double previous = 0.;
+    for (const double e : unload_reload_strains)
+      {
+        DEM_REQUIRE(e > previous && e < final_axial_strain,
+                    "unload-reload strain " << e
+                                            << " must increase and lie in (0, "
+                                            << final_axial_strain << ")");
+        previous = e;
+      }
     DEM_REQUIRE(unload_fraction >= 0. && unload_fraction < 1.,
                 "unload fraction " << unload_fraction << " is outside [0, 1)");
   }
@@ -151,6 +160,40 @@ namespace femxdem::dem
         }
       return cycled;
     }
+
+    /**
+     * The shearing stage @p shear split at the unload-reload strains of
+     * @p s: shear to each mark (strain from the start of shearing), unload
+     * the deviator (axial strain rate reversed), then continue.
+     */
+    std::vector<LoadingStage>
+    with_shear_cycles(const ElementTestSettings &s, const LoadingStage &shear)
+    {
+      const double fraction = s.unload_fraction > 0. ? s.unload_fraction : 0.5;
+      std::vector<LoadingStage> stages;
+      std::vector<double>       marks = s.unload_reload_strains;
+      marks.push_back(s.final_axial_strain);
+      for (std::size_t k = 0; k < marks.size(); ++k)
+        {
+          LoadingStage stage            = shear;
+          stage.sets_strain_origin      = k == 0;
+          stage.stop_strain_from_origin = true;
+          stage.stop_strain_increment   = -marks[k];
+          if (k > 0)
+            stage.name += " (reload)";
+          stages.push_back(stage);
+          if (k + 1 < marks.size())
+            {
+              LoadingStage unload = shear;
+              unload.name += " unload";
+              unload.control.target[2]      = s.axial_strain_rate;
+              unload.stop_strain_component  = -1;
+              unload.stop_deviator_fraction = fraction;
+              stages.push_back(unload);
+            }
+        }
+      return stages;
+    }
   } // namespace
 
   std::vector<LoadingStage>
@@ -199,7 +242,8 @@ namespace femxdem::dem
               ComponentControl::stress;
             stage.control.target[0] = stage.control.target[1] =
               -s.confining_pressure;
-            stages.push_back(stage);
+            for (const LoadingStage &part : with_shear_cycles(s, stage))
+              stages.push_back(part);
             break;
           }
           case ElementTest::true_triaxial: {
@@ -210,7 +254,8 @@ namespace femxdem::dem
             stage.path                     = StressPath::true_triaxial;
             stage.mean_stress              = s.mean_stress;
             stage.intermediate_coefficient = s.intermediate_coefficient;
-            stages.push_back(stage);
+            for (const LoadingStage &part : with_shear_cycles(s, stage))
+              stages.push_back(part);
             break;
           }
       }

@@ -68,6 +68,12 @@ namespace femxdem::dem
      * the elastic part of the strain can be read off the series; 0 = none.
      */
     double unload_fraction = 0.;
+    /**
+     * CTT/TTT: axial strains of the shearing (from its start, increasing,
+     * below the final strain) at which the deviator is unloaded to
+     * @p unload_fraction (0.5 if that is 0) of its value and reloaded.
+     */
+    std::vector<double> unload_reload_strains;
     /** Step budget of one stage. */
     std::uint64_t max_steps_per_stage = 5000000;
     /** Steps between output rows. */

@@ -50,6 +50,26 @@ namespace femxdem::dem
       }
   }
 
+  std::vector<StageResult>
+  run_stages(
+    PeriodicRve                                                 &rve,
+    const std::vector<LoadingStage>                             &stages,
+    const std::function<void(std::size_t, const PeriodicRve &)> &observer)
+  {
+    Eigen::Matrix3d          origin = rve.state().cell.strain;
+    std::vector<StageResult> results;
+    for (std::size_t k = 0; k < stages.size(); ++k)
+      results.push_back(run_stage(rve,
+                                  stages[k],
+                                  observer ?
+                                    StageObserver([&, k](const PeriodicRve &r) {
+                                      observer(k, r);
+                                    }) :
+                                    StageObserver(),
+                                  &origin));
+    return results;
+  }
+
   std::string
   to_string(const StageEnd end)
   {
@@ -95,19 +115,28 @@ namespace femxdem::dem
   StageResult
   run_stage(PeriodicRve         &rve,
             const LoadingStage  &stage,
-            const StageObserver &observer)
+            const StageObserver &observer,
+            Eigen::Matrix3d     *strain_origin)
   {
     stage.validate();
+    DEM_REQUIRE(strain_origin != nullptr ||
+                  !(stage.sets_strain_origin || stage.stop_strain_from_origin),
+                "stage '" << stage.name << "' uses a strain origin but none "
+                          << "was given");
+    if (stage.sets_strain_origin)
+      *strain_origin = rve.state().cell.strain;
     CellControl control = stage.control;
     if (stage.path == StressPath::true_triaxial)
       apply_true_triaxial(stage, rve.measurements().stress, control);
     rve.set_control(control);
 
-    const Eigen::Matrix3d strain0 = rve.state().cell.strain;
-    const double          stress0 =
+    const Eigen::Matrix3d strain0 =
+      stage.stop_strain_from_origin ? *strain_origin : rve.state().cell.strain;
+    const double q0 = to_soil_stress(rve.measurements().stress).q;
+    const double stress0 =
       stage.stop_stress_component >= 0 ?
-                 component(rve.measurements().stress, stage.stop_stress_component) :
-                 0.;
+        component(rve.measurements().stress, stage.stop_stress_component) :
+        0.;
     StageResult   result;
     std::uint64_t since_output = 0;
     while (result.steps < stage.max_steps)
@@ -139,6 +168,12 @@ namespace femxdem::dem
                 result.end = StageEnd::strain_reached;
                 break;
               }
+          }
+        if (stage.stop_deviator_fraction > 0. &&
+            to_soil_stress(m.stress).q <= stage.stop_deviator_fraction * q0)
+          {
+            result.end = StageEnd::stress_reached;
+            break;
           }
         if (stage.stop_stress_component >= 0)
           {
@@ -175,7 +210,8 @@ namespace femxdem::dem
       }
     const bool has_stop =
       (stage.stop_strain_component >= 0 && stage.stop_strain_increment != 0.) ||
-      stage.stop_stress_component >= 0 || stage.stop_at_equilibrium;
+      stage.stop_stress_component >= 0 || stage.stop_at_equilibrium ||
+      stage.stop_deviator_fraction > 0.;
     result.converged = !has_stop || result.end != StageEnd::step_budget;
     if (observer && stage.output_interval > 0 && since_output > 0)
       observer(rve);

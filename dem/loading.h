@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace femxdem::dem
 {
@@ -73,9 +74,18 @@ namespace femxdem::dem
     /** Stop when every stress-controlled component is within
      *  @p stress_tolerance (relative, of max(|target|, p)) and the
      *  unbalanced-force ratio is <= @p unbalanced_tolerance. */
-    bool   stop_at_equilibrium  = false;
-    double stress_tolerance     = 0.01;
-    double unbalanced_tolerance = 1e-4;
+    bool stop_at_equilibrium = false;
+    /** Stop when the deviator q has dropped to this fraction of its value
+     *  at the start of the stage (unloading of a shearing test); 0 = off. */
+    double stop_deviator_fraction = 0.;
+    /** This stage records the cell strain at its start as the strain
+     *  origin (see run_stage). */
+    bool sets_strain_origin = false;
+    /** The strain stop counts from the strain origin instead of from the
+     *  start of the stage (so that reloading passes the unloaded strain). */
+    bool   stop_strain_from_origin = false;
+    double stress_tolerance        = 0.01;
+    double unbalanced_tolerance    = 1e-4;
 
     /** Maximum number of steps of the stage. */
     std::uint64_t max_steps = 1000000;
@@ -102,11 +112,22 @@ namespace femxdem::dem
   /** Called every output_interval steps (and at the end) during a stage. */
   using StageObserver = std::function<void(const PeriodicRve &)>;
 
-  /** Run @p stage on @p rve. */
+  /**
+   * Run @p stage on @p rve. @p strain_origin (needed when the stage sets or
+   * uses the origin) carries the strain origin between stages.
+   */
   StageResult
   run_stage(PeriodicRve         &rve,
             const LoadingStage  &stage,
-            const StageObserver &observer = {});
+            const StageObserver &observer      = {},
+            Eigen::Matrix3d     *strain_origin = nullptr);
+
+  /** Run @p stages in order, sharing one strain origin. */
+  std::vector<StageResult>
+  run_stages(
+    PeriodicRve                                                 &rve,
+    const std::vector<LoadingStage>                             &stages,
+    const std::function<void(std::size_t, const PeriodicRve &)> &observer = {});
 
   /** Human-readable name of a StageEnd. */
   std::string

@@ -123,6 +123,12 @@ namespace
                       Patterns::Double(0., 1.),
                       "isotropic/csr/oedometric: after each level unload to "
                       "this fraction of it and reload (0 = no cycles) [-]");
+    prm.declare_entry("Unload-reload strains",
+                      "",
+                      Patterns::List(Patterns::Double(0.)),
+                      "ctt/ttt: axial strains of the shearing at which q is "
+                      "unloaded to 'Unload fraction' (0.5 if 0) of its value "
+                      "and reloaded, e.g. '0.01, 0.03' (empty: none)");
     prm.declare_entry("Stress ratio",
                       "0.4",
                       Patterns::Double(0., 1.),
@@ -456,13 +462,15 @@ namespace
               << " Pa\n";
     Series series(directory + "/series.tsv", rve, moduli);
     series.write(0, rve);
+    Eigen::Matrix3d strain_origin = rve.state().cell.strain;
     for (std::size_t k = 0; k < stages.size(); ++k)
       {
         const int              stage_number = static_cast<int>(k + 1);
-        const dem::StageResult r =
-          dem::run_stage(rve, stages[k], [&](const dem::PeriodicRve &v) {
-            series.write(stage_number, v);
-          });
+        const dem::StageResult r            = dem::run_stage(
+          rve,
+          stages[k],
+          [&](const dem::PeriodicRve &v) { series.write(stage_number, v); },
+          &strain_origin);
         const dem::SoilStress s =
           dem::to_soil_stress(rve.measurements().stress);
         std::cout << "stage " << stage_number << " (" << stages[k].name

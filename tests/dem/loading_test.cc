@@ -211,3 +211,42 @@ TEST_F(LoadingStageTest, UnloadReloadCyclesOfIncrementalTests)
   settings.unload_fraction = 1.2;
   EXPECT_THROW(make_element_test(settings), Error);
 }
+
+TEST_F(LoadingStageTest, TriaxialUnloadReloadCycle)
+{
+  ElementTestSettings settings;
+  settings.test                          = ElementTest::conventional_triaxial;
+  settings.confining_pressure            = 50e3;
+  settings.axial_strain_rate             = 100.;
+  settings.final_axial_strain            = 0.006;
+  settings.unload_reload_strains         = {0.003};
+  settings.unload_fraction               = 0.4;
+  settings.unbalanced_tolerance          = 1e-3;
+  const std::vector<LoadingStage> stages = make_element_test(settings);
+  ASSERT_EQ(stages.size(), 4u); // isotropic, shear, unload, shear (reload)
+  PeriodicRve              rve(parameters(), *sample);
+  std::vector<double>      q_end, axial_end;
+  std::vector<StageResult> results =
+    run_stages(rve, stages, [](std::size_t, const PeriodicRve &) {});
+  ASSERT_EQ(results.size(), 4u);
+  for (const StageResult &r : results)
+    EXPECT_TRUE(r.converged);
+  EXPECT_EQ(results[2].end, StageEnd::stress_reached);
+  EXPECT_EQ(results[3].end, StageEnd::strain_reached);
+  // Re-run stage by stage to look at q after each stage.
+  PeriodicRve     again(parameters(), *sample);
+  Eigen::Matrix3d origin = again.state().cell.strain;
+  for (const LoadingStage &stage : stages)
+    {
+      run_stage(again, stage, {}, &origin);
+      q_end.push_back(to_soil_stress(again.measurements().stress).q);
+      axial_end.push_back(-(again.state().cell.strain - origin)(2, 2));
+    }
+  EXPECT_LE(q_end[2], 0.4 * q_end[1] * 1.05); // unloaded
+  EXPECT_LT(axial_end[2], axial_end[1]);      // axial strain recovered
+  EXPECT_NEAR(axial_end[3], 0.006, 0.0005);   // final strain from origin
+  EXPECT_TRUE(again.state() == rve.state()) << "run_stages == run_stage loop";
+  // Cycles need an origin.
+  PeriodicRve no_origin(parameters(), *sample);
+  EXPECT_THROW(run_stage(no_origin, stages[1]), Error);
+}
