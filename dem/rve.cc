@@ -27,6 +27,20 @@ namespace femxdem::dem
                                          << " must be positive");
   }
 
+  namespace
+  {
+    /** Wrap a reduced position into [0, 1). */
+    void
+    wrap_reduced_position(Eigen::Vector3d &s)
+    {
+      s -= s.array().floor().matrix();
+      // floor() of a value within round-off below 0 can leave s == 1.
+      for (int d = 0; d < 3; ++d)
+        if (s[d] >= 1.)
+          s[d] = 0.;
+    }
+  } // namespace
+
   RveState
   make_rve_state(const Eigen::Matrix3d              &h,
                  const std::vector<Eigen::Vector3d> &positions,
@@ -51,7 +65,7 @@ namespace femxdem::dem
                     "particle " << i << " has radius " << radii[i]
                                 << " m (must be positive)");
         Eigen::Vector3d s = state.cell.h_inverse * positions[i];
-        s -= s.array().floor().matrix();
+        wrap_reduced_position(s);
         const double mass =
           density * 4. / 3. * M_PI * radii[i] * radii[i] * radii[i];
         state.particles.add(s, radii[i], mass);
@@ -192,9 +206,9 @@ namespace femxdem::dem
     k_rot.assign(p.size(), 0.);
     for (std::size_t k = 0; k < current.pairs.size(); ++k)
       {
-        const std::uint32_t i = key_first(current.pairs.keys[k]);
-        const std::uint32_t j = key_second(current.pairs.keys[k]);
-        const PairStiffness s = pair_stiffness(c, p.radius[i], p.radius[j]);
+        const std::uint32_t  i = key_first(current.pairs.keys[k]);
+        const std::uint32_t  j = key_second(current.pairs.keys[k]);
+        const PairStiffness &s = pair_stiffnesses[k];
         double kn = s.normal, ks = s.shear, kr = s.rolling + s.twisting;
         const std::int32_t b = current.pairs.bond[k];
         if (b != no_bond)
@@ -239,22 +253,25 @@ namespace femxdem::dem
   }
 
   void
+  PeriodicRve::wrap_positions()
+  {
+    ParticleArrays &p = current.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      {
+        wrap_reduced_position(p.reduced_position[i]);
+        p.position[i] = current.cell.h * p.reduced_position[i];
+      }
+  }
+
+  void
   PeriodicRve::rebuild_neighbor_list()
   {
     ParticleArrays        &p = current.particles;
     const std::size_t      n = p.size();
     const Eigen::Matrix3d &h = current.cell.h;
+    wrap_positions();
     for (std::size_t i = 0; i < n; ++i)
-      {
-        Eigen::Vector3d &s = p.reduced_position[i];
-        s -= s.array().floor().matrix();
-        // floor() of a value within round-off below 1 can leave s == 1.
-        for (int d = 0; d < 3; ++d)
-          if (s[d] >= 1.)
-            s[d] = 0.;
-        p.position[i] = h * s;
-        current.displacement_since_rebuild[i].setZero();
-      }
+      current.displacement_since_rebuild[i].setZero();
     max_displacement_squared = 0.;
     current.h_at_rebuild     = h;
 
@@ -739,15 +756,7 @@ namespace femxdem::dem
     // Largest gap that can be bonded: g_c R_b <= g_c lambda_b R_max.
     const double threshold =
       c.bond_gap_threshold * c.bond_radius_multiplier * r_max;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      {
-        Eigen::Vector3d &s = current.particles.reduced_position[i];
-        s -= s.array().floor().matrix();
-        for (int d = 0; d < 3; ++d)
-          if (s[d] >= 1.)
-            s[d] = 0.;
-        current.particles.position[i] = current.cell.h * s;
-      }
+    wrap_positions();
     search.find_pairs(p,
                       current.cell,
                       std::max(skin_distance, 1.01 * threshold),

@@ -145,6 +145,9 @@ namespace femxdem::dem
     void
     compute_forces(const double dt);
 
+    /** Wrap reduced positions into [0, 1) and refresh the Cartesian ones. */
+    void
+    wrap_positions();
     void
     rebuild_neighbor_list();
     void

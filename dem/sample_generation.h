@@ -82,8 +82,9 @@ namespace femxdem::dem
 
   /**
    * Compact isotropically to mean stress @p pressure (compression positive)
-   * [Pa] with the stress servo, until |p - p*| <= @p tolerance p* and the
-   * unbalanced-force ratio is <= @p unbalanced_tolerance, checking every
+   * [Pa] with the stress servo, until |p - p*| <= @p tolerance p*, the
+   * unbalanced-force ratio is <= @p unbalanced_tolerance and the servo is at
+   * rest (|L_ij| <= 1 % of @p max_strain_rate), checking every
    * @p check_interval steps, at most @p max_steps steps.
    */
   EquilibriumResult
