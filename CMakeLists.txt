@@ -46,6 +46,7 @@ find_program(FEMXDEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(FEMXDEM_WARNINGS -Wall -Wextra -Wpedantic)
 
 add_subdirectory(dem)
+add_subdirectory(fem)
 add_subdirectory(coupling)
 add_subdirectory(apps)
 

@@ -9,3 +9,7 @@ deal_ii_setup_target(femxdem-rve)
 add_executable(femxdem-rve-analyze rve_analyze/main.cc)
 target_link_libraries(femxdem-rve-analyze PRIVATE femxdem_dem)
 target_compile_options(femxdem-rve-analyze PRIVATE ${FEMXDEM_WARNINGS})
+
+add_executable(femxdem-bvp bvp/main.cc)
+target_link_libraries(femxdem-bvp femxdem_fem)
+deal_ii_setup_target(femxdem-bvp)

@@ -85,3 +85,55 @@ add_test(NAME app.check_paper_claims.empty
          COMMAND bash -c "mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign | grep -c 'verdict=not-run' | grep -qx 15 && echo ALL_NOT_RUN"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.check_paper_claims.empty PROPERTIES PASS_REGULAR_EXPRESSION "ALL_NOT_RUN" LABELS app)
+
+# FEM core (label fem): deal.II tests with an MPI-aware GoogleTest main, run
+# on 1 and on 2 ranks.
+set(FEMXDEM_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+function(femxdem_add_fem_test name)
+  add_executable(${name} ${ARGN} fem/fem_test_main.cc)
+  target_link_libraries(${name} femxdem_fem GTest::gtest)
+  deal_ii_setup_target(${name})
+  foreach(ranks 1 2)
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name}.np${ranks})
+    file(MAKE_DIRECTORY ${dir})
+    add_test(NAME fem.${name}.np${ranks}
+             COMMAND ${FEMXDEM_MPIEXEC} -np ${ranks} $<TARGET_FILE:${name}>
+             WORKING_DIRECTORY ${dir})
+    set_tests_properties(fem.${name}.np${ranks} PROPERTIES LABELS fem PROCESSORS ${ranks})
+  endforeach()
+endfunction()
+femxdem_add_fem_test(fem_material_test fem/material_test.cc)
+femxdem_add_fem_test(fem_solver_test fem/solver_test.cc)
+femxdem_add_fem_test(fem_mesh_test fem/mesh_test.cc)
+target_compile_definitions(fem_mesh_test PRIVATE FEMXDEM_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
+
+# femxdem-bvp (label app): rank/thread independence, input errors, help.
+add_test(NAME app.bvp.ranks_and_threads
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_bvp_ranks.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_ranks.prm
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_tsv.py ${FEMXDEM_PYTHON}
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.bvp.ranks_and_threads PROPERTIES PASS_REGULAR_EXPRESSION "RANKS_AND_THREADS_AGREE"
+                     PROCESSORS 2)
+add_test(NAME app.bvp.help COMMAND femxdem-bvp --help)
+set_tests_properties(app.bvp.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-bvp")
+add_test(NAME app.bvp.print_parameters
+         COMMAND bash -c "$0 --print-parameters bvp_all.prm && grep -q 'set Dirichlet boundaries' bvp_all.prm && grep -q 'subsection von Mises' bvp_all.prm && echo PRINTED"
+                 $<TARGET_FILE:femxdem-bvp>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.bvp.print_parameters PROPERTIES PASS_REGULAR_EXPRESSION "PRINTED")
+add_test(NAME app.bvp.bad_dirichlet
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_bad_dirichlet.prm)
+set_tests_properties(app.bvp.bad_dirichlet PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Dirichlet boundaries.*5: zq" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.bvp.bad_material
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_unknown_material.prm)
+set_tests_properties(app.bvp.bad_material PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Yield stress = -5" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.bvp.missing_file
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> no_such_case.prm)
+set_tests_properties(app.bvp.missing_file PROPERTIES
+                     PASS_REGULAR_EXPRESSION "no_such_case.prm" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+set_tests_properties(app.bvp.ranks_and_threads app.bvp.help app.bvp.print_parameters
+                     app.bvp.bad_dirichlet app.bvp.bad_material app.bvp.missing_file
+                     PROPERTIES LABELS app)

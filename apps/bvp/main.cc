@@ -1,0 +1,149 @@
+// femxdem-bvp: boundary-value problems (quasi-static solid mechanics) from a
+// .prm file: mesh, boundary conditions, load stepping, material models by
+// material id. Writes VTU/PVTU + solution.pvd, load_displacement.tsv (mean
+// displacement and reaction force per loaded boundary id) and steps.tsv.
+//
+//   femxdem-bvp case.prm
+//   mpirun -np 2 femxdem-bvp --threads 1 case.prm
+//   femxdem-bvp --print-parameters all.prm
+#include "fem/model_factory.h"
+#include "fem/quasi_static_solver.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+using namespace dealii;
+namespace fem = femxdem::fem;
+
+namespace
+{
+  const char *usage =
+    "usage: femxdem-bvp [--threads N] <file.prm>\n"
+    "       femxdem-bvp --print-parameters <file.prm>   (every entry with its documentation)\n"
+    "       femxdem-bvp --help\n"
+    "Runs the quasi-static boundary-value problem of <file.prm>; run under mpirun for\n"
+    "several ranks. --threads N: threads per rank for the material points (default:\n"
+    "all cores, or DEAL_II_NUM_THREADS).\n";
+
+  fem::ModelRegistry
+  make_registry()
+  {
+    fem::ModelRegistry registry;
+    fem::register_builtin_models(registry);
+    return registry;
+  }
+
+  void
+  declare_all(ParameterHandler &prm, const fem::ModelRegistry &registry)
+  {
+    fem::ProblemParameters::declare_parameters(prm);
+    registry.declare_parameters(prm);
+  }
+
+  int
+  run(const std::string &file)
+  {
+    const MPI_Comm           comm     = MPI_COMM_WORLD;
+    const fem::ModelRegistry registry = make_registry();
+    ParameterHandler         prm;
+    declare_all(prm, registry);
+    AssertThrow(std::filesystem::exists(file),
+                ExcMessage("parameter file '" + file + "' does not exist"));
+    prm.parse_input(file);
+
+    fem::ProblemParameters parameters;
+    parameters.parse_parameters(prm);
+    const std::string directory =
+      std::filesystem::absolute(file).parent_path().string();
+    fem::ModelContext context;
+    context.input_directory  = directory;
+    context.mpi_communicator = comm;
+    std::vector<std::shared_ptr<const fem::ConstitutiveModel>> models;
+    for (unsigned int id = 0; id < fem::ModelRegistry::n_material_ids; ++id)
+      models.push_back(registry.create(prm, id, context));
+
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::filesystem::create_directories(parameters.output.directory);
+        std::ofstream out(parameters.output.directory + "/parameters.prm");
+        prm.print_parameters(out, ParameterHandler::ShortPRM);
+      }
+    fem::QuasiStaticSolver solver(comm, parameters, models, directory);
+    solver.setup();
+    solver.run();
+    return 0;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  unsigned int             threads = numbers::invalid_unsigned_int;
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--threads")
+      {
+        try
+          {
+            threads = std::stoul(args[i + 1]);
+          }
+        catch (...)
+          {
+            std::cerr << "femxdem-bvp: option --threads: '" << args[i + 1]
+                      << "' is not a number\n";
+            return 1;
+          }
+        args.erase(args.begin() + i, args.begin() + i + 2);
+        break;
+      }
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, threads);
+  const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  try
+    {
+      if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h"))
+        {
+          if (root)
+            std::cout << usage;
+          return 0;
+        }
+      if (args.size() == 2 && args[0] == "--print-parameters")
+        {
+          if (root)
+            {
+              ParameterHandler prm;
+              declare_all(prm, make_registry());
+              std::ofstream out(args[1]);
+              AssertThrow(out, ExcMessage("cannot write '" + args[1] + "'"));
+              prm.print_parameters(out, ParameterHandler::PRM);
+            }
+          return 0;
+        }
+      if (args.size() != 1 || args[0].rfind("--", 0) == 0)
+        {
+          if (root)
+            std::cerr << usage;
+          return 1;
+        }
+      return run(args[0]);
+    }
+  catch (std::exception &exc)
+    {
+      // deal.II exceptions: only the message (the "Additional information").
+      std::ostringstream message;
+      if (const auto *e = dynamic_cast<const ExceptionBase *>(&exc))
+        e->print_info(message);
+      else
+        message << exc.what();
+      if (root)
+        std::cerr << "femxdem-bvp: error: " << Utilities::trim(message.str())
+                  << std::endl;
+      if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+        MPI_Abort(MPI_COMM_WORLD, 1);
+      return 1;
+    }
+}

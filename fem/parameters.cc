@@ -1,0 +1,547 @@
+#include "fem/parameters.h"
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/lac/vector.h>
+
+#include <algorithm>
+
+namespace femxdem::fem
+{
+  std::vector<std::string>
+  split_outside_parentheses(const std::string &text, const char separator)
+  {
+    std::vector<std::string> pieces;
+    std::string              current;
+    int                      depth = 0;
+    for (const char c : text)
+      {
+        if (c == '(')
+          ++depth;
+        if (c == ')')
+          --depth;
+        if (c == separator && depth == 0)
+          {
+            pieces.push_back(Utilities::trim(current));
+            current.clear();
+          }
+        else
+          current += c;
+      }
+    pieces.push_back(Utilities::trim(current));
+    pieces.erase(std::remove(pieces.begin(), pieces.end(), std::string()),
+                 pieces.end());
+    return pieces;
+  }
+
+  namespace
+  {
+    [[noreturn]] void
+    bad_entry(const std::string &key,
+              const std::string &entry,
+              const std::string &why)
+    {
+      AssertThrow(false,
+                  ExcMessage("parameter '" + key + "': entry '" + entry +
+                             "': " + why));
+      std::abort();
+    }
+
+    types::boundary_id
+    parse_id(const std::string &key,
+             const std::string &entry,
+             const std::string &text)
+    {
+      try
+        {
+          const int id = Utilities::string_to_int(Utilities::trim(text));
+          if (id < 0 || static_cast<types::boundary_id>(id) >=
+                          numbers::internal_face_boundary_id)
+            bad_entry(key, entry, "boundary id out of range");
+          return static_cast<types::boundary_id>(id);
+        }
+      catch (const ExcMessage &)
+        {
+          throw;
+        }
+      catch (...)
+        {
+          bad_entry(key, entry, "'" + text + "' is not a boundary id");
+        }
+    }
+
+    std::shared_ptr<Function<3>>
+    make_function(const std::string              &key,
+                  const std::string              &entry,
+                  const std::vector<std::string> &expressions)
+    {
+      auto f = std::make_shared<FunctionParser<3>>(expressions.size());
+      try
+        {
+          f->initialize("x,y,z,t",
+                        expressions,
+                        std::map<std::string, double>(),
+                        true);
+          // Evaluate once: catches unknown symbols that initialize() lets
+          // through.
+          Vector<double> v(expressions.size());
+          f->vector_value(Point<3>(), v);
+        }
+      catch (...)
+        {
+          bad_entry(
+            key,
+            entry,
+            "cannot parse the expression(s) (variables are x, y, z, t)");
+        }
+      return f;
+    }
+
+    /** Parses "x0,y0,z0,x1,y1,z1" of a region entry. */
+    void
+    check_region_list(const std::string &key, const std::string &text)
+    {
+      for (const auto &entry : split_outside_parentheses(text, ';'))
+        {
+          const auto parts = Utilities::split_string_list(entry, ':');
+          if (parts.size() != 2)
+            bad_entry(key, entry, "expected 'id: x0, y0, z0, x1, y1, z1'");
+          parse_id(key, entry, parts[0]);
+          try
+            {
+              if (Utilities::string_to_double(
+                    Utilities::split_string_list(parts[1], ','))
+                    .size() != 6)
+                bad_entry(key, entry, "a region needs 6 numbers");
+            }
+          catch (const ExcMessage &)
+            {
+              throw;
+            }
+          catch (...)
+            {
+              bad_entry(key, entry, "region corners must be numbers");
+            }
+        }
+    }
+  } // namespace
+
+  void
+  MeshParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Mesh");
+    prm.declare_entry(
+      "Type",
+      "box",
+      Patterns::Selection("box|cylinder|file"),
+      "box: boundary ids 0..5 = x-, x+, y-, y+, z-, z+; cylinder (axis z, base at "
+      "z = 0): 0 = hull, 1 = bottom, 2 = top; file: Gmsh .msh with physical ids");
+    prm.declare_entry("Lower corner",
+                      "0, 0, 0",
+                      Patterns::List(Patterns::Double(), 3, 3),
+                      "[m]");
+    prm.declare_entry("Upper corner",
+                      "1, 1, 1",
+                      Patterns::List(Patterns::Double(), 3, 3),
+                      "[m]");
+    prm.declare_entry("Subdivisions",
+                      "1, 1, 1",
+                      Patterns::List(Patterns::Integer(1), 3, 3),
+                      "Coarse cells per direction of a box");
+    prm.declare_entry("Radius",
+                      "0.5",
+                      Patterns::Double(0),
+                      "Cylinder radius [m]");
+    prm.declare_entry("Height",
+                      "1",
+                      Patterns::Double(0),
+                      "Cylinder height [m]");
+    prm.declare_entry("Cylinder layers",
+                      "1",
+                      Patterns::Integer(1),
+                      "Coarse cells along the axis");
+    prm.declare_entry("File",
+                      "",
+                      Patterns::Anything(),
+                      "Gmsh .msh file (relative to the .prm)");
+    prm.declare_entry("Global refinements", "0", Patterns::Integer(0, 8));
+    prm.declare_entry(
+      "Distortion",
+      "0",
+      Patterns::Double(0, 0.4),
+      "Random interior vertex shift, fraction of the local cell size");
+    prm.declare_entry("Distortion seed", "1", Patterns::Integer(0));
+    prm.declare_entry(
+      "Material regions",
+      "",
+      Patterns::Anything(),
+      "id: x0, y0, z0, x1, y1, z1; ...  coarse cells whose centre lies in the box "
+      "get material id 'id' (applied before refinement)");
+    prm.declare_entry(
+      "Boundary regions",
+      "",
+      Patterns::Anything(),
+      "id: x0, y0, z0, x1, y1, z1; ...  coarse boundary faces whose centre lies in "
+      "the box get boundary id 'id' (applied before refinement)");
+    prm.leave_subsection();
+  }
+
+  void
+  MeshParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Mesh");
+    type          = prm.get("Type");
+    const auto lo = Utilities::string_to_double(
+      Utilities::split_string_list(prm.get("Lower corner")));
+    const auto hi = Utilities::string_to_double(
+      Utilities::split_string_list(prm.get("Upper corner")));
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        lower[d] = lo[d];
+        upper[d] = hi[d];
+        AssertThrow(
+          hi[d] > lo[d],
+          ExcMessage(
+            "Mesh: Upper corner must exceed Lower corner in every direction"));
+      }
+    const auto s = Utilities::string_to_int(
+      Utilities::split_string_list(prm.get("Subdivisions")));
+    subdivisions.assign(s.begin(), s.end());
+    radius             = prm.get_double("Radius");
+    height             = prm.get_double("Height");
+    cylinder_layers    = prm.get_integer("Cylinder layers");
+    file               = prm.get("File");
+    global_refinements = prm.get_integer("Global refinements");
+    distortion         = prm.get_double("Distortion");
+    distortion_seed    = prm.get_integer("Distortion seed");
+    material_regions   = prm.get("Material regions");
+    boundary_regions   = prm.get("Boundary regions");
+    check_region_list("Material regions", material_regions);
+    check_region_list("Boundary regions", boundary_regions);
+    AssertThrow(type != "file" || !file.empty(),
+                ExcMessage(
+                  "Mesh: Type = file needs 'File' (a Gmsh .msh file)"));
+    prm.leave_subsection();
+  }
+
+  void
+  DiscretisationParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Discretisation");
+    prm.declare_entry("Polynomial degree",
+                      "1",
+                      Patterns::Integer(1, 2),
+                      "FE_Q degree: 1 or 2");
+    prm.declare_entry(
+      "Quadrature order",
+      "2",
+      Patterns::Integer(1, 4),
+      "Gauss points per direction (each costs one material point; Q1 with 1 "
+      "point has hourglass modes)");
+    prm.leave_subsection();
+  }
+
+  void
+  DiscretisationParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Discretisation");
+    degree           = prm.get_integer("Polynomial degree");
+    quadrature_order = prm.get_integer("Quadrature order");
+    prm.leave_subsection();
+  }
+
+  void
+  TimeSteppingParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time stepping");
+    prm.declare_entry("End time",
+                      "1",
+                      Patterns::Double(0),
+                      "Pseudo-time at the end [s]");
+    prm.declare_entry("Initial step", "0.1", Patterns::Double(0));
+    prm.declare_entry("Minimum step",
+                      "1e-6",
+                      Patterns::Double(0),
+                      "Cutting below this aborts");
+    prm.declare_entry("Maximum step", "1", Patterns::Double(0));
+    prm.declare_entry("Growth factor",
+                      "1.5",
+                      Patterns::Double(1),
+                      "After an easy step");
+    prm.declare_entry("Cut factor",
+                      "0.5",
+                      Patterns::Double(0, 1),
+                      "After a failed step");
+    prm.declare_entry(
+      "Easy iterations",
+      "4",
+      Patterns::Integer(1),
+      "A step converged in at most this many Newton iterations is easy");
+    prm.leave_subsection();
+  }
+
+  void
+  TimeSteppingParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time stepping");
+    end_time        = prm.get_double("End time");
+    initial_step    = prm.get_double("Initial step");
+    minimum_step    = prm.get_double("Minimum step");
+    maximum_step    = prm.get_double("Maximum step");
+    growth_factor   = prm.get_double("Growth factor");
+    cut_factor      = prm.get_double("Cut factor");
+    easy_iterations = prm.get_integer("Easy iterations");
+    AssertThrow(end_time > 0,
+                ExcMessage("Time stepping: End time must be positive"));
+    AssertThrow(
+      initial_step > 0 && minimum_step > 0 && minimum_step <= initial_step &&
+        initial_step <= maximum_step,
+      ExcMessage(
+        "Time stepping: need 0 < Minimum step <= Initial step <= Maximum step"));
+    AssertThrow(cut_factor > 0 && cut_factor < 1,
+                ExcMessage("Time stepping: Cut factor must lie in (0, 1)"));
+    prm.leave_subsection();
+  }
+
+  void
+  NewtonParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    prm.declare_entry("Maximum iterations", "15", Patterns::Integer(1));
+    prm.declare_entry(
+      "Residual tolerance",
+      "1e-8",
+      Patterns::Double(0),
+      "|R_free| <= tol * |f_int| (all dofs) ends the iteration");
+    prm.declare_entry("Absolute tolerance",
+                      "1e-10",
+                      Patterns::Double(0),
+                      "[N]");
+    prm.declare_entry("Line search",
+                      "true",
+                      Patterns::Bool(),
+                      "Backtracking on |R|");
+    prm.declare_entry("Maximum line search steps", "5", Patterns::Integer(0));
+    prm.declare_entry(
+      "Variant",
+      "full",
+      Patterns::Selection("full|modified"),
+      "full: tangent every iteration; modified: tangent once per step");
+    prm.leave_subsection();
+  }
+
+  void
+  NewtonParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    max_iterations     = prm.get_integer("Maximum iterations");
+    residual_tolerance = prm.get_double("Residual tolerance");
+    absolute_tolerance = prm.get_double("Absolute tolerance");
+    line_search        = prm.get_bool("Line search");
+    max_line_search    = prm.get_integer("Maximum line search steps");
+    variant            = prm.get("Variant");
+    prm.leave_subsection();
+  }
+
+  void
+  LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    prm.declare_entry(
+      "Type",
+      "CG",
+      Patterns::Selection("CG|GMRES|direct"),
+      "CG or GMRES with hypre BoomerAMG, or direct (MUMPS) for small meshes");
+    prm.declare_entry("Tolerance",
+                      "1e-10",
+                      Patterns::Double(0),
+                      "Relative to |rhs|");
+    prm.declare_entry("Maximum iterations", "2000", Patterns::Integer(1));
+    prm.declare_entry("AMG strong threshold", "0.5", Patterns::Double(0, 1));
+    prm.leave_subsection();
+  }
+
+  void
+  LinearSolverParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    type           = prm.get("Type");
+    tolerance      = prm.get_double("Tolerance");
+    max_iterations = prm.get_integer("Maximum iterations");
+    amg_threshold  = prm.get_double("AMG strong threshold");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory", "output", Patterns::Anything());
+    prm.declare_entry("Every",
+                      "1",
+                      Patterns::Integer(0),
+                      "Field output every N steps (0: last)");
+    prm.declare_entry("VTU",
+                      "true",
+                      Patterns::Bool(),
+                      "VTU/PVTU + solution.pvd");
+    prm.declare_entry("HDF5",
+                      "false",
+                      Patterns::Bool(),
+                      "HDF5 + solution.xdmf (nodal fields)");
+    prm.declare_entry("Verbosity",
+                      "1",
+                      Patterns::Integer(0, 2),
+                      "2: Newton iterations too");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    directory = prm.get("Directory");
+    every     = prm.get_integer("Every");
+    vtu       = prm.get_bool("VTU");
+    hdf5      = prm.get_bool("HDF5");
+    verbosity = prm.get_integer("Verbosity");
+    AssertThrow(!directory.empty(),
+                ExcMessage("Output: Directory must not be empty"));
+    prm.leave_subsection();
+  }
+
+  void
+  BoundaryParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Boundary conditions");
+    prm.declare_entry(
+      "Dirichlet boundaries",
+      "",
+      Patterns::Anything(),
+      "id: components [: displacement expression(s) in x,y,z,t]; ...  e.g. "
+      "'4: xyz; 5: z: -1e-3*t; 1: xyz: 1e-3*y, 0, 0' (one expression for all "
+      "listed components, or three for x, y, z) [m]");
+    prm.declare_entry("Tractions",
+                      "",
+                      Patterns::Anything(),
+                      "id: t_x, t_y, t_z; ...  [Pa]");
+    prm.declare_entry(
+      "Pressures",
+      "",
+      Patterns::Anything(),
+      "id: p; ...  normal pressure (compression positive) [Pa]");
+    prm.declare_entry("Body force",
+                      "0, 0, 0",
+                      Patterns::Anything(),
+                      "b_x, b_y, b_z [N/m^3]");
+    prm.leave_subsection();
+  }
+
+  void
+  BoundaryParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Boundary conditions");
+    dirichlet.clear();
+    neumann.clear();
+    const std::string dkey = "Dirichlet boundaries";
+    for (const auto &entry : split_outside_parentheses(prm.get(dkey), ';'))
+      {
+        const auto parts = split_outside_parentheses(entry, ':');
+        if (parts.size() < 2 || parts.size() > 3)
+          bad_entry(dkey, entry, "expected 'id: components[: expression]'");
+        DirichletCondition c;
+        c.text        = entry;
+        c.boundary_id = parse_id(dkey, entry, parts[0]);
+        c.components  = {{false, false, false}};
+        for (const char ch : parts[1])
+          {
+            if (ch < 'x' || ch > 'z')
+              bad_entry(dkey,
+                        entry,
+                        "components must be letters among x, y, z");
+            c.components[ch - 'x'] = true;
+          }
+        // One expression for all listed components, or one per component x, y,
+        // z.
+        std::vector<std::string> exprs = {"0"};
+        if (parts.size() == 3)
+          exprs = split_outside_parentheses(parts[2], ',');
+        if (exprs.size() == 1)
+          exprs = {exprs[0], exprs[0], exprs[0]};
+        if (exprs.size() != 3)
+          bad_entry(dkey,
+                    entry,
+                    "give one displacement expression or three (x, y, z)");
+        c.displacement = make_function(dkey, entry, exprs);
+        dirichlet.push_back(c);
+      }
+    const std::string tkey = "Tractions";
+    for (const auto &entry : split_outside_parentheses(prm.get(tkey), ';'))
+      {
+        const auto parts = split_outside_parentheses(entry, ':');
+        if (parts.size() != 2)
+          bad_entry(tkey, entry, "expected 'id: t_x, t_y, t_z'");
+        const auto comps = split_outside_parentheses(parts[1], ',');
+        if (comps.size() != 3)
+          bad_entry(tkey, entry, "a traction needs 3 components");
+        neumann.push_back({parse_id(tkey, entry, parts[0]),
+                           false,
+                           make_function(tkey, entry, comps),
+                           entry});
+      }
+    const std::string pkey = "Pressures";
+    for (const auto &entry : split_outside_parentheses(prm.get(pkey), ';'))
+      {
+        const auto parts = split_outside_parentheses(entry, ':');
+        if (parts.size() != 2)
+          bad_entry(pkey, entry, "expected 'id: p'");
+        neumann.push_back({parse_id(pkey, entry, parts[0]),
+                           true,
+                           make_function(pkey, entry, {parts[1]}),
+                           entry});
+      }
+    const std::string bkey  = "Body force";
+    const auto        comps = split_outside_parentheses(prm.get(bkey), ',');
+    if (comps.size() != 3)
+      bad_entry(bkey, prm.get(bkey), "a body force needs 3 components");
+    body_force = make_function(bkey, prm.get(bkey), comps);
+    prm.leave_subsection();
+  }
+
+  std::vector<types::boundary_id>
+  BoundaryParameters::loaded_boundaries() const
+  {
+    std::vector<types::boundary_id> ids;
+    for (const auto &c : dirichlet)
+      ids.push_back(c.boundary_id);
+    for (const auto &c : neumann)
+      ids.push_back(c.boundary_id);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+  }
+
+  void
+  ProblemParameters::declare_parameters(ParameterHandler &prm)
+  {
+    MeshParameters::declare_parameters(prm);
+    DiscretisationParameters::declare_parameters(prm);
+    TimeSteppingParameters::declare_parameters(prm);
+    NewtonParameters::declare_parameters(prm);
+    LinearSolverParameters::declare_parameters(prm);
+    OutputParameters::declare_parameters(prm);
+    BoundaryParameters::declare_parameters(prm);
+  }
+
+  void
+  ProblemParameters::parse_parameters(ParameterHandler &prm)
+  {
+    mesh.parse_parameters(prm);
+    discretisation.parse_parameters(prm);
+    time.parse_parameters(prm);
+    newton.parse_parameters(prm);
+    linear_solver.parse_parameters(prm);
+    output.parse_parameters(prm);
+    boundary.parse_parameters(prm);
+  }
+} // namespace femxdem::fem

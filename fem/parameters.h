@@ -1,0 +1,181 @@
+/**
+ * @file fem/parameters.h
+ * Parameter groups of a boundary-value problem (deal.II ParameterHandler),
+ * and the parsed problem description (boundary conditions as Function
+ * objects) that the solver works with. Units: SI (m, Pa, N, s).
+ *
+ * Boundary conditions are lists of entries separated by ';':
+ *   Dirichlet boundaries = 0: x; 2: y; 4: z; 5: z: -1e-3*t
+ *       boundary id : components (any of x, y, z) [: displacement expression]
+ *       (no expression: fixed, 0; one expression for all listed components
+ *       or three, for x, y, z); expressions in x, y, z, t [m]
+ *   Tractions = 3: 0, 0, -1e5*t          boundary id : t_x, t_y, t_z [Pa]
+ *   Pressures = 1: 1e5                   boundary id : p [Pa] (t = -p n)
+ *   Body force = 0, 0, -9.81*2000        b_x, b_y, b_z [N/m^3]
+ * Components inside an entry are separated by ',' outside parentheses, so
+ * if(t<1, t, 1) is one expression.
+ */
+#ifndef FEMXDEM_FEM_PARAMETERS_H
+#define FEMXDEM_FEM_PARAMETERS_H
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/fe/component_mask.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace femxdem::fem
+{
+  using namespace dealii;
+
+  struct MeshParameters
+  {
+    /** box | cylinder | file */
+    std::string               type = "box";
+    Point<3>                  lower{0, 0, 0}, upper{1, 1, 1};
+    std::vector<unsigned int> subdivisions{1, 1, 1};
+    double                    radius = 0.5, height = 1.0;
+    unsigned int              cylinder_layers = 1;
+    std::string               file;
+    unsigned int              global_refinements = 0;
+    double                    distortion         = 0;
+    unsigned int              distortion_seed    = 1;
+    /** id: x0,y0,z0,x1,y1,z1 entries: coarse cells with centre inside get the
+     * id */
+    std::string material_regions;
+    /** id: x0,y0,z0,x1,y1,z1 entries: coarse boundary faces with centre inside
+     * get the id */
+    std::string boundary_regions;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  struct DiscretisationParameters
+  {
+    unsigned int degree           = 1;
+    unsigned int quadrature_order = 2;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  struct TimeSteppingParameters
+  {
+    double end_time = 1, initial_step = 0.1, minimum_step = 1e-6,
+           maximum_step        = 1;
+    double       growth_factor = 1.5, cut_factor = 0.5;
+    unsigned int easy_iterations = 4;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  struct NewtonParameters
+  {
+    unsigned int max_iterations = 15;
+    double residual_tolerance   = 1e-8; ///< relative to the internal force norm
+    double absolute_tolerance   = 1e-10; ///< [N]
+    bool   line_search          = true;
+    unsigned int max_line_search = 5;
+    /** full (tangent every iteration) | modified (tangent once per step) */
+    std::string variant = "full";
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  struct LinearSolverParameters
+  {
+    /** CG | GMRES | direct */
+    std::string  type      = "CG";
+    double       tolerance = 1e-10; ///< relative to the right-hand side norm
+    unsigned int max_iterations = 2000;
+    double       amg_threshold  = 0.5;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  struct OutputParameters
+  {
+    std::string  directory = "output";
+    unsigned int every     = 1;
+    bool         vtu = true, hdf5 = false;
+    unsigned int verbosity = 1;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  struct DirichletCondition
+  {
+    types::boundary_id           boundary_id;
+    std::array<bool, 3>          components;
+    std::shared_ptr<Function<3>> displacement; ///< 3 components [m]
+    std::string                  text;
+  };
+
+  struct NeumannCondition
+  {
+    types::boundary_id boundary_id;
+    bool               is_pressure; ///< true: value(0) = p, t = -p n
+    std::shared_ptr<Function<3>>
+                value; ///< 3 components (traction) or 1 (pressure) [Pa]
+    std::string text;
+  };
+
+  struct BoundaryParameters
+  {
+    std::vector<DirichletCondition> dirichlet;
+    std::vector<NeumannCondition>   neumann;
+    std::shared_ptr<Function<3>> body_force; ///< 3 components [N/m^3] or null
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    /** Parses the lists; throws naming the key and the entry that is wrong. */
+    void
+    parse_parameters(ParameterHandler &prm);
+
+    /** Boundary ids that carry a condition, sorted, unique. */
+    std::vector<types::boundary_id>
+    loaded_boundaries() const;
+  };
+
+  struct ProblemParameters
+  {
+    MeshParameters           mesh;
+    DiscretisationParameters discretisation;
+    TimeSteppingParameters   time;
+    NewtonParameters         newton;
+    LinearSolverParameters   linear_solver;
+    OutputParameters         output;
+    BoundaryParameters       boundary;
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  /** Splits @p text at @p separator outside parentheses; trims each piece;
+   *  drops empty pieces. */
+  std::vector<std::string>
+  split_outside_parentheses(const std::string &text, const char separator);
+} // namespace femxdem::fem
+
+#endif

@@ -1,0 +1,940 @@
+#include "fem/quasi_static_solver.h"
+
+#include "fem/mesh.h"
+
+#include <deal.II/base/parallel.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/petsc_precondition.h>
+#include <deal.II/lac/petsc_solver.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <petscsys.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace femxdem::fem
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+
+    /** The message of an exception without deal.II's stack trace. */
+    std::string
+    short_message(const std::exception &e)
+    {
+      std::ostringstream s;
+      if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
+        d->print_info(s);
+      else
+        s << e.what();
+      std::string m     = Utilities::trim(s.str());
+      const auto  blank = m.find("\n\n");
+      if (blank != std::string::npos)
+        m = m.substr(0, blank);
+      return m;
+    }
+
+    double
+    seconds_since(const Clock::time_point start)
+    {
+      return std::chrono::duration<double>(Clock::now() - start).count();
+    }
+
+    /** Writes @p text to @p path through a temporary file and a rename. */
+    void
+    write_atomically(const std::string &path, const std::string &text)
+    {
+      const std::string tmp = path + ".tmp";
+      {
+        std::ofstream out(tmp);
+        AssertThrow(out, ExcMessage("cannot write '" + tmp + "'"));
+        out << text;
+        out.close();
+        AssertThrow(out, ExcMessage("writing '" + tmp + "' failed"));
+      }
+      std::filesystem::rename(tmp, path);
+    }
+
+    /** One boundary's Dirichlet values at time t as a 3-component function;
+     *  unused components are masked out. */
+    ComponentMask
+    mask_of(const DirichletCondition &c)
+    {
+      return ComponentMask(
+        std::vector<bool>(c.components.begin(), c.components.end()));
+    }
+  } // namespace
+
+  std::pair<double, double>
+  soil_invariants(const SymmetricTensor<2, 3> &stress)
+  {
+    return {-trace(stress) / 3.0, std::sqrt(1.5) * deviator(stress).norm()};
+  }
+
+  QuasiStaticSolver::QuasiStaticSolver(
+    const MPI_Comm                                        comm,
+    const ProblemParameters                              &prm,
+    std::vector<std::shared_ptr<const ConstitutiveModel>> m,
+    const std::string                                    &input_directory)
+    : mpi_communicator(comm)
+    , parameters(prm)
+    , models(std::move(m))
+    , input_directory(input_directory)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
+    , triangulation(
+        comm,
+        Triangulation<3>::maximum_smoothing,
+        parallel::distributed::Triangulation<3>::no_automatic_repartitioning)
+    , fe(FE_Q<3>(prm.discretisation.degree), 3)
+    , mapping(prm.discretisation.degree)
+    , quadrature(prm.discretisation.quadrature_order)
+    , face_quadrature(prm.discretisation.degree + 1)
+    , dof_handler(triangulation)
+  {}
+
+  QuasiStaticSolver::~QuasiStaticSolver()
+  {
+    points.clear();
+    storage.clear();
+    dof_handler.clear();
+  }
+
+  void
+  QuasiStaticSolver::setup()
+  {
+    create_mesh(parameters.mesh, input_directory, triangulation);
+
+    // Every material id in the mesh needs a model.
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const unsigned int id = cell->material_id();
+          AssertThrow(id < models.size() && models[id],
+                      ExcMessage("the mesh has cells with material id " +
+                                 std::to_string(id) + " but no 'Material " +
+                                 std::to_string(id) + "' model is set"));
+        }
+
+    // Partition with weights proportional to the cost of the points of a cell.
+    const unsigned int n_q        = quadrature.size();
+    auto               connection = triangulation.signals.weight.connect(
+      [&](const typename parallel::distributed::Triangulation<3>::cell_iterator
+            &cell,
+          const typename parallel::distributed::Triangulation<3>::CellStatus)
+        -> unsigned int {
+        const unsigned int id = cell->material_id();
+        const double       c =
+          (id < models.size() && models[id]) ? models[id]->cost_per_point() : 1;
+        return static_cast<unsigned int>(
+          std::min(1.0e6, std::max(1.0, 10.0 * c * n_q)));
+      });
+    triangulation.repartition();
+    connection.disconnect();
+
+    dof_handler.distribute_dofs(fe);
+    locally_owned = dof_handler.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant);
+
+    hanging_constraints.clear();
+    hanging_constraints.reinit(locally_relevant);
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging_constraints);
+    hanging_constraints.close();
+
+    // Homogeneous Dirichlet constraints: the sparsity pattern and the
+    // corrector.
+    make_step_constraints(0.0);
+
+    DynamicSparsityPattern dsp(locally_relevant);
+    DoFTools::make_sparsity_pattern(dof_handler,
+                                    dsp,
+                                    homogeneous_constraints,
+                                    false);
+    SparsityTools::distribute_sparsity_pattern(dsp,
+                                               locally_owned,
+                                               mpi_communicator,
+                                               locally_relevant);
+    system_matrix.reinit(locally_owned, locally_owned, dsp, mpi_communicator);
+    system_rhs.reinit(locally_owned, mpi_communicator);
+    internal_force.reinit(locally_owned, mpi_communicator);
+    solution.reinit(locally_owned, mpi_communicator);
+    trial_solution.reinit(locally_owned, mpi_communicator);
+    ghosted_solution.reinit(locally_owned, locally_relevant, mpi_communicator);
+    ghosted_trial.reinit(locally_owned, locally_relevant, mpi_communicator);
+
+    // Material points on locally owned cells.
+    points.clear();
+    storage.clear();
+    FEValues<3> fe_values(mapping, fe, quadrature, update_quadrature_points);
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          storage.initialize(cell, n_q);
+          fe_values.reinit(cell);
+          const auto data = storage.get_data(cell);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              PointInfo info;
+              info.cell_key    = stable_cell_key(cell->id());
+              info.q_point     = q;
+              info.n_q_points  = n_q;
+              info.position    = fe_values.quadrature_point(q);
+              info.material_id = cell->material_id();
+              data[q]->info    = info;
+              data[q]->material =
+                models[cell->material_id()]->create_material_point(info);
+              points.push_back(data[q]);
+            }
+        }
+
+    // State variable names: union in material id order (missing ones are 0).
+    state_names.clear();
+    for (const auto &m : models)
+      if (m)
+        for (const auto &n : m->state_variable_names())
+          if (std::find(state_names.begin(), state_names.end(), n) ==
+              state_names.end())
+            state_names.push_back(n);
+
+    loaded_boundaries = parameters.boundary.loaded_boundaries();
+    current_time      = 0;
+    step_number       = 0;
+
+    // Initial evaluation at zero strain: responses for the first predictor.
+    StepStatistics stats;
+    ghosted_trial = solution;
+    evaluate_points(ghosted_trial, 0.0, stats);
+    std::string message;
+    AssertThrow(!any_point_failed(message),
+                ExcMessage("material point failed at zero strain: " + message));
+    for (const auto &p : points)
+      p->material->commit();
+
+    pcout << "femxdem-bvp: " << triangulation.n_global_active_cells()
+          << " cells, " << dof_handler.n_dofs() << " dofs, Q"
+          << parameters.discretisation.degree << " with " << n_q
+          << " Gauss points per cell, "
+          << Utilities::MPI::sum(points.size(), mpi_communicator)
+          << " material points on "
+          << Utilities::MPI::n_mpi_processes(mpi_communicator) << " rank(s) x "
+          << MultithreadInfo::n_threads() << " thread(s)" << std::endl;
+  }
+
+  void
+  QuasiStaticSolver::make_step_constraints(const double t)
+  {
+    homogeneous_constraints.clear();
+    homogeneous_constraints.reinit(locally_relevant);
+    homogeneous_constraints.merge(hanging_constraints);
+    step_constraints.clear();
+    step_constraints.reinit(locally_relevant);
+    step_constraints.merge(hanging_constraints);
+
+    for (const auto &c : parameters.boundary.dirichlet)
+      {
+        c.displacement->set_time(t);
+        std::map<types::global_dof_index, double> values;
+        VectorTools::interpolate_boundary_values(mapping,
+                                                 dof_handler,
+                                                 c.boundary_id,
+                                                 *c.displacement,
+                                                 values,
+                                                 mask_of(c));
+        for (const auto &[dof, value] : values)
+          {
+            if (!homogeneous_constraints.is_constrained(dof))
+              {
+                homogeneous_constraints.add_line(dof);
+              }
+            if (!step_constraints.is_constrained(dof))
+              {
+                step_constraints.add_line(dof);
+                const double current =
+                  (step_number == 0 && t == 0) ? 0.0 : ghosted_solution[dof];
+                step_constraints.set_inhomogeneity(dof, value - current);
+              }
+          }
+      }
+    homogeneous_constraints.close();
+    step_constraints.close();
+  }
+
+  void
+  QuasiStaticSolver::evaluate_points(const PETScWrappers::MPI::Vector &u,
+                                     const double                      dt,
+                                     StepStatistics                   &stats)
+  {
+    const auto start = Clock::now();
+    // Gradients serially (cheap), then the material points on threads.
+    FEValues<3> fe_values(mapping, fe, quadrature, update_gradients);
+    const FEValuesExtractors::Vector displacement(0);
+    std::vector<Tensor<2, 3>>        grads(quadrature.size());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values[displacement].get_function_gradients(u, grads);
+          const auto data = storage.get_data(cell);
+          for (unsigned int q = 0; q < grads.size(); ++q)
+            data[q]->grad_u = grads[q];
+        }
+    parallel::apply_to_subranges(
+      std::size_t(0),
+      points.size(),
+      [&](const std::size_t begin, const std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            QuadraturePointData &p = *points[i];
+            try
+              {
+                p.response = p.material->evaluate(p.grad_u, dt);
+              }
+            catch (const std::exception &e)
+              {
+                p.response           = MaterialResponse();
+                p.response.converged = false;
+                p.response.message   = e.what();
+              }
+            if (p.response.converged &&
+                !std::isfinite(p.response.stress.norm()))
+              {
+                p.response.converged = false;
+                p.response.message   = "non-finite stress";
+              }
+          }
+      },
+      1);
+    ++accumulated.evaluations;
+    const double s = seconds_since(start);
+    stats.evaluate_seconds += s;
+    accumulated.evaluate += s;
+  }
+
+  bool
+  QuasiStaticSolver::any_point_failed(std::string &message) const
+  {
+    message.clear();
+    for (const auto &p : points)
+      if (!p->response.converged)
+        {
+          std::ostringstream s;
+          s << "material point at (" << p->info.position << ") [material id "
+            << p->info.material_id << "]: " << p->response.message;
+          message = s.str();
+          break;
+        }
+    const bool failed =
+      Utilities::MPI::max(message.empty() ? 0 : 1, mpi_communicator) == 1;
+    if (failed && message.empty())
+      message = "a material point on another rank failed";
+    return failed;
+  }
+
+  void
+  QuasiStaticSolver::assemble(const AffineConstraints<double> &constraints,
+                              const bool                       with_matrix,
+                              const double                     t,
+                              StepStatistics                  &stats)
+  {
+    const auto start = Clock::now();
+    if (with_matrix)
+      system_matrix = 0;
+    system_rhs     = 0;
+    internal_force = 0;
+    PETScWrappers::MPI::Vector external_force(locally_owned, mpi_communicator);
+
+    FEValues<3>        fe_values(mapping,
+                          fe,
+                          quadrature,
+                          update_gradients | update_values |
+                            update_quadrature_points | update_JxW_values);
+    FEFaceValues<3>    fe_face_values(mapping,
+                                   fe,
+                                   face_quadrature,
+                                   update_values | update_quadrature_points |
+                                     update_normal_vectors | update_JxW_values);
+    const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+    const unsigned int n_q           = quadrature.size();
+    FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
+    Vector<double>     cell_rhs(dofs_per_cell), cell_fint(dofs_per_cell),
+      cell_fext(dofs_per_cell);
+    std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
+    std::vector<SymmetricTensor<2, 3>>   sym_grad(dofs_per_cell);
+    const FEValuesExtractors::Vector     displacement(0);
+    Vector<double>                       value(3), pressure(1);
+
+    auto &body = *parameters.boundary.body_force;
+    body.set_time(t);
+    for (const auto &n : parameters.boundary.neumann)
+      n.value->set_time(t);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell_matrix     = 0;
+          cell_fint       = 0;
+          cell_fext       = 0;
+          const auto data = storage.get_data(cell);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const MaterialResponse &r   = data[q]->response;
+              const double            JxW = fe_values.JxW(q);
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                sym_grad[i] = fe_values[displacement].symmetric_gradient(i, q);
+              body.vector_value(fe_values.quadrature_point(q), value);
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                {
+                  const unsigned int comp =
+                    fe.system_to_component_index(i).first;
+                  cell_fint(i) += (sym_grad[i] * r.stress) * JxW;
+                  cell_fext(i) +=
+                    fe_values.shape_value(i, q) * value(comp) * JxW;
+                  if (with_matrix)
+                    {
+                      const SymmetricTensor<2, 3> c_grad =
+                        r.tangent * sym_grad[i];
+                      for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                        cell_matrix(i, j) += (c_grad * sym_grad[j]) * JxW;
+                    }
+                }
+            }
+          for (const auto &n : parameters.boundary.neumann)
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == n.boundary_id)
+                {
+                  fe_face_values.reinit(cell, f);
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    {
+                      Tensor<1, 3> traction;
+                      if (n.is_pressure)
+                        traction =
+                          -n.value->value(fe_face_values.quadrature_point(q)) *
+                          fe_face_values.normal_vector(q);
+                      else
+                        for (unsigned int d = 0; d < 3; ++d)
+                          traction[d] =
+                            n.value->value(fe_face_values.quadrature_point(q),
+                                           d);
+                      for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                        {
+                          const unsigned int comp =
+                            fe.system_to_component_index(i).first;
+                          cell_fext(i) += fe_face_values.shape_value(i, q) *
+                                          traction[comp] *
+                                          fe_face_values.JxW(q);
+                        }
+                    }
+                }
+          cell->get_dof_indices(dof_indices);
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            cell_rhs(i) = cell_fext(i) - cell_fint(i);
+          if (with_matrix)
+            constraints.distribute_local_to_global(cell_matrix,
+                                                   cell_rhs,
+                                                   dof_indices,
+                                                   system_matrix,
+                                                   system_rhs,
+                                                   true);
+          else
+            constraints.distribute_local_to_global(cell_rhs,
+                                                   dof_indices,
+                                                   system_rhs);
+          internal_force.add(dof_indices, cell_fint);
+          external_force.add(dof_indices, cell_fext);
+        }
+    if (with_matrix)
+      system_matrix.compress(VectorOperation::add);
+    system_rhs.compress(VectorOperation::add);
+    internal_force.compress(VectorOperation::add);
+    external_force.compress(VectorOperation::add);
+    external_force_norm = external_force.l2_norm();
+    const double s      = seconds_since(start);
+    stats.assemble_seconds += s;
+    accumulated.assemble += s;
+  }
+
+  unsigned int
+  QuasiStaticSolver::solve_linear(PETScWrappers::MPI::Vector &delta,
+                                  StepStatistics             &stats)
+  {
+    const auto   start      = Clock::now();
+    const auto  &ls         = parameters.linear_solver;
+    const double b_norm     = system_rhs.l2_norm();
+    delta                   = 0;
+    unsigned int iterations = 0;
+    if (b_norm > 0)
+      {
+        SolverControl control(ls.max_iterations,
+                              ls.tolerance * b_norm,
+                              false,
+                              false);
+        if (ls.type == "direct")
+          {
+            PETScWrappers::SparseDirectMUMPS solver(control, mpi_communicator);
+            solver.solve(system_matrix, delta, system_rhs);
+          }
+        else
+          {
+            // Converge on the true (unpreconditioned) residual, which is a
+            // force; the AMG-preconditioned one has units of displacement.
+            PetscOptionsSetValue(nullptr, "-ksp_norm_type", "unpreconditioned");
+            PetscOptionsSetValue(nullptr,
+                                 "-ksp_pc_side",
+                                 ls.type == "CG" ? "left" : "right");
+            PETScWrappers::PreconditionBoomerAMG::AdditionalData data;
+            data.symmetric_operator = (ls.type == "CG");
+            data.strong_threshold   = ls.amg_threshold;
+            PETScWrappers::PreconditionBoomerAMG amg(system_matrix, data);
+            if (ls.type == "CG")
+              {
+                PETScWrappers::SolverCG solver(control, mpi_communicator);
+                solver.solve(system_matrix, delta, system_rhs, amg);
+              }
+            else
+              {
+                PETScWrappers::SolverGMRES solver(control, mpi_communicator);
+                solver.solve(system_matrix, delta, system_rhs, amg);
+              }
+          }
+        iterations = control.last_step();
+      }
+    stats.linear_iterations += iterations;
+    const double s = seconds_since(start);
+    stats.solve_seconds += s;
+    accumulated.solve += s;
+    return iterations;
+  }
+
+  StepStatistics
+  QuasiStaticSolver::advance(const double dt)
+  {
+    StepStatistics stats;
+    stats.dt           = dt;
+    const double t_new = current_time + dt;
+    const auto  &np    = parameters.newton;
+
+    auto fail = [&](const std::string &why) {
+      stats.converged = false;
+      stats.failure   = why;
+      // Responses of the committed state for the next attempt's predictor:
+      // a point evaluated at its committed strain returns its committed stress.
+      StepStatistics ignore;
+      evaluate_points(ghosted_solution, 0.0, ignore);
+      return stats;
+    };
+
+    make_step_constraints(t_new);
+    PETScWrappers::MPI::Vector delta(locally_owned, mpi_communicator);
+
+    // Predictor with the committed state's tangent and the new Dirichlet
+    // values.
+    assemble(step_constraints, true, t_new, stats);
+    try
+      {
+        solve_linear(delta, stats);
+      }
+    catch (const std::exception &e)
+      {
+        return fail("linear solver: " + short_message(e));
+      }
+    step_constraints.distribute(delta);
+    stats.increment_norms.push_back(delta.l2_norm());
+    trial_solution = solution;
+    trial_solution += delta;
+    stats.newton_iterations = 1;
+
+    bool evaluated = false;
+    for (;;)
+      {
+        if (!evaluated)
+          {
+            ghosted_trial = trial_solution;
+            evaluate_points(ghosted_trial, dt, stats);
+            std::string message;
+            if (any_point_failed(message))
+              return fail(message);
+          }
+        const bool tangent = (np.variant == "full");
+        assemble(homogeneous_constraints, tangent, t_new, stats);
+        const double r = system_rhs.l2_norm();
+        stats.force_scale =
+          std::max(internal_force.l2_norm(), external_force_norm);
+        stats.residual_norms.push_back(r);
+        if (parameters.output.verbosity >= 2)
+          pcout << "    Newton " << std::setw(2) << stats.newton_iterations
+                << "  |R| = " << std::scientific << std::setprecision(3) << r
+                << "  |du| = " << stats.increment_norms.back()
+                << "  |f_int| = " << stats.force_scale << std::defaultfloat
+                << std::endl;
+        if (!std::isfinite(r))
+          return fail("non-finite residual");
+        if (r <= std::max(np.residual_tolerance * stats.force_scale,
+                          np.absolute_tolerance))
+          break;
+        if (stats.newton_iterations >= np.max_iterations)
+          {
+            std::ostringstream s;
+            s << "Newton did not converge in " << np.max_iterations
+              << " iterations (|R| = " << r << ", tolerance "
+              << np.residual_tolerance * stats.force_scale << ")";
+            return fail(s.str());
+          }
+        try
+          {
+            solve_linear(delta, stats);
+          }
+        catch (const std::exception &e)
+          {
+            return fail("linear solver: " + short_message(e));
+          }
+        homogeneous_constraints.distribute(delta);
+        stats.increment_norms.push_back(delta.l2_norm());
+        ++stats.newton_iterations;
+
+        evaluated = false;
+        if (np.line_search)
+          {
+            // Backtracking: accept the first alpha that reduces |R|.
+            const PETScWrappers::MPI::Vector base  = trial_solution;
+            double                           alpha = 1.0;
+            for (unsigned int ls = 0;; ++ls)
+              {
+                trial_solution = base;
+                trial_solution.add(alpha, delta);
+                ghosted_trial = trial_solution;
+                evaluate_points(ghosted_trial, dt, stats);
+                std::string message;
+                const bool  failed = any_point_failed(message);
+                if (!failed)
+                  {
+                    assemble(homogeneous_constraints, false, t_new, stats);
+                    const double r_try = system_rhs.l2_norm();
+                    if (std::isfinite(r_try) &&
+                        (r_try < (1.0 - 1e-4 * alpha) * r ||
+                         ls >= np.max_line_search))
+                      break;
+                  }
+                else if (ls >= np.max_line_search)
+                  return fail(message);
+                alpha *= 0.5;
+                ++stats.line_search_steps;
+              }
+            evaluated = true;
+          }
+        else
+          trial_solution += delta;
+      }
+
+    // Converged: commit.
+    for (const auto &p : points)
+      p->material->commit();
+    solution         = trial_solution;
+    ghosted_solution = solution;
+    current_time     = t_new;
+    ++step_number;
+    stats.converged = true;
+    accumulated.newton_iterations += stats.newton_iterations;
+    ++accumulated.steps;
+    last_step = stats;
+    return stats;
+  }
+
+  std::vector<BoundaryRecord>
+  QuasiStaticSolver::boundary_records() const
+  {
+    std::vector<BoundaryRecord>      records;
+    FEFaceValues<3>                  fe_face_values(mapping,
+                                   fe,
+                                   face_quadrature,
+                                   update_values | update_JxW_values);
+    const FEValuesExtractors::Vector displacement(0);
+    std::vector<Tensor<1, 3>>        u(face_quadrature.size());
+    for (const auto id : loaded_boundaries)
+      {
+        BoundaryRecord r;
+        r.boundary_id = id;
+        r.area        = 0;
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == id)
+                {
+                  fe_face_values.reinit(cell, f);
+                  fe_face_values[displacement]
+                    .get_function_values(ghosted_solution, u);
+                  for (unsigned int q = 0; q < u.size(); ++q)
+                    {
+                      r.area += fe_face_values.JxW(q);
+                      r.mean_displacement += u[q] * fe_face_values.JxW(q);
+                    }
+                }
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            std::vector<bool> mask(3, false);
+            mask[d] = true;
+            const IndexSet on_face =
+              DoFTools::extract_boundary_dofs(dof_handler,
+                                              ComponentMask(mask),
+                                              {id});
+            for (const auto dof : on_face)
+              if (locally_owned.is_element(dof))
+                r.force[d] += internal_force[dof];
+          }
+        r.area = Utilities::MPI::sum(r.area, mpi_communicator);
+        r.mean_displacement =
+          Utilities::MPI::sum(r.mean_displacement, mpi_communicator);
+        r.force = Utilities::MPI::sum(r.force, mpi_communicator);
+        if (r.area > 0)
+          r.mean_displacement /= r.area;
+        records.push_back(r);
+      }
+    return records;
+  }
+
+  double
+  QuasiStaticSolver::error_norm(const Function<3>          &exact,
+                                const VectorTools::NormType norm) const
+  {
+    Vector<float> cellwise(triangulation.n_active_cells());
+    VectorTools::integrate_difference(mapping,
+                                      dof_handler,
+                                      ghosted_solution,
+                                      exact,
+                                      cellwise,
+                                      QGauss<3>(fe.degree + 2),
+                                      norm);
+    return VectorTools::compute_global_error(triangulation, cellwise, norm);
+  }
+
+  void
+  QuasiStaticSolver::for_each_point(
+    const std::function<void(const QuadraturePointData &)> &f) const
+  {
+    for (const auto &p : points)
+      f(*p);
+  }
+
+  void
+  QuasiStaticSolver::write_output(const bool fields)
+  {
+    const std::string &dir = parameters.output.directory;
+    const bool root = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
+    if (root)
+      std::filesystem::create_directories(dir);
+    MPI_Barrier(mpi_communicator);
+
+    // Time series: load-displacement per loaded boundary, and step statistics.
+    const auto records = boundary_records();
+    if (root)
+      {
+        if (series_rows.empty())
+          {
+            std::ostringstream h;
+            h << "step\ttime";
+            for (const auto &r : records)
+              for (const char *q : {"u", "F"})
+                for (const char c : {'x', 'y', 'z'})
+                  h << '\t' << q << '_' << c << '_' << int(r.boundary_id)
+                    << (q[0] == 'u' ? "[m]" : "[N]");
+            series_rows.push_back(h.str());
+            step_rows.push_back(
+              "step\ttime\tdt\tnewton_iterations\tline_search_steps\t"
+              "linear_iterations\tresidual\tevaluate[s]\tassemble[s]\tsolve[s]");
+          }
+        std::ostringstream s;
+        s << std::setprecision(12) << step_number << '\t' << current_time;
+        for (const auto &r : records)
+          {
+            for (unsigned int d = 0; d < 3; ++d)
+              s << '\t' << r.mean_displacement[d];
+            for (unsigned int d = 0; d < 3; ++d)
+              s << '\t' << r.force[d];
+          }
+        series_rows.push_back(s.str());
+        std::string text;
+        for (const auto &row : series_rows)
+          text += row + "\n";
+        write_atomically(dir + "/load_displacement.tsv", text);
+        if (step_number > 0)
+          {
+            std::ostringstream st;
+            st << std::setprecision(6) << step_number << '\t' << current_time
+               << '\t' << last_step.dt << '\t' << last_step.newton_iterations
+               << '\t' << last_step.line_search_steps << '\t'
+               << last_step.linear_iterations << '\t'
+               << (last_step.residual_norms.empty() ?
+                     0.0 :
+                     last_step.residual_norms.back())
+               << '\t' << last_step.evaluate_seconds << '\t'
+               << last_step.assemble_seconds << '\t' << last_step.solve_seconds;
+            step_rows.push_back(st.str());
+            text.clear();
+            for (const auto &row : step_rows)
+              text += row + "\n";
+            write_atomically(dir + "/steps.tsv", text);
+          }
+      }
+    if (!fields || (!parameters.output.vtu && !parameters.output.hdf5))
+      return;
+
+    // Cell averages of stress, strain, p, q and the state variables.
+    const unsigned int n_cells = triangulation.n_active_cells();
+    const char        *comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+    const unsigned int ij[6][2] =
+      {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+    std::vector<Vector<float>> stress(6, Vector<float>(n_cells)),
+      strain(6, Vector<float>(n_cells));
+    Vector<float> p_field(n_cells), q_field(n_cells), material(n_cells),
+      subdomain(n_cells);
+    std::vector<Vector<float>> state(state_names.size(),
+                                     Vector<float>(n_cells));
+    std::vector<double>        values;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const unsigned int    c    = cell->active_cell_index();
+          const auto            data = storage.get_data(cell);
+          SymmetricTensor<2, 3> s_avg, e_avg;
+          std::vector<double>   sv(state_names.size(), 0.0);
+          const auto            names =
+            models[cell->material_id()]->state_variable_names();
+          for (const auto &d : data)
+            {
+              s_avg += d->response.stress / double(data.size());
+              e_avg += symmetrize(d->grad_u) / double(data.size());
+              d->material->get_state_variables(values);
+              for (unsigned int k = 0; k < names.size() && k < values.size();
+                   ++k)
+                {
+                  const auto pos = std::find(state_names.begin(),
+                                             state_names.end(),
+                                             names[k]) -
+                                   state_names.begin();
+                  sv[pos] += values[k] / double(data.size());
+                }
+            }
+          for (unsigned int k = 0; k < 6; ++k)
+            {
+              stress[k](c) = s_avg[ij[k][0]][ij[k][1]];
+              strain[k](c) = e_avg[ij[k][0]][ij[k][1]];
+            }
+          const auto [p, q] = soil_invariants(s_avg);
+          p_field(c)        = p;
+          q_field(c)        = q;
+          material(c)       = cell->material_id();
+          subdomain(c)      = triangulation.locally_owned_subdomain();
+          for (unsigned int k = 0; k < sv.size(); ++k)
+            state[k](c) = sv[k];
+        }
+
+    DataOut<3> data_out;
+    data_out.attach_dof_handler(dof_handler);
+    std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      interpretation(3,
+                     DataComponentInterpretation::component_is_part_of_vector);
+    data_out.add_data_vector(ghosted_solution,
+                             std::vector<std::string>(3, "displacement"),
+                             DataOut<3>::type_dof_data,
+                             interpretation);
+    for (unsigned int k = 0; k < 6; ++k)
+      {
+        data_out.add_data_vector(stress[k], std::string("stress_") + comp[k]);
+        data_out.add_data_vector(strain[k], std::string("strain_") + comp[k]);
+      }
+    data_out.add_data_vector(p_field, "p");
+    data_out.add_data_vector(q_field, "q");
+    for (unsigned int k = 0; k < state.size(); ++k)
+      data_out.add_data_vector(state[k], state_names[k]);
+    data_out.add_data_vector(material, "material_id");
+    data_out.add_data_vector(subdomain, "subdomain");
+    data_out.build_patches(mapping, fe.degree);
+
+    if (parameters.output.vtu)
+      {
+        const std::string pvtu =
+          data_out.write_vtu_with_pvtu_record(dir + "/",
+                                              "solution",
+                                              step_number,
+                                              mpi_communicator,
+                                              4);
+        pvd_records.emplace_back(current_time, pvtu);
+        if (root)
+          {
+            std::ostringstream pvd;
+            DataOutBase::write_pvd_record(pvd, pvd_records);
+            write_atomically(dir + "/solution.pvd", pvd.str());
+          }
+      }
+  }
+
+  void
+  QuasiStaticSolver::run()
+  {
+    const auto &tp    = parameters.time;
+    const auto  start = Clock::now();
+    double      dt    = tp.initial_step;
+    write_output(true);
+    while (current_time < tp.end_time * (1 - 1e-12))
+      {
+        const double dt_try = std::min(dt, tp.end_time - current_time);
+        const auto   t0     = Clock::now();
+        const auto   stats  = advance(dt_try);
+        if (!stats.converged)
+          {
+            ++accumulated.cuts;
+            dt = dt_try * tp.cut_factor;
+            pcout << "  step cut at t = " << current_time << " (dt " << dt_try
+                  << " -> " << dt << "): " << stats.failure << std::endl;
+            AssertThrow(dt >= tp.minimum_step,
+                        ExcMessage("load step cut below Minimum step = " +
+                                   std::to_string(tp.minimum_step) +
+                                   " at t = " + std::to_string(current_time) +
+                                   ": " + stats.failure));
+            continue;
+          }
+        const bool fields = parameters.output.every > 0 ?
+                              (step_number % parameters.output.every == 0) :
+                              false;
+        const bool last   = current_time >= tp.end_time * (1 - 1e-12);
+        write_output(fields || last);
+        if (parameters.output.verbosity >= 1)
+          pcout << "step " << std::setw(4) << step_number
+                << "  t = " << std::setw(10) << current_time
+                << "  dt = " << std::setw(10) << dt_try << "  Newton "
+                << std::setw(2) << stats.newton_iterations
+                << "  |R| = " << std::scientific << std::setprecision(2)
+                << stats.residual_norms.back() << std::defaultfloat
+                << std::setprecision(6) << "  " << std::fixed
+                << std::setprecision(3) << seconds_since(t0) << " s"
+                << std::defaultfloat << std::setprecision(6) << std::endl;
+        if (stats.newton_iterations <= tp.easy_iterations)
+          dt = std::min(dt_try * tp.growth_factor, tp.maximum_step);
+        else
+          dt = dt_try;
+      }
+    const double total = seconds_since(start);
+    pcout << "done: " << accumulated.steps << " steps, " << accumulated.cuts
+          << " cuts, " << accumulated.newton_iterations
+          << " Newton iterations in " << std::fixed << std::setprecision(2)
+          << total << " s (material " << accumulated.evaluate << " s, assembly "
+          << accumulated.assemble << " s, linear solves " << accumulated.solve
+          << " s); per Newton iteration: assembly "
+          << accumulated.assemble / std::max(1u, accumulated.newton_iterations)
+          << " s, solve "
+          << accumulated.solve / std::max(1u, accumulated.newton_iterations)
+          << " s" << std::defaultfloat << std::endl;
+  }
+} // namespace femxdem::fem

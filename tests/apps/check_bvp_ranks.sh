@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# check_bvp_ranks.sh <femxdem-bvp> <case.prm> <compare_tsv.py> <python>:
+# the same problem on 1 rank x 1 thread, 2 ranks x 1 thread and 1 rank x 2
+# threads gives the same load-displacement series (to the linear solver's
+# round-off: the AMG-preconditioned CG differs in the last bits between
+# thread counts, ~1e-12 of the column scale) and the same number of steps.
+set -euo pipefail
+bvp=$1 prm=$2 compare=$3 python=$4
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+work=$(mktemp -d bvp_ranks.XXXX)
+trap 'rm -rf "$work"' EXIT
+cp "$prm" "$work/case.prm"
+cd "$work"
+run() { # name ranks threads
+  sed "s|@DIR@|$1|" case.prm > "$1.prm"
+  mpirun --oversubscribe -np "$2" "$bvp" --threads "$3" "$1.prm" > "$1.log"
+  grep -q "^done:" "$1.log"
+}
+run np1 1 1
+run np2 2 1
+run th2 1 2
+"$python" "$compare" np1/load_displacement.tsv np2/load_displacement.tsv --rtol 1e-8 --atol 1e-10
+"$python" "$compare" np1/load_displacement.tsv th2/load_displacement.tsv --rtol 1e-8 --atol 1e-10
+cut -f1-4 np1/steps.tsv > a; cut -f1-4 np2/steps.tsv > b
+diff a b
+ls np2/solution_0005.0.vtu np2/solution_0005.1.vtu np2/solution_0005.pvtu np2/solution.pvd > /dev/null
+echo "RANKS_AND_THREADS_AGREE"

@@ -1,0 +1,345 @@
+// The quasi-static solver: patch test, manufactured-solution convergence
+// rates (Q1, Q2), analytical uniaxial and confined compression, quadratic
+// Newton convergence with the von Mises consistent tangent, step cutting on
+// a refused material evaluation. Runs on 1 and on 2 MPI ranks (ctest).
+#include "fem_test_tools.h"
+
+#include <deal.II/base/function.h>
+
+#include <gtest/gtest.h>
+
+using namespace femxdem::fem;
+using namespace femxdem::fem::testing;
+
+namespace
+{
+  const double E = 1e8, nu = 0.25;
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)),
+               mu     = E / (2 * (1 + nu));
+
+  const std::string elastic_material = "subsection Material 0\n"
+                                       " set Model = linear elastic\n"
+                                       " subsection linear elastic\n"
+                                       "  set Young's modulus = 1e8\n"
+                                       "  set Poisson's ratio = 0.25\n"
+                                       " end\n"
+                                       "end\n";
+
+  // u = 1e-3 A x with a full (non-symmetric) A.
+  const double A[3][3] = {{1.0, 0.5, 0.2}, {0.3, -1.0, 0.1}, {0.2, 0.4, 2.0}};
+
+  std::string
+  patch_prm(const unsigned int degree)
+  {
+    return elastic_material +
+           "subsection Mesh\n set Subdivisions = 3, 3, 3\n set Distortion = 0.25\n end\n"
+           "subsection Discretisation\n set Polynomial degree = " +
+           std::to_string(degree) +
+           "\n set Quadrature order = " + std::to_string(degree + 1) +
+           "\nend\n"
+           "subsection Time stepping\n set Initial step = 1\nend\n"
+           "subsection Linear solver\n set Tolerance = 1e-13\nend\n"
+           "subsection Boundary conditions\n set Dirichlet boundaries = "
+           "0: xyz: U; 1: xyz: U; 2: xyz: U; 3: xyz: U; 4: xyz: U; 5: xyz: U\nend\n";
+  }
+
+  std::string
+  affine_expressions()
+  {
+    std::string s;
+    for (unsigned int i = 0; i < 3; ++i)
+      {
+        s += (i ? ", " : "") + std::string("1e-3*t*(") +
+             std::to_string(A[i][0]) + "*x + " + std::to_string(A[i][1]) +
+             "*y + " + std::to_string(A[i][2]) + "*z)";
+      }
+    return s;
+  }
+
+  class AffineField : public Function<3>
+  {
+  public:
+    AffineField()
+      : Function<3>(3)
+    {}
+    double
+    value(const Point<3> &p, const unsigned int c) const override
+    {
+      return 1e-3 * (A[c][0] * p[0] + A[c][1] * p[1] + A[c][2] * p[2]);
+    }
+  };
+} // namespace
+
+class PatchTest : public ::testing::TestWithParam<unsigned int>
+{};
+
+// Affine boundary displacement on a randomly distorted mesh: the FE solution
+// is the affine field and every Gauss point has the exact stress, to round-off.
+TEST_P(PatchTest, AffineFieldExactOnDistortedMesh)
+{
+  std::string prm = patch_prm(GetParam());
+  prm.replace(prm.find("U; 1"), 1, affine_expressions());
+  for (std::size_t pos; (pos = prm.find(": U")) != std::string::npos;)
+    prm.replace(pos + 2, 1, affine_expressions());
+  auto problem = make_problem(prm);
+  auto solver  = solve(problem);
+  EXPECT_LT(solver->error_norm(AffineField(), VectorTools::L2_norm), 1e-13);
+  Tensor<2, 3> grad;
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 3; ++j)
+      grad[i][j] = 1e-3 * A[i][j];
+  const SymmetricTensor<2, 3> eps = symmetrize(grad);
+  const SymmetricTensor<2, 3> exact =
+    lambda * trace(eps) * unit_symmetric_tensor<3>() + 2 * mu * eps;
+  double worst = 0;
+  solver->for_each_point([&](const QuadraturePointData &p) {
+    worst = std::max(worst, (p.response.stress - exact).norm() / exact.norm());
+  });
+  EXPECT_LT(worst, 1e-10);
+}
+INSTANTIATE_TEST_SUITE_P(Degrees, PatchTest, ::testing::Values(1u, 2u));
+
+namespace
+{
+  // u_i = sin(pi x) sin(pi y) sin(pi z) * 1e-3 for every i, zero on the unit
+  // cube's boundary; b = -div sigma = -(lambda + mu) grad div u - mu lap u.
+  class Manufactured : public Function<3>
+  {
+  public:
+    Manufactured()
+      : Function<3>(3)
+    {}
+    double
+    value(const Point<3> &p, const unsigned int) const override
+    {
+      return 1e-3 * std::sin(pi * p[0]) * std::sin(pi * p[1]) *
+             std::sin(pi * p[2]);
+    }
+    Tensor<1, 3>
+    gradient(const Point<3> &p, const unsigned int) const override
+    {
+      Tensor<1, 3> g;
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          double v = 1e-3 * pi;
+          for (unsigned int k = 0; k < 3; ++k)
+            v *= (k == d) ? std::cos(pi * p[k]) : std::sin(pi * p[k]);
+          g[d] = v;
+        }
+      return g;
+    }
+    static constexpr double pi = numbers::PI;
+  };
+
+  class ManufacturedForce : public Function<3>
+  {
+  public:
+    ManufacturedForce()
+      : Function<3>(3)
+    {}
+    double
+    value(const Point<3> &p, const unsigned int j) const override
+    {
+      const double pi          = numbers::PI;
+      const double s[3]        = {std::sin(pi * p[0]),
+                                  std::sin(pi * p[1]),
+                                  std::sin(pi * p[2])};
+      const double c[3]        = {std::cos(pi * p[0]),
+                                  std::cos(pi * p[1]),
+                                  std::cos(pi * p[2])};
+      const double phi         = s[0] * s[1] * s[2];
+      double       sum_hessian = 0; // sum_k d_j d_k phi
+      for (unsigned int k = 0; k < 3; ++k)
+        if (k == j)
+          sum_hessian += -pi * pi * phi;
+        else
+          sum_hessian += pi * pi * c[j] * c[k] * s[3 - j - k];
+      return 1e-3 * (-(lambda + mu) * sum_hessian + 3 * mu * pi * pi * phi);
+    }
+  };
+
+  std::pair<double, double>
+  manufactured_errors(const unsigned int degree, const unsigned int cells)
+  {
+    const std::string n       = std::to_string(cells);
+    auto              problem = make_problem(
+      elastic_material + "subsection Mesh\n set Subdivisions = " + n + ", " +
+      n + ", " + n +
+      "\nend\nsubsection Discretisation\n set Polynomial degree = " +
+      std::to_string(degree) +
+      "\n set Quadrature order = " + std::to_string(degree + 1) +
+      "\nend\nsubsection Time stepping\n set Initial step = 1\nend\n"
+                   "subsection Linear solver\n set Tolerance = 1e-12\nend\n"
+                   "subsection Boundary conditions\n set Dirichlet boundaries = 0: xyz; 1: xyz; "
+                   "2: xyz; 3: xyz; 4: xyz; 5: xyz\nend\n");
+    problem.parameters.boundary.body_force =
+      std::make_shared<ManufacturedForce>();
+    auto solver = solve(problem);
+    return {solver->error_norm(Manufactured(), VectorTools::L2_norm),
+            solver->error_norm(Manufactured(), VectorTools::H1_seminorm)};
+  }
+} // namespace
+
+// L2 and H1 rates: p+1 and p for Q_p.
+TEST(ManufacturedSolution, ConvergenceRatesQ1Q2)
+{
+  for (const unsigned int degree : {1u, 2u})
+    {
+      const unsigned int coarse  = degree == 1 ? 6 : 3;
+      const auto         e1      = manufactured_errors(degree, coarse);
+      const auto         e2      = manufactured_errors(degree, 2 * coarse);
+      const double       rate_l2 = std::log2(e1.first / e2.first);
+      const double       rate_h1 = std::log2(e1.second / e2.second);
+      if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cout << "Q" << degree << ": L2 " << e1.first << " -> " << e2.first
+                  << " rate " << rate_l2 << "; H1 " << e1.second << " -> "
+                  << e2.second << " rate " << rate_h1 << std::endl;
+      EXPECT_NEAR(rate_l2, degree + 1.0, 0.2);
+      EXPECT_NEAR(rate_h1, degree, 0.2);
+    }
+}
+
+// Unit cube on rollers, top face displaced by -1e-3: uniaxial stress
+// sigma_zz = E eps, lateral strain -nu eps; confined: sigma_zz = (lambda + 2
+// mu) eps, sigma_xx = lambda eps.
+TEST(ElasticCompression, UniaxialAndConfinedMatchAnalyticalSolution)
+{
+  const std::string common =
+    elastic_material +
+    "subsection Mesh\n set Subdivisions = 2, 2, 3\n set Upper corner = 1, 2, 3\nend\n"
+    "subsection Time stepping\n set Initial step = 0.5\nend\n";
+  {
+    auto problem = make_problem(
+      common + "subsection Boundary conditions\n set Dirichlet "
+               "boundaries = 0: x; 2: y; 4: z; 5: z: -3e-3*t\nend\n");
+    auto         solver = solve(problem);
+    const double eps    = -1e-3;
+    const auto   top    = record_of(*solver, 5);
+    EXPECT_NEAR(top.force[2], E * eps * 2.0, 1e-9 * E);
+    EXPECT_NEAR(top.mean_displacement[2], -3e-3, 1e-15);
+    EXPECT_NEAR(record_of(*solver, 0).force[2], 0, 1e-9 * E);
+    // x+ face is free: its displacement is -nu eps * 1 (mean over the face).
+    const auto bottom = record_of(*solver, 4);
+    EXPECT_NEAR(bottom.force[2], -E * eps * 2.0, 1e-9 * E);
+    double         lateral = 0;
+    const Point<3> corner(1, 2, 3);
+    (void)corner;
+    solver->for_each_point([&](const QuadraturePointData &p) {
+      lateral = std::max(lateral, std::abs(p.grad_u[0][0] + nu * eps));
+      EXPECT_NEAR(p.response.stress[2][2], E * eps, 1e-9 * E);
+      EXPECT_NEAR(p.response.stress[0][0], 0, 1e-9 * E);
+    });
+    EXPECT_LT(lateral, 1e-12);
+  }
+  {
+    auto problem =
+      make_problem(common + "subsection Boundary conditions\n set Dirichlet "
+                            "boundaries = 0: x; 1: x; 2: y; 3: y; 4: z; 5: z: "
+                            "-3e-3*t\nend\n");
+    auto         solver = solve(problem);
+    const double eps    = -1e-3;
+    EXPECT_NEAR(record_of(*solver, 5).force[2],
+                (lambda + 2 * mu) * eps * 2.0,
+                1e-9 * E);
+    EXPECT_NEAR(record_of(*solver, 1).force[0], lambda * eps * 6.0, 1e-9 * E);
+    EXPECT_NEAR(record_of(*solver, 3).force[1], lambda * eps * 3.0, 1e-9 * E);
+  }
+}
+
+namespace
+{
+  // Two materials (a weaker column of cells) so that the plastic state is not
+  // uniform.
+  const std::string plastic_problem =
+    "subsection Material 0\n set Model = von Mises\n subsection von Mises\n"
+    "  set Young's modulus = 1e8\n  set Poisson's ratio = 0.25\n  set Yield stress = 1e5\n"
+    "  set Hardening modulus = 1e7\n end\nend\n"
+    "subsection Material 1\n set Model = von Mises\n subsection von Mises\n"
+    "  set Young's modulus = 1e8\n  set Poisson's ratio = 0.25\n  set Yield stress = 0.6e5\n"
+    "  set Hardening modulus = 1e7\n end\nend\n"
+    "subsection Mesh\n set Subdivisions = 3, 3, 3\n"
+    " set Material regions = 1: 0, 0, 0, 0.4, 0.4, 1\nend\n"
+    "subsection Linear solver\n set Type = direct\nend\n"
+    "subsection Newton\n set Residual tolerance = 1e-12\n set Absolute tolerance = 1e-14\n end\n"
+    "subsection Boundary conditions\n set Dirichlet boundaries = 0: x; 2: y; 4: z; 5: xyz: 0, 0, "
+    "-5e-3*t\nend\n";
+} // namespace
+
+// With the consistent tangent the residual falls quadratically: once it is
+// small, log(r_{k+1}) / log(r_k) (relative to the force scale) is about 2.
+TEST(Newton, QuadraticConvergenceWithConsistentTangent)
+{
+  auto problem                        = make_problem(plastic_problem +
+                              "subsection Time stepping\n set Initial step = "
+                                                     "1\nend\n");
+  problem.parameters.output.vtu       = false;
+  problem.parameters.output.verbosity = 0;
+  QuasiStaticSolver solver(MPI_COMM_WORLD, problem.parameters, problem.models);
+  solver.setup();
+  const auto stats = solver.advance(1.0);
+  ASSERT_TRUE(stats.converged) << stats.failure;
+  const auto &r = stats.residual_norms;
+  ASSERT_GE(r.size(), 3u);
+  std::vector<double> rel;
+  for (const double v : r)
+    rel.push_back(v / stats.force_scale);
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      std::cout << "relative residuals:";
+      for (const double v : rel)
+        std::cout << ' ' << v;
+      std::cout << std::endl;
+    }
+  unsigned int checked = 0;
+  for (std::size_t k = 0; k + 1 < rel.size(); ++k)
+    if (rel[k] < 1e-2 && rel[k + 1] > 1e-13)
+      {
+        EXPECT_GT(std::log(rel[k + 1]) / std::log(rel[k]), 1.8)
+          << "iteration " << k;
+        ++checked;
+      }
+  EXPECT_GE(checked, 1u);
+  double max_alpha = 0;
+  solver.for_each_point([&](const QuadraturePointData &p) {
+    std::vector<double> s;
+    p.material->get_state_variables(s);
+    max_alpha = std::max(max_alpha, s[0]);
+  });
+  EXPECT_GT(Utilities::MPI::max(max_alpha, MPI_COMM_WORLD),
+            1e-3); // really plastic
+}
+
+// A material point that refuses the trial (strain increment above its limit)
+// makes the solver cut the step; the run still reaches the end time and the
+// answer is the uncut one.
+TEST(StepCutting, RefusedEvaluationCutsTheStepAndTheRunCompletes)
+{
+  const std::string prm =
+    elastic_material +
+    "subsection Material 0\n set Maximum strain increment = 6e-4\nend\n"
+    "subsection Time stepping\n set Initial step = 1\n set Maximum step = 1\n"
+    "end\n"
+    "subsection Boundary conditions\n set Dirichlet boundaries = 0: x; 2: y; "
+    "4: z; 5: z: -1e-3*t\nend\n";
+  auto problem = make_problem(prm);
+  auto solver  = solve(problem);
+  EXPECT_GE(solver->totals().cuts, 1u);
+  EXPECT_GE(solver->totals().steps, 2u);
+  EXPECT_DOUBLE_EQ(solver->time(), 1.0);
+  EXPECT_NEAR(record_of(*solver, 5).force[2], -E * 1e-3, 1e-9 * E);
+
+  // Cutting below the minimum step is an error that says so.
+  problem = make_problem(
+    prm + "subsection Material 0\n set Maximum strain increment = 1e-12\n"
+          "end\nsubsection Time stepping\n set Minimum step = 0.1\nend\n");
+  try
+    {
+      solve(problem);
+      FAIL() << "no error";
+    }
+  catch (const std::exception &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Minimum step"), std::string::npos)
+        << e.what();
+    }
+}
