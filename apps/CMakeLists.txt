@@ -11,5 +11,5 @@ target_link_libraries(femxdem-rve-analyze PRIVATE femxdem_dem)
 target_compile_options(femxdem-rve-analyze PRIVATE ${FEMXDEM_WARNINGS})
 
 add_executable(femxdem-bvp bvp/main.cc)
-target_link_libraries(femxdem-bvp femxdem_fem)
+target_link_libraries(femxdem-bvp femxdem_coupling)
 deal_ii_setup_target(femxdem-bvp)

@@ -1,6 +1,6 @@
-# femxdem_coupling: joins femxdem_dem and deal.II (parameter files now; the
-# RVE material point of issue 5 later).
-add_library(femxdem_coupling dem_parameters.cc)
+# femxdem_coupling: joins femxdem_dem and femxdem_fem (deal.II): parameter
+# files of the DEM structs and the DEM RVE material point.
+add_library(femxdem_coupling dem_parameters.cc rve_material_point.cc)
 target_include_directories(femxdem_coupling PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(femxdem_coupling femxdem_dem femxdem_dem_io)
+target_link_libraries(femxdem_coupling femxdem_fem femxdem_dem femxdem_dem_io)
 deal_ii_setup_target(femxdem_coupling)

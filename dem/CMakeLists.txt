@@ -11,6 +11,7 @@ add_library(femxdem_dem
   element_tests.cc
   degradation_fits.cc
   elastic_probe.cc
+  contact_network.cc
   io/packing_text.cc
 )
 target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,5 @@
 #include "dem/elastic_probe.h"
+#include <cmath>
 
 #include "dem/assert.h"
 #include "dem/conventions.h"
@@ -83,5 +84,20 @@ namespace femxdem::dem
                   << moduli.bulk << " Pa, G = " << moduli.shear
                   << " Pa (sample not in contact?)");
     return moduli;
+  }
+
+  PlasticStrains
+  plastic_strains(const Eigen::Matrix3d &strain_since_start,
+                  const Eigen::Matrix3d &stress,
+                  const SoilStress      &stress0,
+                  const ElasticModuli   &moduli)
+  {
+    const SoilStress s      = to_soil_stress(stress);
+    const SoilStrain strain = to_soil_strain(strain_since_start);
+    PlasticStrains   e;
+    e.volumetric = strain.volumetric - (s.p - stress0.p) / moduli.bulk;
+    e.shear      = strain.shear - (s.q - stress0.q) / (3. * moduli.shear);
+    e.equivalent = std::sqrt(e.volumetric * e.volumetric + e.shear * e.shear);
+    return e;
   }
 } // namespace femxdem::dem

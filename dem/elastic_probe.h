@@ -17,6 +17,7 @@
  * Units SI; p, q, eps_v, eps_s compression positive.
  */
 
+#include "dem/conventions.h"
 #include "dem/rve.h"
 
 namespace femxdem::dem
@@ -37,6 +38,23 @@ namespace femxdem::dem
                        const double        strain           = 1e-5,
                        const std::uint64_t loading_steps    = 1000,
                        const std::uint64_t relaxation_steps = 2000);
+
+  /** Plastic strains along a path, compression positive [-] (AMBIG-8). */
+  struct PlasticStrains
+  {
+    double volumetric = 0.; ///< eps_v^p = eps_v - (p - p0)/K
+    double shear      = 0.; ///< eps_s^p = eps_s - (q - q0)/(3G)
+    double equivalent = 0.; ///< eps_d^p = sqrt(eps_v^p^2 + eps_s^p^2)
+  };
+
+  /** Plastic strains for the cell strain @p strain_since_start (extension
+   *  positive) at the tension-positive stress @p stress, from the state
+   *  with soil stress @p stress0 and the moduli @p moduli. */
+  PlasticStrains
+  plastic_strains(const Eigen::Matrix3d &strain_since_start,
+                  const Eigen::Matrix3d &stress,
+                  const SoilStress      &stress0,
+                  const ElasticModuli   &moduli);
 } // namespace femxdem::dem
 
 #endif

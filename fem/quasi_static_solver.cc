@@ -878,6 +878,28 @@ namespace femxdem::fem
             write_atomically(dir + "/solution.pvd", pvd.str());
           }
       }
+    if (parameters.output.hdf5)
+      {
+        // Nodal fields (cell data is VTU-only in deal.II 9.4's HDF5 writer).
+        DataOut<3> nodal;
+        nodal.attach_dof_handler(dof_handler);
+        nodal.add_data_vector(ghosted_solution,
+                              std::vector<std::string>(3, "displacement"),
+                              DataOut<3>::type_dof_data,
+                              interpretation);
+        nodal.build_patches(mapping, fe.degree);
+        DataOutBase::DataOutFilter filter(
+          DataOutBase::DataOutFilterFlags(true, true));
+        nodal.write_filtered_data(filter);
+        const std::string h5 =
+          "solution_" + Utilities::int_to_string(step_number, 4) + ".h5";
+        nodal.write_hdf5_parallel(filter, dir + "/" + h5, mpi_communicator);
+        xdmf_entries.push_back(
+          nodal.create_xdmf_entry(filter, h5, current_time, mpi_communicator));
+        nodal.write_xdmf_file(xdmf_entries,
+                              dir + "/solution.xdmf",
+                              mpi_communicator);
+      }
   }
 
   void
@@ -925,16 +947,15 @@ namespace femxdem::fem
         else
           dt = dt_try;
       }
-    const double total = seconds_since(start);
+    const double       total = seconds_since(start);
+    const unsigned int n_it  = std::max(1u, accumulated.newton_iterations);
     pcout << "done: " << accumulated.steps << " steps, " << accumulated.cuts
           << " cuts, " << accumulated.newton_iterations
-          << " Newton iterations in " << std::fixed << std::setprecision(2)
-          << total << " s (material " << accumulated.evaluate << " s, assembly "
+          << " Newton iterations in " << std::setprecision(4) << total
+          << " s (material " << accumulated.evaluate << " s, assembly "
           << accumulated.assemble << " s, linear solves " << accumulated.solve
           << " s); per Newton iteration: assembly "
-          << accumulated.assemble / std::max(1u, accumulated.newton_iterations)
-          << " s, solve "
-          << accumulated.solve / std::max(1u, accumulated.newton_iterations)
-          << " s" << std::defaultfloat << std::endl;
+          << accumulated.assemble / n_it << " s, solve "
+          << accumulated.solve / n_it << " s" << std::defaultfloat << std::endl;
   }
 } // namespace femxdem::fem

@@ -27,6 +27,7 @@
 #include "fem/parameters.h"
 
 #include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/data_out_base.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/quadrature_point_data.h>
 #include <deal.II/distributed/tria.h>
@@ -224,6 +225,7 @@ namespace femxdem::fem
     Totals       accumulated;
 
     std::vector<std::pair<double, std::string>> pvd_records;
+    std::vector<XDMFEntry>                      xdmf_entries;
     std::vector<std::string>                    series_rows;
     std::vector<std::string>                    step_rows;
     StepStatistics                              last_step;

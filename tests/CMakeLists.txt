@@ -17,6 +17,7 @@ femxdem_add_gtest(packing_text_test dem dem/packing_text_test.cc)
 femxdem_add_gtest(rve_state_hdf5_test rve dem/rve_state_hdf5_test.cc)
 femxdem_add_gtest(loading_test rve dem/loading_test.cc)
 femxdem_add_gtest(degradation_fits_test dem dem/degradation_fits_test.cc)
+femxdem_add_gtest(contact_network_test dem dem/contact_network_test.cc)
 target_link_libraries(rve_state_hdf5_test PRIVATE femxdem_dem_io)
 
 # Layering: dem/ must not include deal.II, fem/ or coupling/ headers;
@@ -137,3 +138,19 @@ set_tests_properties(app.bvp.missing_file PROPERTIES
 set_tests_properties(app.bvp.ranks_and_threads app.bvp.help app.bvp.print_parameters
                      app.bvp.bad_dirichlet app.bvp.bad_material app.bvp.missing_file
                      PROPERTIES LABELS app)
+
+# FEM x DEM coupling (label coupling). A fixture prepares the small sample.
+set(FEMXDEM_COUPLING_DIR ${CMAKE_CURRENT_BINARY_DIR}/coupling_work)
+file(MAKE_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+add_test(NAME coupling.make_sample
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/make_sample.sh $<TARGET_FILE:femxdem-rve>
+                 ${PROJECT_SOURCE_DIR}/apps/bvp/samples/sample_150.prm
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(coupling.make_sample PROPERTIES FIXTURES_SETUP dem_sample LABELS coupling
+                     PASS_REGULAR_EXPRESSION SAMPLE_READY)
+add_executable(coupling_one_element_test coupling/one_element_test.cc fem/fem_test_main.cc)
+target_link_libraries(coupling_one_element_test femxdem_coupling GTest::gtest)
+deal_ii_setup_target(coupling_one_element_test)
+add_test(NAME coupling.one_element COMMAND coupling_one_element_test WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(coupling.one_element PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
+                     ENVIRONMENT FEMXDEM_SAMPLE=${FEMXDEM_COUPLING_DIR}/sample_150.h5)

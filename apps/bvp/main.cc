@@ -6,6 +6,7 @@
 //   femxdem-bvp case.prm
 //   mpirun -np 2 femxdem-bvp --threads 1 case.prm
 //   femxdem-bvp --print-parameters all.prm
+#include "coupling/rve_material_point.h"
 #include "fem/model_factory.h"
 #include "fem/quasi_static_solver.h"
 
@@ -35,6 +36,7 @@ namespace
   {
     fem::ModelRegistry registry;
     fem::register_builtin_models(registry);
+    femxdem::coupling::register_dem_models(registry);
     return registry;
   }
 

@@ -373,11 +373,10 @@ namespace
           << '\t' << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
           << m.n_broken_bonds << '\t' << m.inertial_number << '\t'
           << m.unbalanced_force_ratio;
-      const double ev_p = strain.volumetric - (s.p - stress0.p) / moduli.bulk;
-      const double es_p =
-        strain.shear - (s.q - stress0.q) / (3. * moduli.shear);
-      out << '\t' << ev_p << '\t' << es_p << '\t'
-          << std::sqrt(ev_p * ev_p + es_p * es_p) << '\n';
+      const dem::PlasticStrains plastic =
+        dem::plastic_strains(eps, m.stress, stress0, moduli);
+      out << '\t' << plastic.volumetric << '\t' << plastic.shear << '\t'
+          << plastic.equivalent << '\n';
     }
 
     void

@@ -1,0 +1,460 @@
+#include "coupling/rve_material_point.h"
+
+#include "coupling/dem_parameters.h"
+#include "coupling/tensor_conversion.h"
+#include "dem/assert.h"
+#include "dem/contact_network.h"
+#include "dem/conventions.h"
+#include "dem/io/rve_state_hdf5.h"
+#include "fem/models/linear_elastic.h"
+
+#include <deal.II/base/utilities.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+
+namespace femxdem::coupling
+{
+  using namespace dealii;
+
+  std::atomic<std::uint64_t> &
+  dem_particle_steps()
+  {
+    static std::atomic<std::uint64_t> counter{0};
+    return counter;
+  }
+
+  void
+  RveModelParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry(
+      "Sample files",
+      "",
+      Patterns::Anything(),
+      "Prepared samples (femxdem-rve 'Save sample' HDF5 files), separated by ','; "
+      "with several, each Gauss point gets one by a hash of its cell id and "
+      "quadrature index (independent of the MPI partition)");
+    prm.declare_entry("Maximum strain per step",
+                      "1e-5",
+                      Patterns::Double(0),
+                      "Largest |D_ij| applied in one DEM step (spec PC4) [-]");
+    prm.declare_entry("Minimum steps",
+                      "2",
+                      Patterns::Integer(1),
+                      "DEM steps per increment, at least");
+    prm.declare_entry("Relaxation steps",
+                      "0",
+                      Patterns::Integer(0),
+                      "DEM steps at L = 0 after each increment");
+    prm.declare_entry(
+      "Tangent",
+      "contact stiffness",
+      Patterns::Selection("contact stiffness|sample moduli|probe"),
+      "contact stiffness: Voigt bound of the current contact network; sample "
+      "moduli: isotropic K, G of the sample (probed once, or Bulk/Shear "
+      "modulus); probe: six strain probes of the trial state (6 x 2 x Probe "
+      "steps more DEM steps)");
+    prm.declare_entry("Probe strain", "1e-6", Patterns::Double(0), "[-]");
+    prm.declare_entry("Probe steps", "20", Patterns::Integer(1));
+    prm.declare_entry(
+      "Bulk modulus",
+      "0",
+      Patterns::Double(0),
+      "K for the plastic strains [Pa]; 0: probe each sample once (AMBIG-8)");
+    prm.declare_entry("Shear modulus",
+                      "0",
+                      Patterns::Double(0),
+                      "G [Pa]; 0: probe");
+    prm.declare_entry("Envelope M", "1.2", Patterns::Double(0), "Eq. 27 [-]");
+    prm.declare_entry("Envelope p_t",
+                      "1e5",
+                      Patterns::Double(0),
+                      "Eq. 27 [Pa]");
+    prm.declare_entry("Envelope p_c",
+                      "1e7",
+                      Patterns::Double(0),
+                      "Eq. 27 [Pa]");
+    prm.declare_entry("Envelope n", "2", Patterns::Double(0), "Eq. 27 [-]");
+    prm.declare_entry(
+      "Evolution law",
+      "exponential",
+      Patterns::Selection("exponential|hyperbolic"),
+      "Fitted law of B_sigma(eps_d^p) from RVE mode: eq. 28 or eq. 29");
+    prm.declare_entry("Law parameter a",
+                      "30",
+                      Patterns::Double(0),
+                      "c_a (eq. 28) or h_a (eq. 29)");
+    prm.declare_entry("Law parameter b",
+                      "1",
+                      Patterns::Double(0),
+                      "c_b (eq. 28) or h_b (eq. 29)");
+    declare_rve_numerics(prm);
+  }
+
+  void
+  RveModelParameters::parse_parameters(ParameterHandler  &prm,
+                                       const std::string &input_directory)
+  {
+    sample_files.clear();
+    for (const auto &f :
+         Utilities::split_string_list(prm.get("Sample files"), ','))
+      sample_files.push_back(f.front() == '/' ? f : input_directory + "/" + f);
+    AssertThrow(
+      !sample_files.empty(),
+      ExcMessage(
+        "dem rve: 'Sample files' is empty: give at least one sample saved by "
+        "femxdem-rve (Sample/Save sample)"));
+    max_strain_per_step = prm.get_double("Maximum strain per step");
+    AssertThrow(max_strain_per_step > 0,
+                ExcMessage(
+                  "dem rve: Maximum strain per step must be positive"));
+    min_steps        = prm.get_integer("Minimum steps");
+    relaxation_steps = prm.get_integer("Relaxation steps");
+    tangent          = prm.get("Tangent");
+    probe_strain     = prm.get_double("Probe strain");
+    probe_steps      = prm.get_integer("Probe steps");
+    bulk_modulus     = prm.get_double("Bulk modulus");
+    shear_modulus    = prm.get_double("Shear modulus");
+    envelope.M       = prm.get_double("Envelope M");
+    envelope.p_t     = prm.get_double("Envelope p_t");
+    envelope.p_c     = prm.get_double("Envelope p_c");
+    envelope.n       = prm.get_double("Envelope n");
+    law              = prm.get("Evolution law");
+    law_a            = prm.get_double("Law parameter a");
+    law_b            = prm.get_double("Law parameter b");
+    parse_rve_numerics(prm, numerics);
+  }
+
+  namespace
+  {
+    std::uint64_t
+    mix(std::uint64_t z)
+    {
+      z += 0x9e3779b97f4a7c15ull;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      return z ^ (z >> 31);
+    }
+
+    class RvePoint : public fem::MaterialPoint
+    {
+    public:
+      RvePoint(const RveModelParameters &p, std::shared_ptr<const RveSample> s)
+        : parameters(p)
+        , sample(std::move(s))
+        , engine(sample->parameters, sample->state)
+        , committed_state(sample->state)
+      {
+        committed_response = respond(engine);
+        trial_response     = committed_response;
+        update_state_variables(committed_state);
+      }
+
+      fem::MaterialResponse
+      evaluate(const Tensor<2, 3> &grad_u, const double) override
+      {
+        if (grad_u == committed_grad_u)
+          {
+            last_is_trial = false;
+            return committed_response;
+          }
+        if (has_trial && grad_u == trial_grad_u)
+          {
+            last_is_trial = true;
+            return trial_response;
+          }
+        const Eigen::Matrix3d D  = to_eigen(grad_u - committed_grad_u);
+        const double          dt = sample->parameters.time_step;
+        const auto            n  = increment_steps(D);
+        try
+          {
+            engine.set_state(committed_state);
+            engine.set_control(dem::CellControl::velocity_gradient_control(
+              D / (double(n) * dt)));
+            engine.run(n);
+            std::uint64_t steps = n;
+            if (parameters.relaxation_steps > 0)
+              {
+                engine.set_control(dem::CellControl::velocity_gradient_control(
+                  Eigen::Matrix3d::Zero()));
+                engine.run(parameters.relaxation_steps);
+                steps += parameters.relaxation_steps;
+              }
+            dem_particle_steps() += steps * engine.state().particles.size();
+            trial_response = respond(engine);
+            if (parameters.tangent == "probe")
+              trial_response.tangent = probe_tangent();
+          }
+        catch (const std::exception &e)
+          {
+            fem::MaterialResponse failed;
+            failed.converged = false;
+            failed.message =
+              std::string("DEM RVE (") + sample->file + "): " + e.what();
+            has_trial = false;
+            return failed;
+          }
+        trial_grad_u  = grad_u;
+        has_trial     = true;
+        last_is_trial = true;
+        return trial_response;
+      }
+
+      /** DEM steps of an increment: ceil with a relative slack of 1e-9, so
+       *  that round-off in D never adds a step (50 * (1 + 1e-16) -> 50). */
+      std::uint64_t
+      increment_steps(const Eigen::Matrix3d &D) const
+      {
+        const double ratio =
+          D.cwiseAbs().maxCoeff() / parameters.max_strain_per_step;
+        return std::max<std::uint64_t>(parameters.min_steps,
+                                       std::ceil(ratio * (1 - 1e-9)));
+      }
+
+      void
+      commit() override
+      {
+        if (!last_is_trial)
+          return;
+        committed_state    = engine.state();
+        committed_grad_u   = trial_grad_u;
+        committed_response = trial_response;
+        has_trial          = false;
+        last_is_trial      = false;
+        update_state_variables(committed_state);
+      }
+
+      void
+      get_state_variables(std::vector<double> &values) const override
+      {
+        values = state_variables;
+      }
+
+      void
+      save(std::vector<char> &bytes) const override
+      {
+        (void)bytes;
+        AssertThrow(
+          false,
+          ExcMessage("dem rve: checkpoints are written by the coupling layer"));
+      }
+
+      const dem::RveState &
+      committed() const
+      {
+        return committed_state;
+      }
+
+    private:
+      fem::MaterialResponse
+      respond(const dem::PeriodicRve &rve) const
+      {
+        fem::MaterialResponse r;
+        r.stress = to_symmetric_tensor(rve.measurements().stress);
+        if (parameters.tangent == "sample moduli")
+          r.tangent =
+            fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);
+        else
+          r.tangent = to_symmetric_tensor(dem::contact_stiffness_tensor(rve));
+        return r;
+      }
+
+      /** Six probes of the trial state in engine: C e_kl = d sigma / d eps_kl.
+       */
+      SymmetricTensor<4, 3>
+      probe_tangent()
+      {
+        const dem::RveState   trial = engine.state();
+        const double          h     = parameters.probe_strain;
+        const double          dt    = sample->parameters.time_step;
+        SymmetricTensor<4, 3> C;
+        const unsigned int    ij[6][2] =
+          {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+        for (const auto &c : ij)
+          {
+            SymmetricTensor<2, 3> stress[2];
+            for (int side = 0; side < 2; ++side)
+              {
+                Eigen::Matrix3d E = Eigen::Matrix3d::Zero();
+                E(c[0], c[1]) += 0.5 * h;
+                E(c[1], c[0]) += 0.5 * h;
+                if (side == 1)
+                  E = -E;
+                engine.set_state(trial);
+                engine.set_control(dem::CellControl::velocity_gradient_control(
+                  E / (parameters.probe_steps * dt)));
+                engine.run(parameters.probe_steps);
+                dem_particle_steps() +=
+                  parameters.probe_steps * trial.particles.size();
+                stress[side] =
+                  to_symmetric_tensor(engine.measurements().stress);
+              }
+            // d sigma / d eps_kl with eps_kl = eps_lk = h/2 (engineering h for
+            // shear).
+            const SymmetricTensor<2, 3> column =
+              (stress[0] - stress[1]) / (c[0] == c[1] ? 2 * h : 2 * h);
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int j = i; j < 3; ++j)
+                C[i][j][c[0]][c[1]] = column[i][j] * (c[0] == c[1] ? 1.0 : 0.5);
+          }
+        engine.set_state(trial);
+        // Major symmetry (the Newton solver uses CG).
+        SymmetricTensor<4, 3> S;
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = i; j < 3; ++j)
+            for (unsigned int k = 0; k < 3; ++k)
+              for (unsigned int l = k; l < 3; ++l)
+                S[i][j][k][l] = 0.5 * (C[i][j][k][l] + C[k][l][i][j]);
+        return S;
+      }
+
+      void
+      update_state_variables(const dem::RveState &s)
+      {
+        const dem::Measurements &m       = s.measurements;
+        const dem::SoilStress    soil    = dem::to_soil_stress(m.stress);
+        double                   b_sigma = m.bond_degradation_stress;
+        if (soil.p > 0)
+          b_sigma = dem::stress_path_independent_degradation(
+            m.bond_degradation_stress,
+            soil.q / soil.p,
+            parameters.envelope.failure_stress_ratio(soil.p));
+        const dem::PlasticStrains eps_p =
+          dem::plastic_strains(s.cell.strain - sample->state.cell.strain,
+                               m.stress,
+                               sample->stress0,
+                               sample->moduli);
+        const double law = parameters.law == "exponential" ?
+                             dem::exponential_degradation(eps_p.equivalent,
+                                                          parameters.law_a,
+                                                          parameters.law_b) :
+                             dem::hyperbolic_degradation(eps_p.equivalent,
+                                                         parameters.law_a,
+                                                         parameters.law_b);
+        state_variables  = {m.bond_degradation_number,
+                            m.bond_degradation_stress,
+                            b_sigma,
+                            eps_p.equivalent,
+                            m.void_ratio,
+                            m.coordination_number,
+                           sample->n_bonds0 ? double(s.bonds.n_intact) /
+                                                double(sample->n_bonds0) :
+                                               0.0,
+                            dem::fabric_anisotropy(dem::fabric_tensor(s)),
+                            law,
+                            law - b_sigma,
+                            double(s.step - sample->state.step)};
+      }
+
+      const RveModelParameters        &parameters;
+      std::shared_ptr<const RveSample> sample;
+      dem::PeriodicRve                 engine;
+      dem::RveState                    committed_state;
+      Tensor<2, 3>                     committed_grad_u, trial_grad_u;
+      fem::MaterialResponse            committed_response, trial_response;
+      bool                             has_trial = false, last_is_trial = false;
+      std::vector<double>              state_variables;
+    };
+  } // namespace
+
+  RveModel::RveModel(const RveModelParameters &p)
+    : model_parameters(p)
+  {
+    for (const auto &file : p.sample_files)
+      {
+        AssertThrow(std::filesystem::exists(file),
+                    ExcMessage("dem rve: sample file '" + file +
+                               "' does not exist"));
+        auto sample  = std::make_shared<RveSample>();
+        sample->file = file;
+        try
+          {
+            dem::RveStateFileContents contents = dem::read_rve_state_hdf5(file);
+            sample->state                      = std::move(contents.state);
+            sample->parameters                 = p.numerics;
+            sample->parameters.contact         = contents.parameters;
+            dem::PeriodicRve rve(sample->parameters, sample->state);
+            rve.refresh_measurements();
+            // Fixed time step: the increment L dt n must add up exactly.
+            if (sample->parameters.time_step <= 0)
+              sample->parameters.time_step =
+                sample->parameters.time_step_safety * rve.critical_time_step();
+            sample->state = rve.state();
+            sample->stress0 =
+              dem::to_soil_stress(sample->state.measurements.stress);
+            sample->n_bonds0 = sample->state.bonds.n_intact;
+            if (p.bulk_modulus > 0 && p.shear_modulus > 0)
+              sample->moduli = {p.bulk_modulus, p.shear_modulus};
+            else
+              {
+                dem::PeriodicRve probe(sample->parameters, sample->state);
+                sample->moduli = dem::probe_elastic_moduli(probe);
+              }
+          }
+        catch (const dem::Error &e)
+          {
+            AssertThrow(false,
+                        ExcMessage("dem rve: sample file '" + file +
+                                   "': " + e.what()));
+          }
+        loaded.push_back(sample);
+      }
+  }
+
+  std::size_t
+  RveModel::sample_index(const fem::PointInfo &info) const
+  {
+    if (loaded.size() == 1)
+      return 0;
+    return mix(info.cell_key ^ mix(info.q_point)) % loaded.size();
+  }
+
+  std::unique_ptr<fem::MaterialPoint>
+  RveModel::create_material_point(const fem::PointInfo &info) const
+  {
+    return std::make_unique<RvePoint>(model_parameters,
+                                      loaded[sample_index(info)]);
+  }
+
+  std::vector<std::string>
+  RveModel::state_variable_names() const
+  {
+    return {"B_N",
+            "B_0",
+            "B_sigma",
+            "eps_d_p",
+            "void_ratio",
+            "coordination_number",
+            "intact_bond_fraction",
+            "fabric_anisotropy",
+            "B_sigma_law",
+            "B_sigma_error",
+            "dem_steps"};
+  }
+
+  double
+  RveModel::cost_per_point() const
+  {
+    double n = 0;
+    for (const auto &s : loaded)
+      n += s->state.particles.size();
+    return std::max(1.0, n / loaded.size());
+  }
+
+  void
+  register_dem_models(fem::ModelRegistry &registry)
+  {
+    registry.add(
+      "dem rve",
+      [](ParameterHandler &prm) {
+        RveModelParameters::declare_parameters(prm);
+      },
+      [](ParameterHandler &prm, const fem::ModelContext &context)
+        -> std::unique_ptr<fem::ConstitutiveModel> {
+        RveModelParameters p;
+        p.parse_parameters(prm, context.input_directory);
+        return std::make_unique<RveModel>(p);
+      });
+  }
+} // namespace femxdem::coupling

@@ -1,0 +1,121 @@
+/**
+ * @file coupling/rve_material_point.h
+ * The FEM x DEM material point: fem::MaterialPoint implemented with a
+ * periodic bonded DEM RVE (dem::PeriodicRve), and its model "dem rve".
+ *
+ * Strain increment (spec PC4, Guo & Zhao 2014): for a trial displacement
+ * gradient grad_u, the increment from the committed one, D = grad_u -
+ * grad_u_n, is imposed as the velocity gradient L = D / (n dt) for
+ *   n = max(Minimum steps, ceil(max_ij |D_ij| / Maximum strain per step))
+ * DEM steps of the fixed time step dt, optionally followed by Relaxation
+ * steps at L = 0; the Love-Weber stress (eq. 23) is returned. Each trial
+ * starts from a copy of the committed RVE state, so rejected iterations and
+ * cut steps leave no trace; a trial equal to the committed gradient (or to
+ * the last trial) returns the stored response without running the DEM.
+ *
+ * Tangent: "contact stiffness" (default; Voigt bound of the current contact
+ * network, dem/contact_network.h), "sample moduli" (isotropic K, G of the
+ * sample) or "probe" (six strain probes of the trial state, central
+ * differences of the stress, symmetrised).
+ *
+ * State variables of a point (committed): B_N (eq. 24), B_0 (eq. 25),
+ * B_sigma (eq. 26 with the envelope eq. 27 of the parameters), eps_d_p
+ * (AMBIG-8 with the sample's probed K, G), void ratio, coordination number,
+ * intact-bond fraction, fabric anisotropy, B_sigma_law (eq. 28 or 29 on
+ * eps_d_p), B_sigma_error = B_sigma_law - B_sigma, dem_steps.
+ * Units SI, tension positive inside; soil quantities (p, q, eta, eps_d_p)
+ * compression positive.
+ */
+#ifndef FEMXDEM_COUPLING_RVE_MATERIAL_POINT_H
+#define FEMXDEM_COUPLING_RVE_MATERIAL_POINT_H
+
+#include "dem/degradation_fits.h"
+#include "dem/elastic_probe.h"
+#include "dem/rve.h"
+#include "fem/model_factory.h"
+
+#include <memory>
+
+namespace femxdem::coupling
+{
+  struct RveModelParameters
+  {
+    /** Prepared samples (femxdem-rve HDF5 files), absolute paths. */
+    std::vector<std::string> sample_files;
+    double                   max_strain_per_step = 1e-5; ///< spec PC4 [-]
+    unsigned int             min_steps           = 2;
+    unsigned int             relaxation_steps    = 0;
+    /** contact stiffness | sample moduli | probe */
+    std::string  tangent      = "contact stiffness";
+    double       probe_strain = 1e-6;
+    unsigned int probe_steps  = 20;
+    /** Numerics of the RVEs (the contact model comes from the samples). */
+    dem::RveParameters    numerics;
+    dem::StrengthEnvelope envelope;
+    /** exponential (eq. 28: c_a, c_b) | hyperbolic (eq. 29: h_a, h_b) */
+    std::string law   = "exponential";
+    double      law_a = 1., law_b = 1.;
+    /** Moduli for the plastic strains; 0: probe each sample once. */
+    double bulk_modulus = 0., shear_modulus = 0.;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    /** @p input_directory resolves relative sample file names. */
+    void
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const std::string        &input_directory);
+  };
+
+  /** A loaded sample shared by the points that start from it. */
+  struct RveSample
+  {
+    std::string   file;
+    dem::RveState state;
+    dem::RveParameters
+      parameters; ///< numerics + the file's contact model, fixed dt
+    dem::ElasticModuli moduli;
+    dem::SoilStress    stress0;
+    std::size_t        n_bonds0 = 0;
+  };
+
+  class RveModel : public fem::ConstitutiveModel
+  {
+  public:
+    /** Loads every sample (throws naming a bad file), fixes the time step. */
+    explicit RveModel(const RveModelParameters &parameters);
+
+    std::unique_ptr<fem::MaterialPoint>
+    create_material_point(const fem::PointInfo &info) const override;
+
+    std::vector<std::string>
+    state_variable_names() const override;
+
+    double
+    cost_per_point() const override;
+
+    /** Sample index of a point: a hash of (cell key, q), partition-free. */
+    std::size_t
+    sample_index(const fem::PointInfo &info) const;
+
+    const std::vector<std::shared_ptr<const RveSample>> &
+    samples() const
+    {
+      return loaded;
+    }
+    const RveModelParameters &
+    parameters() const
+    {
+      return model_parameters;
+    }
+
+  private:
+    RveModelParameters                            model_parameters;
+    std::vector<std::shared_ptr<const RveSample>> loaded;
+  };
+
+  /** Adds "dem rve" to @p registry. */
+  void
+  register_dem_models(fem::ModelRegistry &registry);
+} // namespace femxdem::coupling
+
+#endif

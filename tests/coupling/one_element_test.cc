@@ -1,0 +1,157 @@
+// FEM x DEM against RVE mode: a single cube element whose nodes all follow
+// an affine displacement (so every Gauss point sees the prescribed strain)
+// must give, step by step, the stress of the same sample driven directly by
+// the RVE mode's loading stage with the same velocity gradients; and all
+// Gauss points of a uniformly strained element carry the same stress.
+// The sample file comes from FEMXDEM_SAMPLE (made by a ctest fixture).
+#include "coupling/rve_material_point.h"
+#include "dem/loading.h"
+#include "fem/quasi_static_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+using namespace femxdem;
+using namespace dealii;
+
+namespace
+{
+  std::string
+  sample_file()
+  {
+    const char *s = std::getenv("FEMXDEM_SAMPLE");
+    return s ? s : "sample_150.h5";
+  }
+
+  // Displacement u = t (a z, 0, -c z): compression along z plus simple shear
+  // xz.
+  const double shear_rate = 0.004, axial_rate = 0.01;
+
+  struct CouplingRun
+  {
+    std::vector<std::shared_ptr<const fem::ConstitutiveModel>> models;
+    fem::ProblemParameters                                     parameters;
+  };
+
+  CouplingRun
+  make_run(const unsigned int quadrature_order, const std::string &extra = "")
+  {
+    fem::ModelRegistry registry;
+    fem::register_builtin_models(registry);
+    coupling::register_dem_models(registry);
+    ParameterHandler prm;
+    fem::ProblemParameters::declare_parameters(prm);
+    registry.declare_parameters(prm);
+    const std::string u = std::to_string(shear_rate) + "*t*z, 0, -" +
+                          std::to_string(axial_rate) + "*t*z";
+    std::string bc;
+    for (int id = 0; id < 6; ++id)
+      bc += std::to_string(id) + ": xyz: " + u + (id < 5 ? "; " : "");
+    prm.parse_input_from_string(
+      "subsection Discretisation\n set Quadrature order = " +
+      std::to_string(quadrature_order) +
+      "\nend\nsubsection Material 0\n set Model = dem rve\n"
+      " subsection dem rve\n  set Sample files = " +
+      sample_file() +
+      "\n  set Bulk modulus = 6e7\n  set Shear modulus = 3e7\n" + extra +
+      " end\nend\nsubsection Boundary conditions\n set Dirichlet "
+      "boundaries = " +
+      bc + "\nend\n");
+    CouplingRun run;
+    run.parameters.parse_parameters(prm);
+    run.parameters.output.vtu       = false;
+    run.parameters.output.verbosity = 0;
+    for (unsigned int id = 0; id < fem::ModelRegistry::n_material_ids; ++id)
+      run.models.push_back(registry.create(prm, id, fem::ModelContext()));
+    return run;
+  }
+} // namespace
+
+TEST(OneElement, EqualsRveModeOnAStrainControlledPath)
+{
+  CouplingRun            run = make_run(1);
+  fem::QuasiStaticSolver solver(MPI_COMM_WORLD, run.parameters, run.models);
+  solver.setup();
+  const auto &model  = dynamic_cast<const coupling::RveModel &>(*run.models[0]);
+  const auto &sample = *model.samples().at(0);
+
+  // RVE mode: the same sample, one loading stage per load step.
+  dem::PeriodicRve rve(sample.parameters, sample.state);
+  const double     dt_fem = 0.05, dt_dem = sample.parameters.time_step;
+  double           worst = 0;
+  for (int step = 0; step < 8; ++step)
+    {
+      const auto stats = solver.advance(dt_fem);
+      ASSERT_TRUE(stats.converged) << stats.failure;
+      Eigen::Matrix3d D   = Eigen::Matrix3d::Zero();
+      D(0, 2)             = shear_rate * dt_fem;
+      D(2, 2)             = -axial_rate * dt_fem;
+      const auto        n = std::max<std::uint64_t>(2,
+                                             std::ceil(D.cwiseAbs().maxCoeff() /
+                                                       1e-5 * (1 - 1e-9)));
+      dem::LoadingStage stage;
+      stage.control =
+        dem::CellControl::velocity_gradient_control(D / (double(n) * dt_dem));
+      stage.max_steps   = n;
+      const auto result = dem::run_stage(rve, stage);
+      ASSERT_EQ(result.steps, n);
+      const Eigen::Matrix3d &expected = rve.measurements().stress;
+      solver.for_each_point([&](const fem::QuadraturePointData &p) {
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            worst =
+              std::max(worst,
+                       std::abs(p.response.stress[i][j] - expected(i, j)) /
+                         expected.norm());
+      });
+    }
+  std::cout << "largest relative stress difference FEM x DEM vs RVE mode: "
+            << worst << std::endl;
+  EXPECT_LT(worst, 1e-9);
+  // The RVE really deformed: the stress changed from the sample's.
+  EXPECT_GT(
+    (rve.measurements().stress - sample.state.measurements.stress).norm(),
+    0.5 * sample.state.measurements.stress.norm());
+}
+
+TEST(OneElement, UniformStrainGivesTheSameStressAtEveryGaussPoint)
+{
+  CouplingRun            run = make_run(2);
+  fem::QuasiStaticSolver solver(MPI_COMM_WORLD, run.parameters, run.models);
+  solver.setup();
+  std::vector<SymmetricTensor<2, 3>> stresses;
+  for (int step = 0; step < 3; ++step)
+    ASSERT_TRUE(solver.advance(0.05).converged);
+  solver.for_each_point([&](const fem::QuadraturePointData &p) {
+    stresses.push_back(p.response.stress);
+  });
+  ASSERT_EQ(stresses.size(), 8u);
+  for (const auto &s : stresses)
+    EXPECT_LT((s - stresses[0]).norm(), 1e-9 * stresses[0].norm());
+}
+
+TEST(RveModel, RefusesMissingAndCorruptSampleFiles)
+{
+  for (const std::string bad : {"no_such_sample.h5", "corrupt_sample.h5"})
+    {
+      if (bad == "corrupt_sample.h5")
+        {
+          std::ofstream out(bad);
+          out << "this is not an HDF5 file\n";
+        }
+      coupling::RveModelParameters p;
+      p.sample_files = {bad};
+      try
+        {
+          coupling::RveModel model(p);
+          FAIL() << bad << " accepted";
+        }
+      catch (const std::exception &e)
+        {
+          EXPECT_NE(std::string(e.what()).find(bad), std::string::npos)
+            << e.what();
+        }
+    }
+}
