@@ -5,6 +5,7 @@
 #include "dem/assert.h"
 #include "dem/contact_network.h"
 #include "dem/conventions.h"
+#include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "fem/models/linear_elastic.h"
 
@@ -12,6 +13,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 namespace femxdem::coupling
@@ -231,13 +233,56 @@ namespace femxdem::coupling
         values = state_variables;
       }
 
+      /** [grad_u_n][stress_n][tangent_n][RVE state image] */
       void
       save(std::vector<char> &bytes) const override
       {
-        (void)bytes;
+        bytes.clear();
+        auto put = [&](const auto &v) {
+          const char *p = reinterpret_cast<const char *>(&v);
+          bytes.insert(bytes.end(), p, p + sizeof(v));
+        };
+        put(committed_grad_u);
+        put(committed_response.stress);
+        put(committed_response.tangent);
+        dem::append_rve_state_bytes(committed_state, bytes);
+      }
+
+      void
+      load(const std::vector<char> &bytes) override
+      {
+        std::size_t pos = 0;
+        auto        get = [&](auto &v) {
+          AssertThrow(pos + sizeof(v) <= bytes.size(),
+                      ExcMessage("dem rve: checkpoint record too short"));
+          std::memcpy(&v, bytes.data() + pos, sizeof(v));
+          pos += sizeof(v);
+        };
+        get(committed_grad_u);
+        get(committed_response.stress);
+        get(committed_response.tangent);
+        committed_response.converged = true;
+        try
+          {
+            committed_state = dem::read_rve_state_bytes(bytes, pos);
+          }
+        catch (const dem::Error &e)
+          {
+            AssertThrow(false,
+                        ExcMessage(std::string("dem rve: checkpoint record: ") +
+                                   e.what()));
+          }
         AssertThrow(
-          false,
-          ExcMessage("dem rve: checkpoints are written by the coupling layer"));
+          committed_state.particles.size() == sample->state.particles.size(),
+          ExcMessage("dem rve: checkpoint record has " +
+                     std::to_string(committed_state.particles.size()) +
+                     " particles, the sample '" + sample->file + "' " +
+                     std::to_string(sample->state.particles.size())));
+        engine.set_state(committed_state);
+        trial_response = committed_response;
+        has_trial      = false;
+        last_is_trial  = false;
+        update_state_variables(committed_state);
       }
 
       const dem::RveState &

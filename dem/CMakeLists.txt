@@ -13,6 +13,7 @@ add_library(femxdem_dem
   elastic_probe.cc
   contact_network.cc
   io/packing_text.cc
+  io/rve_state_bytes.cc
 )
 target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(femxdem_dem PUBLIC Eigen3::Eigen)

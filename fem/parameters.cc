@@ -393,6 +393,12 @@ namespace femxdem::fem
                       "1",
                       Patterns::Integer(0, 2),
                       "2: Newton iterations too");
+    prm.declare_entry("Checkpoint every",
+                      "0",
+                      Patterns::Integer(0),
+                      "Write <Directory>/checkpoint every N steps (HDF5, "
+                      "atomic; femxdem-bvp --resume continues from it); 0: "
+                      "never");
     prm.leave_subsection();
   }
 
@@ -400,11 +406,12 @@ namespace femxdem::fem
   OutputParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
-    directory = prm.get("Directory");
-    every     = prm.get_integer("Every");
-    vtu       = prm.get_bool("VTU");
-    hdf5      = prm.get_bool("HDF5");
-    verbosity = prm.get_integer("Verbosity");
+    directory        = prm.get("Directory");
+    every            = prm.get_integer("Every");
+    vtu              = prm.get_bool("VTU");
+    hdf5             = prm.get_bool("HDF5");
+    verbosity        = prm.get_integer("Verbosity");
+    checkpoint_every = prm.get_integer("Checkpoint every");
     AssertThrow(!directory.empty(),
                 ExcMessage("Output: Directory must not be empty"));
     prm.leave_subsection();

@@ -115,6 +115,8 @@ namespace femxdem::fem
     unsigned int every     = 1;
     bool         vtu = true, hdf5 = false;
     unsigned int verbosity = 1;
+    /** Checkpoint every N steps into <directory>/checkpoint; 0: never. */
+    unsigned int checkpoint_every = 0;
 
     static void
     declare_parameters(ParameterHandler &prm);

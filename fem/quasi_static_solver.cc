@@ -907,8 +907,9 @@ namespace femxdem::fem
   {
     const auto &tp    = parameters.time;
     const auto  start = Clock::now();
-    double      dt    = tp.initial_step;
-    write_output(true);
+    double      dt    = next_dt > 0 ? next_dt : tp.initial_step;
+    if (step_number == 0)
+      write_output(true);
     while (current_time < tp.end_time * (1 - 1e-12))
       {
         const double dt_try = std::min(dt, tp.end_time - current_time);
@@ -946,6 +947,17 @@ namespace femxdem::fem
           dt = std::min(dt_try * tp.growth_factor, tp.maximum_step);
         else
           dt = dt_try;
+        next_dt                  = dt;
+        const unsigned int every = parameters.output.checkpoint_every;
+        if (every > 0 && (step_number % every == 0 || last))
+          write_checkpoint(parameters.output.directory + "/checkpoint");
+        if (stop_after_step > 0 && step_number >= stop_after_step && !last)
+          {
+            pcout << "stopped after step " << step_number
+                  << " at t = " << current_time << " (resume with --resume)"
+                  << std::endl;
+            return;
+          }
       }
     const double       total = seconds_since(start);
     const unsigned int n_it  = std::max(1u, accumulated.newton_iterations);

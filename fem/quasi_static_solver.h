@@ -108,6 +108,27 @@ namespace femxdem::fem
     void
     write_output(const bool fields);
 
+    /** Writes a checkpoint of the committed state into @p directory
+     *  (collective): FE solution per cell, time, step, next step size, time
+     *  series so far, and every point's response and save() record. Written
+     *  into <directory>.tmp and renamed, so a crash leaves the previous
+     *  checkpoint intact. */
+    void
+    write_checkpoint(const std::string &directory) const;
+
+    /** Restores a checkpoint written by write_checkpoint (any number of
+     *  ranks); call after setup(). Throws naming the file if it is missing,
+     *  of another format, or does not match this problem. */
+    void
+    read_checkpoint(const std::string &directory);
+
+    /** run() stops after this step number (job limits, tests); 0 = never. */
+    void
+    set_stop_after_step(const unsigned int step)
+    {
+      stop_after_step = step;
+    }
+
     double
     time() const
     {
@@ -220,8 +241,10 @@ namespace femxdem::fem
     std::vector<std::shared_ptr<QuadraturePointData>> points;
     std::vector<std::string>                          state_names;
 
-    double       current_time = 0;
-    unsigned int step_number  = 0;
+    double       current_time    = 0;
+    unsigned int step_number     = 0;
+    double       next_dt         = 0;
+    unsigned int stop_after_step = 0;
     Totals       accumulated;
 
     std::vector<std::pair<double, std::string>> pvd_records;

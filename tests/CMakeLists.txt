@@ -154,3 +154,16 @@ deal_ii_setup_target(coupling_one_element_test)
 add_test(NAME coupling.one_element COMMAND coupling_one_element_test WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
 set_tests_properties(coupling.one_element PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
                      ENVIRONMENT FEMXDEM_SAMPLE=${FEMXDEM_COUPLING_DIR}/sample_150.h5)
+add_test(NAME coupling.restart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_restart.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+add_test(NAME coupling.ranks_and_threads
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_ranks.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_tsv.py ${FEMXDEM_PYTHON}
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(coupling.restart PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
+                     PASS_REGULAR_EXPRESSION RESTART_OK)
+set_tests_properties(coupling.ranks_and_threads PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
+                     PASS_REGULAR_EXPRESSION RANKS_AND_THREADS_AGREE PROCESSORS 2)

@@ -24,12 +24,14 @@ namespace fem = femxdem::fem;
 namespace
 {
   const char *usage =
-    "usage: femxdem-bvp [--threads N] <file.prm>\n"
+    "usage: femxdem-bvp [--threads N] [--resume] [--max-steps N] <file.prm>\n"
     "       femxdem-bvp --print-parameters <file.prm>   (every entry with its documentation)\n"
     "       femxdem-bvp --help\n"
     "Runs the quasi-static boundary-value problem of <file.prm>; run under mpirun for\n"
     "several ranks. --threads N: threads per rank for the material points (default:\n"
-    "all cores, or DEAL_II_NUM_THREADS).\n";
+    "all cores, or DEAL_II_NUM_THREADS). --resume: continue from <Output directory>/checkpoint\n"
+    "(written every 'Checkpoint every' steps). --max-steps N: stop after step N (a job\n"
+    "limit; resume later).\n";
 
   fem::ModelRegistry
   make_registry()
@@ -48,7 +50,7 @@ namespace
   }
 
   int
-  run(const std::string &file)
+  run(const std::string &file, const bool resume, const unsigned int max_steps)
   {
     const MPI_Comm           comm     = MPI_COMM_WORLD;
     const fem::ModelRegistry registry = make_registry();
@@ -77,6 +79,9 @@ namespace
       }
     fem::QuasiStaticSolver solver(comm, parameters, models, directory);
     solver.setup();
+    if (resume)
+      solver.read_checkpoint(parameters.output.directory + "/checkpoint");
+    solver.set_stop_after_step(max_steps);
     solver.run();
     return 0;
   }
@@ -97,6 +102,31 @@ main(int argc, char **argv)
         catch (...)
           {
             std::cerr << "femxdem-bvp: option --threads: '" << args[i + 1]
+                      << "' is not a number\n";
+            return 1;
+          }
+        args.erase(args.begin() + i, args.begin() + i + 2);
+        break;
+      }
+  bool         resume    = false;
+  unsigned int max_steps = 0;
+  for (std::size_t i = 0; i < args.size(); ++i)
+    if (args[i] == "--resume")
+      {
+        resume = true;
+        args.erase(args.begin() + i);
+        break;
+      }
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--max-steps")
+      {
+        try
+          {
+            max_steps = std::stoul(args[i + 1]);
+          }
+        catch (...)
+          {
+            std::cerr << "femxdem-bvp: option --max-steps: '" << args[i + 1]
                       << "' is not a number\n";
             return 1;
           }
@@ -131,7 +161,7 @@ main(int argc, char **argv)
             std::cerr << usage;
           return 1;
         }
-      return run(args[0]);
+      return run(args[0], resume, max_steps);
     }
   catch (std::exception &exc)
     {

@@ -1,6 +1,7 @@
 // HDF5 RVE states: bit-exact round trip, identical continuation, and clear
 // refusal of missing, foreign, truncated or inconsistent files.
 #include "dem/assert.h"
+#include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
@@ -113,4 +114,33 @@ TEST(RveStateHdf5, BadFilesAreRefused)
   broken.particles.mass.pop_back();
   write_rve_state_hdf5(dir + "broken.h5", broken, parameters.contact);
   expect_error(dir + "broken.h5", "dataset 'mass'");
+}
+
+// The byte image used in FEM x DEM checkpoints: exact, continues
+// identically, and a damaged image is refused.
+TEST(RveStateBytes, RoundTripIsBitExactAndDamageIsRefused)
+{
+  RveParameters parameters;
+  parameters.contact.bond_compressive_strength = 25e6;
+  PeriodicRve       rve = sheared_bonded_sample(parameters);
+  std::vector<char> bytes(3, 'x'); // an offset in front
+  append_rve_state_bytes(rve.state(), bytes);
+  append_rve_state_bytes(rve.state(), bytes); // two images back to back
+  std::size_t    position = 3;
+  const RveState first    = read_rve_state_bytes(bytes, position);
+  const RveState second   = read_rve_state_bytes(bytes, position);
+  EXPECT_EQ(position, bytes.size());
+  EXPECT_TRUE(first == rve.state());
+  EXPECT_TRUE(second == rve.state());
+  PeriodicRve reloaded(parameters, first);
+  reloaded.set_control(rve.control());
+  rve.run(1000);
+  reloaded.run(1000);
+  EXPECT_TRUE(reloaded.state() == rve.state());
+
+  std::vector<char> truncated(bytes.begin(), bytes.begin() + bytes.size() / 4);
+  position = 3;
+  EXPECT_THROW(read_rve_state_bytes(truncated, position), Error);
+  position = 0;
+  EXPECT_THROW(read_rve_state_bytes(bytes, position), Error); // no magic at 0
 }

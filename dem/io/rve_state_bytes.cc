@@ -1,0 +1,137 @@
+#include "dem/io/rve_state_bytes.h"
+
+#include "dem/assert.h"
+
+#include <cstring>
+#include <type_traits>
+
+namespace femxdem::dem
+{
+  namespace
+  {
+    constexpr char magic[8] = {'F', 'X', 'D', 'R', 'V', 'E', '0', '1'};
+
+    template <class T>
+    void
+    put(std::vector<char> &b, const T &value)
+    {
+      static_assert(std::is_trivially_destructible_v<T>,
+                    "owns memory: cannot be copied raw");
+      const char *p = reinterpret_cast<const char *>(&value);
+      b.insert(b.end(), p, p + sizeof(T));
+    }
+
+    template <class T>
+    void
+    put(std::vector<char> &b, const std::vector<T> &v)
+    {
+      static_assert(std::is_trivially_destructible_v<T>,
+                    "owns memory: cannot be copied raw");
+      put(b, static_cast<std::uint64_t>(v.size()));
+      const char *p = reinterpret_cast<const char *>(v.data());
+      b.insert(b.end(), p, p + v.size() * sizeof(T));
+    }
+
+    struct Reader
+    {
+      const std::vector<char> &b;
+      std::size_t             &pos;
+
+      void
+      need(const std::size_t n) const
+      {
+        DEM_REQUIRE(pos + n <= b.size(),
+                    "RVE state image truncated: need "
+                      << n << " bytes at offset " << pos << " of " << b.size());
+      }
+      template <class T>
+      void
+      get(T &value)
+      {
+        static_assert(std::is_trivially_destructible_v<T>,
+                      "owns memory: cannot be copied raw");
+        need(sizeof(T));
+        std::memcpy(static_cast<void *>(&value), b.data() + pos, sizeof(T));
+        pos += sizeof(T);
+      }
+      template <class T>
+      void
+      get(std::vector<T> &v)
+      {
+        std::uint64_t n = 0;
+        get(n);
+        DEM_REQUIRE(n <= (b.size() - pos) / sizeof(T) + 1,
+                    "RVE state image: array of "
+                      << n << " elements does not fit the buffer");
+        need(n * sizeof(T));
+        v.resize(n);
+        std::memcpy(static_cast<void *>(v.data()), b.data() + pos, n * sizeof(T));
+        pos += n * sizeof(T);
+      }
+    };
+
+    /** The one list of fields, used for writing and for reading. */
+    template <class Visitor, class State>
+    void
+    visit(Visitor &&f, State &s)
+    {
+      auto &p = s.particles;
+      f(p.reduced_position);
+      f(p.position);
+      f(p.velocity);
+      f(p.angular_velocity);
+      f(p.force);
+      f(p.torque);
+      f(p.radius);
+      f(p.mass);
+      f(p.inertia);
+      f(s.cell);
+      f(s.pairs.keys);
+      f(s.pairs.image_shift);
+      f(s.pairs.normal);
+      f(s.pairs.history);
+      f(s.pairs.bond);
+      f(s.pairs.force);
+      f(s.pair_active);
+      f(s.bonds.keys);
+      f(s.bonds.properties);
+      f(s.bonds.history);
+      f(s.bonds.intact);
+      f(s.bonds.n_intact);
+      f(s.displacement_since_rebuild);
+      f(s.h_at_rebuild);
+      f(s.needs_rebuild);
+      f(s.step);
+      f(s.time);
+      f(s.time_step);
+      f(s.n_rebuilds);
+      f(s.measurements);
+    }
+  } // namespace
+
+  void
+  append_rve_state_bytes(const RveState &state, std::vector<char> &bytes)
+  {
+    bytes.insert(bytes.end(), magic, magic + 8);
+    visit([&](const auto &field) { put(bytes, field); }, state);
+  }
+
+  RveState
+  read_rve_state_bytes(const std::vector<char> &bytes, std::size_t &position)
+  {
+    DEM_REQUIRE(position + 8 <= bytes.size() &&
+                  std::memcmp(bytes.data() + position, magic, 8) == 0,
+                "not an RVE state image (magic 'FXDRVE01' missing at offset "
+                  << position << ")");
+    position += 8;
+    RveState state;
+    Reader   r{bytes, position};
+    visit([&](auto &field) { r.get(field); }, state);
+    DEM_REQUIRE(state.particles.position.size() ==
+                    state.particles.radius.size() &&
+                  state.pairs.normal.size() == state.pairs.keys.size() &&
+                  state.bonds.history.size() == state.bonds.keys.size(),
+                "RVE state image: inconsistent array sizes");
+    return state;
+  }
+} // namespace femxdem::dem

@@ -1,0 +1,398 @@
+// Checkpoint and restart of QuasiStaticSolver (see quasi_static_solver.h).
+//
+// Layout of <directory>/ (format "femxdem-checkpoint", version 1):
+//   manifest.h5   rank 0: time, step, next dt, ranks, dofs, degree, quadrature,
+//                 cells; the time series rows and PVD records so far
+//   rank_<r>.h5   per rank: cell_keys [n_c], cell_dofs [n_c x dofs_per_cell]
+//                 (the FE solution by cell, so any partition can read it),
+//                 point_cell_keys / point_q [n_p], point_response
+//                 [n_p x 51] (grad_u, stress, tangent as stored by the
+//                 solver), point_offsets [n_p + 1] and point_bytes (the
+//                 MaterialPoint::save records).
+// Written into <directory>.tmp, then the old checkpoint is renamed away and
+// the new one into place, so a crash at any moment leaves a complete one.
+#include "fem/mesh.h"
+#include "fem/quasi_static_solver.h"
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace femxdem::fem
+{
+  namespace
+  {
+    constexpr int         checkpoint_version = 1;
+    const char           *checkpoint_format  = "femxdem-checkpoint";
+    constexpr std::size_t response_doubles   = 9 + 6 + 36;
+
+    struct File
+    {
+      hid_t id = -1;
+      File(const std::string &name, const bool create)
+      {
+        id =
+          create ?
+            H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT) :
+            H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        AssertThrow(id >= 0,
+                    ExcMessage("checkpoint: cannot " +
+                               std::string(create ? "create" : "open") + " '" +
+                               name + "'"));
+      }
+      ~File()
+      {
+        if (id >= 0)
+          H5Fclose(id);
+      }
+    };
+
+    template <class T>
+    hid_t
+    type_of();
+    template <>
+    hid_t
+    type_of<double>()
+    {
+      return H5T_NATIVE_DOUBLE;
+    }
+    template <>
+    hid_t
+    type_of<std::uint64_t>()
+    {
+      return H5T_NATIVE_UINT64;
+    }
+    template <>
+    hid_t
+    type_of<std::uint32_t>()
+    {
+      return H5T_NATIVE_UINT32;
+    }
+    template <>
+    hid_t
+    type_of<char>()
+    {
+      return H5T_NATIVE_CHAR;
+    }
+
+    template <class T>
+    void
+    write(const File &f, const std::string &name, const std::vector<T> &v)
+    {
+      const hsize_t n     = v.size();
+      const hid_t   space = H5Screate_simple(1, &n, nullptr);
+      const hid_t   set   = H5Dcreate2(f.id,
+                                   name.c_str(),
+                                   type_of<T>(),
+                                   space,
+                                   H5P_DEFAULT,
+                                   H5P_DEFAULT,
+                                   H5P_DEFAULT);
+      herr_t        e =
+        n ?
+                 H5Dwrite(set, type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) :
+                 0;
+      H5Dclose(set);
+      H5Sclose(space);
+      AssertThrow(set >= 0 && e >= 0,
+                  ExcMessage("checkpoint: cannot write dataset '" + name +
+                             "'"));
+    }
+
+    template <class T>
+    std::vector<T>
+    read(const File &f, const std::string &file, const std::string &name)
+    {
+      AssertThrow(H5Lexists(f.id, name.c_str(), H5P_DEFAULT) > 0,
+                  ExcMessage("checkpoint '" + file + "': dataset '" + name +
+                             "' is missing"));
+      const hid_t set   = H5Dopen2(f.id, name.c_str(), H5P_DEFAULT);
+      const hid_t space = H5Dget_space(set);
+      hsize_t     n     = 0;
+      H5Sget_simple_extent_dims(space, &n, nullptr);
+      std::vector<T> v(n);
+      const herr_t   e =
+        n ?
+            H5Dread(set, type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) :
+            0;
+      H5Sclose(space);
+      H5Dclose(set);
+      AssertThrow(e >= 0,
+                  ExcMessage("checkpoint '" + file + "': cannot read '" + name +
+                             "'"));
+      return v;
+    }
+
+    std::vector<char>
+    to_chars(const std::string &s)
+    {
+      return std::vector<char>(s.begin(), s.end());
+    }
+
+    std::string
+    join(const std::vector<std::string> &rows)
+    {
+      std::string s;
+      for (const auto &r : rows)
+        s += r + '\n';
+      return s;
+    }
+
+    std::vector<std::string>
+    split_rows(const std::vector<char> &text)
+    {
+      std::vector<std::string> rows;
+      std::string              row;
+      for (const char c : text)
+        if (c == '\n')
+          {
+            rows.push_back(row);
+            row.clear();
+          }
+        else
+          row += c;
+      return rows;
+    }
+  } // namespace
+
+  void
+  QuasiStaticSolver::write_checkpoint(const std::string &directory) const
+  {
+    const unsigned int rank =
+      Utilities::MPI::this_mpi_process(mpi_communicator);
+    const std::string tmp = directory + ".tmp";
+    if (rank == 0)
+      {
+        std::filesystem::remove_all(tmp);
+        std::filesystem::create_directories(tmp);
+      }
+    MPI_Barrier(mpi_communicator);
+
+    // This rank's cells and points.
+    std::vector<std::uint64_t>           cell_keys, point_keys, offsets{0};
+    std::vector<std::uint32_t>           point_q;
+    std::vector<double>                  cell_dofs, responses;
+    std::vector<char>                    blob, record;
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell_keys.push_back(stable_cell_key(cell->id()));
+          cell->get_dof_indices(dofs);
+          for (const auto d : dofs)
+            cell_dofs.push_back(ghosted_solution[d]);
+          for (const auto &p : storage.get_data(cell))
+            {
+              point_keys.push_back(cell_keys.back());
+              point_q.push_back(p->info.q_point);
+              const double *g = &p->grad_u[0][0];
+              responses.insert(responses.end(), g, g + 9);
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int j = i; j < 3; ++j)
+                  responses.push_back(p->response.stress[i][j]);
+              for (unsigned int i = 0; i < 6; ++i)
+                for (unsigned int j = 0; j < 6; ++j)
+                  {
+                    const auto a =
+                      SymmetricTensor<2, 3>::unrolled_to_component_indices(i);
+                    const auto b =
+                      SymmetricTensor<2, 3>::unrolled_to_component_indices(j);
+                    responses.push_back(
+                      p->response.tangent[a[0]][a[1]][b[0]][b[1]]);
+                  }
+              p->material->save(record);
+              blob.insert(blob.end(), record.begin(), record.end());
+              offsets.push_back(blob.size());
+            }
+        }
+    {
+      const File f(tmp + "/rank_" + std::to_string(rank) + ".h5", true);
+      write(f, "cell_keys", cell_keys);
+      write(f, "cell_dofs", cell_dofs);
+      write(f, "point_cell_keys", point_keys);
+      write(f, "point_q", point_q);
+      write(f, "point_response", responses);
+      write(f, "point_offsets", offsets);
+      write(f, "point_bytes", blob);
+    }
+    if (rank == 0)
+      {
+        const File f(tmp + "/manifest.h5", true);
+        write(f, "format", to_chars(checkpoint_format));
+        write(f,
+              "scalars",
+              std::vector<double>{
+                double(checkpoint_version),
+                current_time,
+                double(step_number),
+                next_dt,
+                double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
+                double(dof_handler.n_dofs()),
+                double(fe.degree),
+                double(quadrature.size()),
+                double(triangulation.n_global_active_cells())});
+        write(f, "series_rows", to_chars(join(series_rows)));
+        write(f, "step_rows", to_chars(join(step_rows)));
+        std::vector<double>      pvd_times;
+        std::vector<std::string> pvd_names;
+        for (const auto &r : pvd_records)
+          {
+            pvd_times.push_back(r.first);
+            pvd_names.push_back(r.second);
+          }
+        write(f, "pvd_times", pvd_times);
+        write(f, "pvd_names", to_chars(join(pvd_names)));
+      }
+    MPI_Barrier(mpi_communicator);
+    if (rank == 0)
+      {
+        const std::string old = directory + ".old";
+        std::filesystem::remove_all(old);
+        if (std::filesystem::exists(directory))
+          std::filesystem::rename(directory, old);
+        std::filesystem::rename(tmp, directory);
+        std::filesystem::remove_all(old);
+      }
+    MPI_Barrier(mpi_communicator);
+  }
+
+  void
+  QuasiStaticSolver::read_checkpoint(const std::string &requested)
+  {
+    // A crash between the two renames leaves only <directory>.old.
+    std::string directory = requested;
+    if (!std::filesystem::exists(directory + "/manifest.h5") &&
+        std::filesystem::exists(requested + ".old/manifest.h5"))
+      directory = requested + ".old";
+    const std::string manifest = directory + "/manifest.h5";
+    AssertThrow(std::filesystem::exists(manifest),
+                ExcMessage("checkpoint: '" + manifest +
+                           "' does not exist (nothing to resume)"));
+    const File f(manifest, false);
+    const auto format = read<char>(f, manifest, "format");
+    AssertThrow(std::string(format.begin(), format.end()) == checkpoint_format,
+                ExcMessage("checkpoint '" + manifest +
+                           "' is not a femxdem checkpoint"));
+    const auto s = read<double>(f, manifest, "scalars");
+    AssertThrow(s.size() == 9 && int(s[0]) == checkpoint_version,
+                ExcMessage("checkpoint '" + manifest + "': version " +
+                           std::to_string(s.size() ? int(s[0]) : -1) +
+                           ", expected " + std::to_string(checkpoint_version)));
+    auto mismatch =
+      [&](const char *what, const double saved, const double here) {
+        AssertThrow(saved == here,
+                    ExcMessage("checkpoint '" + manifest +
+                               "' does not match this problem: " + what + " " +
+                               std::to_string(saved) + " there, " +
+                               std::to_string(here) + " here"));
+      };
+    mismatch("number of dofs", s[5], dof_handler.n_dofs());
+    mismatch("polynomial degree", s[6], fe.degree);
+    mismatch("Gauss points per cell", s[7], quadrature.size());
+    mismatch("number of cells", s[8], triangulation.n_global_active_cells());
+
+    // All rank files: this rank takes the cells and points it owns.
+    std::map<std::uint64_t, std::vector<double>> cell_values;
+    std::map<std::pair<std::uint64_t, std::uint32_t>,
+             std::pair<std::vector<double>, std::vector<char>>>
+                            point_values;
+    std::set<std::uint64_t> own;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        own.insert(stable_cell_key(cell->id()));
+    const unsigned int n_files  = static_cast<unsigned int>(s[4]);
+    const unsigned int per_cell = fe.n_dofs_per_cell();
+    for (unsigned int r = 0; r < n_files; ++r)
+      {
+        const std::string name =
+          directory + "/rank_" + std::to_string(r) + ".h5";
+        AssertThrow(std::filesystem::exists(name),
+                    ExcMessage("checkpoint: '" + name + "' is missing"));
+        const File rf(name, false);
+        const auto keys    = read<std::uint64_t>(rf, name, "cell_keys");
+        const auto values  = read<double>(rf, name, "cell_dofs");
+        const auto pkeys   = read<std::uint64_t>(rf, name, "point_cell_keys");
+        const auto pq      = read<std::uint32_t>(rf, name, "point_q");
+        const auto resp    = read<double>(rf, name, "point_response");
+        const auto offsets = read<std::uint64_t>(rf, name, "point_offsets");
+        const auto blob    = read<char>(rf, name, "point_bytes");
+        AssertThrow(values.size() == keys.size() * per_cell &&
+                      pq.size() == pkeys.size() &&
+                      resp.size() == pkeys.size() * response_doubles &&
+                      offsets.size() == pkeys.size() + 1 &&
+                      offsets.back() == blob.size(),
+                    ExcMessage("checkpoint '" + name +
+                               "': inconsistent dataset sizes"));
+        for (std::size_t c = 0; c < keys.size(); ++c)
+          if (own.count(keys[c]))
+            cell_values[keys[c]].assign(values.begin() + c * per_cell,
+                                        values.begin() + (c + 1) * per_cell);
+        for (std::size_t p = 0; p < pkeys.size(); ++p)
+          if (own.count(pkeys[p]))
+            point_values[{pkeys[p], pq[p]}] = {
+              std::vector<double>(resp.begin() + p * response_doubles,
+                                  resp.begin() + (p + 1) * response_doubles),
+              std::vector<char>(blob.begin() + offsets[p],
+                                blob.begin() + offsets[p + 1])};
+      }
+
+    std::vector<types::global_dof_index> dofs(per_cell);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const std::uint64_t key = stable_cell_key(cell->id());
+          const auto          it  = cell_values.find(key);
+          AssertThrow(it != cell_values.end(),
+                      ExcMessage("checkpoint '" + directory +
+                                 "': no data for cell " +
+                                 cell->id().to_string()));
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < per_cell; ++i)
+            if (locally_owned.is_element(dofs[i]))
+              solution[dofs[i]] = it->second[i];
+          for (const auto &p : storage.get_data(cell))
+            {
+              const auto pv = point_values.find({key, p->info.q_point});
+              AssertThrow(pv != point_values.end(),
+                          ExcMessage("checkpoint '" + directory +
+                                     "': no data for Gauss point " +
+                                     std::to_string(p->info.q_point) +
+                                     " of cell " + cell->id().to_string()));
+              const double *v = pv->second.first.data();
+              std::copy(v, v + 9, &p->grad_u[0][0]);
+              unsigned int k = 9;
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int j = i; j < 3; ++j)
+                  p->response.stress[i][j] = v[k++];
+              for (unsigned int i = 0; i < 6; ++i)
+                for (unsigned int j = 0; j < 6; ++j)
+                  {
+                    const auto a =
+                      SymmetricTensor<2, 3>::unrolled_to_component_indices(i);
+                    const auto b =
+                      SymmetricTensor<2, 3>::unrolled_to_component_indices(j);
+                    p->response.tangent[a[0]][a[1]][b[0]][b[1]] = v[k++];
+                  }
+              p->response.converged = true;
+              p->material->load(pv->second.second);
+            }
+        }
+    solution.compress(VectorOperation::insert);
+    ghosted_solution = solution;
+    current_time     = s[1];
+    step_number      = static_cast<unsigned int>(s[2]);
+    next_dt          = s[3];
+    // Time series and PVD records continue where they were.
+    series_rows      = split_rows(read<char>(f, manifest, "series_rows"));
+    step_rows        = split_rows(read<char>(f, manifest, "step_rows"));
+    const auto times = read<double>(f, manifest, "pvd_times");
+    const auto names = split_rows(read<char>(f, manifest, "pvd_names"));
+    pvd_records.clear();
+    for (std::size_t i = 0; i < times.size() && i < names.size(); ++i)
+      pvd_records.emplace_back(times[i], names[i]);
+    pcout << "resumed from '" << directory << "' at step " << step_number
+          << ", t = " << current_time << std::endl;
+  }
+} // namespace femxdem::fem

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# check_restart.sh <femxdem-bvp> <case.prm> <sample.h5>:
+#  1. a run stopped after step 3 (--max-steps) and resumed from its last
+#     checkpoint ends bit-identical to an uninterrupted run;
+#  2. the same after a kill -9 once the first checkpoint exists;
+#  3. a corrupted checkpoint and a checkpoint of another mesh are refused
+#     with a message naming the file / the mismatch.
+set -euo pipefail
+bvp=$1 prm=$2 sample=$3
+work=$(mktemp -d restart.XXXX)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+make_prm() { sed -e "s|@DIR@|$1|" -e "s|@SAMPLE@|$sample|" "$prm" > "$1.prm"; }
+for d in ref stopped killed corrupt other; do make_prm $d; done
+"$bvp" --threads 1 ref.prm > ref.log
+"$bvp" --threads 1 --max-steps 3 stopped.prm > stopped1.log
+grep -q "stopped after step 3" stopped1.log
+"$bvp" --threads 1 --resume stopped.prm > stopped2.log
+grep -q "resumed from .* at step 2" stopped2.log
+cmp ref/load_displacement.tsv stopped/load_displacement.tsv
+echo "stop/resume: identical"
+
+"$bvp" --threads 1 killed.prm > killed1.log &
+pid=$!
+for i in $(seq 1 600); do [[ -f killed/checkpoint/manifest.h5 ]] && break; sleep 0.05; done
+kill -9 $pid 2>/dev/null || true
+wait $pid 2>/dev/null || true
+"$bvp" --threads 1 --resume killed.prm > killed2.log
+cmp ref/load_displacement.tsv killed/load_displacement.tsv
+echo "kill -9/resume: identical"
+
+cp -r ref corrupt
+head -c 300 ref/checkpoint/rank_0.h5 > corrupt/checkpoint/rank_0.h5
+if "$bvp" --threads 1 --resume corrupt.prm > corrupt.log 2>&1; then echo "corrupt checkpoint accepted"; exit 1; fi
+grep -q "rank_0.h5" corrupt.log || { cat corrupt.log; exit 1; }
+echo "corrupt checkpoint refused"
+
+cp -r ref other
+sed -i 's/set Subdivisions = 1, 1, 2/set Subdivisions = 1, 1, 3/' other.prm
+if "$bvp" --threads 1 --resume other.prm > other.log 2>&1; then echo "mismatched checkpoint accepted"; exit 1; fi
+grep -q "does not match this problem" other.log || { cat other.log; exit 1; }
+echo "mismatched checkpoint refused"
+echo RESTART_OK
