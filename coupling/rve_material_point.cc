@@ -15,6 +15,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
 
 namespace femxdem::coupling
 {
@@ -68,6 +71,19 @@ namespace femxdem::coupling
                       "0",
                       Patterns::Double(0),
                       "G [Pa]; 0: probe");
+    prm.declare_entry(
+      "History points",
+      "",
+      Patterns::Anything(),
+      "x, y, z; ...  [m]: Gauss points within History radius of a "
+      "location write <output>/rve_history/rve_<cell>_<q>.tsv (the RVE-mode "
+      "columns, one row per step) and particle snapshots (VTU)");
+    prm.declare_entry("History radius", "0.005", Patterns::Double(0), "[m]");
+    prm.declare_entry(
+      "Snapshot every",
+      "5",
+      Patterns::Integer(0),
+      "Particle VTU of a history point every N steps; 0: never");
     prm.declare_entry("Envelope M", "1.2", Patterns::Double(0), "Eq. 27 [-]");
     prm.declare_entry("Envelope p_t",
                       "1e5",
@@ -96,8 +112,23 @@ namespace femxdem::coupling
 
   void
   RveModelParameters::parse_parameters(ParameterHandler  &prm,
-                                       const std::string &input_directory)
+                                       const std::string &input_directory,
+                                       const std::string &output_directory)
   {
+    history_points.clear();
+    for (const auto &entry :
+         Utilities::split_string_list(prm.get("History points"), ';'))
+      {
+        const auto v =
+          Utilities::string_to_double(Utilities::split_string_list(entry, ','));
+        AssertThrow(v.size() == 3,
+                    ExcMessage("dem rve: History points: entry '" + entry +
+                               "' must be 'x, y, z'"));
+        history_points.emplace_back(v[0], v[1], v[2]);
+      }
+    history_radius    = prm.get_double("History radius");
+    snapshot_every    = prm.get_integer("Snapshot every");
+    history_directory = output_directory + "/rve_history";
     sample_files.clear();
     for (const auto &f :
          Utilities::split_string_list(prm.get("Sample files"), ','))
@@ -142,15 +173,34 @@ namespace femxdem::coupling
     class RvePoint : public fem::MaterialPoint
     {
     public:
-      RvePoint(const RveModelParameters &p, std::shared_ptr<const RveSample> s)
+      RvePoint(const RveModelParameters        &p,
+               std::shared_ptr<const RveSample> s,
+               const std::string               &history_base = "")
         : parameters(p)
         , sample(std::move(s))
         , engine(sample->parameters, sample->state)
         , committed_state(sample->state)
+        , history_base(history_base)
       {
         committed_response = respond(engine);
         trial_response     = committed_response;
         update_state_variables(committed_state);
+        if (!history_base.empty())
+          {
+            {
+              std::ofstream out(history_base + ".tsv");
+              AssertThrow(out,
+                          ExcMessage("dem rve: cannot write '" + history_base +
+                                     ".tsv'"));
+              out
+                << "# RVE history of a Gauss point (femxdem-bvp); soil-mechanics signs "
+                   "(compression positive), strains from the sample state\n"
+                   "fem_step\tdem_step\ttime[s]\tepsilon_v\tepsilon_s\tp[Pa]\tq[Pa]\t"
+                   "void_ratio\tB_N\tB_0\tB_sigma\tcoordination_number\tintact_bonds\t"
+                   "broken_bonds\teps_d_p\n";
+            }
+            write_history();
+          }
       }
 
       fem::MaterialResponse
@@ -225,6 +275,8 @@ namespace femxdem::coupling
         has_trial          = false;
         last_is_trial      = false;
         update_state_variables(committed_state);
+        ++n_commits;
+        write_history();
       }
 
       void
@@ -245,6 +297,7 @@ namespace femxdem::coupling
         put(committed_grad_u);
         put(committed_response.stress);
         put(committed_response.tangent);
+        put(n_commits);
         dem::append_rve_state_bytes(committed_state, bytes);
       }
 
@@ -261,6 +314,7 @@ namespace femxdem::coupling
         get(committed_grad_u);
         get(committed_response.stress);
         get(committed_response.tangent);
+        get(n_commits);
         committed_response.converged = true;
         try
           {
@@ -400,6 +454,73 @@ namespace femxdem::coupling
       fem::MaterialResponse            committed_response, trial_response;
       bool                             has_trial = false, last_is_trial = false;
       std::vector<double>              state_variables;
+      std::string                      history_base;
+      unsigned int                     n_commits = 0;
+
+      /** One history row; a particle VTU every Snapshot every commits. */
+      void
+      write_history() const
+      {
+        if (history_base.empty())
+          return;
+        const dem::Measurements &m = committed_state.measurements;
+        const dem::SoilStress    s = dem::to_soil_stress(m.stress);
+        const dem::SoilStrain    e = dem::to_soil_strain(
+          committed_state.cell.strain - sample->state.cell.strain);
+        std::ofstream out(history_base + ".tsv", std::ios::app);
+        out << std::setprecision(8) << n_commits << '\t' << committed_state.step
+            << '\t' << committed_state.time << '\t' << e.volumetric << '\t'
+            << e.shear << '\t' << s.p << '\t' << s.q << '\t' << m.void_ratio
+            << '\t' << m.bond_degradation_number << '\t'
+            << m.bond_degradation_stress << '\t' << state_variables[2] << '\t'
+            << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
+            << m.n_broken_bonds << '\t' << state_variables[3] << '\n';
+        if (parameters.snapshot_every == 0 ||
+            n_commits % parameters.snapshot_every != 0)
+          return;
+        const auto        &pa = committed_state.particles;
+        std::ostringstream vtu;
+        vtu
+          << std::setprecision(10)
+          << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+             "version=\"0.1\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
+          << pa.size() << "\" NumberOfCells=\"" << pa.size()
+          << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+             "format=\"ascii\">\n";
+        for (std::size_t i = 0; i < pa.size(); ++i)
+          vtu << pa.position[i](0) << ' ' << pa.position[i](1) << ' '
+              << pa.position[i](2) << '\n';
+        vtu << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" "
+               "Name=\"connectivity\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < pa.size(); ++i)
+          vtu << i << '\n';
+        vtu
+          << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < pa.size(); ++i)
+          vtu << i + 1 << '\n';
+        vtu
+          << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < pa.size(); ++i)
+          vtu << "1\n";
+        vtu
+          << "</DataArray>\n</Cells>\n<PointData Scalars=\"radius\">\n<DataArray "
+             "type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < pa.size(); ++i)
+          vtu << pa.radius[i] << '\n';
+        vtu << "</DataArray>\n<DataArray type=\"Float64\" Name=\"force\" "
+               "NumberOfComponents=\"3\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < pa.size(); ++i)
+          vtu << pa.force[i](0) << ' ' << pa.force[i](1) << ' '
+              << pa.force[i](2) << '\n';
+        vtu
+          << "</DataArray>\n</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+        const std::string name =
+          history_base + "_" + Utilities::int_to_string(n_commits, 4) + ".vtu";
+        std::ofstream file(name + ".tmp");
+        file << vtu.str();
+        file.close();
+        std::filesystem::rename(name + ".tmp", name);
+      }
     };
   } // namespace
 
@@ -458,8 +579,21 @@ namespace femxdem::coupling
   std::unique_ptr<fem::MaterialPoint>
   RveModel::create_material_point(const fem::PointInfo &info) const
   {
+    std::string history;
+    for (const auto &x : model_parameters.history_points)
+      if (x.distance(info.position) <= model_parameters.history_radius)
+        {
+          std::filesystem::create_directories(
+            model_parameters.history_directory);
+          std::ostringstream name;
+          name << model_parameters.history_directory << "/rve_" << std::hex
+               << info.cell_key << std::dec << "_" << info.q_point;
+          history = name.str();
+          break;
+        }
     return std::make_unique<RvePoint>(model_parameters,
-                                      loaded[sample_index(info)]);
+                                      loaded[sample_index(info)],
+                                      history);
   }
 
   std::vector<std::string>
@@ -487,6 +621,12 @@ namespace femxdem::coupling
     return std::max(1.0, n / loaded.size());
   }
 
+  std::uint64_t
+  dem_particle_steps_total()
+  {
+    return dem_particle_steps().load();
+  }
+
   void
   register_dem_models(fem::ModelRegistry &registry)
   {
@@ -498,7 +638,9 @@ namespace femxdem::coupling
       [](ParameterHandler &prm, const fem::ModelContext &context)
         -> std::unique_ptr<fem::ConstitutiveModel> {
         RveModelParameters p;
-        p.parse_parameters(prm, context.input_directory);
+        p.parse_parameters(prm,
+                           context.input_directory,
+                           context.output_directory);
         return std::make_unique<RveModel>(p);
       });
   }

@@ -55,6 +55,12 @@ namespace femxdem::coupling
     /** exponential (eq. 28: c_a, c_b) | hyperbolic (eq. 29: h_a, h_b) */
     std::string law   = "exponential";
     double      law_a = 1., law_b = 1.;
+    /** Gauss points within history_radius of one of these locations [m]
+     *  write their RVE history (series) and particle snapshots. */
+    std::vector<dealii::Point<3>> history_points;
+    double                        history_radius = 0.005;
+    unsigned int                  snapshot_every = 5;
+    std::string                   history_directory;
     /** Moduli for the plastic strains; 0: probe each sample once. */
     double bulk_modulus = 0., shear_modulus = 0.;
 
@@ -63,7 +69,8 @@ namespace femxdem::coupling
     /** @p input_directory resolves relative sample file names. */
     void
     parse_parameters(dealii::ParameterHandler &prm,
-                     const std::string        &input_directory);
+                     const std::string        &input_directory,
+                     const std::string        &output_directory = "output");
   };
 
   /** A loaded sample shared by the points that start from it. */
@@ -112,6 +119,11 @@ namespace femxdem::coupling
     RveModelParameters                            model_parameters;
     std::vector<std::shared_ptr<const RveSample>> loaded;
   };
+
+  /** DEM particle-steps run by all RVE points of this process so far
+   *  (trials, probes and rejected iterations included). */
+  std::uint64_t
+  dem_particle_steps_total();
 
   /** Adds "dem rve" to @p registry. */
   void

@@ -32,7 +32,9 @@ namespace femxdem::fem
   struct ModelContext
   {
     /** Directory of the parameter file: relative file names resolve here. */
-    std::string input_directory  = ".";
+    std::string input_directory = ".";
+    /** Output directory of the run: models may write per-point files here. */
+    std::string output_directory = "output";
     MPI_Comm    mpi_communicator = MPI_COMM_WORLD;
   };
 

@@ -393,6 +393,16 @@ namespace femxdem::fem
                       "1",
                       Patterns::Integer(0, 2),
                       "2: Newton iterations too");
+    prm.declare_entry("Gauss point data",
+                      "false",
+                      Patterns::Bool(),
+                      "gauss_points_NNNN.h5 with every Gauss point's position, "
+                      "stress and state variables at each field output");
+    prm.declare_entry("Summary variables",
+                      "",
+                      Patterns::Anything(),
+                      "State variables (comma separated) whose RMS, max |.| "
+                      "and its location go to summary.tsv every step");
     prm.declare_entry("Checkpoint every",
                       "0",
                       Patterns::Integer(0),
@@ -412,6 +422,9 @@ namespace femxdem::fem
     hdf5             = prm.get_bool("HDF5");
     verbosity        = prm.get_integer("Verbosity");
     checkpoint_every = prm.get_integer("Checkpoint every");
+    gauss_point_data = prm.get_bool("Gauss point data");
+    summary_variables =
+      Utilities::split_string_list(prm.get("Summary variables"));
     AssertThrow(!directory.empty(),
                 ExcMessage("Output: Directory must not be empty"));
     prm.leave_subsection();

@@ -117,6 +117,12 @@ namespace femxdem::fem
     unsigned int verbosity = 1;
     /** Checkpoint every N steps into <directory>/checkpoint; 0: never. */
     unsigned int checkpoint_every = 0;
+    /** Write every Gauss point's position, stress and state variables to
+     *  <directory>/gauss_points_NNNN.h5 with the field output. */
+    bool gauss_point_data = false;
+    /** State variables whose RMS, max |.| and location are written per step
+     *  to <directory>/summary.tsv. */
+    std::vector<std::string> summary_variables;
 
     static void
     declare_parameters(ParameterHandler &prm);

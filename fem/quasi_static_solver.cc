@@ -1,5 +1,6 @@
 #include "fem/quasi_static_solver.h"
 
+#include "fem/hdf5_io.h"
 #include "fem/mesh.h"
 
 #include <deal.II/base/parallel.h>
@@ -16,6 +17,9 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <petscsys.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include <chrono>
 #include <filesystem>
@@ -219,6 +223,8 @@ namespace femxdem::fem
                 ExcMessage("material point failed at zero strain: " + message));
     for (const auto &p : points)
       p->material->commit();
+    // Internal forces of the initial state (reactions at step 0).
+    assemble(homogeneous_constraints, false, 0.0, stats);
 
     pcout << "femxdem-bvp: " << triangulation.n_global_active_cells()
           << " cells, " << dof_handler.n_dofs() << " dofs, Q"
@@ -288,32 +294,39 @@ namespace femxdem::fem
           for (unsigned int q = 0; q < grads.size(); ++q)
             data[q]->grad_u = grads[q];
         }
-    parallel::apply_to_subranges(
-      std::size_t(0),
-      points.size(),
-      [&](const std::size_t begin, const std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-          {
-            QuadraturePointData &p = *points[i];
-            try
-              {
-                p.response = p.material->evaluate(p.grad_u, dt);
-              }
-            catch (const std::exception &e)
-              {
-                p.response           = MaterialResponse();
-                p.response.converged = false;
-                p.response.message   = e.what();
-              }
-            if (p.response.converged &&
-                !std::isfinite(p.response.stress.norm()))
-              {
-                p.response.converged = false;
-                p.response.message   = "non-finite stress";
-              }
-          }
-      },
-      1);
+    // TBB's affinity partitioner replays the point -> thread assignment of
+    // the previous call, so an RVE's data stays in the cache of one core.
+    const auto evaluate_range = [&](const std::size_t begin,
+                                    const std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          QuadraturePointData &p = *points[i];
+          try
+            {
+              p.response = p.material->evaluate(p.grad_u, dt);
+            }
+          catch (const std::exception &e)
+            {
+              p.response           = MaterialResponse();
+              p.response.converged = false;
+              p.response.message   = e.what();
+            }
+          if (p.response.converged && !std::isfinite(p.response.stress.norm()))
+            {
+              p.response.converged = false;
+              p.response.message   = "non-finite stress";
+            }
+        }
+    };
+    if (MultithreadInfo::n_threads() > 1)
+      tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, points.size(), 1),
+        [&](const tbb::blocked_range<std::size_t> &r) {
+          evaluate_range(r.begin(), r.end());
+        },
+        *affinity);
+    else
+      evaluate_range(0, points.size());
     ++accumulated.evaluations;
     const double s = seconds_since(start);
     stats.evaluate_seconds += s;
@@ -787,6 +800,7 @@ namespace femxdem::fem
             write_atomically(dir + "/steps.tsv", text);
           }
       }
+    write_point_data(fields);
     if (!fields || (!parameters.output.vtu && !parameters.output.hdf5))
       return;
 
@@ -899,6 +913,118 @@ namespace femxdem::fem
         nodal.write_xdmf_file(xdmf_entries,
                               dir + "/solution.xdmf",
                               mpi_communicator);
+      }
+  }
+
+  void
+  QuasiStaticSolver::write_point_data(const bool fields)
+  {
+    const auto &out = parameters.output;
+    if (out.summary_variables.empty() && !(fields && out.gauss_point_data))
+      return;
+    // Rows: x, y, z, 6 stresses, state variables in state_names order.
+    const std::size_t   width = 9 + state_names.size();
+    std::vector<double> rows, values;
+    for (const auto &p : points)
+      {
+        for (unsigned int d = 0; d < 3; ++d)
+          rows.push_back(p->info.position[d]);
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = i; j < 3; ++j)
+            rows.push_back(p->response.stress[i][j]);
+        std::vector<double> sv(state_names.size(), 0.0);
+        p->material->get_state_variables(values);
+        const auto names = models[p->info.material_id]->state_variable_names();
+        for (unsigned int k = 0; k < names.size() && k < values.size(); ++k)
+          sv[std::find(state_names.begin(), state_names.end(), names[k]) -
+             state_names.begin()] = values[k];
+        rows.insert(rows.end(), sv.begin(), sv.end());
+      }
+    const auto all = Utilities::MPI::gather(mpi_communicator, rows, 0);
+    if (Utilities::MPI::this_mpi_process(mpi_communicator) != 0)
+      return;
+    std::vector<double> table;
+    for (const auto &r : all)
+      table.insert(table.end(), r.begin(), r.end());
+    const std::size_t  n   = table.size() / width;
+    const std::string &dir = out.directory;
+    if (!out.summary_variables.empty())
+      {
+        if (summary_rows.empty())
+          {
+            std::string h = "step\ttime";
+            for (const auto &v : out.summary_variables)
+              {
+                AssertThrow(
+                  std::find(state_names.begin(), state_names.end(), v) !=
+                    state_names.end(),
+                  ExcMessage(
+                    "Output/Summary variables: '" + v +
+                    "' is not a state variable of the materials in use"));
+                h += "\t" + v + "_rms\t" + v + "_max_abs\t" + v + "_max_x\t" +
+                     v + "_max_y\t" + v + "_max_z";
+              }
+            summary_rows.push_back(h);
+          }
+        std::ostringstream row;
+        row << std::setprecision(10) << step_number << '\t' << current_time;
+        for (const auto &v : out.summary_variables)
+          {
+            const std::size_t c =
+              9 + (std::find(state_names.begin(), state_names.end(), v) -
+                   state_names.begin());
+            double      sum = 0, largest = -1;
+            std::size_t where = 0;
+            for (std::size_t i = 0; i < n; ++i)
+              {
+                const double x = table[i * width + c];
+                sum += x * x;
+                if (std::abs(x) > largest)
+                  {
+                    largest = std::abs(x);
+                    where   = i;
+                  }
+              }
+            row << '\t' << std::sqrt(sum / std::max<std::size_t>(n, 1)) << '\t'
+                << largest;
+            for (unsigned int d = 0; d < 3; ++d)
+              row << '\t' << (n ? table[where * width + d] : 0.0);
+          }
+        summary_rows.push_back(row.str());
+        std::string text;
+        for (const auto &r : summary_rows)
+          text += r + "\n";
+        write_atomically(dir + "/summary.tsv", text);
+      }
+    if (fields && out.gauss_point_data)
+      {
+        const std::string name = dir + "/gauss_points_" +
+                                 Utilities::int_to_string(step_number, 4) +
+                                 ".h5";
+        {
+          const hdf5_io::File f(name + ".tmp", true);
+          auto                column = [&](const std::size_t c) {
+            std::vector<double> v(n);
+            for (std::size_t i = 0; i < n; ++i)
+              v[i] = table[i * width + c];
+            return v;
+          };
+          const char *labels[9] = {"x",
+                                   "y",
+                                   "z",
+                                   "stress_xx",
+                                   "stress_xy",
+                                   "stress_xz",
+                                   "stress_yy",
+                                   "stress_yz",
+                                   "stress_zz"};
+          for (unsigned int c = 0; c < 9; ++c)
+            hdf5_io::write(f, labels[c], column(c));
+          for (unsigned int k = 0; k < state_names.size(); ++k)
+            hdf5_io::write(f, state_names[k], column(9 + k));
+          hdf5_io::write(f, "time", std::vector<double>{current_time});
+        }
+        std::filesystem::rename(name + ".tmp", name);
       }
   }
 

@@ -39,6 +39,8 @@
 #include <deal.II/lac/petsc_vector.h>
 #include <deal.II/numerics/vector_tools_common.h>
 
+#include <tbb/partitioner.h>
+
 #include <memory>
 
 namespace femxdem::fem
@@ -211,6 +213,9 @@ namespace femxdem::fem
     solve_linear(PETScWrappers::MPI::Vector &delta, StepStatistics &stats);
     void
     make_step_constraints(const double t);
+    /** summary.tsv and gauss_points_NNNN.h5 (collective). */
+    void
+    write_point_data(const bool fields);
     bool
     any_point_failed(std::string &message) const;
 
@@ -239,7 +244,10 @@ namespace femxdem::fem
                     QuadraturePointData>
                                                       storage;
     std::vector<std::shared_ptr<QuadraturePointData>> points;
-    std::vector<std::string>                          state_names;
+    /** Replays the point -> thread assignment between evaluations. */
+    std::unique_ptr<tbb::affinity_partitioner> affinity =
+      std::make_unique<tbb::affinity_partitioner>();
+    std::vector<std::string> state_names;
 
     double       current_time    = 0;
     unsigned int step_number     = 0;
@@ -251,6 +259,7 @@ namespace femxdem::fem
     std::vector<XDMFEntry>                      xdmf_entries;
     std::vector<std::string>                    series_rows;
     std::vector<std::string>                    step_rows;
+    std::vector<std::string>                    summary_rows;
     StepStatistics                              last_step;
     std::vector<types::boundary_id>             loaded_boundaries;
   };

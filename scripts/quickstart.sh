@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
-# Builds (Release) and runs the main job on a small default scene: the RVE
-# mode on a 300-sphere bonded sample (generated, K0-preconsolidated at
-# 12.5 kPa, bonded), a conventional triaxial test at sigma_3 = 50 kPa to 3 %
-# axial strain (about 20 s on one core). Writes output/ctt/series.tsv and the
-# prepared sample output/ctt/sample_I.h5; with Debian's matplotlib, also
-# output/ctt/series.png.
+# Builds (Release) and runs the main job on a small default scene:
+#  1. RVE mode: a 300-sphere bonded sample (generated, K0-preconsolidated at
+#     12.5 kPa, bonded), conventional triaxial test at sigma_3 = 50 kPa to 3 %
+#     axial strain -> output/ctt/series.tsv (+ series.png), about 20 s;
+#  2. FEM x DEM: the 150-sphere sample apps/bvp/samples/sample_150.h5 is
+#     prepared (4 s), then one cube element with 8 Gauss points (8 RVEs) is
+#     sheared in a drained triaxial test by femxdem-bvp (about 5 s) ->
+#     output/cube_ctt/ (ParaView solution.pvd, load_displacement.tsv,
+#     summary.tsv, rve_history/, and PNG plots).
 # Usage: scripts/quickstart.sh [build dir]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target femxdem-rve
+cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target femxdem-rve femxdem-bvp
 cd "$root"
 "$build/apps/femxdem-rve" apps/rve_element_test/triaxial_drained.prm
-if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+(cd apps/bvp/samples && "$build/apps/femxdem-rve" sample_150.prm > sample_150.log)
+"$build/apps/femxdem-bvp" apps/bvp/cases/cube_element/ctt.prm
+if /usr/bin/python3 -c "import matplotlib, h5py" 2>/dev/null; then
   /usr/bin/python3 scripts/plot_series.py output/ctt/series.tsv output/ctt/series.png
+  /usr/bin/python3 scripts/plot_bvp.py output/cube_ctt
 fi

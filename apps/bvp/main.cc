@@ -67,6 +67,7 @@ namespace
     fem::ModelContext context;
     context.input_directory  = directory;
     context.mpi_communicator = comm;
+    context.output_directory = parameters.output.directory;
     std::vector<std::shared_ptr<const fem::ConstitutiveModel>> models;
     for (unsigned int id = 0; id < fem::ModelRegistry::n_material_ids; ++id)
       models.push_back(registry.create(prm, id, context));
@@ -83,6 +84,15 @@ namespace
       solver.read_checkpoint(parameters.output.directory + "/checkpoint");
     solver.set_stop_after_step(max_steps);
     solver.run();
+    const double steps =
+      Utilities::MPI::sum(double(femxdem::coupling::dem_particle_steps_total()),
+                          comm);
+    if (steps > 0 && Utilities::MPI::this_mpi_process(comm) == 0)
+      std::cout
+        << "DEM: " << steps << " particle-steps, "
+        << steps / std::max(1e-9, solver.totals().evaluate)
+        << " particle-steps/s over the material evaluations (all ranks and threads)"
+        << std::endl;
     return 0;
   }
 } // namespace

@@ -24,4 +24,18 @@ run th2 1 2
 cut -f1-4 np1/steps.tsv > a; cut -f1-4 np2/steps.tsv > b
 diff a b
 ls np2/solution_0005.0.vtu np2/solution_0005.1.vtu np2/solution_0005.pvtu np2/solution.pvd > /dev/null
+# Per-step summary (RMS, max, location) and per-Gauss-point HDF5 agree too.
+"$python" "$compare" np1/summary.tsv np2/summary.tsv --rtol 1e-7 --atol 1e-9
+"$python" - <<'PY'
+import h5py
+a, b = h5py.File("np1/gauss_points_0005.h5", "r"), h5py.File("np2/gauss_points_0005.h5", "r")
+assert a["x"].shape == (192,), a["x"].shape
+assert "equivalent_plastic_strain" in a and "stress_zz" in a
+# same set of points (order may differ between partitions)
+key = lambda f: sorted(zip(f["x"][:].round(12), f["y"][:].round(12), f["z"][:].round(12),
+                           f["equivalent_plastic_strain"][:]))
+for (x1, y1, z1, e1), (x2, y2, z2, e2) in zip(key(a), key(b)):
+    assert (x1, y1, z1) == (x2, y2, z2) and abs(e1 - e2) <= 1e-9 + 1e-7 * abs(e1), (e1, e2)
+print("gauss point data agree")
+PY
 echo "RANKS_AND_THREADS_AGREE"
