@@ -343,3 +343,23 @@ TEST(StepCutting, RefusedEvaluationCutsTheStepAndTheRunCompletes)
         << e.what();
     }
 }
+
+// Modified Newton (tangent once per step) converges to the same state as
+// full Newton, in more iterations (linear instead of quadratic rate).
+TEST(Newton, ModifiedVariantReachesTheSameSolution)
+{
+  const std::string steps =
+    "subsection Time stepping\n set Initial step = 0.25\n"
+    " set Maximum step = 0.25\nend\n";
+  auto full     = make_problem(plastic_problem + steps);
+  auto modified = make_problem(plastic_problem + steps +
+                               "subsection Newton\n set Variant = modified\n"
+                               " set Maximum iterations = 200\nend\n");
+  auto a        = solve(full);
+  auto b        = solve(modified);
+  EXPECT_GT(b->totals().newton_iterations, a->totals().newton_iterations);
+  const double fa = record_of(*a, 5).force[2], fb = record_of(*b, 5).force[2];
+  EXPECT_NEAR(fa, fb, 1e-8 * std::abs(fa));
+  EXPECT_DOUBLE_EQ(a->time(), 1.0);
+  EXPECT_DOUBLE_EQ(b->time(), 1.0);
+}
