@@ -155,3 +155,29 @@ TEST(RveModel, RefusesMissingAndCorruptSampleFiles)
         }
     }
 }
+
+// A library of samples: each Gauss point gets one by a hash of (cell key,
+// q), the same on every call (partition-free), and every sample is used.
+TEST(RveModel, SampleLibraryAssignmentIsDeterministic)
+{
+  coupling::RveModelParameters p;
+  p.sample_files  = {sample_file(), sample_file(), sample_file()};
+  p.bulk_modulus  = 6e7;
+  p.shear_modulus = 3e7;
+  coupling::RveModel model(p);
+  ASSERT_EQ(model.samples().size(), 3u);
+  std::vector<unsigned int> used(3, 0);
+  for (std::uint64_t cell = 0; cell < 40; ++cell)
+    for (unsigned int q = 0; q < 8; ++q)
+      {
+        fem::PointInfo info;
+        info.cell_key       = 0x9e3779b97f4a7c15ull * (cell + 1);
+        info.q_point        = q;
+        const std::size_t k = model.sample_index(info);
+        ASSERT_LT(k, 3u);
+        EXPECT_EQ(k, model.sample_index(info));
+        ++used[k];
+      }
+  for (const unsigned int n : used)
+    EXPECT_GT(n, 60u); // 320 points over 3 samples: none starved
+}
