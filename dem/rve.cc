@@ -410,7 +410,26 @@ namespace femxdem::dem
     servo_stiffness.setZero();
     static const BondHistory no_bond_history;
 
-    for (std::size_t k = 0; k < pairs.size(); ++k)
+    // Pass 1: branch vector, distance and normal of every pair. The pairs
+    // are independent here, so the square roots and divisions pipeline (and
+    // vectorise over the plain arrays) instead of heading each contact's
+    // long dependency chain in pass 2.
+    const std::size_t n_pairs = pairs.size();
+    for (auto &component : pair_geometry)
+      component.resize(n_pairs); // capacity kept: no allocation in a step
+    double *const bx    = pair_geometry[0].data();
+    double *const by    = pair_geometry[1].data();
+    double *const bz    = pair_geometry[2].data();
+    double *const nx    = pair_geometry[3].data();
+    double *const ny    = pair_geometry[4].data();
+    double *const nz    = pair_geometry[5].data();
+    double *const dist2 = pair_geometry[6].data();
+    double *const dist  = pair_geometry[7].data();
+    double *const qx    = pair_geometry[8].data();
+    double *const qy    = pair_geometry[9].data();
+    double *const qz    = pair_geometry[10].data();
+    double *const qg    = pair_geometry[11].data();
+    for (std::size_t k = 0; k < n_pairs; ++k)
       {
         const std::uint32_t i      = key_first(pairs.keys[k]);
         const std::uint32_t j      = key_second(pairs.keys[k]);
@@ -418,12 +437,49 @@ namespace femxdem::dem
         if (pairs.image_shift[k][0] != 0. || pairs.image_shift[k][1] != 0. ||
             pairs.image_shift[k][2] != 0.)
           branch += h * pairs.image_shift[k];
-        const std::int32_t b  = Features::bonds ? pairs.bond[k] : no_bond;
-        const double       ri = p.radius[i], rj = p.radius[j];
+        bx[k]    = branch[0];
+        by[k]    = branch[1];
+        bz[k]    = branch[2];
+        dist2[k] = branch.squaredNorm();
+      }
+    for (std::size_t k = 0; k < n_pairs; ++k)
+      {
+        const double d = std::sqrt(dist2[k]);
+        dist[k]        = d;
+        nx[k]          = bx[k] / d;
+        ny[k]          = by[k] / d;
+        nz[k]          = bz[k] / d;
+      }
+    // The frame rotation of each pair (spec 2.6): q and the Cayley factor.
+    for (std::size_t k = 0; k < n_pairs; ++k)
+      {
+        const Eigen::Vector3d normal(nx[k], ny[k], nz[k]);
+        const std::uint32_t   i = key_first(pairs.keys[k]);
+        const std::uint32_t   j = key_second(pairs.keys[k]);
+        const Eigen::Vector3d q = frame_rotation_half_vector(
+          pairs.normal[k],
+          normal,
+          0.5 * dt *
+            (p.angular_velocity[i] + p.angular_velocity[j]).dot(normal));
+        qx[k] = q[0];
+        qy[k] = q[1];
+        qz[k] = q[2];
+        qg[k] = cayley_factor(q);
+      }
+
+    // Pass 2: the contact law.
+    for (std::size_t k = 0; k < n_pairs; ++k)
+      {
+        const std::uint32_t   i = key_first(pairs.keys[k]);
+        const std::uint32_t   j = key_second(pairs.keys[k]);
+        const Eigen::Vector3d branch(bx[k], by[k], bz[k]);
+        const std::int32_t    b  = Features::bonds ? pairs.bond[k] : no_bond;
+        const double          ri = p.radius[i], rj = p.radius[j];
+        const double          distance_squared = dist2[k];
         if (b == no_bond)
           {
             const double reach = ri + rj;
-            if (branch.squaredNorm() > reach * reach)
+            if (distance_squared > reach * reach)
               {
                 if (current.pair_active[k])
                   {
@@ -438,12 +494,15 @@ namespace femxdem::dem
           p.velocity[j] - p.velocity[i] + L * branch;
         const ContactKinematics kin =
           compute_contact_kinematics(branch,
+                                     Eigen::Vector3d(nx[k], ny[k], nz[k]),
+                                     dist[k],
                                      relative_velocity,
                                      p.angular_velocity[i],
                                      p.angular_velocity[j],
                                      ri,
                                      rj,
-                                     pairs.normal[k],
+                                     Eigen::Vector3d(qx[k], qy[k], qz[k]),
+                                     qg[k],
                                      dt);
         const PairStiffness  &stiffness = pair_stiffnesses[k];
         const BondProperties *bond =

@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -177,6 +178,10 @@ namespace femxdem::dem
     /** Particle-interaction stiffnesses of each pair (derived from the
      *  radii and the contact parameters; refreshed with the pair list). */
     std::vector<PairStiffness> pair_stiffnesses;
+    /** Per-pair branch (x, y, z), normal (x, y, z), squared distance,
+     *  distance, frame-rotation half vector (x, y, z) and Cayley factor of
+     *  the current step (compute_forces pass 1). */
+    std::array<std::vector<double>, 12> pair_geometry;
     void
                                 update_pair_stiffnesses();
     mutable std::vector<double> stiffness_translational;

@@ -266,15 +266,26 @@ namespace femxdem::dem
    * BondedContactLaw.RigidRotationIsObjective). Built once per contact, it
    * serves the four stored vectors of a bonded contact.
    */
-  inline Eigen::Matrix3d
-  frame_rotation_matrix(const Eigen::Vector3d &old_normal,
-                        const Eigen::Vector3d &new_normal,
-                        const double           twist)
+  inline Eigen::Vector3d
+  frame_rotation_half_vector(const Eigen::Vector3d &old_normal,
+                             const Eigen::Vector3d &new_normal,
+                             const double           twist)
   {
-    const Eigen::Vector3d q =
-      0.5 * (old_normal.cross(new_normal) + twist * new_normal);
+    return 0.5 * (old_normal.cross(new_normal) + twist * new_normal);
+  }
+
+  /** Cayley factor g = 2 / (1 + |q|^2) of frame_rotation_matrix(). */
+  inline double
+  cayley_factor(const Eigen::Vector3d &q)
+  {
+    return 2. / (1. + q.squaredNorm());
+  }
+
+  /** R = I + g ([q]x + [q]x^2) of frame_rotation_matrix(). */
+  inline Eigen::Matrix3d
+  cayley_rotation(const Eigen::Vector3d &q, const double g)
+  {
     const double    s = q.squaredNorm();
-    const double    g = 2. / (1. + s);
     Eigen::Matrix3d r;
     r << 1. + g * (q[0] * q[0] - s), g * (q[0] * q[1] - q[2]),
       g * (q[0] * q[2] + q[1]), g * (q[1] * q[0] + q[2]),
@@ -284,31 +295,49 @@ namespace femxdem::dem
     return r;
   }
 
+  inline Eigen::Matrix3d
+  frame_rotation_matrix(const Eigen::Vector3d &old_normal,
+                        const Eigen::Vector3d &new_normal,
+                        const double           twist)
+  {
+    const Eigen::Vector3d q =
+      frame_rotation_half_vector(old_normal, new_normal, twist);
+    return cayley_rotation(q, cayley_factor(q));
+  }
+
   /**
-   * Kinematics of a pair (spec K1-K6).
+   * Kinematics of a pair (spec K1-K6) whose normal and centre distance are
+   * already known (PeriodicRve computes them for all pairs in a separate
+   * pass, so that the square root and divisions are off each contact's
+   * dependency chain).
    * @param branch x2 (+ periodic image shift) - x1 [m]
+   * @param normal branch / |branch| [-]
+   * @param distance |branch| [m]
    * @param relative_velocity v2 - v1 of the centres, including the affine
    *        part L H k of a periodic image (spec PC3) [m/s]
    * @param angular_velocity_1, angular_velocity_2 [rad/s]
-   * @param old_normal the normal of the previous step (for the frame update)
+   * @param frame_half_vector, frame_factor q and g of the frame rotation
+   *        (frame_rotation_half_vector(), cayley_factor())
    * @param dt time step [s]
    */
   inline ContactKinematics
   compute_contact_kinematics(const Eigen::Vector3d &branch,
+                             const Eigen::Vector3d &normal,
+                             const double           distance,
                              const Eigen::Vector3d &relative_velocity,
                              const Eigen::Vector3d &angular_velocity_1,
                              const Eigen::Vector3d &angular_velocity_2,
                              const double           radius_1,
                              const double           radius_2,
-                             const Eigen::Vector3d &old_normal,
+                             const Eigen::Vector3d &frame_half_vector,
+                             const double           frame_factor,
                              const double           dt)
   {
     ContactKinematics k;
-    const double      distance = branch.norm();
-    k.normal                   = branch / distance;
-    k.overlap                  = radius_1 + radius_2 - distance;
-    k.lever_1                  = (radius_1 - 0.5 * k.overlap) * k.normal;
-    k.lever_2                  = k.lever_1 - branch;
+    k.normal  = normal;
+    k.overlap = radius_1 + radius_2 - distance;
+    k.lever_1 = (radius_1 - 0.5 * k.overlap) * k.normal;
+    k.lever_2 = k.lever_1 - branch;
     const Eigen::Vector3d contact_velocity =
       relative_velocity + angular_velocity_2.cross(k.lever_2) -
       angular_velocity_1.cross(k.lever_1);
@@ -319,11 +348,38 @@ namespace femxdem::dem
       (angular_velocity_2 - angular_velocity_1) * dt;
     k.twisting_increment = rotation.dot(k.normal);
     k.rolling_increment  = rotation - k.twisting_increment * k.normal;
-    k.frame_rotation     = frame_rotation_matrix(
-      old_normal,
-      k.normal,
-      0.5 * dt * (angular_velocity_1 + angular_velocity_2).dot(k.normal));
+    k.frame_rotation     = cayley_rotation(frame_half_vector, frame_factor);
     return k;
+  }
+
+  /** Kinematics of a pair (spec K1-K6), the normal computed from @p branch. */
+  inline ContactKinematics
+  compute_contact_kinematics(const Eigen::Vector3d &branch,
+                             const Eigen::Vector3d &relative_velocity,
+                             const Eigen::Vector3d &angular_velocity_1,
+                             const Eigen::Vector3d &angular_velocity_2,
+                             const double           radius_1,
+                             const double           radius_2,
+                             const Eigen::Vector3d &old_normal,
+                             const double           dt)
+  {
+    const double          distance = branch.norm();
+    const Eigen::Vector3d normal   = branch / distance;
+    const Eigen::Vector3d q        = frame_rotation_half_vector(
+      old_normal,
+      normal,
+      0.5 * dt * (angular_velocity_1 + angular_velocity_2).dot(normal));
+    return compute_contact_kinematics(branch,
+                                      normal,
+                                      distance,
+                                      relative_velocity,
+                                      angular_velocity_1,
+                                      angular_velocity_2,
+                                      radius_1,
+                                      radius_2,
+                                      q,
+                                      cayley_factor(q),
+                                      dt);
   }
 
   /**
