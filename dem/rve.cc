@@ -414,9 +414,10 @@ namespace femxdem::dem
     // are independent here, so the square roots and divisions pipeline (and
     // vectorise over the plain arrays) instead of heading each contact's
     // long dependency chain in pass 2.
+    // Both passes run over blocks of pairs whose scratch stays in L1.
     const std::size_t n_pairs = pairs.size();
     for (auto &component : pair_geometry)
-      component.resize(n_pairs); // capacity kept: no allocation in a step
+      component.resize(pair_block); // once: no allocation in a step
     double *const bx    = pair_geometry[0].data();
     double *const by    = pair_geometry[1].data();
     double *const bz    = pair_geometry[2].data();
@@ -429,150 +430,157 @@ namespace femxdem::dem
     double *const qy    = pair_geometry[9].data();
     double *const qz    = pair_geometry[10].data();
     double *const qg    = pair_geometry[11].data();
-    for (std::size_t k = 0; k < n_pairs; ++k)
+    for (std::size_t k0 = 0; k0 < n_pairs; k0 += pair_block)
       {
-        const std::uint32_t i      = key_first(pairs.keys[k]);
-        const std::uint32_t j      = key_second(pairs.keys[k]);
-        Eigen::Vector3d     branch = p.position[j] - p.position[i];
-        if (pairs.image_shift[k][0] != 0. || pairs.image_shift[k][1] != 0. ||
-            pairs.image_shift[k][2] != 0.)
-          branch += h * pairs.image_shift[k];
-        bx[k]    = branch[0];
-        by[k]    = branch[1];
-        bz[k]    = branch[2];
-        dist2[k] = branch.squaredNorm();
-      }
-    for (std::size_t k = 0; k < n_pairs; ++k)
-      {
-        const double d = std::sqrt(dist2[k]);
-        dist[k]        = d;
-        nx[k]          = bx[k] / d;
-        ny[k]          = by[k] / d;
-        nz[k]          = bz[k] / d;
-      }
-    // The frame rotation of each pair (spec 2.6): q and the Cayley factor.
-    for (std::size_t k = 0; k < n_pairs; ++k)
-      {
-        const Eigen::Vector3d normal(nx[k], ny[k], nz[k]);
-        const std::uint32_t   i = key_first(pairs.keys[k]);
-        const std::uint32_t   j = key_second(pairs.keys[k]);
-        const Eigen::Vector3d q = frame_rotation_half_vector(
-          pairs.normal[k],
-          normal,
-          0.5 * dt *
-            (p.angular_velocity[i] + p.angular_velocity[j]).dot(normal));
-        qx[k] = q[0];
-        qy[k] = q[1];
-        qz[k] = q[2];
-        qg[k] = cayley_factor(q);
-      }
-
-    // Pass 2: the contact law.
-    for (std::size_t k = 0; k < n_pairs; ++k)
-      {
-        const std::uint32_t   i = key_first(pairs.keys[k]);
-        const std::uint32_t   j = key_second(pairs.keys[k]);
-        const Eigen::Vector3d branch(bx[k], by[k], bz[k]);
-        const std::int32_t    b  = Features::bonds ? pairs.bond[k] : no_bond;
-        const double          ri = p.radius[i], rj = p.radius[j];
-        const double          distance_squared = dist2[k];
-        if (b == no_bond)
+        const std::size_t m = std::min(pair_block, n_pairs - k0);
+        for (std::size_t l = 0; l < m; ++l)
           {
-            const double reach = ri + rj;
-            if (distance_squared > reach * reach)
+            const std::size_t   k      = k0 + l;
+            const std::uint32_t i      = key_first(pairs.keys[k]);
+            const std::uint32_t j      = key_second(pairs.keys[k]);
+            Eigen::Vector3d     branch = p.position[j] - p.position[i];
+            if (pairs.image_shift[k][0] != 0. ||
+                pairs.image_shift[k][1] != 0. || pairs.image_shift[k][2] != 0.)
+              branch += h * pairs.image_shift[k];
+            bx[l]    = branch[0];
+            by[l]    = branch[1];
+            bz[l]    = branch[2];
+            dist2[l] = branch.squaredNorm();
+          }
+        for (std::size_t l = 0; l < m; ++l)
+          {
+            const double d = std::sqrt(dist2[l]);
+            dist[l]        = d;
+            nx[l]          = bx[l] / d;
+            ny[l]          = by[l] / d;
+            nz[l]          = bz[l] / d;
+          }
+        // The frame rotation of each pair (spec 2.6): q and the Cayley factor.
+        for (std::size_t l = 0; l < m; ++l)
+          {
+            const std::size_t     k = k0 + l;
+            const Eigen::Vector3d normal(nx[l], ny[l], nz[l]);
+            const std::uint32_t   i = key_first(pairs.keys[k]);
+            const std::uint32_t   j = key_second(pairs.keys[k]);
+            const Eigen::Vector3d q = frame_rotation_half_vector(
+              pairs.normal[k],
+              normal,
+              0.5 * dt *
+                (p.angular_velocity[i] + p.angular_velocity[j]).dot(normal));
+            qx[l] = q[0];
+            qy[l] = q[1];
+            qz[l] = q[2];
+            qg[l] = cayley_factor(q);
+          }
+
+        // Pass 2: the contact law.
+        for (std::size_t l = 0; l < m; ++l)
+          {
+            const std::size_t     k = k0 + l;
+            const std::uint32_t   i = key_first(pairs.keys[k]);
+            const std::uint32_t   j = key_second(pairs.keys[k]);
+            const Eigen::Vector3d branch(bx[l], by[l], bz[l]);
+            const std::int32_t    b = Features::bonds ? pairs.bond[k] : no_bond;
+            const double          ri = p.radius[i], rj = p.radius[j];
+            const double          distance_squared = dist2[l];
+            if (b == no_bond)
               {
-                if (current.pair_active[k])
+                const double reach = ri + rj;
+                if (distance_squared > reach * reach)
                   {
-                    pairs.history[k]       = ParticleContactHistory();
-                    pairs.force[k]         = Eigen::Vector3d::Zero();
-                    current.pair_active[k] = 0;
+                    if (current.pair_active[k])
+                      {
+                        pairs.history[k]       = ParticleContactHistory();
+                        pairs.force[k]         = Eigen::Vector3d::Zero();
+                        current.pair_active[k] = 0;
+                      }
+                    continue;
                   }
-                continue;
               }
-          }
-        const Eigen::Vector3d relative_velocity =
-          p.velocity[j] - p.velocity[i] + L * branch;
-        const ContactKinematics kin =
-          compute_contact_kinematics(branch,
-                                     Eigen::Vector3d(nx[k], ny[k], nz[k]),
-                                     dist[k],
-                                     relative_velocity,
-                                     p.angular_velocity[i],
-                                     p.angular_velocity[j],
-                                     ri,
-                                     rj,
-                                     Eigen::Vector3d(qx[k], qy[k], qz[k]),
-                                     qg[k],
-                                     dt);
-        const PairStiffness  &stiffness = pair_stiffnesses[k];
-        const BondProperties *bond =
-          b == no_bond ? nullptr : &bonds.properties[b];
-        const auto r =
-          Law::compute(c,
-                       stiffness,
-                       kin,
-                       pairs.history[k],
-                       bond,
-                       b == no_bond ? no_bond_history : bonds.history[b]);
-        pairs.history[k] = r.particle_history;
-        pairs.normal[k]  = kin.normal;
-        bool bonded      = b != no_bond;
-        if (bonded)
-          {
-            if (r.bond_broken)
-              {
-                bonds.intact[b]  = 0;
-                bonds.history[b] = BondHistory();
-                --bonds.n_intact;
-                pairs.bond[k] = no_bond;
-                bonded        = false;
-              }
-            else
-              bonds.history[b] = r.bond_history;
-          }
-        const bool active      = bonded || r.touching;
-        current.pair_active[k] = active;
-        if (!active)
-          {
-            pairs.force[k].setZero();
-            continue;
-          }
-        const Eigen::Vector3d f2 = r.force.force(kin.normal);
-        pairs.force[k]           = f2;
-        p.force[j] += f2;
-        p.force[i] -= f2;
-        p.torque[j] += kin.lever_2.cross(f2) + r.force.moment;
-        p.torque[i] -= kin.lever_1.cross(f2) + r.force.moment;
-        if (bonded)
-          sum_bonded.noalias() += f2 * branch.transpose();
-        else
-          sum_unbonded.noalias() += f2 * branch.transpose();
-        sum_force += f2.norm();
-        ++n_active;
-        n_bonded += bonded;
-        n_touching += r.touching;
-
-        if (servo_active)
-          {
-            double k_n = r.touching ? stiffness.normal : 0.;
-            double k_t = r.touching ? stiffness.shear : 0.;
+            const Eigen::Vector3d relative_velocity =
+              p.velocity[j] - p.velocity[i] + L * branch;
+            const ContactKinematics kin =
+              compute_contact_kinematics(branch,
+                                         Eigen::Vector3d(nx[l], ny[l], nz[l]),
+                                         dist[l],
+                                         relative_velocity,
+                                         p.angular_velocity[i],
+                                         p.angular_velocity[j],
+                                         ri,
+                                         rj,
+                                         Eigen::Vector3d(qx[l], qy[l], qz[l]),
+                                         qg[l],
+                                         dt);
+            const PairStiffness  &stiffness = pair_stiffnesses[k];
+            const BondProperties *bond =
+              b == no_bond ? nullptr : &bonds.properties[b];
+            const auto r =
+              Law::compute(c,
+                           stiffness,
+                           kin,
+                           pairs.history[k],
+                           bond,
+                           b == no_bond ? no_bond_history : bonds.history[b]);
+            pairs.history[k] = r.particle_history;
+            pairs.normal[k]  = kin.normal;
+            bool bonded      = b != no_bond;
             if (bonded)
               {
-                k_n += bond->normal_stiffness;
-                k_t += bond->shear_stiffness;
+                if (r.bond_broken)
+                  {
+                    bonds.intact[b]  = 0;
+                    bonds.history[b] = BondHistory();
+                    --bonds.n_intact;
+                    pairs.bond[k] = no_bond;
+                    bonded        = false;
+                  }
+                else
+                  bonds.history[b] = r.bond_history;
               }
-            const double          l2 = branch.squaredNorm();
-            const Eigen::Vector3d n2 = kin.normal.cwiseProduct(kin.normal);
-            for (int a = 0; a < 3; ++a)
-              servo_stiffness[a] +=
-                l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
-            for (int v = 3; v < 6; ++v)
+            const bool active      = bonded || r.touching;
+            current.pair_active[k] = active;
+            if (!active)
               {
-                const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
-                const double cross = n2[a] * n2[d];
-                servo_stiffness[v] +=
-                  l2 * (2. * k_n * cross +
-                        k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
+                pairs.force[k].setZero();
+                continue;
+              }
+            const Eigen::Vector3d f2 = r.force.force(kin.normal);
+            pairs.force[k]           = f2;
+            p.force[j] += f2;
+            p.force[i] -= f2;
+            p.torque[j] += kin.lever_2.cross(f2) + r.force.moment;
+            p.torque[i] -= kin.lever_1.cross(f2) + r.force.moment;
+            if (bonded)
+              sum_bonded.noalias() += f2 * branch.transpose();
+            else
+              sum_unbonded.noalias() += f2 * branch.transpose();
+            sum_force += f2.norm();
+            ++n_active;
+            n_bonded += bonded;
+            n_touching += r.touching;
+
+            if (servo_active)
+              {
+                double k_n = r.touching ? stiffness.normal : 0.;
+                double k_t = r.touching ? stiffness.shear : 0.;
+                if (bonded)
+                  {
+                    k_n += bond->normal_stiffness;
+                    k_t += bond->shear_stiffness;
+                  }
+                const double          l2 = branch.squaredNorm();
+                const Eigen::Vector3d n2 = kin.normal.cwiseProduct(kin.normal);
+                for (int a = 0; a < 3; ++a)
+                  servo_stiffness[a] +=
+                    l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
+                for (int v = 3; v < 6; ++v)
+                  {
+                    const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
+                    const double cross = n2[a] * n2[d];
+                    servo_stiffness[v] +=
+                      l2 * (2. * k_n * cross +
+                            k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
+                  }
               }
           }
       }
