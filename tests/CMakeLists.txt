@@ -63,7 +63,8 @@ set_tests_properties(app.rve.unknown_entry PROPERTIES
 add_test(NAME app.rve.bad_value
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_value.prm)
 set_tests_properties(app.rve.bad_value PROPERTIES
-                     PASS_REGULAR_EXPRESSION "Intermediate coefficient" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "femxdem-rve: error: Line <2> of file.*Intermediate coefficient"
+                     FAIL_REGULAR_EXPRESSION "EXIT_ZERO;An error occurred in line")
 add_test(NAME app.rve.missing_file
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> no_such_file.prm)
 set_tests_properties(app.rve.missing_file PROPERTIES

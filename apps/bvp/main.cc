@@ -6,6 +6,7 @@
 //   femxdem-bvp case.prm
 //   mpirun -np 2 femxdem-bvp --threads 1 case.prm
 //   femxdem-bvp --print-parameters all.prm
+#include "apps/error_message.h"
 #include "coupling/rve_material_point.h"
 #include "fem/model_factory.h"
 #include "fem/quasi_static_solver.h"
@@ -175,14 +176,8 @@ main(int argc, char **argv)
     }
   catch (std::exception &exc)
     {
-      // deal.II exceptions: only the message (the "Additional information").
-      std::ostringstream message;
-      if (const auto *e = dynamic_cast<const ExceptionBase *>(&exc))
-        e->print_info(message);
-      else
-        message << exc.what();
       if (root)
-        std::cerr << "femxdem-bvp: error: " << Utilities::trim(message.str())
+        std::cerr << "femxdem-bvp: error: " << femxdem::apps::error_message(exc)
                   << std::endl;
       if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
         MPI_Abort(MPI_COMM_WORLD, 1);

@@ -5,6 +5,7 @@
 //
 //   femxdem-rve case.prm
 //   femxdem-rve --print-parameters all.prm
+#include "apps/error_message.h"
 #include <deal.II/base/parameter_handler.h>
 
 #include "coupling/dem_parameters.h"
@@ -530,9 +531,8 @@ main(int argc, char **argv)
     }
   catch (std::exception &exc)
     {
-      std::cerr << "\n----------------------------------------------------\n"
-                << "femxdem-rve: error: " << exc.what()
-                << "\n----------------------------------------------------\n";
+      std::cerr << "femxdem-rve: error: " << femxdem::apps::error_message(exc)
+                << "\n";
       return 1;
     }
 }
