@@ -69,6 +69,12 @@ add_test(NAME app.rve.missing_file
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> no_such_file.prm)
 set_tests_properties(app.rve.missing_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "no_such_file.prm" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.rve.target_void_ratio
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_target.sh $<TARGET_FILE:femxdem-rve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_target_void_ratio.prm
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.rve.target_void_ratio PROPERTIES PASS_REGULAR_EXPRESSION "TARGET_REACHED"
+                     LABELS app)
 set_tests_properties(app.rve.ctt_regression app.rve.print_parameters app.rve.unknown_entry
                      app.rve.bad_value app.rve.missing_file PROPERTIES LABELS app)
 

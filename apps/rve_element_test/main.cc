@@ -77,7 +77,8 @@ namespace
     prm.declare_entry("Target void ratio",
                       "0",
                       Patterns::Double(0.),
-                      "If > 0: choose the preparation friction in [0, 1] "
+                      "If > 0: choose the preparation friction in "
+                      "'Preparation friction range' "
                       "(regula falsi) so that e after K0 preconsolidation is "
                       "this value (paper: 0.945); 0 = use 'Preparation "
                       "friction'. Small RVEs may jump over it (then an error "
@@ -86,6 +87,12 @@ namespace
                       "0.005",
                       Patterns::Double(0.),
                       "Tolerance of 'Target void ratio' [-]");
+    prm.declare_entry("Preparation friction range",
+                      "0, 1",
+                      Patterns::List(Patterns::Double(0.), 2, 2, ","),
+                      "Bracket [low, high] of the preparation friction "
+                      "searched for 'Target void ratio' (e must be below the "
+                      "target at low and above it at high) [-]");
     prm.declare_entry("K0 vertical stress",
                       "12500",
                       Patterns::Double(0.),
@@ -236,7 +243,15 @@ namespace
     dem::PreparationSettings preparation;
     preparation.preparation_pressure = prm.get_double("Preparation pressure");
     preparation.k0_vertical_stress   = prm.get_double("K0 vertical stress");
-    const double                 target_e = prm.get_double("Target void ratio");
+    const double target_e            = prm.get_double("Target void ratio");
+    const std::vector<std::string> range =
+      Utilities::split_string_list(prm.get("Preparation friction range"));
+    const double friction_low  = Utilities::string_to_double(range[0]);
+    const double friction_high = Utilities::string_to_double(range[1]);
+    AssertThrow(target_e <= 0. || friction_high > friction_low,
+                ExcMessage("Sample: 'Preparation friction range' = " +
+                           prm.get("Preparation friction range") +
+                           " must be low, high with low < high"));
     const dem::PreparationResult prepared =
       target_e > 0. ?
         dem::prepare_sample_to_void_ratio(state,
@@ -244,7 +259,9 @@ namespace
                                           preparation,
                                           target_e,
                                           prm.get_double(
-                                            "Void ratio tolerance")) :
+                                            "Void ratio tolerance"),
+                                          friction_low,
+                                          friction_high) :
         dem::prepare_sample(state,
                             parameters,
                             preparation,
@@ -252,8 +269,9 @@ namespace
     AssertThrow(prepared.converged,
                 ExcMessage(
                   target_e > 0. ?
-                    "Sample: no preparation friction in [0, 1] gave the target "
-                    "void ratio " +
+                    "Sample: no preparation friction in [" +
+                      prm.get("Preparation friction range") +
+                      "] gave the target void ratio " +
                       std::to_string(target_e) + " within " +
                       std::to_string(prepared.iterations) +
                       " preparations (closest e = " +

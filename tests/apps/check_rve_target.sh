@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Runs femxdem-rve on rve_target_void_ratio.prm and checks that the prepared
+# sample's void ratio is within the tolerance of the target (0.70 +- 0.01).
+# Usage: check_rve_target.sh <femxdem-rve> <prm>
+set -euo pipefail
+out=$("$1" "$2" 2>&1)
+echo "$out"
+line=$(echo "$out" | grep "prepared with friction")
+e=$(echo "$line" | sed -E 's/.*: e = ([0-9.eE+-]+),.*/\1/')
+/usr/bin/python3 -c "import sys; e=float('$e'); sys.exit(0 if abs(e-0.70) <= 0.01 else 1)" \
+  && echo "TARGET_REACHED e=$e" || { echo "target missed: e=$e"; exit 1; }
