@@ -69,6 +69,11 @@ add_test(NAME app.rve.missing_file
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> no_such_file.prm)
 set_tests_properties(app.rve.missing_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "no_such_file.prm" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.rve.bad_envelope
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_envelope.prm)
+set_tests_properties(app.rve.bad_envelope PROPERTIES
+                     PASS_REGULAR_EXPRESSION "'Strength envelope': 'abc' is not a number"
+                     FAIL_REGULAR_EXPRESSION "EXIT_ZERO" LABELS app)
 add_test(NAME app.rve.target_void_ratio
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_target.sh $<TARGET_FILE:femxdem-rve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_target_void_ratio.prm

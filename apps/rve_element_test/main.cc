@@ -10,6 +10,7 @@
 
 #include "coupling/dem_parameters.h"
 #include "dem/conventions.h"
+#include "dem/degradation_fits.h"
 #include "dem/elastic_probe.h"
 #include "dem/element_tests.h"
 #include "dem/io/packing_text.h"
@@ -20,6 +21,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -185,6 +187,17 @@ namespace
                       "DEM steps between series rows");
     prm.leave_subsection();
 
+    prm.enter_subsection("Degradation");
+    prm.declare_entry(
+      "Strength envelope",
+      "",
+      Patterns::Anything(),
+      "M, p_t, p_c, n of eq. 27 (e.g. fitted by femxdem-rve-analyze to the "
+      "CTT peaks of a campaign). If given, every series row also has "
+      "eta_f(p) and B_sigma = 2 B_0 / (1 + (eta/eta_f)^2) (eq. 26); empty: "
+      "those columns are left out");
+    prm.leave_subsection();
+
     prm.enter_subsection("Output");
     prm.declare_entry("Directory",
                       "output",
@@ -329,14 +342,16 @@ namespace
   public:
     /** Strains and plastic parts are measured from the state of @p start;
      *  elastic strains from @p moduli (dem/elastic_probe.h, AMBIG-8). */
-    Series(const std::string        &file,
-           const dem::PeriodicRve   &start,
-           const dem::ElasticModuli &moduli)
+    Series(const std::string                          &file,
+           const dem::PeriodicRve                     &start,
+           const dem::ElasticModuli                   &moduli,
+           const std::optional<dem::StrengthEnvelope> &envelope)
       : file(file)
       , out(file + ".part")
       , strain0(start.state().cell.strain)
       , stress0(dem::to_soil_stress(start.measurements().stress))
       , moduli(moduli)
+      , envelope(envelope)
     {
       AssertThrow(out, ExcMessage("cannot write '" + file + ".part'"));
       const char *columns[] = {"stage (-)",
@@ -373,6 +388,11 @@ namespace
       int k = 1;
       for (const char *c : columns)
         out << "# " << k++ << ": " << c << "\n";
+      if (envelope)
+        out << "# " << k << ": eta_f (-)\n# " << k + 1
+            << ": B_sigma (-)\n# eq. 27 envelope M = " << envelope->M
+            << ", p_t = " << envelope->p_t << " Pa, p_c = " << envelope->p_c
+            << " Pa, n = " << envelope->n << "\n";
       out << std::setprecision(8);
     }
 
@@ -395,7 +415,17 @@ namespace
       const dem::PlasticStrains plastic =
         dem::plastic_strains(eps, m.stress, stress0, moduli);
       out << '\t' << plastic.volumetric << '\t' << plastic.shear << '\t'
-          << plastic.equivalent << '\n';
+          << plastic.equivalent;
+      if (envelope)
+        {
+          const double eta_f = envelope->failure_stress_ratio(s.p);
+          out << '\t' << eta_f << '\t'
+              << dem::stress_path_independent_degradation(
+                   m.bond_degradation_stress,
+                   s.q / s.p,
+                   eta_f);
+        }
+      out << '\n';
     }
 
     void
@@ -409,12 +439,49 @@ namespace
     }
 
   private:
-    std::string        file;
-    std::ofstream      out;
-    Eigen::Matrix3d    strain0;
-    dem::SoilStress    stress0;
-    dem::ElasticModuli moduli;
+    std::string                          file;
+    std::ofstream                        out;
+    Eigen::Matrix3d                      strain0;
+    dem::SoilStress                      stress0;
+    dem::ElasticModuli                   moduli;
+    std::optional<dem::StrengthEnvelope> envelope;
   };
+
+  /** The eq. 27 envelope of subsection Degradation, if one is given. */
+  std::optional<dem::StrengthEnvelope>
+  parse_envelope(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Degradation");
+    const std::string text = prm.get("Strength envelope");
+    prm.leave_subsection();
+    if (Utilities::trim(text).empty())
+      return std::nullopt;
+    const std::vector<std::string> values = Utilities::split_string_list(text);
+    AssertThrow(values.size() == 4,
+                ExcMessage("Degradation: 'Strength envelope' = '" + text +
+                           "' must be four numbers M, p_t, p_c, n"));
+    std::vector<double> v;
+    for (const std::string &value : values)
+      try
+        {
+          v.push_back(Utilities::string_to_double(value));
+        }
+      catch (...)
+        {
+          AssertThrow(false,
+                      ExcMessage("Degradation: 'Strength envelope': '" + value +
+                                 "' is not a number"));
+        }
+    AssertThrow(v[0] > 0. && v[1] >= 0. && v[2] > v[1] && v[3] > 0.,
+                ExcMessage("Degradation: 'Strength envelope' = '" + text +
+                           "' needs M > 0, 0 <= p_t < p_c, n > 0"));
+    dem::StrengthEnvelope envelope;
+    envelope.M   = v[0];
+    envelope.p_t = v[1];
+    envelope.p_c = v[2];
+    envelope.n   = v[3];
+    return envelope;
+  }
 
   int
   run(const std::string &parameter_file)
@@ -467,6 +534,7 @@ namespace
     const std::vector<dem::LoadingStage> stages =
       dem::make_element_test(settings);
 
+    const std::optional<dem::StrengthEnvelope> envelope = parse_envelope(prm);
     const auto       start = std::chrono::steady_clock::now();
     dem::PeriodicRve rve   = prepare_sample(prm, parameters, std::cout);
 
@@ -478,7 +546,7 @@ namespace
     std::cout << "elastic moduli (unload-reload probes of " << probe_strain
               << "): K = " << moduli.bulk << " Pa, G = " << moduli.shear
               << " Pa\n";
-    Series series(directory + "/series.tsv", rve, moduli);
+    Series series(directory + "/series.tsv", rve, moduli, envelope);
     series.write(0, rve);
     Eigen::Matrix3d strain_origin = rve.state().cell.strain;
     for (std::size_t k = 0; k < stages.size(); ++k)

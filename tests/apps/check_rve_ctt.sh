@@ -47,3 +47,27 @@ for line in open(sys.argv[2]):
         print(f"{name}: {values[name]:.6g} reference {ref:.6g} (tolerance {tol:.1%}) {'ok' if good else 'FAIL'}")
 sys.exit(0 if ok else 1)
 PY
+# 3. With an eq. 27 envelope the series gains eta_f and B_sigma (eq. 26),
+#    the other columns unchanged; B_sigma recomputed here from p, q, B_0.
+cat from_sample.prm > with_envelope.prm
+printf 'subsection Degradation\n  set Strength envelope = 1.2, 1e5, 1e7, 2\nend\n' >> with_envelope.prm
+mv series.tsv series_plain.tsv
+"$app" with_envelope.prm > log3
+grep -q '^# 25: eta_f (-)' series.tsv && grep -q '^# 26: B_sigma (-)' series.tsv \
+  || { echo "envelope columns missing"; exit 1; }
+/usr/bin/python3 - series_plain.tsv series.tsv <<'PY'
+import math, sys
+rows = lambda f: [l.split() for l in open(f) if not l.startswith('#')]
+plain, full = rows(sys.argv[1]), rows(sys.argv[2])
+assert len(plain) == len(full) > 2, (len(plain), len(full))
+for a, b in zip(plain, full):
+    assert a == b[:24], "columns 1-24 differ with the envelope"
+    p, q, b0, eta_f, bs = float(b[11]), float(b[12]), float(b[15]), float(b[24]), float(b[25])
+    M, pt, pc, n = 1.2, 1e5, 1e7, 2.   # eq. 27, as in dem/degradation_fits.h
+    base = pc / (p + pt) - 1
+    expect_eta_f = max(M * (p + pt) / p * base**(1 / n), M) if base > 0 else M
+    assert abs(eta_f - expect_eta_f) <= 1e-6 * expect_eta_f, (eta_f, expect_eta_f)
+    expect = 2 * b0 / (1 + (q / p / eta_f)**2)
+    assert abs(bs - expect) <= 1e-6 * max(1e-12, abs(expect)) + 1e-12, (bs, expect)
+print("envelope columns ok:", len(full), "rows")
+PY
