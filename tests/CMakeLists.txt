@@ -93,6 +93,12 @@ set_tests_properties(app.rve_analyze.too_few_ctt PROPERTIES
                      PASS_REGULAR_EXPRESSION "at least 4 --ctt" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
 set_tests_properties(app.rve_analyze.synthetic app.rve_analyze.too_few_ctt PROPERTIES LABELS app)
 
+# scripts/localisation_map.py finds a synthetic band (label app).
+add_test(NAME app.localisation_map
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_localisation_map.py)
+set_tests_properties(app.localisation_map PROPERTIES PASS_REGULAR_EXPRESSION "LOCALISATION_MAP_OK"
+                     LABELS app)
+
 # The paper-claims checker reports every claim, 'not-run' when its inputs are missing.
 add_test(NAME app.check_paper_claims.empty
          COMMAND bash -c "mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign | grep -c 'verdict=not-run' | grep -qx 15 && echo ALL_NOT_RUN"
