@@ -55,9 +55,13 @@ namespace femxdem::coupling
                       "DEM steps at L = 0 after each increment");
     prm.declare_entry(
       "Tangent",
-      "contact stiffness",
-      Patterns::Selection("contact stiffness|sample moduli|probe"),
-      "contact stiffness: Voigt bound of the current contact network; sample "
+      "relaxed network",
+      Patterns::Selection(
+        "contact stiffness|relaxed network|sample moduli|probe"),
+      "contact stiffness: Voigt bound of the current contact network; "
+      "relaxed network: stiffness of the current network with the particles "
+      "relaxed to equilibrium (dem/contact_network.h, one sparse LDL^T of "
+      "6 N unknowns per evaluation); sample "
       "moduli: isotropic K, G of the sample (probed once, or Bulk/Shear "
       "modulus); probe: six strain probes of the trial state (6 x 2 x Probe "
       "steps more DEM steps)");
@@ -355,6 +359,9 @@ namespace femxdem::coupling
         if (parameters.tangent == "sample moduli")
           r.tangent =
             fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);
+        else if (parameters.tangent == "relaxed network")
+          r.tangent =
+            to_symmetric_tensor(dem::relaxed_contact_stiffness_tensor(rve));
         else
           r.tangent = to_symmetric_tensor(dem::contact_stiffness_tensor(rve));
         return r;

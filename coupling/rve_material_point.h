@@ -13,10 +13,12 @@
  * cut steps leave no trace; a trial equal to the committed gradient (or to
  * the last trial) returns the stored response without running the DEM.
  *
- * Tangent: "contact stiffness" (default; Voigt bound of the current contact
- * network, dem/contact_network.h), "sample moduli" (isotropic K, G of the
- * sample) or "probe" (six strain probes of the trial state, central
- * differences of the stress, symmetrised).
+ * Tangent: "relaxed network" (default; elastic stiffness of the current
+ * contact network with the particles relaxed to equilibrium,
+ * dem/contact_network.h), "contact stiffness" (its affine/Voigt bound),
+ * "sample moduli" (isotropic K, G of the sample) or "probe" (six strain
+ * probes of the trial state, central differences of the stress,
+ * symmetrised).
  *
  * State variables of a point (committed): B_N (eq. 24), B_0 (eq. 25),
  * B_sigma (eq. 26 with the envelope eq. 27 of the parameters), eps_d_p
@@ -45,8 +47,8 @@ namespace femxdem::coupling
     double                   max_strain_per_step = 1e-5; ///< spec PC4 [-]
     unsigned int             min_steps           = 2;
     unsigned int             relaxation_steps    = 0;
-    /** contact stiffness | sample moduli | probe */
-    std::string  tangent      = "contact stiffness";
+    /** relaxed network | contact stiffness | sample moduli | probe */
+    std::string  tangent      = "relaxed network";
     double       probe_strain = 1e-6;
     unsigned int probe_steps  = 20;
     /** Numerics of the RVEs (the contact model comes from the samples). */

@@ -3,7 +3,11 @@
 #include "dem/assert.h"
 #include "dem/laws/bonded_rolling_twisting.h"
 
+#include <Eigen/Sparse>
+
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace femxdem::dem
 {
@@ -62,6 +66,118 @@ namespace femxdem::dem
                 C(3 * a + jj, 3 * kk + ll) += K(a, kk) * l(jj) * l(ll);
       }
     C /= s.cell.volume();
+    return minor_symmetrised(C);
+  }
+
+  StiffnessMatrix9
+  relaxed_contact_stiffness_tensor(const PeriodicRve &rve)
+  {
+    const RveState          &s = rve.state();
+    const ContactParameters &c = rve.parameters().contact;
+    const std::size_t        n = s.particles.size();
+    // Unknowns: u_i (3 i ..) and theta_i (3 n + 3 i ..), theta scaled by the
+    // radius (q = R theta) so that both blocks have the units of length.
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::MatrixXd                     K_qE = Eigen::MatrixXd::Zero(6 * n, 9);
+    StiffnessMatrix9                    K_EE = StiffnessMatrix9::Zero();
+    for (std::size_t k = 0; k < s.pairs.size(); ++k)
+      {
+        if (!s.pair_active[k])
+          continue;
+        const std::uint32_t   i = key_first(s.pairs.keys[k]);
+        const std::uint32_t   j = key_second(s.pairs.keys[k]);
+        const Eigen::Vector3d l = branch_vector(s, k);
+        const double          d = l.norm();
+        DEM_REQUIRE(d > 0,
+                    "contact stiffness: coincident centres of pair "
+                      << i << ", " << j);
+        const Eigen::Vector3d nv = l / d;
+        const double ri = s.particles.radius[i], rj = s.particles.radius[j];
+        double       kn = 0, kt = 0, kr = 0, ktw = 0;
+        if (d <= ri + rj)
+          {
+            const PairStiffness ks = pair_stiffness(c, ri, rj);
+            kn += ks.normal;
+            kt += ks.shear;
+            kr += ks.rolling;
+            ktw += ks.twisting;
+          }
+        const std::int32_t b = s.pairs.bond[k];
+        if (b != no_bond && s.bonds.intact[b])
+          {
+            const BondProperties &bp = s.bonds.properties[b];
+            kn += bp.normal_stiffness;
+            kt += bp.shear_stiffness;
+            kr += bp.rolling_stiffness;
+            ktw += bp.twisting_stiffness;
+          }
+        const Eigen::Matrix3d nn = nv * nv.transpose();
+        const Eigen::Matrix3d I  = Eigen::Matrix3d::Identity();
+        const Eigen::Matrix3d Kc = kt * I + (kn - kt) * nn;
+        const Eigen::Matrix3d Kr = kr * I + (ktw - kr) * nn;
+        // Contact point levers (spec K4): r_1 = (R_1 - overlap/2) n, r_2 = r_1
+        // - l.
+        const double          overlap = ri + rj - d;
+        const Eigen::Vector3d r1      = (ri - 0.5 * overlap) * nv;
+        const Eigen::Vector3d r2      = r1 - l;
+        auto                  cross   = [](const Eigen::Vector3d &v) {
+          Eigen::Matrix3d m;
+          m << 0, -v(2), v(1), v(2), 0, -v(0), -v(1), v(0), 0;
+          return m;
+        };
+        // Delta = sum_b A_b q_b + M E: blocks for u_i, u_j, q_i, q_j.
+        const Eigen::Matrix3d A[4]   = {-I, I, cross(r1) / ri, -cross(r2) / rj};
+        const Eigen::Index    dof[4] = {Eigen::Index(3 * i),
+                                        Eigen::Index(3 * j),
+                                        Eigen::Index(3 * (n + i)),
+                                        Eigen::Index(3 * (n + j))};
+        // Rotation difference theta_j - theta_i = q_j / R_j - q_i / R_i.
+        const double                w[4] = {0., 0., -1. / ri, 1. / rj};
+        Eigen::Matrix<double, 3, 9> M    = Eigen::Matrix<double, 3, 9>::Zero();
+        for (int a = 0; a < 3; ++a)
+          for (int bb = 0; bb < 3; ++bb)
+            M(a, 3 * a + bb) = l(bb);
+        K_EE += M.transpose() * Kc * M;
+        for (int p = 0; p < 4; ++p)
+          {
+            K_qE.middleRows<3>(dof[p]) += A[p].transpose() * Kc * M;
+            for (int q = 0; q < 4; ++q)
+              {
+                const Eigen::Matrix3d block =
+                  A[p].transpose() * Kc * A[q] + w[p] * w[q] * Kr;
+                for (int a = 0; a < 3; ++a)
+                  for (int bb = 0; bb < 3; ++bb)
+                    if (block(a, bb) != 0.)
+                      triplets.emplace_back(dof[p] + a,
+                                            dof[q] + bb,
+                                            block(a, bb));
+              }
+          }
+      }
+    Eigen::SparseMatrix<double> K_qq(6 * n, 6 * n);
+    K_qq.setFromTriplets(triplets.begin(), triplets.end());
+    double max_diagonal = 0.;
+    for (Eigen::Index r = 0; r < K_qq.rows(); ++r)
+      max_diagonal = std::max(max_diagonal, K_qq.coeff(r, r));
+    DEM_REQUIRE(max_diagonal > 0.,
+                "relaxed contact stiffness: the RVE has no active contacts");
+    // Rigid translations and rattlers are singular: a shift of 1e-10 of the
+    // largest diagonal entry fixes them without loading anything else.
+    for (Eigen::Index r = 0; r < K_qq.rows(); ++r)
+      K_qq.coeffRef(r, r) += 1e-10 * max_diagonal;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K_qq);
+    DEM_REQUIRE(solver.info() == Eigen::Success,
+                "relaxed contact stiffness: factorisation of the network "
+                "stiffness failed");
+    const Eigen::MatrixXd X = solver.solve(K_qE);
+    StiffnessMatrix9      C = K_EE - K_qE.transpose() * X;
+    C /= s.cell.volume();
+    return minor_symmetrised(C);
+  }
+
+  StiffnessMatrix9
+  minor_symmetrised(const StiffnessMatrix9 &C)
+  {
     // Minor symmetrisation (stress and strain are symmetric).
     StiffnessMatrix9 S;
     for (int a = 0; a < 3; ++a)
