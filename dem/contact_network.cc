@@ -22,6 +22,53 @@ namespace femxdem::dem
       return s.particles.position[j] - s.particles.position[i] +
              s.cell.h * s.pairs.image_shift[k];
     }
+
+    /** Geometry and springs in parallel of active pair k: the particle
+     *  interaction if touching (eqs 5-6) plus the intact bond (eqs 11-12). */
+    struct ContactSprings
+    {
+      std::uint32_t   i, j;
+      Eigen::Vector3d l, n;            ///< branch [m], normal [-]
+      double          d;               ///< |l| [m]
+      double          kn = 0, kt = 0;  ///< [N/m]
+      double          kr = 0, ktw = 0; ///< [N m/rad]
+    };
+
+    ContactSprings
+    contact_springs(const RveState          &s,
+                    const ContactParameters &c,
+                    const std::size_t        k)
+    {
+      ContactSprings cs;
+      cs.i = key_first(s.pairs.keys[k]);
+      cs.j = key_second(s.pairs.keys[k]);
+      cs.l = branch_vector(s, k);
+      cs.d = cs.l.norm();
+      DEM_REQUIRE(cs.d > 0,
+                  "contact stiffness: coincident centres of pair "
+                    << cs.i << ", " << cs.j);
+      cs.n            = cs.l / cs.d;
+      const double ri = s.particles.radius[cs.i];
+      const double rj = s.particles.radius[cs.j];
+      if (cs.d <= ri + rj)
+        {
+          const PairStiffness ks = pair_stiffness(c, ri, rj);
+          cs.kn += ks.normal;
+          cs.kt += ks.shear;
+          cs.kr += ks.rolling;
+          cs.ktw += ks.twisting;
+        }
+      const std::int32_t b = s.pairs.bond[k];
+      if (b != no_bond && s.bonds.intact[b])
+        {
+          const BondProperties &bp = s.bonds.properties[b];
+          cs.kn += bp.normal_stiffness;
+          cs.kt += bp.shear_stiffness;
+          cs.kr += bp.rolling_stiffness;
+          cs.ktw += bp.twisting_stiffness;
+        }
+      return cs;
+    }
   } // namespace
 
   StiffnessMatrix9
@@ -34,28 +81,9 @@ namespace femxdem::dem
       {
         if (!s.pair_active[k])
           continue;
-        const std::uint32_t   i = key_first(s.pairs.keys[k]);
-        const std::uint32_t   j = key_second(s.pairs.keys[k]);
-        const Eigen::Vector3d l = branch_vector(s, k);
-        const double          d = l.norm();
-        DEM_REQUIRE(d > 0,
-                    "contact stiffness: coincident centres of pair "
-                      << i << ", " << j);
-        const Eigen::Vector3d n  = l / d;
-        double                kn = 0, kt = 0;
-        const double ri = s.particles.radius[i], rj = s.particles.radius[j];
-        if (d <= ri + rj)
-          {
-            const PairStiffness ks = pair_stiffness(c, ri, rj);
-            kn += ks.normal;
-            kt += ks.shear;
-          }
-        const std::int32_t b = s.pairs.bond[k];
-        if (b != no_bond && s.bonds.intact[b])
-          {
-            kn += s.bonds.properties[b].normal_stiffness;
-            kt += s.bonds.properties[b].shear_stiffness;
-          }
+        const ContactSprings   cs = contact_springs(s, c, k);
+        const Eigen::Vector3d &l = cs.l, &n = cs.n;
+        const double           kn = cs.kn, kt = cs.kt;
         // K_ik = kn n_i n_k + kt (delta_ik - n_i n_k); C_ijkl += K_ik l_j l_l.
         const Eigen::Matrix3d K =
           kt * Eigen::Matrix3d::Identity() + (kn - kt) * n * n.transpose();
@@ -84,37 +112,17 @@ namespace femxdem::dem
       {
         if (!s.pair_active[k])
           continue;
-        const std::uint32_t   i = key_first(s.pairs.keys[k]);
-        const std::uint32_t   j = key_second(s.pairs.keys[k]);
-        const Eigen::Vector3d l = branch_vector(s, k);
-        const double          d = l.norm();
-        DEM_REQUIRE(d > 0,
-                    "contact stiffness: coincident centres of pair "
-                      << i << ", " << j);
-        const Eigen::Vector3d nv = l / d;
-        const double ri = s.particles.radius[i], rj = s.particles.radius[j];
-        double       kn = 0, kt = 0, kr = 0, ktw = 0;
-        if (d <= ri + rj)
-          {
-            const PairStiffness ks = pair_stiffness(c, ri, rj);
-            kn += ks.normal;
-            kt += ks.shear;
-            kr += ks.rolling;
-            ktw += ks.twisting;
-          }
-        const std::int32_t b = s.pairs.bond[k];
-        if (b != no_bond && s.bonds.intact[b])
-          {
-            const BondProperties &bp = s.bonds.properties[b];
-            kn += bp.normal_stiffness;
-            kt += bp.shear_stiffness;
-            kr += bp.rolling_stiffness;
-            ktw += bp.twisting_stiffness;
-          }
-        const Eigen::Matrix3d nn = nv * nv.transpose();
-        const Eigen::Matrix3d I  = Eigen::Matrix3d::Identity();
-        const Eigen::Matrix3d Kc = kt * I + (kn - kt) * nn;
-        const Eigen::Matrix3d Kr = kr * I + (ktw - kr) * nn;
+        const ContactSprings   cs = contact_springs(s, c, k);
+        const std::uint32_t    i = cs.i, j = cs.j;
+        const Eigen::Vector3d &l = cs.l, &nv = cs.n;
+        const double           d  = cs.d;
+        const double           ri = s.particles.radius[i];
+        const double           rj = s.particles.radius[j];
+        const double           kn = cs.kn, kt = cs.kt, kr = cs.kr, ktw = cs.ktw;
+        const Eigen::Matrix3d  nn = nv * nv.transpose();
+        const Eigen::Matrix3d  I  = Eigen::Matrix3d::Identity();
+        const Eigen::Matrix3d  Kc = kt * I + (kn - kt) * nn;
+        const Eigen::Matrix3d  Kr = kr * I + (ktw - kr) * nn;
         // Contact point levers (spec K4): r_1 = (R_1 - overlap/2) n, r_2 = r_1
         // - l.
         const double          overlap = ri + rj - d;
