@@ -65,6 +65,15 @@ namespace femxdem::coupling
       "moduli: isotropic K, G of the sample (probed once, or Bulk/Shear "
       "modulus); probe: six strain probes of the trial state (6 x 2 x Probe "
       "steps more DEM steps)");
+    prm.declare_entry(
+      "Tangent update",
+      "evaluation",
+      Patterns::Selection("evaluation|step"),
+      "For the two network tangents: 'evaluation' recomputes them for every "
+      "trial state; 'step' computes them from the committed state (at the "
+      "start and after every accepted step) and keeps them through the "
+      "step's Newton iterations (cheaper, but the cube TTT case stalled with "
+      "it: apps/bvp/README.md)");
     prm.declare_entry("Probe strain", "1e-6", Patterns::Double(0), "[-]");
     prm.declare_entry("Probe steps", "20", Patterns::Integer(1));
     prm.declare_entry(
@@ -150,6 +159,7 @@ namespace femxdem::coupling
     min_steps        = prm.get_integer("Minimum steps");
     relaxation_steps = prm.get_integer("Relaxation steps");
     tangent          = prm.get("Tangent");
+    tangent_per_step = prm.get("Tangent update") == "step";
     probe_strain     = prm.get_double("Probe strain");
     probe_steps      = prm.get_integer("Probe steps");
     bulk_modulus     = prm.get_double("Bulk modulus");
@@ -239,7 +249,9 @@ namespace femxdem::coupling
                 steps += parameters.relaxation_steps;
               }
             dem_particle_steps() += steps * engine.state().particles.size();
-            trial_response = respond(engine);
+            trial_response = respond(engine, !network_tangent_per_step());
+            if (network_tangent_per_step())
+              trial_response.tangent = committed_response.tangent;
             if (parameters.tangent == "probe")
               trial_response.tangent = probe_tangent();
           }
@@ -277,8 +289,10 @@ namespace femxdem::coupling
         committed_state    = engine.state();
         committed_grad_u   = trial_grad_u;
         committed_response = trial_response;
-        has_trial          = false;
-        last_is_trial      = false;
+        if (network_tangent_per_step())
+          committed_response.tangent = respond(engine).tangent;
+        has_trial     = false;
+        last_is_trial = false;
         update_state_variables(committed_state);
         ++n_commits;
         write_history();
@@ -351,11 +365,23 @@ namespace femxdem::coupling
       }
 
     private:
+      /** A network tangent kept from the committed state (Tangent update =
+       *  step). */
+      bool
+      network_tangent_per_step() const
+      {
+        return parameters.tangent_per_step &&
+               (parameters.tangent == "relaxed network" ||
+                parameters.tangent == "contact stiffness");
+      }
+
       fem::MaterialResponse
-      respond(const dem::PeriodicRve &rve) const
+      respond(const dem::PeriodicRve &rve, const bool with_tangent = true) const
       {
         fem::MaterialResponse r;
         r.stress = to_symmetric_tensor(rve.measurements().stress);
+        if (!with_tangent)
+          return r;
         if (parameters.tangent == "sample moduli")
           r.tangent =
             fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);

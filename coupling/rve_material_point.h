@@ -48,9 +48,11 @@ namespace femxdem::coupling
     unsigned int             min_steps           = 2;
     unsigned int             relaxation_steps    = 0;
     /** relaxed network | contact stiffness | sample moduli | probe */
-    std::string  tangent      = "relaxed network";
-    double       probe_strain = 1e-6;
-    unsigned int probe_steps  = 20;
+    std::string tangent = "relaxed network";
+    /** Network tangents from the committed state, kept through a step. */
+    bool         tangent_per_step = true;
+    double       probe_strain     = 1e-6;
+    unsigned int probe_steps      = 20;
     /** Numerics of the RVEs (the contact model comes from the samples). */
     dem::RveParameters    numerics;
     dem::StrengthEnvelope envelope;
