@@ -49,8 +49,9 @@ namespace femxdem::coupling
     unsigned int             relaxation_steps    = 0;
     /** relaxed network | contact stiffness | sample moduli | probe */
     std::string tangent = "relaxed network";
-    /** Network tangents from the committed state, kept through a step. */
-    bool         tangent_per_step = true;
+    /** Tangent update = step: network tangents from the committed state,
+     *  kept through a step (default: evaluation, recomputed per trial). */
+    bool         tangent_per_step = false;
     double       probe_strain     = 1e-6;
     unsigned int probe_steps      = 20;
     /** Numerics of the RVEs (the contact model comes from the samples). */

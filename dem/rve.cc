@@ -410,11 +410,11 @@ namespace femxdem::dem
     servo_stiffness.setZero();
     static const BondHistory no_bond_history;
 
-    // Pass 1: branch vector, distance and normal of every pair. The pairs
-    // are independent here, so the square roots and divisions pipeline (and
-    // vectorise over the plain arrays) instead of heading each contact's
-    // long dependency chain in pass 2.
-    // Both passes run over blocks of pairs whose scratch stays in L1.
+    // Blocks of pair_block pairs (their scratch stays in L1), each in two
+    // passes. Pass 1: branch vector, distance, normal and frame rotation of
+    // every pair of the block. The pairs are independent here, so the square
+    // roots and divisions pipeline instead of heading each contact's long
+    // dependency chain in pass 2.
     const std::size_t n_pairs = pairs.size();
     for (auto &component : pair_geometry)
       component.resize(pair_block); // once: no allocation in a step
