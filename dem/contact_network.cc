@@ -105,34 +105,40 @@ namespace femxdem::dem
     const std::size_t        n = s.particles.size();
     // Unknowns: u_i (3 i ..) and theta_i (3 n + 3 i ..), theta scaled by the
     // radius (q = R theta) so that both blocks have the units of length.
-    std::vector<Eigen::Triplet<double>> triplets;
-    Eigen::MatrixXd                     K_qE = Eigen::MatrixXd::Zero(6 * n, 9);
-    StiffnessMatrix9                    K_EE = StiffnessMatrix9::Zero();
+    // Only the lower triangle of the symmetric K_qq is assembled (it is all
+    // SimplicialLDLT<Lower> reads); the triplet and K_qE buffers are kept per
+    // thread and reused by later calls.
+    thread_local std::vector<Eigen::Triplet<double>> triplets;
+    thread_local Eigen::MatrixXd                     K_qE;
+    triplets.clear();
+    K_qE.setZero(6 * n, 9);
+    StiffnessMatrix9      K_EE  = StiffnessMatrix9::Zero();
+    const Eigen::Matrix3d I     = Eigen::Matrix3d::Identity();
+    auto                  cross = [](const Eigen::Vector3d &v) {
+      Eigen::Matrix3d m;
+      m << 0, -v(2), v(1), v(2), 0, -v(0), -v(1), v(0), 0;
+      return m;
+    };
     for (std::size_t k = 0; k < s.pairs.size(); ++k)
       {
         if (!s.pair_active[k])
           continue;
-        const ContactSprings   cs = contact_springs(s, c, k);
+        const ContactSprings cs = contact_springs(s, c, k);
+        if (cs.kn == 0. && cs.kt == 0. && cs.kr == 0. && cs.ktw == 0.)
+          continue;
         const std::uint32_t    i = cs.i, j = cs.j;
         const Eigen::Vector3d &l = cs.l, &nv = cs.n;
         const double           d  = cs.d;
         const double           ri = s.particles.radius[i];
         const double           rj = s.particles.radius[j];
-        const double           kn = cs.kn, kt = cs.kt, kr = cs.kr, ktw = cs.ktw;
         const Eigen::Matrix3d  nn = nv * nv.transpose();
-        const Eigen::Matrix3d  I  = Eigen::Matrix3d::Identity();
-        const Eigen::Matrix3d  Kc = kt * I + (kn - kt) * nn;
-        const Eigen::Matrix3d  Kr = kr * I + (ktw - kr) * nn;
+        const Eigen::Matrix3d  Kc = cs.kt * I + (cs.kn - cs.kt) * nn;
+        const Eigen::Matrix3d  Kr = cs.kr * I + (cs.ktw - cs.kr) * nn;
         // Contact point levers (spec K4): r_1 = (R_1 - overlap/2) n, r_2 = r_1
         // - l.
         const double          overlap = ri + rj - d;
         const Eigen::Vector3d r1      = (ri - 0.5 * overlap) * nv;
         const Eigen::Vector3d r2      = r1 - l;
-        auto                  cross   = [](const Eigen::Vector3d &v) {
-          Eigen::Matrix3d m;
-          m << 0, -v(2), v(1), v(2), 0, -v(0), -v(1), v(0), 0;
-          return m;
-        };
         // Delta = sum_b A_b q_b + M E: blocks for u_i, u_j, q_i, q_j.
         const Eigen::Matrix3d A[4]   = {-I, I, cross(r1) / ri, -cross(r2) / rj};
         const Eigen::Index    dof[4] = {Eigen::Index(3 * i),
@@ -145,35 +151,52 @@ namespace femxdem::dem
         for (int a = 0; a < 3; ++a)
           for (int bb = 0; bb < 3; ++bb)
             M(a, 3 * a + bb) = l(bb);
-        K_EE += M.transpose() * Kc * M;
+        const Eigen::Matrix<double, 3, 9> KcM = Kc * M;
+        K_EE += M.transpose() * KcM;
+        Eigen::Matrix3d KcA[4];
+        for (int q = 0; q < 4; ++q)
+          KcA[q] = Kc * A[q];
         for (int p = 0; p < 4; ++p)
           {
-            K_qE.middleRows<3>(dof[p]) += A[p].transpose() * Kc * M;
+            K_qE.middleRows<3>(dof[p]) += A[p].transpose() * KcM;
             for (int q = 0; q < 4; ++q)
               {
+                if (dof[q] > dof[p] + 2)
+                  continue; // strictly above the diagonal
                 const Eigen::Matrix3d block =
-                  A[p].transpose() * Kc * A[q] + w[p] * w[q] * Kr;
+                  A[p].transpose() * KcA[q] + w[p] * w[q] * Kr;
                 for (int a = 0; a < 3; ++a)
                   for (int bb = 0; bb < 3; ++bb)
-                    if (block(a, bb) != 0.)
+                    if (dof[p] + a >= dof[q] + bb && block(a, bb) != 0.)
                       triplets.emplace_back(dof[p] + a,
                                             dof[q] + bb,
                                             block(a, bb));
               }
           }
       }
-    Eigen::SparseMatrix<double> K_qq(6 * n, 6 * n);
-    K_qq.setFromTriplets(triplets.begin(), triplets.end());
-    double max_diagonal = 0.;
-    for (Eigen::Index r = 0; r < K_qq.rows(); ++r)
-      max_diagonal = std::max(max_diagonal, K_qq.coeff(r, r));
-    DEM_REQUIRE(max_diagonal > 0.,
-                "relaxed contact stiffness: the RVE has no active contacts");
     // Rigid translations and rattlers are singular: a shift of 1e-10 of the
     // largest diagonal entry fixes them without loading anything else.
-    for (Eigen::Index r = 0; r < K_qq.rows(); ++r)
-      K_qq.coeffRef(r, r) += 1e-10 * max_diagonal;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K_qq);
+    double max_diagonal = 0.;
+    {
+      thread_local std::vector<double> diagonal;
+      diagonal.assign(6 * n, 0.);
+      for (const Eigen::Triplet<double> &t : triplets)
+        if (t.row() == t.col())
+          diagonal[t.row()] += t.value();
+      for (const double v : diagonal)
+        max_diagonal = std::max(max_diagonal, v);
+    }
+    DEM_REQUIRE(max_diagonal > 0.,
+                "relaxed contact stiffness: the RVE has no active contacts");
+    for (Eigen::Index r = 0; r < Eigen::Index(6 * n); ++r)
+      triplets.emplace_back(r, r, 1e-10 * max_diagonal);
+    thread_local Eigen::SparseMatrix<double> K_qq;
+    K_qq.resize(6 * n, 6 * n);
+    K_qq.setFromTriplets(triplets.begin(), triplets.end());
+    thread_local Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>,
+                                       Eigen::Lower>
+      solver;
+    solver.compute(K_qq);
     DEM_REQUIRE(solver.info() == Eigen::Success,
                 "relaxed contact stiffness: factorisation of the network "
                 "stiffness failed");
