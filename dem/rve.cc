@@ -411,25 +411,27 @@ namespace femxdem::dem
     static const BondHistory no_bond_history;
 
     // Blocks of pair_block pairs (their scratch stays in L1), each in two
-    // passes. Pass 1: branch vector, distance, normal and frame rotation of
-    // every pair of the block. The pairs are independent here, so the square
-    // roots and divisions pipeline instead of heading each contact's long
-    // dependency chain in pass 2.
+    // passes. Pass 1: branch vector of every pair of the block; distance,
+    // normal and frame rotation of those that are bonded or touching. The pairs
+    // are independent here, so the square roots and divisions pipeline instead
+    // of heading each contact's long dependency chain in pass 2.
     const std::size_t n_pairs = pairs.size();
     for (auto &component : pair_geometry)
       component.resize(pair_block); // once: no allocation in a step
-    double *const bx    = pair_geometry[0].data();
-    double *const by    = pair_geometry[1].data();
-    double *const bz    = pair_geometry[2].data();
-    double *const nx    = pair_geometry[3].data();
-    double *const ny    = pair_geometry[4].data();
-    double *const nz    = pair_geometry[5].data();
-    double *const dist2 = pair_geometry[6].data();
-    double *const dist  = pair_geometry[7].data();
-    double *const qx    = pair_geometry[8].data();
-    double *const qy    = pair_geometry[9].data();
-    double *const qz    = pair_geometry[10].data();
-    double *const qg    = pair_geometry[11].data();
+    pair_near.resize(pair_block);
+    std::uint32_t *const near  = pair_near.data();
+    double *const        bx    = pair_geometry[0].data();
+    double *const        by    = pair_geometry[1].data();
+    double *const        bz    = pair_geometry[2].data();
+    double *const        nx    = pair_geometry[3].data();
+    double *const        ny    = pair_geometry[4].data();
+    double *const        nz    = pair_geometry[5].data();
+    double *const        dist2 = pair_geometry[6].data();
+    double *const        dist  = pair_geometry[7].data();
+    double *const        qx    = pair_geometry[8].data();
+    double *const        qy    = pair_geometry[9].data();
+    double *const        qz    = pair_geometry[10].data();
+    double *const        qg    = pair_geometry[11].data();
     for (std::size_t k0 = 0; k0 < n_pairs; k0 += pair_block)
       {
         const std::size_t m = std::min(pair_block, n_pairs - k0);
@@ -447,17 +449,38 @@ namespace femxdem::dem
             bz[l]    = branch[2];
             dist2[l] = branch.squaredNorm();
           }
+        // Pairs that are neither bonded nor touching carry no force: they
+        // are reset here (if they were active) and skipped from now on.
+        std::size_t m_near = 0;
         for (std::size_t l = 0; l < m; ++l)
           {
-            const double d = std::sqrt(dist2[l]);
-            dist[l]        = d;
-            nx[l]          = bx[l] / d;
-            ny[l]          = by[l] / d;
-            nz[l]          = bz[l] / d;
+            const std::size_t   k     = k0 + l;
+            const std::uint32_t i     = key_first(pairs.keys[k]);
+            const std::uint32_t j     = key_second(pairs.keys[k]);
+            const double        reach = p.radius[i] + p.radius[j];
+            const bool bonded = Features::bonds && pairs.bond[k] != no_bond;
+            if (bonded || dist2[l] <= reach * reach)
+              near[m_near++] = std::uint32_t(l);
+            else if (current.pair_active[k])
+              {
+                pairs.history[k]       = ParticleContactHistory();
+                pairs.force[k]         = Eigen::Vector3d::Zero();
+                current.pair_active[k] = 0;
+              }
+          }
+        for (std::size_t t = 0; t < m_near; ++t)
+          {
+            const std::size_t l = near[t];
+            const double      d = std::sqrt(dist2[l]);
+            dist[l]             = d;
+            nx[l]               = bx[l] / d;
+            ny[l]               = by[l] / d;
+            nz[l]               = bz[l] / d;
           }
         // The frame rotation of each pair (spec 2.6): q and the Cayley factor.
-        for (std::size_t l = 0; l < m; ++l)
+        for (std::size_t t = 0; t < m_near; ++t)
           {
+            const std::size_t     l = near[t];
             const std::size_t     k = k0 + l;
             const Eigen::Vector3d normal(nx[l], ny[l], nz[l]);
             const std::uint32_t   i = key_first(pairs.keys[k]);
@@ -474,29 +497,15 @@ namespace femxdem::dem
           }
 
         // Pass 2: the contact law.
-        for (std::size_t l = 0; l < m; ++l)
+        for (std::size_t t = 0; t < m_near; ++t)
           {
+            const std::size_t     l = near[t];
             const std::size_t     k = k0 + l;
             const std::uint32_t   i = key_first(pairs.keys[k]);
             const std::uint32_t   j = key_second(pairs.keys[k]);
             const Eigen::Vector3d branch(bx[l], by[l], bz[l]);
             const std::int32_t    b = Features::bonds ? pairs.bond[k] : no_bond;
             const double          ri = p.radius[i], rj = p.radius[j];
-            const double          distance_squared = dist2[l];
-            if (b == no_bond)
-              {
-                const double reach = ri + rj;
-                if (distance_squared > reach * reach)
-                  {
-                    if (current.pair_active[k])
-                      {
-                        pairs.history[k]       = ParticleContactHistory();
-                        pairs.force[k]         = Eigen::Vector3d::Zero();
-                        current.pair_active[k] = 0;
-                      }
-                    continue;
-                  }
-              }
             const Eigen::Vector3d relative_velocity =
               p.velocity[j] - p.velocity[i] + L * branch;
             const ContactKinematics kin =

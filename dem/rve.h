@@ -182,6 +182,9 @@ namespace femxdem::dem
      *  distance, frame-rotation half vector (x, y, z) and Cayley factor of
      *  the current step (compute_forces pass 1). */
     std::array<std::vector<double>, 12> pair_geometry;
+    /** Block positions of the pairs that are bonded or touching this step
+     *  (the only ones pass 2 visits). */
+    std::vector<std::uint32_t> pair_near;
     /** Pairs per block of compute_forces (scratch 12 x 8 x 64 B = 6 KiB). */
     static constexpr std::size_t pair_block = 64;
     void

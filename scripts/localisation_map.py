@@ -2,18 +2,25 @@
 """Where a FEM x DEM run localises: per-Gauss-point fields in the r-z plane.
 
 Reads one gauss_points_NNNN.h5 of femxdem-bvp (Output / Gauss point data)
-of an axisymmetric specimen (cylinder axis z, as meshes/triaxial_specimen),
-and prints
+of an axisymmetric specimen (cylinder axis z, as meshes/triaxial_specimen;
+horizontal coordinate r) or of a plane-strain specimen in the x-z plane
+(--horizontal x, as apps/bvp/cases/plane_strain_biaxial), and prints
   * the mean, maximum and coefficient of variation of a field (default
     eps_d_p) and of B_sigma;
   * a table of the field averaged over (r, z) bins, so that a band shows as
     a diagonal of large values;
   * where the top 10 % of the Gauss points are (their r and z range, and
-    the share of them within the outer third of the radius).
+    the share of them within the outer third of the radius);
+  * the shape of that top 10 %: the principal direction of their positions
+    (angle from the horizontal) and its aspect ratio (square root of the
+    ratio of the eigenvalues of their position covariance). A band shows as
+    an aspect well above 1 at an inclined angle; a central blob
+    (barrelling) as an aspect near 1.
 With --png it also writes a two-panel r-z scatter plot (field, B_sigma).
 
 Usage: /usr/bin/python3 scripts/localisation_map.py gauss_points_0100.h5
-           [--field eps_d_p] [--bins-r 4] [--bins-z 8] [--png map.png]
+           [--field eps_d_p] [--bins-r 4] [--bins-z 8] [--horizontal r|x]
+           [--png map.png]
 Debian's /usr/bin/python3 (python3-h5py, python3-numpy, python3-matplotlib).
 """
 import argparse
@@ -29,6 +36,8 @@ def main():
     ap.add_argument("--field", default="eps_d_p")
     ap.add_argument("--bins-r", type=int, default=4)
     ap.add_argument("--bins-z", type=int, default=8)
+    ap.add_argument("--horizontal", choices=("r", "x"), default="r",
+                    help="r = hypot(x, y) (axisymmetric) or x (plane strain)")
     ap.add_argument("--png")
     a = ap.parse_args()
     try:
@@ -42,7 +51,7 @@ def main():
     x, y, z = f["x"][:], f["y"][:], f["z"][:]
     v, b = f[a.field][:], f["B_sigma"][:]
     t = float(f["time"][0]) if "time" in f else float("nan")
-    r = np.hypot(x, y)
+    r = np.hypot(x, y) if a.horizontal == "r" else x
     n = len(v)
     print(f"file {a.file}: t = {t:.4g}, {n} Gauss points")
     for name, w in ((a.field, v), ("B_sigma", b)):
@@ -51,13 +60,15 @@ def main():
         print(f"{name}: mean {mean:.4g}, min {w.min():.4g}, max {w.max():.4g},"
               f" coefficient of variation {cv:.3f}")
 
-    re = np.linspace(0, r.max() * (1 + 1e-12), a.bins_r + 1)
+    r0 = 0. if a.horizontal == "r" else r.min()
+    re = np.linspace(r0, r0 + (r.max() - r0) * (1 + 1e-12), a.bins_r + 1)
+    hn = a.horizontal
     ze = np.linspace(z.min(), z.max() * (1 + 1e-12), a.bins_z + 1)
     ir = np.clip(np.digitize(r, re) - 1, 0, a.bins_r - 1)
     iz = np.clip(np.digitize(z, ze) - 1, 0, a.bins_z - 1)
-    print(f"\nmean {a.field} by bin (rows: z from top to bottom, columns: r "
-          f"from axis to hull)")
-    print("   z [mm] | " + " ".join(f"r<{1e3 * re[k + 1]:5.1f}" for k in range(a.bins_r)))
+    print(f"\nmean {a.field} by bin (rows: z from top to bottom, columns: {hn} "
+          f"from {'axis to hull' if hn == 'r' else 'x min to x max'})")
+    print("   z [mm] | " + " ".join(f"{hn}<{1e3 * re[k + 1]:5.1f}" for k in range(a.bins_r)))
     for j in reversed(range(a.bins_z)):
         cells = []
         for k in range(a.bins_r):
@@ -67,12 +78,20 @@ def main():
 
     top = np.zeros(n, dtype=bool)
     top[np.argsort(v, kind="stable")[-max(1, int(np.ceil(0.1 * n))):]] = True
+    outer = r0 + 2 / 3 * (r.max() - r0)
     print(f"\ntop 10 % of {a.field} ({top.sum()} points, >= "
-          f"{v[top].min():.4g}): r {1e3 * r[top].min():.1f}-"
+          f"{v[top].min():.4g}): {hn} {1e3 * r[top].min():.1f}-"
           f"{1e3 * r[top].max():.1f} mm, z {1e3 * z[top].min():.1f}-"
-          f"{1e3 * z[top].max():.1f} mm; share with r > 2/3 r_max: "
-          f"{np.mean(r[top] > 2 / 3 * r.max()):.2f} (all points: "
-          f"{np.mean(r > 2 / 3 * r.max()):.2f})")
+          f"{1e3 * z[top].max():.1f} mm; share with {hn} > 2/3 of the range: "
+          f"{np.mean(r[top] > outer):.2f} (all points: "
+          f"{np.mean(r > outer):.2f})")
+    if top.sum() >= 3:
+        c = np.cov(np.vstack((r[top], z[top])))
+        w, e = np.linalg.eigh(c)
+        angle = np.degrees(np.arctan2(e[1, 1], e[0, 1])) % 180.
+        aspect = np.sqrt(w[1] / w[0]) if w[0] > 0 else float("inf")
+        print(f"top 10 % shape: principal direction {angle:.0f} deg from the "
+              f"{hn} axis, aspect {aspect:.2f}")
 
     if a.png:
         import matplotlib
@@ -81,7 +100,7 @@ def main():
         fig, ax = plt.subplots(1, 2, figsize=(8, 6), sharey=True)
         for axis, w, name in ((ax[0], v, a.field), (ax[1], b, "B_sigma")):
             s = axis.scatter(1e3 * r, 1e3 * z, c=w, s=12, cmap="viridis")
-            axis.set_xlabel("r [mm]")
+            axis.set_xlabel(f"{hn} [mm]")
             axis.set_title(name)
             fig.colorbar(s, ax=axis)
         ax[0].set_ylabel("z [mm]")

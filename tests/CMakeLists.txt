@@ -157,6 +157,13 @@ set_tests_properties(app.bvp.ranks_and_threads app.bvp.help app.bvp.print_parame
                      app.bvp.bad_dirichlet app.bvp.bad_material app.bvp.missing_file
                      PROPERTIES LABELS app)
 
+# A library of samples of several seeds (apps/bvp/samples/make_library.sh).
+add_test(NAME app.sample_library
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_sample_library.sh $<TARGET_FILE:femxdem-rve>
+                 ${PROJECT_SOURCE_DIR}/apps/bvp/samples/make_library.sh
+                 ${PROJECT_SOURCE_DIR}/apps/bvp/samples/dense_II_150.prm)
+set_tests_properties(app.sample_library PROPERTIES LABELS app PASS_REGULAR_EXPRESSION LIBRARY_OK)
+
 # FEM x DEM coupling (label coupling). A fixture prepares the small sample.
 set(FEMXDEM_COUPLING_DIR ${CMAKE_CURRENT_BINARY_DIR}/coupling_work)
 file(MAKE_DIRECTORY ${FEMXDEM_COUPLING_DIR})
