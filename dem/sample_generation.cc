@@ -82,13 +82,15 @@ namespace femxdem::dem
   }
 
   EquilibriumResult
-  compact_isotropically(PeriodicRve        &rve,
-                        const double        pressure,
-                        const double        max_strain_rate,
-                        const double        tolerance,
-                        const double        unbalanced_tolerance,
-                        const std::uint64_t max_steps,
-                        const std::uint64_t check_interval)
+  compact_isotropically(PeriodicRve               &rve,
+                        const double               pressure,
+                        const double               max_strain_rate,
+                        const double               tolerance,
+                        const double               unbalanced_tolerance,
+                        const std::uint64_t        max_steps,
+                        const std::uint64_t        check_interval,
+                        const PreparationProgress &progress,
+                        const std::string         &stage)
   {
     DEM_REQUIRE(pressure > 0.,
                 "compaction pressure " << pressure << " Pa must be > 0");
@@ -101,7 +103,9 @@ namespace femxdem::dem
         rve.run(n);
         result.steps += n;
         const Measurements &m = rve.measurements();
-        const double        p = -m.stress.trace() / 3.;
+        if (progress)
+          progress(stage, result.steps, m);
+        const double p = -m.stress.trace() / 3.;
         // The servo must be at rest too: a loose gas passing through the
         // target pressure during a collision is not an equilibrium.
         const double rate =
@@ -140,7 +144,10 @@ namespace femxdem::dem
                             settings.max_strain_rate,
                             0.01,
                             settings.unbalanced_tolerance,
-                            settings.max_steps);
+                            settings.max_steps,
+                            200,
+                            settings.progress,
+                            "compaction with the preparation friction");
     rve.set_contact_parameters(parameters.contact);
     const EquilibriumResult c2 =
       compact_isotropically(rve,
@@ -148,13 +155,18 @@ namespace femxdem::dem
                             settings.max_strain_rate,
                             0.01,
                             settings.unbalanced_tolerance,
-                            settings.max_steps);
+                            settings.max_steps,
+                            200,
+                            settings.progress,
+                            "re-equilibration with the friction reset");
     PreparationResult result;
     result.preparation_friction = preparation_friction;
     result.steps                = c1.steps + c2.steps;
     result.converged            = c1.converged && c2.converged;
     if (settings.k0_vertical_stress > 0.)
       {
+        if (settings.progress)
+          settings.progress("K0 consolidation (starts)", 0, rve.measurements());
         const StageResult r =
           run_stage(rve,
                     k0_consolidation_stage(settings.k0_vertical_stress,

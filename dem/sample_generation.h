@@ -14,6 +14,7 @@
 
 #  include <cstdint>
 #  include <functional>
+#  include <string>
 
 namespace femxdem::dem
 {
@@ -73,6 +74,14 @@ namespace femxdem::dem
   generate_periodic_gas(const GasParameters &gas,
                         const RveParameters &parameters);
 
+  /**
+   * Progress of a long preparation: called at every check of a compaction
+   * (every 200 steps) with the stage name, the steps done in that stage and
+   * the current measurements. It only reads; an empty function is silent.
+   */
+  using PreparationProgress = std::function<
+    void(const std::string &stage, std::uint64_t steps, const Measurements &)>;
+
   /** Outcome of a compaction or equilibration run. */
   struct EquilibriumResult
   {
@@ -88,13 +97,15 @@ namespace femxdem::dem
    * @p check_interval steps, at most @p max_steps steps.
    */
   EquilibriumResult
-  compact_isotropically(PeriodicRve        &rve,
-                        const double        pressure,
-                        const double        max_strain_rate,
-                        const double        tolerance,
-                        const double        unbalanced_tolerance,
-                        const std::uint64_t max_steps,
-                        const std::uint64_t check_interval = 200);
+  compact_isotropically(PeriodicRve               &rve,
+                        const double               pressure,
+                        const double               max_strain_rate,
+                        const double               tolerance,
+                        const double               unbalanced_tolerance,
+                        const std::uint64_t        max_steps,
+                        const std::uint64_t        check_interval = 200,
+                        const PreparationProgress &progress       = {},
+                        const std::string         &stage = "compaction");
 } // namespace femxdem::dem
 
 #endif
@@ -111,6 +122,8 @@ namespace femxdem::dem
     double        max_strain_rate      = 1000.;
     double        unbalanced_tolerance = 1e-4;
     std::uint64_t max_steps            = 5000000;
+    /** Progress reports of the compactions (see PreparationProgress). */
+    PreparationProgress progress;
   };
 
   /** Outcome of a preparation. */

@@ -21,6 +21,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <sys/stat.h>
@@ -210,10 +211,35 @@ namespace
     prm.leave_subsection();
   }
 
+  /**
+   * A progress line at most every 10 s of wall time during the compactions
+   * of a preparation (large samples take minutes to hours).
+   */
+  dem::PreparationProgress
+  progress_reporter(std::ostream &log)
+  {
+    using clock = std::chrono::steady_clock;
+    auto last   = std::make_shared<clock::time_point>(clock::now());
+    return [&log, last](const std::string       &stage,
+                        const std::uint64_t      steps,
+                        const dem::Measurements &m) {
+      const clock::time_point now = clock::now();
+      if (now - *last < std::chrono::seconds(10))
+        return;
+      *last = now;
+      log << "  preparing: " << stage << ", step " << steps
+          << ": p = " << -m.stress.trace() / 3. << " Pa, e = " << m.void_ratio
+          << ", Z = " << m.coordination_number
+          << ", unbalanced force ratio = " << m.unbalanced_force_ratio
+          << std::endl;
+    };
+  }
+
   dem::PeriodicRve
   prepare_sample(ParameterHandler         &prm,
                  const dem::RveParameters &parameters,
-                 std::ostream             &log)
+                 std::ostream             &log,
+                 const bool                report_progress)
   {
     prm.enter_subsection("Sample");
     const std::string source = prm.get("Source");
@@ -256,7 +282,9 @@ namespace
     dem::PreparationSettings preparation;
     preparation.preparation_pressure = prm.get_double("Preparation pressure");
     preparation.k0_vertical_stress   = prm.get_double("K0 vertical stress");
-    const double target_e            = prm.get_double("Target void ratio");
+    if (report_progress)
+      preparation.progress = progress_reporter(log);
+    const double target_e = prm.get_double("Target void ratio");
     const std::vector<std::string> range =
       Utilities::split_string_list(prm.get("Preparation friction range"));
     const double friction_low  = Utilities::string_to_double(range[0]);
@@ -536,7 +564,8 @@ namespace
 
     const std::optional<dem::StrengthEnvelope> envelope = parse_envelope(prm);
     const auto       start = std::chrono::steady_clock::now();
-    dem::PeriodicRve rve   = prepare_sample(prm, parameters, std::cout);
+    dem::PeriodicRve rve =
+      prepare_sample(prm, parameters, std::cout, !test_mode);
 
     prm.enter_subsection("Element test");
     const double probe_strain = prm.get_double("Elastic probe strain");

@@ -250,3 +250,39 @@ TEST_F(LoadingStageTest, TriaxialUnloadReloadCycle)
   PeriodicRve no_origin(parameters(), *sample);
   EXPECT_THROW(run_stage(no_origin, stages[1]), Error);
 }
+
+// The progress callback of a compaction sees every check (200 steps), with
+// the stage name and increasing step counts, and does not change the run.
+TEST(Preparation, ProgressCallbackSeesEveryCheckAndChangesNothing)
+{
+  GasParameters gas;
+  gas.n_particles               = 60;
+  gas.seed                      = 2;
+  const RveState          start = generate_periodic_gas(gas, RveParameters());
+  PeriodicRve             silent(RveParameters(), start);
+  const EquilibriumResult a =
+    compact_isotropically(silent, 50e3, 1000., 0.05, 1e-1, 20000);
+  std::vector<std::uint64_t> steps;
+  std::string                stage;
+  PeriodicRve                watched(RveParameters(), start);
+  const EquilibriumResult    b = compact_isotropically(
+    watched,
+    50e3,
+    1000.,
+    0.05,
+    1e-1,
+    20000,
+    200,
+    [&](const std::string &s, std::uint64_t n, const Measurements &m) {
+      stage = s;
+      steps.push_back(n);
+      EXPECT_TRUE(std::isfinite(m.void_ratio));
+    },
+    "test stage");
+  EXPECT_EQ(stage, "test stage");
+  ASSERT_EQ(steps.size(), b.steps / 200);
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    EXPECT_EQ(steps[k], 200 * (k + 1));
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_TRUE(silent.state() == watched.state());
+}
