@@ -30,14 +30,42 @@ import h5py
 import numpy as np
 
 
+def top_shape(h, z, v):
+    """Principal angle [deg] and aspect of the top 10 % of v in (h, z)."""
+    n = len(v)
+    top = np.argsort(v, kind="stable")[-max(3, int(np.ceil(0.1 * n))):]
+    w, e = np.linalg.eigh(np.cov(np.vstack((h[top], z[top]))))
+    angle = np.degrees(np.arctan2(e[1, 1], e[0, 1])) % 180.
+    return angle, (np.sqrt(w[1] / w[0]) if w[0] > 0 else float("inf"))
+
+
+def best_plane_coordinate(x, y, z, v):
+    """Horizontal coordinate of the vertical plane in which the top 10 % of
+    v is most elongated (ties: the smallest azimuth)."""
+    best = None
+    for azimuth in range(0, 180, 15):
+        t = np.radians(azimuth)
+        h = np.cos(t) * x + np.sin(t) * y
+        aspect = top_shape(h, z, v)[1]
+        if best is None or aspect > best[0] + 1e-12:
+            best = (aspect, azimuth, h)
+    print(f"best vertical plane: azimuth {best[1]} deg (h = cos a x + sin a y)")
+    return best[2]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("file")
     ap.add_argument("--field", default="eps_d_p")
     ap.add_argument("--bins-r", type=int, default=4)
     ap.add_argument("--bins-z", type=int, default=8)
-    ap.add_argument("--horizontal", choices=("r", "x"), default="r",
-                    help="r = hypot(x, y) (axisymmetric) or x (plane strain)")
+    ap.add_argument("--horizontal", choices=("r", "x", "best"), default="r",
+                    help="r = hypot(x, y) (axisymmetric), x (plane strain), or "
+                         "best: the vertical plane through the axis (azimuth "
+                         "0-165 deg in steps of 15) in which the top 10 %% is "
+                         "most elongated, for a planar band in a cylinder (the aspect is "
+                         "not scaled, so use it only where every azimuth has "
+                         "the same extent)")
     ap.add_argument("--png")
     a = ap.parse_args()
     try:
@@ -52,6 +80,8 @@ def main():
     v, b = f[a.field][:], f["B_sigma"][:]
     t = float(f["time"][0]) if "time" in f else float("nan")
     r = np.hypot(x, y) if a.horizontal == "r" else x
+    if a.horizontal == "best":
+        r = best_plane_coordinate(x, y, z, v)
     n = len(v)
     print(f"file {a.file}: t = {t:.4g}, {n} Gauss points")
     for name, w in ((a.field, v), ("B_sigma", b)):
@@ -62,12 +92,12 @@ def main():
 
     r0 = 0. if a.horizontal == "r" else r.min()
     re = np.linspace(r0, r0 + (r.max() - r0) * (1 + 1e-12), a.bins_r + 1)
-    hn = a.horizontal
+    hn = {"r": "r", "x": "x", "best": "h"}[a.horizontal]
     ze = np.linspace(z.min(), z.max() * (1 + 1e-12), a.bins_z + 1)
     ir = np.clip(np.digitize(r, re) - 1, 0, a.bins_r - 1)
     iz = np.clip(np.digitize(z, ze) - 1, 0, a.bins_z - 1)
     print(f"\nmean {a.field} by bin (rows: z from top to bottom, columns: {hn} "
-          f"from {'axis to hull' if hn == 'r' else 'x min to x max'})")
+          f"from {'axis to hull' if hn == 'r' else hn + ' min to ' + hn + ' max'})")
     print("   z [mm] | " + " ".join(f"{hn}<{1e3 * re[k + 1]:5.1f}" for k in range(a.bins_r)))
     for j in reversed(range(a.bins_z)):
         cells = []
@@ -86,10 +116,7 @@ def main():
           f"{np.mean(r[top] > outer):.2f} (all points: "
           f"{np.mean(r > outer):.2f})")
     if top.sum() >= 3:
-        c = np.cov(np.vstack((r[top], z[top])))
-        w, e = np.linalg.eigh(c)
-        angle = np.degrees(np.arctan2(e[1, 1], e[0, 1])) % 180.
-        aspect = np.sqrt(w[1] / w[0]) if w[0] > 0 else float("inf")
+        angle, aspect = top_shape(r, z, v)
         print(f"top 10 % shape: principal direction {angle:.0f} deg from the "
               f"{hn} axis, aspect {aspect:.2f}")
 
