@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <malloc.h>
 #include <memory>
 #include <stdexcept>
 
@@ -16,6 +17,25 @@ using namespace femxdem::dem;
 
 namespace
 {
+  // Eigen's LDL^T allocates and frees temporaries of a few hundred KiB per
+  // call. On the main thread glibc's defaults return them to the kernel
+  // (mmap / heap trimming), so each call page-faults again: 9.4 ms instead
+  // of 6.1 ms CPU for a dense 150-sphere RVE (2026-12-15). femxdem-bvp runs
+  // the tangents on worker threads, whose arenas keep the memory: its page
+  // faults did not change with the settings below (18,479 vs 18,512 on a
+  // 12-iteration triaxial run). So the benchmark keeps the memory too, to
+  // measure what the application sees; FEMXDEM_DEFAULT_MALLOC=1 measures
+  // the main-thread defaults.
+  bool
+  keep_freed_memory()
+  {
+    if (std::getenv("FEMXDEM_DEFAULT_MALLOC") != nullptr)
+      return false;
+    return mallopt(M_MMAP_THRESHOLD, 256 << 20) == 1 &&
+           mallopt(M_TRIM_THRESHOLD, 1 << 30) == 1;
+  }
+  const bool tuned = keep_freed_memory();
+
   const PeriodicRve &
   sample_rve()
   {
@@ -41,7 +61,8 @@ relaxed_network(benchmark::State &state)
   const PeriodicRve &rve = sample_rve();
   for (auto _ : state)
     benchmark::DoNotOptimize(relaxed_contact_stiffness_tensor(rve));
-  state.counters["particles"] = double(rve.state().particles.size());
+  state.counters["particles"]       = double(rve.state().particles.size());
+  state.counters["tuned_allocator"] = tuned ? 1. : 0.;
 }
 BENCHMARK(relaxed_network)->Unit(benchmark::kMillisecond);
 
