@@ -157,6 +157,15 @@ set_tests_properties(app.bvp.ranks_and_threads app.bvp.help app.bvp.print_parame
                      app.bvp.bad_dirichlet app.bvp.bad_material app.bvp.missing_file
                      PROPERTIES LABELS app)
 
+# femxdem-rve: an unknown option and a --print-parameters without file are
+# refused with the usage and a non-zero exit.
+add_test(NAME app.rve.unknown_option COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> --bogus)
+set_tests_properties(app.rve.unknown_option PROPERTIES LABELS app
+                     PASS_REGULAR_EXPRESSION "unknown option '--bogus'" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+add_test(NAME app.rve.print_parameters_needs_file COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> --print-parameters)
+set_tests_properties(app.rve.print_parameters_needs_file PROPERTIES LABELS app
+                     PASS_REGULAR_EXPRESSION "usage: femxdem-rve" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+
 # A library of samples of several seeds (apps/bvp/samples/make_library.sh).
 add_test(NAME app.sample_library
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_sample_library.sh $<TARGET_FILE:femxdem-rve>

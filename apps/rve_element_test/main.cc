@@ -637,8 +637,11 @@ main(int argc, char **argv)
           prm.print_parameters(out, ParameterHandler::PRM);
           return 0;
         }
-      if (argc != 2)
+      if (argc != 2 || std::string(argv[1]).rfind("--", 0) == 0)
         {
+          if (argc >= 2 && std::string(argv[1]).rfind("--", 0) == 0 &&
+              std::string(argv[1]) != "--print-parameters")
+            std::cerr << "femxdem-rve: unknown option '" << argv[1] << "'\n";
           std::cerr << usage;
           return 1;
         }
