@@ -11,7 +11,7 @@
 # Usage: scripts/quickstart.sh [build dir]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
+build=$(realpath -m "${1:-$root/build}") # absolute: the script changes directory
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target femxdem-rve femxdem-bvp
 cd "$root"
