@@ -30,10 +30,16 @@ import h5py
 import numpy as np
 
 
-def top_shape(h, z, v):
-    """Principal angle [deg] and aspect of the top 10 % of v in (h, z)."""
+def top_points(v, at_least):
+    """Mask of the largest 10 % of v (at least @p at_least points)."""
     n = len(v)
-    top = np.argsort(v, kind="stable")[-max(3, int(np.ceil(0.1 * n))):]
+    top = np.zeros(n, dtype=bool)
+    top[np.argsort(v, kind="stable")[-max(at_least, int(np.ceil(0.1 * n))):]] = True
+    return top
+
+
+def top_shape(h, z, top):
+    """Principal angle [deg] and aspect of the points @p top in (h, z)."""
     w, e = np.linalg.eigh(np.cov(np.vstack((h[top], z[top]))))
     angle = np.degrees(np.arctan2(e[1, 1], e[0, 1])) % 180.
     return angle, (np.sqrt(w[1] / w[0]) if w[0] > 0 else float("inf"))
@@ -42,11 +48,12 @@ def top_shape(h, z, v):
 def best_plane_coordinate(x, y, z, v):
     """Horizontal coordinate of the vertical plane in which the top 10 % of
     v is most elongated (ties: the smallest azimuth)."""
+    top = top_points(v, 3)
     best = None
     for azimuth in range(0, 180, 15):
         t = np.radians(azimuth)
         h = np.cos(t) * x + np.sin(t) * y
-        aspect = top_shape(h, z, v)[1]
+        aspect = top_shape(h, z, top)[1]
         if best is None or aspect > best[0] + 1e-12:
             best = (aspect, azimuth, h)
     print(f"best vertical plane: azimuth {best[1]} deg (h = cos a x + sin a y)")
@@ -106,8 +113,7 @@ def main():
             cells.append(f"{v[sel].mean():8.4g}" if sel.any() else "       -")
         print(f"{1e3 * ze[j]:5.1f}-{1e3 * ze[j + 1]:4.1f} | " + " ".join(cells))
 
-    top = np.zeros(n, dtype=bool)
-    top[np.argsort(v, kind="stable")[-max(1, int(np.ceil(0.1 * n))):]] = True
+    top = top_points(v, 1)
     outer = r0 + 2 / 3 * (r.max() - r0)
     print(f"\ntop 10 % of {a.field} ({top.sum()} points, >= "
           f"{v[top].min():.4g}): {hn} {1e3 * r[top].min():.1f}-"
@@ -116,7 +122,7 @@ def main():
           f"{np.mean(r[top] > outer):.2f} (all points: "
           f"{np.mean(r > outer):.2f})")
     if top.sum() >= 3:
-        angle, aspect = top_shape(r, z, v)
+        angle, aspect = top_shape(r, z, top)
         print(f"top 10 % shape: principal direction {angle:.0f} deg from the "
               f"{hn} axis, aspect {aspect:.2f}")
 
