@@ -145,7 +145,7 @@ namespace femxdem::dem
                             0.01,
                             settings.unbalanced_tolerance,
                             settings.max_steps,
-                            200,
+                            compaction_check_interval,
                             settings.progress,
                             "compaction with the preparation friction");
     rve.set_contact_parameters(parameters.contact);
@@ -156,7 +156,7 @@ namespace femxdem::dem
                             0.01,
                             settings.unbalanced_tolerance,
                             settings.max_steps,
-                            200,
+                            compaction_check_interval,
                             settings.progress,
                             "re-equilibration with the friction reset");
     PreparationResult result;
@@ -165,8 +165,6 @@ namespace femxdem::dem
     result.converged            = c1.converged && c2.converged;
     if (settings.k0_vertical_stress > 0.)
       {
-        if (settings.progress)
-          settings.progress("K0 consolidation (starts)", 0, rve.measurements());
         const StageResult r =
           run_stage(rve,
                     k0_consolidation_stage(settings.k0_vertical_stress,

@@ -74,10 +74,14 @@ namespace femxdem::dem
   generate_periodic_gas(const GasParameters &gas,
                         const RveParameters &parameters);
 
+  /** Steps between the equilibrium checks of a compaction. */
+  inline constexpr std::uint64_t compaction_check_interval = 200;
+
   /**
    * Progress of a long preparation: called at every check of a compaction
-   * (every 200 steps) with the stage name, the steps done in that stage and
-   * the current measurements. It only reads; an empty function is silent.
+   * (every compaction_check_interval steps) with the stage name, the steps done
+   * in that stage and the current measurements. It only reads; an empty
+   * function is silent.
    */
   using PreparationProgress = std::function<
     void(const std::string &stage, std::uint64_t steps, const Measurements &)>;
@@ -97,15 +101,16 @@ namespace femxdem::dem
    * @p check_interval steps, at most @p max_steps steps.
    */
   EquilibriumResult
-  compact_isotropically(PeriodicRve               &rve,
-                        const double               pressure,
-                        const double               max_strain_rate,
-                        const double               tolerance,
-                        const double               unbalanced_tolerance,
-                        const std::uint64_t        max_steps,
-                        const std::uint64_t        check_interval = 200,
-                        const PreparationProgress &progress       = {},
-                        const std::string         &stage = "compaction");
+  compact_isotropically(
+    PeriodicRve               &rve,
+    const double               pressure,
+    const double               max_strain_rate,
+    const double               tolerance,
+    const double               unbalanced_tolerance,
+    const std::uint64_t        max_steps,
+    const std::uint64_t        check_interval = compaction_check_interval,
+    const PreparationProgress &progress       = {},
+    const std::string         &stage          = "compaction");
 } // namespace femxdem::dem
 
 #endif
