@@ -637,11 +637,12 @@ main(int argc, char **argv)
           prm.print_parameters(out, ParameterHandler::PRM);
           return 0;
         }
-      if (argc != 2 || std::string(argv[1]).rfind("--", 0) == 0)
+      const std::string first  = argc > 1 ? argv[1] : "";
+      const bool        option = first.rfind("--", 0) == 0;
+      if (argc != 2 || option)
         {
-          if (argc >= 2 && std::string(argv[1]).rfind("--", 0) == 0 &&
-              std::string(argv[1]) != "--print-parameters")
-            std::cerr << "femxdem-rve: unknown option '" << argv[1] << "'\n";
+          if (option && first != "--print-parameters")
+            std::cerr << "femxdem-rve: unknown option '" << first << "'\n";
           std::cerr << usage;
           return 1;
         }
