@@ -7,6 +7,7 @@
 # Usage: benchmarks/dem_throughput/interleaved.sh [build dir] [sizes] [rounds] [case]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/lammps_reference.sh"
 build=${1:-$here/../../build}
 sizes=${2:-1000,4000}
 rounds=${3:-5}
@@ -26,10 +27,8 @@ for r in $(seq 1 "$rounds"); do
     f=$("$build/benchmarks/femxdem-dem-throughput" --sizes "$n" --case "$case" --repeat 1 \
          --particle-steps "$psteps" --cache "$cache" | grep "^case=" |
          sed -n 's/.*particle_steps_per_s=\([^ ]*\).*/\1/p')
-    steps=$(/usr/bin/python3 -c "print(max(200, int(float('$psteps')/$n)))")
-    t=$(cd "$cache" && OMP_NUM_THREADS=1 lmp -in "$here/lammps_granular.in" \
-          -var data "dense_$n.data" -var steps "$steps" -var dt 2.6e-9 -log none -echo none |
-          grep "Loop time" | tail -1 | awk '{print $4}')
+    steps=$(lammps_steps "$psteps" "$n")
+    t=$(lammps_run "$cache" "$n" "$steps" | lammps_loop_time)
     l=$(/usr/bin/python3 -c "print(f'{$n*$steps/$t:.4g}')")
     echo "round=$r particles=$n femxdem_$case=$f lammps_granular=$l ratio=$(/usr/bin/python3 -c "print(f'{$f/$l:.3f}')")" |
       tee -a "$results"

@@ -5,6 +5,7 @@
 # Usage: benchmarks/dem_throughput/run_benchmark.sh [build dir] [sizes] [particle-steps]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/lammps_reference.sh"
 build=${1:-$here/../../build}
 sizes=${2:-1000,4000,32000}
 psteps=${3:-2e7}
@@ -16,12 +17,11 @@ echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d:
 if command -v lmp >/dev/null; then
   IFS=, read -ra list <<< "$sizes"
   for n in "${list[@]}"; do
-    steps=$(/usr/bin/python3 -c "print(max(200, int(float('$psteps')/$n)))")
+    steps=$(lammps_steps "$psteps" "$n")
     loop=""
     for repeat in 1 2 3; do  # best of 3, as for femxdem
-      out=$(cd "$cache" && OMP_NUM_THREADS=1 lmp -in "$here/lammps_granular.in" \
-            -var data "dense_$n.data" -var steps "$steps" -var dt 2.6e-9 -log none -echo none)
-      t=$(echo "$out" | grep "Loop time" | tail -1 | awk '{print $4}')
+      out=$(lammps_run "$cache" "$n" "$steps")
+      t=$(echo "$out" | lammps_loop_time)
       loop=$(/usr/bin/python3 -c "print(min(float('$t'), float('${loop:-inf}')))")
     done
     contacts=$(echo "$out" | awk '/^ +[0-9]+ +[0-9]+ *$/{c=$2} END{print int(c/2)}')
