@@ -445,14 +445,14 @@ namespace femxdem::coupling
       void
       update_state_variables(const dem::RveState &s)
       {
-        const dem::Measurements &m       = s.measurements;
-        const dem::SoilStress    soil    = dem::to_soil_stress(m.stress);
-        double                   b_sigma = m.bond_degradation_stress;
-        if (soil.p > 0)
-          b_sigma = dem::stress_path_independent_degradation(
-            m.bond_degradation_stress,
-            soil.q / soil.p,
-            parameters.envelope.failure_stress_ratio(soil.p));
+        const dem::Measurements &m    = s.measurements;
+        const dem::SoilStress    soil = dem::to_soil_stress(m.stress);
+        // NaN where eq. 26 is undefined (p <= 0 or B_0 outside [0, 1]).
+        const double b_sigma =
+          dem::stress_path_independent_degradation(m.bond_degradation_stress,
+                                                   soil.p,
+                                                   soil.q,
+                                                   parameters.envelope);
         const dem::PlasticStrains eps_p =
           dem::plastic_strains(s.cell.strain - sample->state.cell.strain,
                                m.stress,

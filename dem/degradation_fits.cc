@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace femxdem::dem
 {
@@ -29,6 +30,20 @@ namespace femxdem::dem
     DEM_REQUIRE(eta_f > 0., "eq. 26 needs eta_f > 0, got " << eta_f);
     const double r = eta / eta_f;
     return 2. * b0 / (1. + r * r);
+  }
+
+  double
+  stress_path_independent_degradation(const double            b0,
+                                      const double            p,
+                                      const double            q,
+                                      const StrengthEnvelope &envelope)
+  {
+    if (!(p > 0.) || !(b0 >= -b0_slack && b0 <= 1. + b0_slack))
+      return std::numeric_limits<double>::quiet_NaN();
+    return stress_path_independent_degradation(b0,
+                                               q / p,
+                                               envelope.failure_stress_ratio(
+                                                 p));
   }
 
   double

@@ -37,6 +37,25 @@ namespace femxdem::dem
                                       const double eta,
                                       const double eta_f);
 
+  /**
+   * Eq. 26 at a measured state: B_sigma from B_0 (eq. 25) and p, q [Pa] with
+   * eta_f(p) of @p envelope. B_0 = tr sigma^(unbonded) / tr sigma is a
+   * degradation measure only where the whole and the unbonded stress are
+   * compressive on average, i.e. p > 0 and 0 <= B_0 <= 1 (AMBIG-7; a slack
+   * of b0_slack = 0.01 admits round-off and the small tension of adhesive
+   * unbonded contacts). Elsewhere -- p near zero or tensile, or bonds in net
+   * tension, e.g. next to the dead zones of rough platens -- B_sigma is
+   * undefined and this returns NaN, which the outputs treat as "no value".
+   */
+  double
+  stress_path_independent_degradation(const double            b0,
+                                      const double            p,
+                                      const double            q,
+                                      const StrengthEnvelope &envelope);
+
+  /** Slack of the 0 <= B_0 <= 1 range above [-]. */
+  inline constexpr double b0_slack = 0.01;
+
   /** Result of a least-squares fit. */
   struct FitResult
   {

@@ -2,6 +2,7 @@
 
 #include "fem/hdf5_io.h"
 #include "fem/mesh.h"
+#include "fem/point_statistics.h"
 
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/utilities.h>
@@ -25,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace femxdem::fem
@@ -822,8 +824,11 @@ namespace femxdem::fem
           const unsigned int    c    = cell->active_cell_index();
           const auto            data = storage.get_data(cell);
           SymmetricTensor<2, 3> s_avg, e_avg;
-          std::vector<double>   sv(state_names.size(), 0.0);
-          const auto            names =
+          // A material reports NaN for a value undefined at a point (e.g.
+          // B_sigma where p <= 0): the cell averages the defined ones, NaN if
+          // none is.
+          std::vector<DefinedStatistics> sv(state_names.size());
+          const auto                     names =
             models[cell->material_id()]->state_variable_names();
           for (const auto &d : data)
             {
@@ -832,13 +837,9 @@ namespace femxdem::fem
               d->material->get_state_variables(values);
               for (unsigned int k = 0; k < names.size() && k < values.size();
                    ++k)
-                {
-                  const auto pos = std::find(state_names.begin(),
-                                             state_names.end(),
-                                             names[k]) -
-                                   state_names.begin();
-                  sv[pos] += values[k] / double(data.size());
-                }
+                sv[std::find(state_names.begin(), state_names.end(), names[k]) -
+                   state_names.begin()]
+                  .add(values[k]);
             }
           for (unsigned int k = 0; k < 6; ++k)
             {
@@ -851,7 +852,7 @@ namespace femxdem::fem
           material(c)       = cell->material_id();
           subdomain(c)      = triangulation.locally_owned_subdomain();
           for (unsigned int k = 0; k < sv.size(); ++k)
-            state[k](c) = sv[k];
+            state[k](c) = sv[k].mean();
         }
 
     DataOut<3> data_out;
@@ -973,22 +974,16 @@ namespace femxdem::fem
             const std::size_t c =
               9 + (std::find(state_names.begin(), state_names.end(), v) -
                    state_names.begin());
-            double      sum = 0, largest = -1;
-            std::size_t where = 0;
+            // Points where the value is undefined (NaN) are left out.
+            DefinedStatistics stats;
             for (std::size_t i = 0; i < n; ++i)
-              {
-                const double x = table[i * width + c];
-                sum += x * x;
-                if (std::abs(x) > largest)
-                  {
-                    largest = std::abs(x);
-                    where   = i;
-                  }
-              }
-            row << '\t' << std::sqrt(sum / std::max<std::size_t>(n, 1)) << '\t'
-                << largest;
+              stats.add(table[i * width + c], i);
+            row << '\t' << stats.rms() << '\t' << stats.max_abs();
             for (unsigned int d = 0; d < 3; ++d)
-              row << '\t' << (n ? table[where * width + d] : 0.0);
+              row << '\t'
+                  << (stats.n_defined() ?
+                        table[stats.max_abs_index() * width + d] :
+                        std::numeric_limits<double>::quiet_NaN());
           }
         summary_rows.push_back(row.str());
         std::string text;

@@ -195,15 +195,18 @@ main(int argc, char **argv)
               << std::setprecision(8);
           for (std::size_t k = 0; k < s.rows; ++k)
             {
-              const double p = s.column("p")[k];
-              if (!(p > 0.))
+              const double p  = s.column("p")[k];
+              const double b0 = s.column("B_0")[k];
+              const double bs =
+                dem::stress_path_independent_degradation(b0,
+                                                         p,
+                                                         s.column("q")[k],
+                                                         envelope);
+              if (std::isnan(bs)) // p <= 0 or B_0 outside [0, 1]
                 continue;
               const double eta   = s.column("q")[k] / p;
               const double eta_f = envelope.failure_stress_ratio(p);
-              const double b0    = s.column("B_0")[k];
               const double eps   = s.column("epsilon_d_p")[k];
-              const double bs =
-                dem::stress_path_independent_degradation(b0, eta, eta_f);
               out << eps << '\t' << eta << '\t' << eta_f << '\t' << b0 << '\t'
                   << bs << '\n';
               b0_path.plastic_strain.push_back(eps);

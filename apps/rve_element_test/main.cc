@@ -21,6 +21,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -446,12 +447,16 @@ namespace
           << plastic.equivalent;
       if (envelope)
         {
-          const double eta_f = envelope->failure_stress_ratio(s.p);
-          out << '\t' << eta_f << '\t'
+          // nan where eta_f or B_sigma is undefined (p <= 0, B_0 outside
+          // [0, 1]: dem/degradation_fits.h).
+          const double nan = std::numeric_limits<double>::quiet_NaN();
+          out << '\t' << (s.p > 0. ? envelope->failure_stress_ratio(s.p) : nan)
+              << '\t'
               << dem::stress_path_independent_degradation(
                    m.bond_degradation_stress,
-                   s.q / s.p,
-                   eta_f);
+                   s.p,
+                   s.q,
+                   *envelope);
         }
       out << '\n';
     }

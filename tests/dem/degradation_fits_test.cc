@@ -23,6 +23,26 @@ TEST(DegradationFits, EnvelopeAndBsigmaFormulas)
   EXPECT_DOUBLE_EQ(stress_path_independent_degradation(0.3, 0., 1.5), 0.6);
 }
 
+TEST(DegradationFits, BsigmaAtAStateIsUndefinedWithoutCompression)
+{
+  const StrengthEnvelope e{1.2, 20e3, 800e3, 2.};
+  const double           p = 100e3, q = 150e3;
+  // Defined: the formula with eta = q/p and eta_f(p).
+  EXPECT_DOUBLE_EQ(
+    stress_path_independent_degradation(0.4, p, q, e),
+    stress_path_independent_degradation(0.4, q / p, e.failure_stress_ratio(p)));
+  // Round-off around the ends of [0, 1] is admitted...
+  EXPECT_FALSE(std::isnan(stress_path_independent_degradation(-1e-5, p, q, e)));
+  EXPECT_FALSE(std::isnan(stress_path_independent_degradation(1.005, p, q, e)));
+  // ...but not p <= 0 or bonds in net tension (B_0 > 1): NaN, no throw.
+  EXPECT_TRUE(std::isnan(stress_path_independent_degradation(0.4, 0., q, e)));
+  EXPECT_TRUE(std::isnan(stress_path_independent_degradation(0.4, -2e3, q, e)));
+  EXPECT_TRUE(
+    std::isnan(stress_path_independent_degradation(17.9, 2.4e3, q, e)));
+  EXPECT_TRUE(std::isnan(stress_path_independent_degradation(-0.5, p, q, e)));
+  EXPECT_TRUE(std::isnan(stress_path_independent_degradation(NAN, p, q, e)));
+}
+
 TEST(DegradationFits, EvolutionLawFitsRecoverParameters)
 {
   std::vector<double> eps, b_exp, b_hyp;
