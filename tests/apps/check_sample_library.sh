@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # app.sample_library: make_library.sh prepares a library of two seeds from a
 # copy of apps/bvp/samples/dense_II_150.prm, the samples differ, a second
-# call keeps them, and a template without 'set Seed = 1' is refused.
+# call keeps them, a template without 'set Seed = 1' is refused, relative
+# paths work, and fit_library.sh fits the eq-27 envelope and the eq-28 law
+# of the library (short CTT runs) and prints the .prm lines.
 #   check_sample_library.sh <femxdem-rve> <make_library.sh> <template.prm>
 set -euo pipefail
 rve=$1
@@ -26,4 +28,22 @@ if bash "$script" "$rve" "$work/bad.prm" 1 2> "$work/err.txt"; then
   echo "a template without 'set Seed = 1' was accepted"; exit 1
 fi
 grep -q "has no line 'set Seed = 1'" "$work/err.txt"
+# Relative paths to the executable and the template.
+mkdir "$work/rel"
+cp "$work/lib.prm" "$work/rel/lib.prm"
+(cd "$work" && bash "$script" "$(realpath --relative-to=. "$rve")" rel/lib.prm 1 > /dev/null)
+test -f "$work/rel/lib_s1.h5"
+# The fit of the two-seed library: 8 CTT runs to 1 %.
+fit=$(dirname "$script")/fit_library.sh
+FINAL_STRAIN=0.01 bash "$fit" "$(dirname "$(dirname "$rve")")" "$work/lib" 2 "$work/fit" > "$work/fit.txt"
+cat "$work/fit.txt"
+grep -Eq "fitted on 8 CTT runs" "$work/fit.txt"
+for key in "Envelope M" "Envelope p_t" "Law parameter a" "Law parameter b"; do
+  grep -Eq "set $key *= *[0-9][0-9.e+-]*$" "$work/fit.txt" ||
+    { echo "fit_library.sh printed no number for '$key'"; exit 1; }
+done
+if bash "$fit" "$(dirname "$(dirname "$rve")")" "$work/lib" 3 2> "$work/err.txt"; then
+  echo "a library with a missing seed was accepted"; exit 1
+fi
+grep -q "lib_s3.h5 is missing" "$work/err.txt"
 echo LIBRARY_OK

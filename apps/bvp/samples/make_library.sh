@@ -11,11 +11,14 @@ if [ $# -ne 3 ]; then
   echo "usage: $0 <femxdem-rve> <template.prm> <number of seeds>" >&2
   exit 1
 fi
-rve=$1
-template=$2
 n=$3
-dir=$(cd "$(dirname "$template")" && pwd)
-name=$(basename "$template" .prm)
+[ -f "$2" ] || { echo "$0: template '$2' does not exist" >&2; exit 1; }
+[ -x "$1" ] || { echo "$0: '$1' is not an executable femxdem-rve" >&2; exit 1; }
+# Absolute paths: the script works in the template's directory.
+rve=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+dir=$(cd "$(dirname "$2")" && pwd)
+name=$(basename "$2" .prm)
+template=$dir/$name.prm
 grep -Eq "^ *set Seed *= *1 *$" "$template" ||
   { echo "$0: $template has no line 'set Seed = 1'" >&2; exit 1; }
 grep -Eq "^ *set Save sample *= *${name}_s1.h5 *$" "$template" ||
