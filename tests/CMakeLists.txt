@@ -52,7 +52,7 @@ add_test(NAME app.rve.ctt_regression
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.prm
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.reference)
 add_test(NAME app.rve.print_parameters
-         COMMAND bash -c "$0 --print-parameters all.prm && grep -q 'set Bond compressive strength' all.prm && grep -q 'subsection Element test' all.prm && echo PRINTED"
+         COMMAND bash -c "rm -f all.prm && $0 --print-parameters all.prm && grep -q 'set Bond compressive strength' all.prm && grep -q 'subsection Element test' all.prm && echo PRINTED"
                  $<TARGET_FILE:femxdem-rve>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.rve.print_parameters PROPERTIES PASS_REGULAR_EXPRESSION "PRINTED")
@@ -137,7 +137,7 @@ set_tests_properties(app.bvp.ranks_and_threads PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME app.bvp.help COMMAND femxdem-bvp --help)
 set_tests_properties(app.bvp.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-bvp")
 add_test(NAME app.bvp.print_parameters
-         COMMAND bash -c "$0 --print-parameters bvp_all.prm && grep -q 'set Dirichlet boundaries' bvp_all.prm && grep -q 'subsection von Mises' bvp_all.prm && echo PRINTED"
+         COMMAND bash -c "rm -f bvp_all.prm && $0 --print-parameters bvp_all.prm && grep -q 'set Dirichlet boundaries' bvp_all.prm && grep -q 'subsection von Mises' bvp_all.prm && echo PRINTED"
                  $<TARGET_FILE:femxdem-bvp>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.bvp.print_parameters PROPERTIES PASS_REGULAR_EXPRESSION "PRINTED")
@@ -162,6 +162,12 @@ set_tests_properties(app.bvp.ranks_and_threads app.bvp.help app.bvp.print_parame
 add_test(NAME app.rve.unknown_option COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> --bogus)
 set_tests_properties(app.rve.unknown_option PROPERTIES LABELS app
                      PASS_REGULAR_EXPRESSION "unknown option '--bogus'" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+# --print-parameters never overwrites a file (an input .prm given by slip):
+# both apps refuse, name the file, exit non-zero and leave it unchanged.
+add_test(NAME app.print_parameters_keeps_files
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_print_parameters_keeps_files.sh
+                 $<TARGET_FILE:femxdem-rve> $<TARGET_FILE:femxdem-bvp>)
+set_tests_properties(app.print_parameters_keeps_files PROPERTIES LABELS app PASS_REGULAR_EXPRESSION KEPT_OK)
 add_test(NAME app.rve.print_parameters_needs_file COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> --print-parameters)
 set_tests_properties(app.rve.print_parameters_needs_file PROPERTIES LABELS app
                      PASS_REGULAR_EXPRESSION "usage: femxdem-rve" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")

@@ -7,6 +7,7 @@
 //   mpirun -np 2 femxdem-bvp --threads 1 case.prm
 //   femxdem-bvp --print-parameters all.prm
 #include "apps/error_message.h"
+#include "apps/parameter_listing.h"
 #include "coupling/rve_material_point.h"
 #include "fem/model_factory.h"
 #include "fem/quasi_static_solver.h"
@@ -26,7 +27,8 @@ namespace
 {
   const char *usage =
     "usage: femxdem-bvp [--threads N] [--resume] [--max-steps N] <file.prm>\n"
-    "       femxdem-bvp --print-parameters <file.prm>   (every entry with its documentation)\n"
+    "       femxdem-bvp --print-parameters <new file>   (every entry with its documentation;\n"
+    "                                                   an existing file is refused)\n"
     "       femxdem-bvp --help\n"
     "Runs the quasi-static boundary-value problem of <file.prm>; run under mpirun for\n"
     "several ranks. --threads N: threads per rank for the material points (default:\n"
@@ -160,9 +162,7 @@ main(int argc, char **argv)
             {
               ParameterHandler prm;
               declare_all(prm, make_registry());
-              std::ofstream out(args[1]);
-              AssertThrow(out, ExcMessage("cannot write '" + args[1] + "'"));
-              prm.print_parameters(out, ParameterHandler::PRM);
+              femxdem::apps::write_parameter_listing(prm, args[1]);
             }
           return 0;
         }

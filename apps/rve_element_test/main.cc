@@ -6,6 +6,7 @@
 //   femxdem-rve case.prm
 //   femxdem-rve --print-parameters all.prm
 #include "apps/error_message.h"
+#include "apps/parameter_listing.h"
 #include <deal.II/base/parameter_handler.h>
 
 #include "coupling/dem_parameters.h"
@@ -624,7 +625,8 @@ main(int argc, char **argv)
     {
       const std::string usage =
         "usage: femxdem-rve <file.prm>\n"
-        "       femxdem-rve --print-parameters <file.prm>  (all entries with docs)\n";
+        "       femxdem-rve --print-parameters <new file>  (all entries with docs;\n"
+        "                                                    an existing file is refused)\n";
       if (argc == 2 &&
           (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h"))
         {
@@ -635,11 +637,7 @@ main(int argc, char **argv)
         {
           ParameterHandler prm;
           declare_parameters(prm);
-          std::ofstream out(argv[2]);
-          AssertThrow(out,
-                      ExcMessage(std::string("cannot write '") + argv[2] +
-                                 "'"));
-          prm.print_parameters(out, ParameterHandler::PRM);
+          femxdem::apps::write_parameter_listing(prm, argv[2]);
           return 0;
         }
       const std::string first  = argc > 1 ? argv[1] : "";
