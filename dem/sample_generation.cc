@@ -147,7 +147,8 @@ namespace femxdem::dem
                             settings.max_steps,
                             compaction_check_interval,
                             settings.progress,
-                            "compaction with the preparation friction");
+                            "compaction with the preparation friction " +
+                              std::to_string(preparation_friction));
     rve.set_contact_parameters(parameters.contact);
     const EquilibriumResult c2 =
       compact_isotropically(rve,
@@ -254,7 +255,11 @@ namespace femxdem::dem
     std::vector<PreparationResult> tried;
     const auto                     void_ratio = [&](const double friction) {
       tried.push_back(prepare_sample(gas, parameters, settings, friction));
-      return tried.back().converged ? tried.back().void_ratio : HUGE_VAL;
+      const double e =
+        tried.back().converged ? tried.back().void_ratio : HUGE_VAL;
+      if (settings.preparation_done)
+        settings.preparation_done(friction, e, tried.back().steps);
+      return e;
     };
     const SearchResult search = bracketed_search(void_ratio,
                                                  friction_low,

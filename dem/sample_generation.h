@@ -129,6 +129,13 @@ namespace femxdem::dem
     std::uint64_t max_steps            = 5000000;
     /** Progress reports of the compactions (see PreparationProgress). */
     PreparationProgress progress;
+    /**
+     * Called after every preparation of a target-void-ratio search with its
+     * friction, void ratio (HUGE_VAL if it did not converge) and steps: a
+     * search at the paper's size takes ~25 min of CPU per preparation.
+     */
+    std::function<void(double friction, double void_ratio, std::uint64_t steps)>
+      preparation_done;
   };
 
   /** Outcome of a preparation. */

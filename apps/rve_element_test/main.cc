@@ -287,6 +287,13 @@ namespace
     if (report_progress)
       preparation.progress = progress_reporter(log);
     const double target_e = prm.get_double("Target void ratio");
+    // Always (also in Test mode): one line per preparation of the search.
+    preparation.preparation_done =
+      [&log, target_e](const double mu, const double e, const std::uint64_t n) {
+        log << "  search: preparation friction " << mu << " -> e = " << e
+            << " after " << n << " steps (target " << target_e << ")"
+            << std::endl;
+      };
     const std::vector<std::string> range =
       Utilities::split_string_list(prm.get("Preparation friction range"));
     const double friction_low  = Utilities::string_to_double(range[0]);
