@@ -13,7 +13,9 @@
 #include <deal.II/base/utilities.h>
 
 #include <atomic>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -202,19 +204,11 @@ namespace femxdem::coupling
         update_state_variables(committed_state);
         if (!history_base.empty())
           {
-            {
-              std::ofstream out(history_base + ".tsv");
-              AssertThrow(out,
-                          ExcMessage("dem rve: cannot write '" + history_base +
-                                     ".tsv'"));
-              out
-                << "# RVE history of a Gauss point (femxdem-bvp); soil-mechanics signs "
-                   "(compression positive), strains from the sample state\n"
-                   "fem_step\tdem_step\ttime[s]\tepsilon_v\tepsilon_s\tp[Pa]\tq[Pa]\t"
-                   "void_ratio\tB_N\tB_0\tB_sigma\tcoordination_number\tintact_bonds\t"
-                   "broken_bonds\teps_d_p\n";
-            }
-            write_history();
+            // The file is (re)started at the first commit, not here: a run
+            // resumed from a checkpoint constructs its points afresh and must
+            // keep the rows written before the checkpoint (load()).
+            history_start = history_header + history_row();
+            write_snapshot();
           }
       }
 
@@ -335,6 +329,7 @@ namespace femxdem::coupling
         get(committed_response.tangent);
         get(n_commits);
         committed_response.converged = true;
+        resumed                      = !history_base.empty();
         try
           {
             committed_state = dem::read_rve_state_bytes(bytes, pos);
@@ -490,18 +485,28 @@ namespace femxdem::coupling
       std::vector<double>              state_variables;
       std::string                      history_base;
       unsigned int                     n_commits = 0;
+      /** Header and first row of a fresh history file, until it is started. */
+      std::string history_start;
+      /** Loaded from a checkpoint and the history file not yet restarted. */
+      bool resumed = false;
 
       /** One history row; a particle VTU every Snapshot every commits. */
-      void
-      write_history() const
+      static constexpr const char *history_header =
+        "# RVE history of a Gauss point (femxdem-bvp); soil-mechanics signs "
+        "(compression positive), strains from the sample state\n"
+        "fem_step\tdem_step\ttime[s]\tepsilon_v\tepsilon_s\tp[Pa]\tq[Pa]\t"
+        "void_ratio\tB_N\tB_0\tB_sigma\tcoordination_number\tintact_bonds\t"
+        "broken_bonds\teps_d_p\n";
+
+      /** The history row of the committed state (fem_step = n_commits). */
+      std::string
+      history_row() const
       {
-        if (history_base.empty())
-          return;
         const dem::Measurements &m = committed_state.measurements;
         const dem::SoilStress    s = dem::to_soil_stress(m.stress);
         const dem::SoilStrain    e = dem::to_soil_strain(
           committed_state.cell.strain - sample->state.cell.strain);
-        std::ofstream out(history_base + ".tsv", std::ios::app);
+        std::ostringstream out;
         out << std::setprecision(8) << n_commits << '\t' << committed_state.step
             << '\t' << committed_state.time << '\t' << e.volumetric << '\t'
             << e.shear << '\t' << s.p << '\t' << s.q << '\t' << m.void_ratio
@@ -509,7 +514,57 @@ namespace femxdem::coupling
             << m.bond_degradation_stress << '\t' << state_variables[2] << '\t'
             << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
             << m.n_broken_bonds << '\t' << state_variables[3] << '\n';
-        if (parameters.snapshot_every == 0 ||
+        return out.str();
+      }
+
+      /**
+       * Appends the committed state's row to the history file. The first
+       * call after construction starts the file: a fresh run writes the
+       * header and the sample's row; a resumed run keeps the header and the
+       * rows of the steps up to the checkpoint and drops any written after
+       * it (a run killed past its checkpoint), so that the file ends as in
+       * an uninterrupted run.
+       */
+      void
+      write_history()
+      {
+        if (history_base.empty())
+          return;
+        const std::string file = history_base + ".tsv";
+        if (!history_start.empty() || resumed)
+          {
+            std::string kept = history_start;
+            if (resumed)
+              {
+                kept.clear();
+                std::ifstream in(file);
+                for (std::string line; std::getline(in, line);)
+                  if (line.empty() || !std::isdigit(line[0]) ||
+                      std::stoul(line) < n_commits)
+                    kept += line + "\n";
+                if (kept.empty()) // no history before the checkpoint
+                  kept = history_header;
+              }
+            std::ofstream out(file + ".part");
+            out << kept << history_row();
+            AssertThrow(out,
+                        ExcMessage("dem rve: cannot write '" + file +
+                                   ".part'"));
+            out.close();
+            std::rename((file + ".part").c_str(), file.c_str());
+            history_start.clear();
+            resumed = false;
+          }
+        else
+          std::ofstream(file, std::ios::app) << history_row();
+        write_snapshot();
+      }
+
+      /** Particle/bond VTU of the committed state every 'Snapshot every'. */
+      void
+      write_snapshot() const
+      {
+        if (history_base.empty() || parameters.snapshot_every == 0 ||
             n_commits % parameters.snapshot_every != 0)
           return;
         // Particles as vertices (radius, force) and intact bonds as lines

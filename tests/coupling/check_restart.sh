@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # check_restart.sh <femxdem-bvp> <case.prm> <sample.h5>:
 #  1. a run stopped after step 3 (--max-steps) and resumed from its last
-#     checkpoint ends bit-identical to an uninterrupted run;
+#     checkpoint ends bit-identical to an uninterrupted run, the RVE history
+#     files of its history points included (no row lost or repeated);
 #  2. the same after a kill -9 once the first checkpoint exists;
 #  3. a corrupted checkpoint and a checkpoint of another mesh are refused
 #     with a message naming the file / the mismatch.
@@ -10,7 +11,20 @@ bvp=$1 prm=$2 sample=$3
 work=$(mktemp -d restart.XXXX)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-make_prm() { sed -e "s|@DIR@|$1|" -e "s|@SAMPLE@|$sample|" "$prm" > "$1.prm"; }
+# History points: the Gauss points of the upper cell write rve_history/*.tsv.
+make_prm() {
+  sed -e "s|@DIR@|$1|" -e "s|@SAMPLE@|$sample|" \
+      -e "s|^\( *\)set Tangent = \(.*\)$|\1set Tangent = \2\n\1set History points = 0.5, 0.5, 1.5\n\1set History radius = 0.6\n\1set Snapshot every = 0|" \
+      "$prm" > "$1.prm"
+}
+same_histories() { # ref dir, other dir
+  local n=0
+  for f in "$1"/rve_history/*.tsv; do
+    cmp "$f" "$2/rve_history/$(basename "$f")"
+    n=$((n + 1))
+  done
+  [ "$n" -gt 0 ] || { echo "no RVE history files in $1"; exit 1; }
+}
 for d in ref stopped killed corrupt other; do make_prm $d; done
 "$bvp" --threads 1 ref.prm > ref.log
 "$bvp" --threads 1 --max-steps 3 stopped.prm > stopped1.log
@@ -18,6 +32,7 @@ grep -q "stopped after step 3" stopped1.log
 "$bvp" --threads 1 --resume stopped.prm > stopped2.log
 grep -q "resumed from .* at step 2" stopped2.log
 cmp ref/load_displacement.tsv stopped/load_displacement.tsv
+same_histories ref stopped
 echo "stop/resume: identical"
 
 "$bvp" --threads 1 killed.prm > killed1.log &
@@ -27,6 +42,7 @@ kill -9 $pid 2>/dev/null || true
 wait $pid 2>/dev/null || true
 "$bvp" --threads 1 --resume killed.prm > killed2.log
 cmp ref/load_displacement.tsv killed/load_displacement.tsv
+same_histories ref killed
 echo "kill -9/resume: identical"
 
 cp -r ref corrupt
