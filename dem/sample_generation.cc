@@ -201,9 +201,16 @@ namespace femxdem::dem
         best.converged = true;
         return best;
       }
+    // Unbracketed: refuse, with the secant's guess for a new range (both
+    // preparations of a 42,180-sphere search cost ~1 h of CPU).
+    const double guess = f_hi != f_lo && std::isfinite(f_hi - f_lo) ?
+                           lo + (target - f_lo) / (f_hi - f_lo) * (hi - lo) :
+                           HUGE_VAL;
     DEM_REQUIRE(f_lo < target && target < f_hi,
                 "target " << target << " is not bracketed: f(" << lo
-                          << ") = " << f_lo << ", f(" << hi << ") = " << f_hi);
+                          << ") = " << f_lo << ", f(" << hi << ") = " << f_hi
+                          << "; the secant through them reaches the target at "
+                          << guess << ", so try a range around it");
     int evaluations = 2;
     while (evaluations < max_evaluations)
       {

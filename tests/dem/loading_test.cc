@@ -177,6 +177,10 @@ TEST(SamplePreparation, BracketedSearchFindsTarget)
     {
       EXPECT_NE(std::string(e.what()).find("is not bracketed"),
                 std::string::npos);
+      // f(0) = 0.5, f(1) = 1.2: the secant reaches 2.0 at x = 1.5/0.7.
+      EXPECT_NE(std::string(e.what()).find("reaches the target at 2.14286"),
+                std::string::npos)
+        << e.what();
     }
   // A step function (a small RVE whose structure jumps): no convergence,
   // the best point is returned.
