@@ -3,6 +3,7 @@
 #include "fem/hdf5_io.h"
 #include "fem/mesh.h"
 #include "fem/point_statistics.h"
+#include "fem/write_atomically.h"
 
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/utilities.h>
@@ -55,21 +56,6 @@ namespace femxdem::fem
     seconds_since(const Clock::time_point start)
     {
       return std::chrono::duration<double>(Clock::now() - start).count();
-    }
-
-    /** Writes @p text to @p path through a temporary file and a rename. */
-    void
-    write_atomically(const std::string &path, const std::string &text)
-    {
-      const std::string tmp = path + ".tmp";
-      {
-        std::ofstream out(tmp);
-        AssertThrow(out, ExcMessage("cannot write '" + tmp + "'"));
-        out << text;
-        out.close();
-        AssertThrow(out, ExcMessage("writing '" + tmp + "' failed"));
-      }
-      std::filesystem::rename(tmp, path);
     }
 
     /** One boundary's Dirichlet values at time t as a 3-component function;
