@@ -9,13 +9,13 @@
 #include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "fem/models/linear_elastic.h"
+#include "fem/write_atomically.h"
 
 #include <deal.II/base/utilities.h>
 
 #include <atomic>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -329,7 +329,6 @@ namespace femxdem::coupling
         get(committed_response.tangent);
         get(n_commits);
         committed_response.converged = true;
-        resumed                      = !history_base.empty();
         try
           {
             committed_state = dem::read_rve_state_bytes(bytes, pos);
@@ -351,6 +350,7 @@ namespace femxdem::coupling
         has_trial      = false;
         last_is_trial  = false;
         update_state_variables(committed_state);
+        trim_history(); // only once the record has been accepted
       }
 
       const dem::RveState &
@@ -487,8 +487,6 @@ namespace femxdem::coupling
       unsigned int                     n_commits = 0;
       /** Header and first row of a fresh history file, until it is started. */
       std::string history_start;
-      /** Loaded from a checkpoint and the history file not yet restarted. */
-      bool resumed = false;
 
       /** One history row; a particle VTU every Snapshot every commits. */
       static constexpr const char *history_header =
@@ -518,12 +516,9 @@ namespace femxdem::coupling
       }
 
       /**
-       * Appends the committed state's row to the history file. The first
-       * call after construction starts the file: a fresh run writes the
-       * header and the sample's row; a resumed run keeps the header and the
-       * rows of the steps up to the checkpoint and drops any written after
-       * it (a run killed past its checkpoint), so that the file ends as in
-       * an uninterrupted run.
+       * Appends the committed state's row to the history file; the first
+       * call of a fresh run starts the file with the header and the sample's
+       * row (a resumed run has trimmed it in load()).
        */
       void
       write_history()
@@ -531,33 +526,36 @@ namespace femxdem::coupling
         if (history_base.empty())
           return;
         const std::string file = history_base + ".tsv";
-        if (!history_start.empty() || resumed)
+        if (!history_start.empty())
           {
-            std::string kept = history_start;
-            if (resumed)
-              {
-                kept.clear();
-                std::ifstream in(file);
-                for (std::string line; std::getline(in, line);)
-                  if (line.empty() || !std::isdigit(line[0]) ||
-                      std::stoul(line) < n_commits)
-                    kept += line + "\n";
-                if (kept.empty()) // no history before the checkpoint
-                  kept = history_header;
-              }
-            std::ofstream out(file + ".part");
-            out << kept << history_row();
-            AssertThrow(out,
-                        ExcMessage("dem rve: cannot write '" + file +
-                                   ".part'"));
-            out.close();
-            std::rename((file + ".part").c_str(), file.c_str());
+            fem::write_atomically(file, history_start + history_row());
             history_start.clear();
-            resumed = false;
           }
         else
           std::ofstream(file, std::ios::app) << history_row();
         write_snapshot();
+      }
+
+      /**
+       * On resume (state loaded at commit n_commits): keeps the header and
+       * the rows up to the checkpoint and drops any written after it (a run
+       * killed past its checkpoint), so that the file ends as in an
+       * uninterrupted run; later rows are appended.
+       */
+      void
+      trim_history()
+      {
+        if (history_base.empty())
+          return;
+        const std::string file = history_base + ".tsv";
+        std::string       kept;
+        std::ifstream     in(file);
+        for (std::string line; std::getline(in, line);)
+          if (line.empty() || !std::isdigit(line[0]) ||
+              std::stoul(line) <= n_commits)
+            kept += line + "\n";
+        fem::write_atomically(file, kept.empty() ? history_header : kept);
+        history_start.clear();
       }
 
       /** Particle/bond VTU of the committed state every 'Snapshot every'. */
