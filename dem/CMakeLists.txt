@@ -19,8 +19,20 @@ target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(femxdem_dem PUBLIC Eigen3::Eigen)
 target_compile_features(femxdem_dem PUBLIC cxx_std_17)
 target_compile_options(femxdem_dem PRIVATE ${FEMXDEM_WARNINGS})
+# The four-lane contact kernel: one translation unit compiled for AVX2
+# (without FMA, so that it stays bitwise equal to the scalar law), chosen at
+# run time by lanes::avx2_available(); other processors use two lanes.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx2 FEMXDEM_COMPILER_HAS_MAVX2)
+if(FEMXDEM_COMPILER_HAS_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(femxdem_dem PRIVATE laws/contact_lanes_avx2.cc)
+  set_source_files_properties(laws/contact_lanes_avx2.cc PROPERTIES
+                              COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  target_compile_definitions(femxdem_dem PRIVATE FEMXDEM_HAVE_AVX2_LANES)
+endif()
 if(FEMXDEM_NATIVE)
-  target_compile_options(femxdem_dem PUBLIC -march=native)
+  # No contraction into FMA: the scalar and lane kernels stay bitwise equal.
+  target_compile_options(femxdem_dem PUBLIC -march=native -ffp-contract=off)
 endif()
 
 # femxdem_dem_io: HDF5 storage of RVE states (samples, checkpoints). Separate

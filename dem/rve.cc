@@ -3,9 +3,19 @@
 #include "dem/assert.h"
 #include "dem/conventions.h"
 #include "dem/laws/bonded_rolling_twisting.h"
+#include "dem/laws/bonded_rolling_twisting_lanes.h"
 
 #include <algorithm>
 #include <cmath>
+
+// The lane kernels read these structs as arrays of doubles, in declaration
+// order (bonded_rolling_twisting_lanes.h).
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
+static_assert(sizeof(femxdem::dem::PairStiffness) == 5 * sizeof(double));
+static_assert(sizeof(femxdem::dem::ParticleContactHistory) ==
+              7 * sizeof(double));
+static_assert(sizeof(femxdem::dem::BondProperties) == 12 * sizeof(double));
+static_assert(sizeof(femxdem::dem::BondHistory) == 8 * sizeof(double));
 
 namespace femxdem::dem
 {
@@ -432,6 +442,39 @@ namespace femxdem::dem
     double *const        qy    = pair_geometry[9].data();
     double *const        qz    = pair_geometry[10].data();
     double *const        qg    = pair_geometry[11].data();
+    // Plain-array view of the same data for the lane kernels (layouts:
+    // static_asserts at the top of this file).
+    const lanes::LawConstants lane_constants{c.van_der_waals_force,
+                                             c.friction_coefficient,
+                                             0.25 * c.crushing_parameter,
+                                             0.65 * c.friction_coefficient};
+    lanes::BlockView          view;
+    view.bx         = bx;
+    view.by         = by;
+    view.bz         = bz;
+    view.nx         = nx;
+    view.ny         = ny;
+    view.nz         = nz;
+    view.distance   = dist;
+    view.qx         = qx;
+    view.qy         = qy;
+    view.qz         = qz;
+    view.qg         = qg;
+    view.near       = near;
+    view.first_pair = 0;
+    view.keys       = pairs.keys.data();
+    view.bond       = pairs.bond.data();
+    view.stiffness  = reinterpret_cast<const double *>(pair_stiffnesses.data());
+    view.history    = reinterpret_cast<double *>(pairs.history.data());
+    view.bond_properties =
+      reinterpret_cast<const double *>(bonds.properties.data());
+    view.bond_history      = reinterpret_cast<double *>(bonds.history.data());
+    view.velocity          = p.velocity.data()->data();
+    view.angular_velocity  = p.angular_velocity.data()->data();
+    view.radius            = p.radius.data();
+    view.velocity_gradient = L.data();
+    view.dt                = dt;
+    lanes::ContactResults lane_results;
     for (std::size_t k0 = 0; k0 < n_pairs; k0 += pair_block)
       {
         const std::size_t m = std::min(pair_block, n_pairs - k0);
@@ -496,8 +539,128 @@ namespace femxdem::dem
             qg[l] = cayley_factor(q);
           }
 
-        // Pass 2: the contact law.
-        for (std::size_t t = 0; t < m_near; ++t)
+        // Pass 2: the contact law, two contacts at a time in SIMD lanes
+        // (the same operations as the scalar law, bitwise), the odd last one
+        // with the scalar law. Particles, bonds and sums are updated in
+        // contact order, so the accumulation is that of a scalar loop.
+        const auto finish = [&](const std::size_t      k,
+                                const std::size_t      l,
+                                const bool             touching,
+                                const bool             bond_broken,
+                                const Eigen::Vector3d &f2,
+                                const Eigen::Vector3d &torque_2,
+                                const Eigen::Vector3d &torque_1) {
+          const std::uint32_t i = key_first(pairs.keys[k]);
+          const std::uint32_t j = key_second(pairs.keys[k]);
+          const std::int32_t  b = Features::bonds ? pairs.bond[k] : no_bond;
+          pairs.normal[k]       = Eigen::Vector3d(nx[l], ny[l], nz[l]);
+          bool bonded           = b != no_bond;
+          if (bonded && bond_broken)
+            {
+              bonds.intact[b]  = 0;
+              bonds.history[b] = BondHistory();
+              --bonds.n_intact;
+              pairs.bond[k] = no_bond;
+              bonded        = false;
+            }
+          const bool active      = bonded || touching;
+          current.pair_active[k] = active;
+          if (!active)
+            {
+              pairs.force[k].setZero();
+              return;
+            }
+          pairs.force[k] = f2;
+          p.force[j] += f2;
+          p.force[i] -= f2;
+          p.torque[j] += torque_2;
+          p.torque[i] -= torque_1;
+          const Eigen::Vector3d branch(bx[l], by[l], bz[l]);
+          if (bonded)
+            sum_bonded.noalias() += f2 * branch.transpose();
+          else
+            sum_unbonded.noalias() += f2 * branch.transpose();
+          sum_force += f2.norm();
+          ++n_active;
+          n_bonded += bonded;
+          n_touching += touching;
+
+          if (servo_active)
+            {
+              const PairStiffness &stiffness = pair_stiffnesses[k];
+              double               k_n       = touching ? stiffness.normal : 0.;
+              double               k_t       = touching ? stiffness.shear : 0.;
+              if (bonded)
+                {
+                  k_n += bonds.properties[b].normal_stiffness;
+                  k_t += bonds.properties[b].shear_stiffness;
+                }
+              const double          l2 = branch.squaredNorm();
+              const Eigen::Vector3d normal(nx[l], ny[l], nz[l]);
+              const Eigen::Vector3d n2 = normal.cwiseProduct(normal);
+              for (int a = 0; a < 3; ++a)
+                servo_stiffness[a] +=
+                  l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
+              for (int v = 3; v < 6; ++v)
+                {
+                  const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
+                  const double cross = n2[a] * n2[d];
+                  servo_stiffness[v] +=
+                    l2 * (2. * k_n * cross +
+                          k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
+                }
+            }
+        };
+
+        std::size_t t = 0;
+        if (contact_lanes > 1)
+          {
+            view.first_pair         = k0;
+            const auto finish_group = [&](const int width) {
+              for (int s = 0; s < width; ++s)
+                {
+                  const std::size_t l = near[t + s];
+                  finish(k0 + l,
+                         l,
+                         lane_results.touching[s] != 0,
+                         lane_results.broken[s] != 0,
+                         Eigen::Vector3d(lane_results.force[0][s],
+                                         lane_results.force[1][s],
+                                         lane_results.force[2][s]),
+                         Eigen::Vector3d(lane_results.torque_2[0][s],
+                                         lane_results.torque_2[1][s],
+                                         lane_results.torque_2[2][s]),
+                         Eigen::Vector3d(lane_results.torque_1[0][s],
+                                         lane_results.torque_1[1][s],
+                                         lane_results.torque_1[2][s]));
+                }
+            };
+#ifdef FEMXDEM_HAVE_AVX2_LANES
+            if (contact_lanes == 4)
+              for (; t + 4 <= m_near; t += 4)
+                {
+                  lanes::compute_group_avx2<Features::bonds,
+                                            Features::rolling,
+                                            Features::adhesion>(lane_constants,
+                                                                view,
+                                                                t,
+                                                                lane_results);
+                  finish_group(4);
+                }
+#endif
+            for (; t + 2 <= m_near; t += 2)
+              {
+                lanes::compute_group<2,
+                                     Features::bonds,
+                                     Features::rolling,
+                                     Features::adhesion>(lane_constants,
+                                                         view,
+                                                         t,
+                                                         lane_results);
+                finish_group(2);
+              }
+          }
+        for (; t < m_near; ++t)
           {
             const std::size_t     l = near[t];
             const std::size_t     k = k0 + l;
@@ -520,77 +683,26 @@ namespace femxdem::dem
                                          Eigen::Vector3d(qx[l], qy[l], qz[l]),
                                          qg[l],
                                          dt);
-            const PairStiffness  &stiffness = pair_stiffnesses[k];
             const BondProperties *bond =
               b == no_bond ? nullptr : &bonds.properties[b];
             const auto r =
               Law::compute(c,
-                           stiffness,
+                           pair_stiffnesses[k],
                            kin,
                            pairs.history[k],
                            bond,
                            b == no_bond ? no_bond_history : bonds.history[b]);
             pairs.history[k] = r.particle_history;
-            pairs.normal[k]  = kin.normal;
-            bool bonded      = b != no_bond;
-            if (bonded)
-              {
-                if (r.bond_broken)
-                  {
-                    bonds.intact[b]  = 0;
-                    bonds.history[b] = BondHistory();
-                    --bonds.n_intact;
-                    pairs.bond[k] = no_bond;
-                    bonded        = false;
-                  }
-                else
-                  bonds.history[b] = r.bond_history;
-              }
-            const bool active      = bonded || r.touching;
-            current.pair_active[k] = active;
-            if (!active)
-              {
-                pairs.force[k].setZero();
-                continue;
-              }
+            if (b != no_bond && !r.bond_broken)
+              bonds.history[b] = r.bond_history;
             const Eigen::Vector3d f2 = r.force.force(kin.normal);
-            pairs.force[k]           = f2;
-            p.force[j] += f2;
-            p.force[i] -= f2;
-            p.torque[j] += kin.lever_2.cross(f2) + r.force.moment;
-            p.torque[i] -= kin.lever_1.cross(f2) + r.force.moment;
-            if (bonded)
-              sum_bonded.noalias() += f2 * branch.transpose();
-            else
-              sum_unbonded.noalias() += f2 * branch.transpose();
-            sum_force += f2.norm();
-            ++n_active;
-            n_bonded += bonded;
-            n_touching += r.touching;
-
-            if (servo_active)
-              {
-                double k_n = r.touching ? stiffness.normal : 0.;
-                double k_t = r.touching ? stiffness.shear : 0.;
-                if (bonded)
-                  {
-                    k_n += bond->normal_stiffness;
-                    k_t += bond->shear_stiffness;
-                  }
-                const double          l2 = branch.squaredNorm();
-                const Eigen::Vector3d n2 = kin.normal.cwiseProduct(kin.normal);
-                for (int a = 0; a < 3; ++a)
-                  servo_stiffness[a] +=
-                    l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
-                for (int v = 3; v < 6; ++v)
-                  {
-                    const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
-                    const double cross = n2[a] * n2[d];
-                    servo_stiffness[v] +=
-                      l2 * (2. * k_n * cross +
-                            k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
-                  }
-              }
+            finish(k,
+                   l,
+                   r.touching,
+                   r.bond_broken,
+                   f2,
+                   kin.lever_2.cross(f2) + r.force.moment,
+                   kin.lever_1.cross(f2) + r.force.moment);
           }
       }
 
@@ -805,6 +917,24 @@ namespace femxdem::dem
           run_steps<decltype(features)>(n);
         });
       }
+  }
+
+  int
+  PeriodicRve::default_contact_lanes()
+  {
+    return lanes::avx2_available() ? 4 : 2;
+  }
+
+  void
+  PeriodicRve::set_contact_lanes(const int n_lanes)
+  {
+    DEM_REQUIRE(n_lanes == 1 || n_lanes == 2 ||
+                  (n_lanes == 4 && lanes::avx2_available()),
+                "contact lanes must be 1, 2 or (with AVX2) 4, not "
+                  << n_lanes
+                  << (n_lanes == 4 ? " (this build or processor has no AVX2)" :
+                                     ""));
+    contact_lanes = n_lanes;
   }
 
   void

@@ -99,6 +99,22 @@ namespace femxdem::dem
     void
     refresh_measurements();
 
+    /**
+     * Contacts evaluated per SIMD group: 4 (AVX2, the default where the
+     * processor has it), 2 (SSE2, the default elsewhere) or 1 (the scalar
+     * law only). All give bitwise the same state; the switch exists so that
+     * tests can assert it and benchmarks can measure it.
+     */
+    void
+    set_contact_lanes(int lanes);
+
+    /** Current contacts per SIMD group (set_contact_lanes()). */
+    int
+    contact_lanes_in_use() const
+    {
+      return contact_lanes;
+    }
+
     const RveState &
     state() const
     {
@@ -193,7 +209,11 @@ namespace femxdem::dem
     mutable std::vector<double> stiffness_rotational;
     Eigen::Matrix<double, 6, 1> servo_stiffness =
       Eigen::Matrix<double, 6, 1>::Zero();
-    bool            servo_active             = false;
+    bool servo_active = false;
+    /** Contacts per SIMD group, see set_contact_lanes(). */
+    int contact_lanes = default_contact_lanes();
+    static int
+                    default_contact_lanes();
     Eigen::Matrix3d next_velocity_gradient   = Eigen::Matrix3d::Zero();
     double          interaction_range        = 0.;
     double          max_displacement_squared = 0.;

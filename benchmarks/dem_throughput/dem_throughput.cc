@@ -108,9 +108,10 @@ main(int argc, char **argv)
                                                    4000,
                                                    32000}; // 32000 = 8 x 4000 tiled
       double                     particle_steps = 2e7, rate = 1.;
-      std::string                cache_dir = ".", only_case;
-      bool                       lammps    = false;
-      int                        repeat    = 3;
+      std::string                cache_dir     = ".", only_case;
+      bool                       lammps        = false;
+      int                        contact_lanes = 0; // 0: the default
+      int                        repeat        = 3;
       for (int a = 1; a < argc; ++a)
         {
           const std::string key   = argv[a];
@@ -139,12 +140,16 @@ main(int argc, char **argv)
             repeat = std::max(1, std::stoi(value()));
           else if (key == "--write-lammps")
             lammps = true;
+          else if (key == "--lanes")
+            contact_lanes = std::stoi(value());
           else if (key == "--help")
             {
               std::cout
                 << "usage: femxdem-dem-throughput [--sizes 1000,4000,32000] "
                    "[--particle-steps 2e7] [--rate 1] [--cache DIR] [--case NAME] "
-                   "[--repeat 3] [--write-lammps]\n";
+                   "[--repeat 3] [--write-lammps] [--lanes 1|2|4]\n"
+                   "  --lanes: contacts per SIMD group (1 = the scalar law; "
+                   "default 4 with AVX2, else 2)\n";
               return 0;
             }
           else
@@ -178,6 +183,8 @@ main(int argc, char **argv)
                                              packing.positions,
                                              packing.radii,
                                              parameters));
+              if (contact_lanes > 0)
+                rve.set_contact_lanes(contact_lanes);
               if (c.bonds)
                 rve.install_bonds();
               Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
@@ -213,7 +220,7 @@ main(int argc, char **argv)
                         << " intact_bonds=" << rve.state().bonds.n_intact
                         << " rebuilds=" << rve.state().n_rebuilds
                         << " verlet_pairs=" << rve.state().pairs.size()
-                        << std::endl;
+                        << " lanes=" << rve.contact_lanes_in_use() << std::endl;
             }
         }
     }

@@ -1,4 +1,5 @@
 #include "dem/laws/bonded_rolling_twisting.h"
+#include "dem/laws/bonded_rolling_twisting_lanes.h"
 
 #include "dem/assert.h"
 
@@ -81,5 +82,22 @@ namespace femxdem::dem
     b.rolling_factor         = 1. / (mr * mr);
     b.twisting_factor        = 1. / (mt * mt);
     return b;
+  }
+
+  double
+  lanes::envelope_shape(const double normalized_normal_force)
+  {
+    return bond_envelope_shape(normalized_normal_force);
+  }
+
+  bool
+  lanes::avx2_available()
+  {
+#ifdef FEMXDEM_HAVE_AVX2_LANES
+    static const bool available = __builtin_cpu_supports("avx2");
+    return available;
+#else
+    return false;
+#endif
   }
 } // namespace femxdem::dem
