@@ -19,8 +19,11 @@
  * compiled without FMA). Branches become selects whose untaken side is
  * discarded (x * 1.0 is exact); the transcendental part of the bond
  * criterion is evaluated per lane, out of line, only where the cheap bound
- * cannot exclude failure. Tests BondedContactLanes.* and
- * PeriodicRve.ContactLanesMatchScalarLawBitwise assert bitwise equality.
+ * cannot exclude failure. The test
+ * PeriodicRve.ContactLanesMatchScalarLawBitwise asserts bitwise equality of
+ * whole RVE states for every compiled kernel (bonds, rolling, van der Waals
+ * on/off), and the sample-generation regression references (chaotic
+ * trajectories) are unchanged.
  *
  * This header holds plain data only (no Eigen): the AVX2 translation unit
  * must not emit any inline function that a baseline one also emits. The

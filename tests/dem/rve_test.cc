@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace femxdem::dem;
 
@@ -430,42 +431,57 @@ TEST(PeriodicRve, ContactLanesMatchScalarLawBitwise)
 {
   // The SIMD contact kernels (bonded_rolling_twisting_lanes.h: 2 lanes, and
   // 4 with AVX2 where the processor has it) must give exactly the scalar
-  // law's state: a bonded sample sheared until bonds break, with van der
-  // Waals, rolling and twisting on, compared every 250 steps.
+  // law's state: a bonded sample sheared until bonds break, compared every
+  // 250 steps, for the full model and with rolling (beta = 0), van der Waals
+  // (F_v = 0) or bonds switched off (each a different compiled kernel).
   RveParameters parameters;
   parameters.contact.bond_compressive_strength = 1e6; // bonds break early
   GasParameters gas;
   gas.n_particles = 150;
-  PeriodicRve prepared(parameters, generate_periodic_gas(gas, parameters));
+  PeriodicRve packing(parameters, generate_periodic_gas(gas, parameters));
   ASSERT_TRUE(
-    compact_isotropically(prepared, 50e3, 1000., 0.02, 1e-2, 300000).converged);
-  prepared.install_bonds();
-  Eigen::Matrix3d L       = Eigen::Matrix3d::Zero();
-  L(0, 1)                 = 2000.;
-  L(2, 2)                 = -500.;
-  const std::size_t bonds = prepared.state().bonds.n_intact;
-  std::vector<int>  widths{2};
-  if (PeriodicRve(parameters, prepared.state()).contact_lanes_in_use() == 4)
+    compact_isotropically(packing, 50e3, 1000., 0.02, 1e-2, 300000).converged);
+  Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+  L(0, 1)           = 2000.;
+  L(2, 2)           = -500.;
+  std::vector<int> widths{2};
+  if (PeriodicRve(parameters, packing.state()).contact_lanes_in_use() == 4)
     widths.push_back(4);
-  for (const int width : widths)
+  for (const char *variant : {"full", "no_rolling", "no_vdw", "no_bonds"})
     {
-      PeriodicRve lanes(parameters, prepared.state());
-      PeriodicRve scalar(parameters, prepared.state());
-      lanes.set_contact_lanes(width);
-      scalar.set_contact_lanes(1);
-      lanes.set_control(CellControl::velocity_gradient_control(L));
-      scalar.set_control(CellControl::velocity_gradient_control(L));
-      for (int block = 0; block < 40; ++block)
+      RveParameters p = parameters;
+      if (std::string(variant) == "no_rolling")
+        p.contact.shape_factor = 0.;
+      if (std::string(variant) == "no_vdw")
+        p.contact.van_der_waals_force = 0.;
+      PeriodicRve prepared(p, packing.state());
+      if (std::string(variant) != "no_bonds")
+        prepared.install_bonds();
+      const std::size_t bonds = prepared.state().bonds.n_intact;
+      for (const int width : widths)
         {
-          lanes.run(250);
-          scalar.run(250);
-          ASSERT_TRUE(lanes.state() == scalar.state())
-            << width << " lanes: states differ after " << lanes.state().step
-            << " steps";
+          PeriodicRve lanes(p, prepared.state());
+          PeriodicRve scalar(p, prepared.state());
+          lanes.set_contact_lanes(width);
+          scalar.set_contact_lanes(1);
+          lanes.set_control(CellControl::velocity_gradient_control(L));
+          scalar.set_control(CellControl::velocity_gradient_control(L));
+          for (int block = 0; block < 20; ++block)
+            {
+              lanes.run(250);
+              scalar.run(250);
+              ASSERT_TRUE(lanes.state() == scalar.state())
+                << variant << ", " << width << " lanes: states differ after "
+                << lanes.state().step << " steps";
+            }
+          if (bonds > 0)
+            {
+              EXPECT_LT(lanes.state().bonds.n_intact, bonds)
+                << variant << ": no bond broke";
+              EXPECT_GT(lanes.state().bonds.n_intact, 0u) << variant;
+            }
         }
-      EXPECT_LT(lanes.state().bonds.n_intact, bonds) << "no bond broke";
-      EXPECT_GT(lanes.state().bonds.n_intact, 0u);
     }
-  PeriodicRve rve(parameters, prepared.state());
+  PeriodicRve rve(parameters, packing.state());
   EXPECT_THROW(rve.set_contact_lanes(3), Error);
 }
