@@ -549,7 +549,12 @@ namespace femxdem::dem
                                 const bool             bond_broken,
                                 const Eigen::Vector3d &f2,
                                 const Eigen::Vector3d &torque_2,
-                                const Eigen::Vector3d &torque_1) {
+                                const Eigen::Vector3d &torque_1,
+                                const double           force_norm)
+#if defined(__GNUC__)
+          __attribute__((always_inline))
+#endif
+        {
           const std::uint32_t i = key_first(pairs.keys[k]);
           const std::uint32_t j = key_second(pairs.keys[k]);
           const std::int32_t  b = Features::bonds ? pairs.bond[k] : no_bond;
@@ -580,7 +585,7 @@ namespace femxdem::dem
             sum_bonded.noalias() += f2 * branch.transpose();
           else
             sum_unbonded.noalias() += f2 * branch.transpose();
-          sum_force += f2.norm();
+          sum_force += force_norm;
           ++n_active;
           n_bonded += bonded;
           n_touching += touching;
@@ -632,7 +637,8 @@ namespace femxdem::dem
                                          lane_results.torque_2[2][s]),
                          Eigen::Vector3d(lane_results.torque_1[0][s],
                                          lane_results.torque_1[1][s],
-                                         lane_results.torque_1[2][s]));
+                                         lane_results.torque_1[2][s]),
+                         lane_results.force_norm[s]);
                 }
             };
 #ifdef FEMXDEM_HAVE_AVX2_LANES
@@ -702,7 +708,8 @@ namespace femxdem::dem
                    r.bond_broken,
                    f2,
                    kin.lever_2.cross(f2) + r.force.moment,
-                   kin.lever_1.cross(f2) + r.force.moment);
+                   kin.lever_1.cross(f2) + r.force.moment,
+                   f2.norm());
           }
       }
 

@@ -89,6 +89,7 @@ namespace femxdem::dem::lanes
     double       force[3][max_width];    ///< total force on particle 2 [N]
     double       torque_2[3][max_width]; ///< lever_2 x force + moment [N m]
     double       torque_1[3][max_width]; ///< lever_1 x force + moment [N m]
+    double       force_norm[max_width];  ///< |force| (Eigen's norm()) [N]
     std::int64_t touching[max_width];    ///< overlap >= 0
     std::int64_t broken[max_width];      ///< bonded and failed this step
   };
@@ -507,12 +508,14 @@ namespace femxdem::dem::lanes
 
     const Vec force = O::add(O::scale(total_normal, n), total_shear);
     O::store(results.force, force);
+    const Real force_norm = O::sqrt(O::dot(force, force));
     O::store(results.torque_2, O::add(O::cross(lever_2, force), total_moment));
     O::store(results.torque_1, O::add(O::cross(lever_1, force), total_moment));
     for (int s = 0; s < W; ++s)
       {
-        results.touching[s] = touching[s];
-        results.broken[s]   = broken[s];
+        results.force_norm[s] = force_norm[s];
+        results.touching[s]   = touching[s];
+        results.broken[s]     = broken[s];
       }
   }
 
