@@ -449,23 +449,20 @@ namespace femxdem::dem
                                              0.25 * c.crushing_parameter,
                                              0.65 * c.friction_coefficient};
     lanes::BlockView          view;
-    view.bx         = bx;
-    view.by         = by;
-    view.bz         = bz;
-    view.nx         = nx;
-    view.ny         = ny;
-    view.nz         = nz;
-    view.distance   = dist;
-    view.qx         = qx;
-    view.qy         = qy;
-    view.qz         = qz;
-    view.qg         = qg;
-    view.near       = near;
-    view.first_pair = 0;
-    view.keys       = pairs.keys.data();
-    view.bond       = pairs.bond.data();
-    view.stiffness  = reinterpret_cast<const double *>(pair_stiffnesses.data());
-    view.history    = reinterpret_cast<double *>(pairs.history.data());
+    view.bx               = bx;
+    view.by               = by;
+    view.bz               = bz;
+    view.squared_distance = dist2;
+    view.nx               = nx;
+    view.ny               = ny;
+    view.nz               = nz;
+    view.old_normal       = pairs.normal.data()->data();
+    view.near             = near;
+    view.first_pair       = 0;
+    view.keys             = pairs.keys.data();
+    view.bond             = pairs.bond.data();
+    view.stiffness = reinterpret_cast<const double *>(pair_stiffnesses.data());
+    view.history   = reinterpret_cast<double *>(pairs.history.data());
     view.bond_properties =
       reinterpret_cast<const double *>(bonds.properties.data());
     view.bond_history      = reinterpret_cast<double *>(bonds.history.data());
@@ -511,7 +508,15 @@ namespace femxdem::dem
                 current.pair_active[k] = 0;
               }
           }
-        for (std::size_t t = 0; t < m_near; ++t)
+        // Contacts [0, scalar_begin) go to the lane kernels, which compute
+        // their distance, normal and frame rotation themselves; the rest to
+        // the scalar law, with these computed here.
+        std::size_t scalar_begin = 0;
+        if (contact_lanes == 4)
+          scalar_begin = m_near / 4 * 4 + (m_near % 4) / 2 * 2;
+        else if (contact_lanes == 2)
+          scalar_begin = m_near / 2 * 2;
+        for (std::size_t t = scalar_begin; t < m_near; ++t)
           {
             const std::size_t l = near[t];
             const double      d = std::sqrt(dist2[l]);
@@ -521,7 +526,7 @@ namespace femxdem::dem
             nz[l]               = bz[l] / d;
           }
         // The frame rotation of each pair (spec 2.6): q and the Cayley factor.
-        for (std::size_t t = 0; t < m_near; ++t)
+        for (std::size_t t = scalar_begin; t < m_near; ++t)
           {
             const std::size_t     l = near[t];
             const std::size_t     k = k0 + l;

@@ -61,13 +61,12 @@ namespace femxdem::dem::lanes
   struct BlockView
   {
     // Block scratch of pass 1, indexed by the block position l.
-    const double        *bx, *by, *bz; ///< branch [m]
-    const double        *nx, *ny, *nz; ///< normal [-]
-    const double        *distance;     ///< |branch| [m]
-    const double        *qx, *qy, *qz; ///< frame-rotation half vector
-    const double        *qg;           ///< Cayley factor
-    const std::uint32_t *near;         ///< block positions of the near pairs
-    std::size_t          first_pair;   ///< pair index of block position 0
+    const double *bx, *by, *bz;     ///< branch [m]
+    const double *squared_distance; ///< |branch|^2 [m^2]
+    /** Normal [-]: written by the kernel (the caller reads it back). */
+    double              *nx, *ny, *nz;
+    const std::uint32_t *near;       ///< block positions of the near pairs
+    std::size_t          first_pair; ///< pair index of block position 0
     // Pairs (indexed by pair k) and bonds (by bond b).
     const std::uint64_t *keys;      ///< pair_key(i, j)
     const std::int32_t  *bond;      ///< bond of the pair or -1
@@ -76,6 +75,7 @@ namespace femxdem::dem::lanes
     const double        *bond_properties; ///< 12 per bond (BondProperties)
     double              *bond_history;    ///< 8 per bond (BondHistory)
     // Particles.
+    const double *old_normal;        ///< 3 per pair, previous step [-]
     const double *velocity;          ///< 3 per particle [m/s]
     const double *angular_velocity;  ///< 3 per particle [rad/s]
     const double *radius;            ///< [m]
@@ -350,13 +350,18 @@ namespace femxdem::dem::lanes
     const Real zero = O::broadcast(0.);
     const Real one  = O::broadcast(1.);
     const Real dt   = O::broadcast(v.dt);
-    const Vec  n{O::gather(v.nx, l, 1, 0),
-                O::gather(v.ny, l, 1, 0),
-                O::gather(v.nz, l, 1, 0)};
     const Vec  branch{O::gather(v.bx, l, 1, 0),
                      O::gather(v.by, l, 1, 0),
                      O::gather(v.bz, l, 1, 0)};
-    const Real distance = O::gather(v.distance, l, 1, 0);
+    // Distance and normal (spec K1-K2): |b| = sqrt(|b|^2), n = b / |b|.
+    const Real distance = O::sqrt(O::gather(v.squared_distance, l, 1, 0));
+    const Vec  n{branch.x / distance, branch.y / distance, branch.z / distance};
+    for (int s = 0; s < W; ++s)
+      {
+        v.nx[l[s]] = n.x[s];
+        v.ny[l[s]] = n.y[s];
+        v.nz[l[s]] = n.z[s];
+      }
     const Real radius_1 = O::gather(v.radius, i, 1, 0);
     const Real radius_2 = O::gather(v.radius, j, 1, 0);
     // v2 - v1 + L branch, in Eigen's order.
@@ -385,11 +390,16 @@ namespace femxdem::dem::lanes
     const Real twisting_increment = O::dot(rotation, n);
     const Vec  rolling_increment =
       O::sub(rotation, O::scale(twisting_increment, n));
+    // Frame rotation (frame_rotation_half_vector(), cayley_factor(), spec
+    // 2.6): q = 1/2 (n_old x n + twist n), twist = 1/2 dt (w1 + w2) . n,
+    // g = 2 / (1 + |q|^2).
+    const Real twist = O::broadcast(0.5 * v.dt) * O::dot(O::add(w1, w2), n);
+    const Vec  q =
+      O::scale(O::broadcast(0.5),
+               O::add(O::cross(O::gather_vec(v.old_normal, k, 3, 0), n),
+                      O::scale(twist, n)));
     const typename O::Rotation frame =
-      O::cayley_rotation({O::gather(v.qx, l, 1, 0),
-                          O::gather(v.qy, l, 1, 0),
-                          O::gather(v.qz, l, 1, 0)},
-                         O::gather(v.qg, l, 1, 0));
+      O::cayley_rotation(q, O::broadcast(2.) / (one + O::dot(q, q)));
 
     // Particle interaction (ParticleInteractionLaw, eqs. 1-4), kept only
     // where the spheres touch.
