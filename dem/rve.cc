@@ -421,10 +421,12 @@ namespace femxdem::dem
     static const BondHistory no_bond_history;
 
     // Blocks of pair_block pairs (their scratch stays in L1), each in two
-    // passes. Pass 1: branch vector of every pair of the block; distance,
-    // normal and frame rotation of those that are bonded or touching. The pairs
-    // are independent here, so the square roots and divisions pipeline instead
-    // of heading each contact's long dependency chain in pass 2.
+    // passes. Pass 1: branch vector of every pair of the block and the list of
+    // those that are bonded or touching. Pass 2: the lane kernels (groups of
+    // 4 or 2 such pairs, which compute distance, normal and frame rotation
+    // themselves), then the scalar law for the rest, whose distance, normal
+    // and frame rotation pass 1 computes in separate loops (independent
+    // pairs: the square roots and divisions pipeline).
     const std::size_t n_pairs = pairs.size();
     for (auto &component : pair_geometry)
       component.resize(pair_block); // once: no allocation in a step
