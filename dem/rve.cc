@@ -546,9 +546,9 @@ namespace femxdem::dem
             qg[l] = cayley_factor(q);
           }
 
-        // Pass 2: the contact law, two contacts at a time in SIMD lanes
-        // (the same operations as the scalar law, bitwise), the odd last one
-        // with the scalar law. Particles, bonds and sums are updated in
+        // Pass 2: the contact law in groups of four (AVX2) or two contacts in
+        // SIMD lanes (the same operations as the scalar law, bitwise), the
+        // rest with the scalar law. Bonds, particles and sums are finished in
         // contact order, so the accumulation is that of a scalar loop.
         const auto finish = [&](const std::size_t      k,
                                 const std::size_t      l,
