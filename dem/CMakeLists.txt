@@ -31,8 +31,11 @@ if(FEMXDEM_COMPILER_HAS_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|a
   target_compile_definitions(femxdem_dem PRIVATE FEMXDEM_HAVE_AVX2_LANES)
 endif()
 if(FEMXDEM_NATIVE)
-  # No contraction into FMA: the scalar and lane kernels stay bitwise equal.
-  target_compile_options(femxdem_dem PUBLIC -march=native -ffp-contract=off)
+  # With the host's vector units Eigen takes other summation orders, so the
+  # scalar law and the lane kernels agree to round-off only (and results
+  # differ from the default build's at round-off).
+  target_compile_options(femxdem_dem PUBLIC -march=native)
+  target_compile_definitions(femxdem_dem PUBLIC FEMXDEM_NATIVE_BUILD)
 endif()
 
 # femxdem_dem_io: HDF5 storage of RVE states (samples, checkpoints). Separate
