@@ -25,6 +25,13 @@ target_link_libraries(rve_state_hdf5_test PRIVATE femxdem_dem_io)
 add_test(NAME meta.layering
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(meta.layering PROPERTIES LABELS meta)
+# Skipped in FEMXDEM_NATIVE builds, where all code may use the host's AVX.
+if(NOT FEMXDEM_NATIVE)
+  add_test(NAME meta.avx_confined
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_avx_confined.sh
+                   $<TARGET_FILE:femxdem_dem>)
+  set_tests_properties(meta.avx_confined PROPERTIES LABELS meta)
+endif()
 
 # App regression runs (label app).
 add_test(NAME app.rve_demo.regression
