@@ -510,9 +510,10 @@ namespace femxdem::dem
                 current.pair_active[k] = 0;
               }
           }
-        // Contacts [0, scalar_begin) go to the lane kernels, which compute
-        // their distance, normal and frame rotation themselves; the rest to
-        // the scalar law, with these computed here.
+        // Contacts [0, scalar_begin) go to the lane kernels (groups of four,
+        // then one of two), which compute their distance, normal and frame
+        // rotation themselves; the rest to the scalar law, with these computed
+        // here. The group loops below stop at scalar_begin.
         std::size_t scalar_begin = 0;
         if (contact_lanes == 4)
           scalar_begin = m_near / 4 * 4 + (m_near % 4) / 2 * 2;
@@ -650,7 +651,7 @@ namespace femxdem::dem
             };
 #ifdef FEMXDEM_HAVE_AVX2_LANES
             if (contact_lanes == 4)
-              for (; t + 4 <= m_near; t += 4)
+              for (; t + 4 <= scalar_begin; t += 4)
                 {
                   lanes::compute_group_avx2<Features::bonds,
                                             Features::rolling,
@@ -661,7 +662,7 @@ namespace femxdem::dem
                   finish_group(4);
                 }
 #endif
-            for (; t + 2 <= m_near; t += 2)
+            for (; t + 2 <= scalar_begin; t += 2)
               {
                 lanes::compute_group<2,
                                      Features::bonds,
