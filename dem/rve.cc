@@ -446,11 +446,7 @@ namespace femxdem::dem
     double *const        qg    = pair_geometry[11].data();
     // Plain-array view of the same data for the lane kernels (layouts:
     // static_asserts at the top of this file).
-    const lanes::LawConstants lane_constants{c.van_der_waals_force,
-                                             c.friction_coefficient,
-                                             0.25 * c.crushing_parameter,
-                                             0.65 * c.friction_coefficient};
-    lanes::BlockView          view;
+    lanes::BlockView view;
     view.bx               = bx;
     view.by               = by;
     view.bz               = bz;
@@ -655,7 +651,7 @@ namespace femxdem::dem
                 {
                   lanes::compute_group_avx2<Features::bonds,
                                             Features::rolling,
-                                            Features::adhesion>(lane_constants,
+                                            Features::adhesion>(c,
                                                                 view,
                                                                 t,
                                                                 lane_results);
@@ -667,7 +663,7 @@ namespace femxdem::dem
                 lanes::compute_group<2,
                                      Features::bonds,
                                      Features::rolling,
-                                     Features::adhesion>(lane_constants,
+                                     Features::adhesion>(c,
                                                          view,
                                                          t,
                                                          lane_results);

@@ -25,7 +25,8 @@
  * on/off), and the sample-generation regression references (chaotic
  * trajectories) are unchanged.
  *
- * This header holds plain data only (no Eigen): the AVX2 translation unit
+ * This header and contact_parameters.h hold plain data only (no Eigen, no
+ * inline functions outside this file's templates): the AVX2 translation unit
  * must not emit any inline function that a baseline one also emits. The
  * memory layouts it reads (PairStiffness: 5 doubles; ParticleContactHistory:
  * 7; BondProperties: 12; BondHistory: 8; Eigen::Vector3d: 3) are checked by
@@ -34,6 +35,8 @@
  * Units and sign conventions are those of bonded_rolling_twisting.h (SI;
  * F_n > 0 repulsive; vectors act on particle 2).
  */
+
+#include "dem/contact_parameters.h"
 
 #include <cmath>
 #include <cstddef>
@@ -44,15 +47,6 @@ namespace femxdem::dem::lanes
 {
   /** Widest lane count of any kernel (ContactResults are sized for it). */
   inline constexpr int max_width = 4;
-
-  /** Contact parameters the law needs, folded as the scalar law folds them. */
-  struct LawConstants
-  {
-    double van_der_waals_force;   ///< F_v [N]
-    double friction_coefficient;  ///< mu [-]
-    double rolling_limit_factor;  ///< 0.25 zeta_c [-]
-    double twisting_limit_factor; ///< 0.65 mu [-]
-  };
 
   /**
    * One block of compute_forces' pass 2: its scratch (per block position
@@ -325,10 +319,10 @@ namespace femxdem::dem::lanes
    */
   template <int W, bool Bonds, bool Rolling, bool Adhesion>
   void
-  compute_group(const LawConstants &constants,
-                const BlockView    &v,
-                const std::size_t   t,
-                ContactResults     &results) noexcept
+  compute_group(const ContactParameters &parameters,
+                const BlockView         &v,
+                const std::size_t        t,
+                ContactResults          &results) noexcept
   {
     using O    = Ops<W>;
     using Real = typename O::Real;
@@ -407,14 +401,14 @@ namespace femxdem::dem::lanes
     const Real k_normal   = O::gather(v.stiffness, k, 5, 0);
     const Real limit_base = k_normal * overlap;
     const Real normal_force =
-      Adhesion ? limit_base - O::broadcast(constants.van_der_waals_force) :
+      Adhesion ? limit_base - O::broadcast(parameters.van_der_waals_force) :
                  limit_base;
     Vec shear =
       O::sub(frame.rotate_tangential(O::gather_vec(v.history, k, 7, 0), n),
              O::scale(O::gather(v.stiffness, k, 5, 1), shear_increment));
     {
       const Real limit =
-        O::broadcast(constants.friction_coefficient) * limit_base;
+        O::broadcast(parameters.friction_coefficient) * limit_base;
       const Real m2 = O::dot(shear, shear);
       shear = O::scale(m2 > limit * limit ? limit / O::sqrt(m2) : one, shear);
     }
@@ -429,7 +423,7 @@ namespace femxdem::dem::lanes
           O::sub(frame.rotate_tangential(O::gather_vec(v.history, k, 7, 3), n),
                  O::scale(O::gather(v.stiffness, k, 5, 2), rolling_increment));
         const Real rolling_limit =
-          O::broadcast(constants.rolling_limit_factor) * contact_radius *
+          O::broadcast(0.25 * parameters.crushing_parameter) * contact_radius *
           limit_base;
         const Real m2 = O::dot(rolling, rolling);
         rolling       = O::scale(m2 > rolling_limit * rolling_limit ?
@@ -439,8 +433,8 @@ namespace femxdem::dem::lanes
         twisting = O::gather(v.history, k, 7, 6) -
                    O::gather(v.stiffness, k, 5, 3) * twisting_increment;
         const Real twisting_limit =
-          O::broadcast(constants.twisting_limit_factor) * contact_radius *
-          limit_base;
+          O::broadcast(0.65 * parameters.friction_coefficient) *
+          contact_radius * limit_base;
         twisting = O::abs(twisting) > twisting_limit ?
                      O::copysign(twisting_limit, twisting) :
                      twisting;
@@ -533,10 +527,10 @@ namespace femxdem::dem::lanes
    *  call only where avx2_available(). */
   template <bool Bonds, bool Rolling, bool Adhesion>
   void
-  compute_group_avx2(const LawConstants &constants,
-                     const BlockView    &v,
-                     std::size_t         t,
-                     ContactResults     &results) noexcept;
+  compute_group_avx2(const ContactParameters &parameters,
+                     const BlockView         &v,
+                     std::size_t              t,
+                     ContactResults          &results) noexcept;
 
   /** Whether this build has the AVX2 kernel and the processor runs it. */
   bool

@@ -9,18 +9,18 @@ namespace femxdem::dem::lanes
 {
   template <bool Bonds, bool Rolling, bool Adhesion>
   void
-  compute_group_avx2(const LawConstants &constants,
-                     const BlockView    &v,
-                     const std::size_t   t,
-                     ContactResults     &results) noexcept
+  compute_group_avx2(const ContactParameters &parameters,
+                     const BlockView         &v,
+                     const std::size_t        t,
+                     ContactResults          &results) noexcept
   {
-    compute_group<4, Bonds, Rolling, Adhesion>(constants, v, t, results);
+    compute_group<4, Bonds, Rolling, Adhesion>(parameters, v, t, results);
   }
 
-#define FEMXDEM_INSTANTIATE(B, R, A)                              \
-  template void compute_group_avx2<B, R, A>(const LawConstants &, \
-                                            const BlockView &,    \
-                                            std::size_t,          \
+#define FEMXDEM_INSTANTIATE(B, R, A)                                   \
+  template void compute_group_avx2<B, R, A>(const ContactParameters &, \
+                                            const BlockView &,         \
+                                            std::size_t,               \
                                             ContactResults &) noexcept;
   FEMXDEM_INSTANTIATE(false, false, false)
   FEMXDEM_INSTANTIATE(false, false, true)
