@@ -68,11 +68,12 @@ namespace femxdem::dem::lanes
     double              *history;   ///< 7 per pair (ParticleContactHistory)
     const double        *bond_properties; ///< 12 per bond (BondProperties)
     double              *bond_history;    ///< 8 per bond (BondHistory)
+    const double *old_normal; ///< 3 per pair: the previous step's normal [-]
     // Particles.
-    const double *old_normal;        ///< 3 per pair, previous step [-]
-    const double *velocity;          ///< 3 per particle [m/s]
-    const double *angular_velocity;  ///< 3 per particle [rad/s]
-    const double *radius;            ///< [m]
+    const double *velocity;         ///< 3 per particle [m/s]
+    const double *angular_velocity; ///< 3 per particle [rad/s]
+    const double *radius;           ///< [m]
+    // Cell and step.
     const double *velocity_gradient; ///< L, 9, column-major [1/s]
     double        dt;                ///< [s]
   };
