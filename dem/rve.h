@@ -102,8 +102,9 @@ namespace femxdem::dem
     /**
      * Contacts evaluated per SIMD group: 4 (AVX2, the default where the
      * processor has it), 2 (SSE2, the default elsewhere) or 1 (the scalar
-     * law only). All give bitwise the same state; the switch exists so that
-     * tests can assert it and benchmarks can measure it.
+     * law only). All give bitwise the same state (in FEMXDEM_NATIVE builds
+     * only up to round-off); the switch exists so that tests can assert it
+     * and benchmarks can measure it.
      */
     void
     set_contact_lanes(int lanes);
@@ -176,6 +177,10 @@ namespace femxdem::dem
     void
     select_features();
 
+    /** 4 where lanes::avx2_available(), else 2. */
+    static int
+    default_contact_lanes();
+
     RveParameters rve_parameters;
     RveState      current;
     CellControl   cell_control;
@@ -211,9 +216,7 @@ namespace femxdem::dem
       Eigen::Matrix<double, 6, 1>::Zero();
     bool servo_active = false;
     /** Contacts per SIMD group, see set_contact_lanes(). */
-    int contact_lanes = default_contact_lanes();
-    static int
-                    default_contact_lanes();
+    int             contact_lanes            = default_contact_lanes();
     Eigen::Matrix3d next_velocity_gradient   = Eigen::Matrix3d::Zero();
     double          interaction_range        = 0.;
     double          max_displacement_squared = 0.;
