@@ -456,15 +456,15 @@ TEST(PeriodicRve, ContactLanesMatchScalarLawBitwise)
   std::vector<int> widths{2};
   if (PeriodicRve(parameters, packing.state()).contact_lanes_in_use() == 4)
     widths.push_back(4);
-  for (const char *variant : {"full", "no_rolling", "no_vdw", "no_bonds"})
+  for (const std::string variant : {"full", "no_rolling", "no_vdw", "no_bonds"})
     {
       RveParameters p = parameters;
-      if (std::string(variant) == "no_rolling")
+      if (variant == "no_rolling")
         p.contact.shape_factor = 0.;
-      if (std::string(variant) == "no_vdw")
+      if (variant == "no_vdw")
         p.contact.van_der_waals_force = 0.;
       PeriodicRve prepared(p, packing.state());
-      if (std::string(variant) != "no_bonds")
+      if (variant != "no_bonds")
         prepared.install_bonds();
       const std::size_t bonds = prepared.state().bonds.n_intact;
       for (const int width : widths)
