@@ -325,8 +325,23 @@ namespace femxdem::fem
     prm.declare_entry(
       "Variant",
       "full",
-      Patterns::Selection("full|modified"),
-      "full: tangent every iteration; modified: tangent once per step");
+      Patterns::Selection("full|modified|BFGS"),
+      "full: tangent every iteration; modified: tangent once per step; "
+      "BFGS: tangent once per step, its inverse improved by a BFGS update "
+      "after every iteration (Matthies & Strang 1979, docs/newton.md)");
+    prm.declare_entry(
+      "Convergence criterion",
+      "residual",
+      Patterns::Selection("residual|displacement"),
+      "residual: |R_free| <= max(Residual tolerance * |f|, Absolute "
+      "tolerance); displacement: |du| <= Displacement tolerance * |u - u_n| "
+      "for the last correction du and the step's increment u - u_n, after at "
+      "least one correction (the criterion of YADE's FEMxDEM msFEM3D.solve, "
+      "with dof-vector norms)");
+    prm.declare_entry("Displacement tolerance",
+                      "1e-2",
+                      Patterns::Double(0),
+                      "For Convergence criterion = displacement [-]");
     prm.leave_subsection();
   }
 
@@ -340,6 +355,8 @@ namespace femxdem::fem
     line_search        = prm.get_bool("Line search");
     max_line_search    = prm.get_integer("Maximum line search steps");
     variant            = prm.get("Variant");
+    criterion              = prm.get("Convergence criterion");
+    displacement_tolerance = prm.get_double("Displacement tolerance");
     prm.leave_subsection();
   }
 

@@ -86,8 +86,14 @@ namespace femxdem::fem
     double absolute_tolerance   = 1e-10; ///< [N]
     bool   line_search          = true;
     unsigned int max_line_search = 5;
-    /** full (tangent every iteration) | modified (tangent once per step) */
+    /** full (tangent every iteration) | modified (tangent once per step) |
+     *  BFGS (tangent once per step, quasi-Newton updates of its inverse) */
     std::string variant = "full";
+    /** residual: |R_free| <= max(rtol |f|, atol); displacement: the
+     *  correction |du| <= Displacement tolerance * |u - u_n| (YADE's FEMxDEM
+     *  criterion, u - u_n the step's increment) */
+    std::string criterion              = "residual";
+    double      displacement_tolerance = 1e-2;
 
     static void
     declare_parameters(ParameterHandler &prm);

@@ -467,12 +467,14 @@ namespace femxdem::fem
   }
 
   unsigned int
-  QuasiStaticSolver::solve_linear(PETScWrappers::MPI::Vector &delta,
-                                  StepStatistics             &stats)
+  QuasiStaticSolver::solve_linear(PETScWrappers::MPI::Vector       &delta,
+                                  StepStatistics                   &stats,
+                                  const PETScWrappers::MPI::Vector *rhs)
   {
-    const auto   start      = Clock::now();
-    const auto  &ls         = parameters.linear_solver;
-    const double b_norm     = system_rhs.l2_norm();
+    const auto                        start  = Clock::now();
+    const auto                       &ls     = parameters.linear_solver;
+    const PETScWrappers::MPI::Vector &b      = rhs ? *rhs : system_rhs;
+    const double                      b_norm = b.l2_norm();
     delta                   = 0;
     unsigned int iterations = 0;
     if (b_norm > 0)
@@ -484,7 +486,7 @@ namespace femxdem::fem
         if (ls.type == "direct")
           {
             PETScWrappers::SparseDirectMUMPS solver(control, mpi_communicator);
-            solver.solve(system_matrix, delta, system_rhs);
+            solver.solve(system_matrix, delta, b);
           }
         else
           {
@@ -501,12 +503,12 @@ namespace femxdem::fem
             if (ls.type == "CG")
               {
                 PETScWrappers::SolverCG solver(control, mpi_communicator);
-                solver.solve(system_matrix, delta, system_rhs, amg);
+                solver.solve(system_matrix, delta, b, amg);
               }
             else
               {
                 PETScWrappers::SolverGMRES solver(control, mpi_communicator);
-                solver.solve(system_matrix, delta, system_rhs, amg);
+                solver.solve(system_matrix, delta, b, amg);
               }
           }
         iterations = control.last_step();
@@ -529,6 +531,7 @@ namespace femxdem::fem
     auto fail = [&](const std::string &why) {
       stats.converged = false;
       stats.failure   = why;
+      accumulated.failed_iterations += stats.newton_iterations;
       // Responses of the committed state for the next attempt's predictor:
       // a point evaluated at its committed strain returns its committed stress.
       StepStatistics ignore;
@@ -556,6 +559,16 @@ namespace femxdem::fem
     trial_solution += delta;
     stats.newton_iterations = 1;
 
+    // BFGS (Variant = BFGS, Matthies & Strang 1979; docs/newton.md): pairs
+    // s_i = u_{i+1} - u_i, y_i = R_i - R_{i+1} of the corrector iterations
+    // of this step, applied to K_0^{-1} (the predictor's matrix) by the
+    // two-loop recursion. Vectors live on the free dofs (before distribute).
+    const bool                              bfgs = (np.variant == "BFGS");
+    std::vector<PETScWrappers::MPI::Vector> bfgs_s, bfgs_y;
+    std::vector<double>                     bfgs_rho;
+    PETScWrappers::MPI::Vector              bfgs_step, bfgs_residual;
+    bool                                    have_bfgs_step = false;
+
     bool evaluated = false;
     for (;;)
       {
@@ -568,6 +581,7 @@ namespace femxdem::fem
               return fail(message);
           }
         const bool tangent = (np.variant == "full");
+        // (modified and BFGS keep the predictor's matrix K_0.)
         assemble(homogeneous_constraints, tangent, t_new, stats);
         const double r = system_rhs.l2_norm();
         stats.force_scale =
@@ -581,24 +595,82 @@ namespace femxdem::fem
                 << std::endl;
         if (!std::isfinite(r))
           return fail("non-finite residual");
-        if (r <= std::max(np.residual_tolerance * stats.force_scale,
-                          np.absolute_tolerance))
+        const bool by_displacement = (np.criterion == "displacement");
+        double     u_norm          = 0;
+        if (by_displacement)
+          {
+            // The step's increment u - u_n (YADE's FEMxDEM: L2(du)/L2(u) of
+            // the step's incremental solution u).
+            PETScWrappers::MPI::Vector increment = trial_solution;
+            increment -= solution;
+            u_norm = increment.l2_norm();
+          }
+        if (by_displacement ?
+              (stats.increment_norms.back() <=
+                 np.displacement_tolerance * u_norm &&
+               stats.newton_iterations > 1) :
+              (r <= std::max(np.residual_tolerance * stats.force_scale,
+                             np.absolute_tolerance)))
           break;
         if (stats.newton_iterations >= np.max_iterations)
           {
             std::ostringstream s;
             s << "Newton did not converge in " << np.max_iterations
-              << " iterations (|R| = " << r << ", tolerance "
-              << np.residual_tolerance * stats.force_scale << ")";
+              << " iterations (";
+            if (by_displacement)
+              s << "|du| = " << stats.increment_norms.back() << ", tolerance "
+                << np.displacement_tolerance * u_norm;
+            else
+              s << "|R| = " << r << ", tolerance "
+                << np.residual_tolerance * stats.force_scale;
+            s << ")";
             return fail(s.str());
+          }
+        if (bfgs && have_bfgs_step)
+          {
+            // New pair from the last corrector step, kept if its curvature
+            // y.s is positive (else the update would lose definiteness).
+            PETScWrappers::MPI::Vector y = bfgs_residual;
+            y -= system_rhs;
+            const double ys = y * bfgs_step;
+            if (ys > 1e-12 * y.l2_norm() * bfgs_step.l2_norm())
+              {
+                bfgs_s.push_back(bfgs_step);
+                bfgs_y.push_back(y);
+                bfgs_rho.push_back(1.0 / ys);
+              }
           }
         try
           {
-            solve_linear(delta, stats);
+            if (bfgs && !bfgs_s.empty())
+              {
+                // Two-loop recursion: delta = H_k R with H_0 = K_0^{-1}.
+                PETScWrappers::MPI::Vector q = system_rhs;
+                std::vector<double>        a(bfgs_s.size());
+                for (std::size_t i = bfgs_s.size(); i-- > 0;)
+                  {
+                    a[i] = bfgs_rho[i] * (bfgs_s[i] * q);
+                    q.add(-a[i], bfgs_y[i]);
+                  }
+                solve_linear(delta, stats, &q);
+                for (std::size_t i = 0; i < bfgs_s.size(); ++i)
+                  {
+                    const double b = bfgs_rho[i] * (bfgs_y[i] * delta);
+                    delta.add(a[i] - b, bfgs_s[i]);
+                  }
+              }
+            else
+              solve_linear(delta, stats);
           }
         catch (const std::exception &e)
           {
             return fail("linear solver: " + short_message(e));
+          }
+        if (bfgs)
+          {
+            bfgs_residual  = system_rhs;
+            bfgs_step      = delta; // scaled by the line search below
+            have_bfgs_step = true;
           }
         homogeneous_constraints.distribute(delta);
         stats.increment_norms.push_back(delta.l2_norm());
@@ -632,6 +704,8 @@ namespace femxdem::fem
                 alpha *= 0.5;
                 ++stats.line_search_steps;
               }
+            if (bfgs && alpha != 1.0)
+              bfgs_step *= alpha;
             evaluated = true;
           }
         else
@@ -647,6 +721,7 @@ namespace femxdem::fem
     ++step_number;
     stats.converged = true;
     accumulated.newton_iterations += stats.newton_iterations;
+    accumulated.line_search_steps += stats.line_search_steps;
     ++accumulated.steps;
     last_step = stats;
     return stats;

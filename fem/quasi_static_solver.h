@@ -192,6 +192,9 @@ namespace femxdem::fem
     {
       double       evaluate = 0, assemble = 0, solve = 0;
       unsigned int newton_iterations = 0, steps = 0, cuts = 0, evaluations = 0;
+      /** Line-search steps of the converged steps; Newton iterations spent
+       *  in steps that failed (and were cut). */
+      unsigned int line_search_steps = 0, failed_iterations = 0;
     };
     const Totals &
     totals() const
@@ -209,8 +212,11 @@ namespace femxdem::fem
              const bool                       with_matrix,
              const double                     t,
              StepStatistics                  &stats);
+    /** Solves system_matrix delta = @p rhs (system_rhs by default). */
     unsigned int
-    solve_linear(PETScWrappers::MPI::Vector &delta, StepStatistics &stats);
+    solve_linear(PETScWrappers::MPI::Vector       &delta,
+                 StepStatistics                   &stats,
+                 const PETScWrappers::MPI::Vector *rhs = nullptr);
     void
     make_step_constraints(const double t);
     /** summary.tsv and gauss_points_NNNN.h5 (collective). */

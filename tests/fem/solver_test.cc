@@ -363,3 +363,61 @@ TEST(Newton, ModifiedVariantReachesTheSameSolution)
   EXPECT_DOUBLE_EQ(a->time(), 1.0);
   EXPECT_DOUBLE_EQ(b->time(), 1.0);
 }
+
+// BFGS (tangent once per step, quasi-Newton updates of its inverse) reaches
+// the same state as full Newton, in fewer iterations than modified Newton
+// from the same matrix: the updates must do something (with the update
+// switched off, BFGS is modified Newton and this test fails).
+TEST(Newton, BfgsReachesTheSameSolutionFasterThanModified)
+{
+  const std::string steps =
+    "subsection Time stepping\n set Initial step = 0.25\n"
+    " set Maximum step = 0.25\nend\n";
+  const std::string newton =
+    "subsection Newton\n set Maximum iterations = 200\n"
+    " set Line search = false\n";
+  auto full     = make_problem(plastic_problem + steps);
+  auto modified = make_problem(plastic_problem + steps + newton +
+                               " set Variant = modified\nend\n");
+  auto bfgs     = make_problem(plastic_problem + steps + newton +
+                           " set Variant = BFGS\nend\n");
+  auto a        = solve(full);
+  auto b        = solve(modified);
+  auto c        = solve(bfgs);
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::cout << "Newton iterations: full " << a->totals().newton_iterations
+              << ", modified " << b->totals().newton_iterations << ", BFGS "
+              << c->totals().newton_iterations << std::endl;
+  // Measured: full 17, modified 111, BFGS 58.
+  EXPECT_LT(c->totals().newton_iterations,
+            3 * b->totals().newton_iterations / 4);
+  const double fa = record_of(*a, 5).force[2], fc = record_of(*c, 5).force[2];
+  EXPECT_NEAR(fa, fc, 1e-7 * std::abs(fa));
+  EXPECT_DOUBLE_EQ(c->time(), 1.0);
+}
+
+// Convergence criterion = displacement (YADE's): a step ends when the last
+// correction is below the tolerance times the step's increment; a looser
+// tolerance ends it in fewer iterations, and never on the predictor alone.
+TEST(Newton, DisplacementCriterionStopsOnTheCorrection)
+{
+  const std::string steps =
+    "subsection Time stepping\n set Initial step = 0.25\n"
+    " set Maximum step = 0.25\nend\n";
+  auto criterion = [&](const std::string &tol) {
+    return make_problem(plastic_problem + steps +
+                        "subsection Newton\n set Variant = modified\n"
+                        " set Maximum iterations = 200\n"
+                        " set Convergence criterion = displacement\n"
+                        " set Displacement tolerance = " +
+                        tol + "\nend\n");
+  };
+  auto loose = criterion("1e-1"), tight = criterion("1e-6");
+  auto a = solve(loose), b = solve(tight);
+  EXPECT_GE(a->totals().newton_iterations, 2u * a->totals().steps);
+  EXPECT_LT(a->totals().newton_iterations, b->totals().newton_iterations);
+  auto         reference = make_problem(plastic_problem + steps);
+  auto         r         = solve(reference);
+  const double fr = record_of(*r, 5).force[2], fb = record_of(*b, 5).force[2];
+  EXPECT_NEAR(fb, fr, 1e-4 * std::abs(fr));
+}
