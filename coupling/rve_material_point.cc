@@ -33,6 +33,13 @@ namespace femxdem::coupling
     return counter;
   }
 
+  RveCounters &
+  rve_counters()
+  {
+    static RveCounters counters;
+    return counters;
+  }
+
   void
   RveModelParameters::declare_parameters(ParameterHandler &prm)
   {
@@ -76,6 +83,23 @@ namespace femxdem::coupling
       "start and after every accepted step) and keeps them through the "
       "step's Newton iterations (cheaper, but the cube TTT case stalled with "
       "it: apps/bvp/README.md)");
+    prm.declare_entry(
+      "DEM steps per trial",
+      "from each trial",
+      Patterns::Selection("from each trial|fixed per load step"),
+      "from each trial: n = ceil(max |D_ij| / Maximum strain per step) for "
+      "every trial; fixed per load step: n of the step's first trial for all "
+      "its Newton trials (recomputed if a trial needs 1.25x more), so that the "
+      "RVE stress is a continuous function of the trial strain");
+    prm.declare_entry(
+      "Continue trials below",
+      "0",
+      Patterns::Double(0),
+      "A Newton trial whose strain differs from the RVE's last trial by at "
+      "most this fraction of its increment (max |D_ij|) continues the DEM "
+      "from that trial state instead of re-running the increment from the "
+      "committed state (cheaper, but path dependent: benchmarks/"
+      "time_vs_error); 0: always re-run");
     prm.declare_entry("Probe strain", "1e-6", Patterns::Double(0), "[-]");
     prm.declare_entry("Probe steps", "20", Patterns::Integer(1));
     prm.declare_entry(
@@ -162,6 +186,8 @@ namespace femxdem::coupling
     relaxation_steps = prm.get_integer("Relaxation steps");
     tangent          = prm.get("Tangent");
     tangent_per_step = prm.get("Tangent update") == "step";
+    continue_below   = prm.get_double("Continue trials below");
+    steps_per_step   = prm.get("DEM steps per trial") == "fixed per load step";
     probe_strain     = prm.get_double("Probe strain");
     probe_steps      = prm.get_integer("Probe steps");
     bulk_modulus     = prm.get_double("Bulk modulus");
@@ -217,22 +243,54 @@ namespace femxdem::coupling
       {
         if (grad_u == committed_grad_u)
           {
-            last_is_trial = false;
+            // The solver asks for the committed response after a failed
+            // step: the trial states of that step are not continued from.
+            last_is_trial  = false;
+            engine_valid   = false;
+            step_dem_steps = 0;
+            ++rve_counters().cached;
             return committed_response;
           }
         if (has_trial && grad_u == trial_grad_u)
           {
             last_is_trial = true;
+            ++rve_counters().cached;
             return trial_response;
           }
-        const Eigen::Matrix3d D  = to_eigen(grad_u - committed_grad_u);
-        const double          dt = sample->parameters.time_step;
-        const auto            n  = increment_steps(D);
+        const Eigen::Matrix3d D = to_eigen(grad_u - committed_grad_u);
+        // Continue from the engine's trial state when this trial is a small
+        // correction of it (Continue trials below); else re-run the whole
+        // increment from the committed state.
+        const Eigen::Matrix3d C = to_eigen(grad_u - engine_grad_u);
+        const bool            continued =
+          parameters.continue_below > 0 && engine_valid &&
+          C.cwiseAbs().maxCoeff() <=
+            parameters.continue_below * D.cwiseAbs().maxCoeff();
+        const Eigen::Matrix3d &applied = continued ? C : D;
+        const double           dt      = sample->parameters.time_step;
+        std::uint64_t          n       = increment_steps(applied);
+        if (parameters.steps_per_step && !continued)
+          {
+            // One number of DEM steps for all the trials of a load step, so
+            // that the stress is a continuous function of the trial strain
+            // (a step more or less changes the DEM trajectory); recomputed
+            // when a trial would exceed 1.25x Maximum strain per step.
+            if (step_dem_steps == 0 || n > step_dem_steps + step_dem_steps / 4)
+              step_dem_steps = n;
+            n = step_dem_steps;
+          }
         try
           {
-            engine.set_state(committed_state);
+            engine_valid = false;
+            if (continued)
+              ++rve_counters().continued;
+            else
+              {
+                ++rve_counters().full;
+                engine.set_state(committed_state);
+              }
             engine.set_control(dem::CellControl::velocity_gradient_control(
-              D / (double(n) * dt)));
+              applied / (double(n) * dt)));
             engine.run(n);
             std::uint64_t steps = n;
             if (parameters.relaxation_steps > 0)
@@ -259,6 +317,8 @@ namespace femxdem::coupling
             return failed;
           }
         trial_grad_u  = grad_u;
+        engine_grad_u = grad_u;
+        engine_valid  = true;
         has_trial     = true;
         last_is_trial = true;
         return trial_response;
@@ -282,6 +342,9 @@ namespace femxdem::coupling
           return;
         committed_state    = engine.state();
         committed_grad_u   = trial_grad_u;
+        engine_grad_u      = committed_grad_u;
+        engine_valid       = true;
+        step_dem_steps     = 0;
         committed_response = trial_response;
         if (network_tangent_per_step())
           committed_response.tangent = respond(engine).tangent;
@@ -346,6 +409,8 @@ namespace femxdem::coupling
                      " particles, the sample '" + sample->file + "' " +
                      std::to_string(sample->state.particles.size())));
         engine.set_state(committed_state);
+        engine_grad_u  = committed_grad_u;
+        engine_valid   = true;
         trial_response = committed_response;
         has_trial      = false;
         last_is_trial  = false;
@@ -480,6 +545,13 @@ namespace femxdem::coupling
       dem::PeriodicRve                 engine;
       dem::RveState                    committed_state;
       Tensor<2, 3>                     committed_grad_u, trial_grad_u;
+      /** The gradient whose DEM state the engine holds, when engine_valid
+       *  (the committed one after a commit, the last trial after a trial). */
+      Tensor<2, 3> engine_grad_u;
+      bool         engine_valid = true;
+      /** DEM steps of the trials of this load step (DEM steps per trial =
+       *  fixed per load step); 0 until the step's first trial. */
+      std::uint64_t                    step_dem_steps = 0;
       fem::MaterialResponse            committed_response, trial_response;
       bool                             has_trial = false, last_is_trial = false;
       std::vector<double>              state_variables;

@@ -12,6 +12,12 @@
  * starts from a copy of the committed RVE state, so rejected iterations and
  * cut steps leave no trace; a trial equal to the committed gradient (or to
  * the last trial) returns the stored response without running the DEM.
+ * With Continue trials below = r > 0, a trial whose gradient differs from
+ * the last trial's by at most r times its increment (max |D_ij|) instead
+ * runs only that correction from the last trial state: a Newton iteration
+ * then costs the DEM steps of its correction, at the price of a path
+ * dependence whose error benchmarks/time_vs_error measures. A failed step
+ * (the solver evaluates the committed gradient) drops the trial states.
  *
  * Tangent: "relaxed network" (default; elastic stiffness of the current
  * contact network with the particles relaxed to equilibrium,
@@ -36,6 +42,7 @@
 #include "dem/rve.h"
 #include "fem/model_factory.h"
 
+#include <atomic>
 #include <memory>
 
 namespace femxdem::coupling
@@ -52,6 +59,13 @@ namespace femxdem::coupling
     /** Tangent update = step: network tangents from the committed state,
      *  kept through a step (default: evaluation, recomputed per trial). */
     bool         tangent_per_step = false;
+    /** Continue trials below: a trial within this fraction of its
+     *  increment from the last trial continues from that trial's state
+     *  (0: every trial re-runs the increment from the committed state). */
+    double continue_below = 0.;
+    /** DEM steps per trial = fixed per load step: the n of a step's first
+     *  trial serves all its Newton trials. */
+    bool         steps_per_step   = false;
     double       probe_strain     = 1e-6;
     unsigned int probe_steps      = 20;
     /** Numerics of the RVEs (the contact model comes from the samples). */
@@ -129,6 +143,16 @@ namespace femxdem::coupling
    *  (trials, probes and rejected iterations included). */
   std::uint64_t
   dem_particle_steps_total();
+
+  /** RVE evaluations of this process so far: re-run from the committed
+   *  state (full), continued from the last trial state (continued), and
+   *  answered from a stored response without DEM (cached). */
+  struct RveCounters
+  {
+    std::atomic<std::uint64_t> full{0}, continued{0}, cached{0};
+  };
+  RveCounters &
+  rve_counters();
 
   /** Adds "dem rve" to @p registry. */
   void

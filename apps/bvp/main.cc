@@ -11,12 +11,17 @@
 #include "coupling/rve_material_point.h"
 #include "fem/model_factory.h"
 #include "fem/quasi_static_solver.h"
+#include "fem/write_atomically.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 
+#include <sys/resource.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -25,6 +30,16 @@ namespace fem = femxdem::fem;
 
 namespace
 {
+  /** CPU time of this process, all threads [s]. */
+  double
+  process_cpu_seconds()
+  {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_utime.tv_sec + u.ru_stime.tv_sec +
+           1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+
   const char *usage =
     "usage: femxdem-bvp [--threads N] [--resume] [--max-steps N] <file.prm>\n"
     "       femxdem-bvp --print-parameters <new file>   (every entry with its documentation;\n"
@@ -86,16 +101,49 @@ namespace
     if (resume)
       solver.read_checkpoint(parameters.output.directory + "/checkpoint");
     solver.set_stop_after_step(max_steps);
+    const auto   wall0 = std::chrono::steady_clock::now();
+    const double cpu0  = process_cpu_seconds();
     solver.run();
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+        .count();
+    const double cpu = Utilities::MPI::sum(process_cpu_seconds() - cpu0, comm);
+    namespace coupling    = femxdem::coupling;
+    const auto  &counters = coupling::rve_counters();
     const double steps =
-      Utilities::MPI::sum(double(femxdem::coupling::dem_particle_steps_total()),
-                          comm);
-    if (steps > 0 && Utilities::MPI::this_mpi_process(comm) == 0)
-      std::cout
-        << "DEM: " << steps << " particle-steps, "
-        << steps / std::max(1e-9, solver.totals().evaluate)
-        << " particle-steps/s over the material evaluations (all ranks and threads)"
-        << std::endl;
+      Utilities::MPI::sum(double(coupling::dem_particle_steps_total()), comm);
+    const double full = Utilities::MPI::sum(double(counters.full), comm);
+    const double continued =
+      Utilities::MPI::sum(double(counters.continued), comm);
+    const double cached = Utilities::MPI::sum(double(counters.cached), comm);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        if (steps > 0)
+          std::cout
+            << "DEM: " << steps << " particle-steps, "
+            << steps / std::max(1e-9, solver.totals().evaluate)
+            << " particle-steps/s over the material evaluations (all ranks and "
+               "threads); RVE evaluations: "
+            << full << " from the committed state, " << continued
+            << " continued, " << cached << " cached" << std::endl;
+        // One row of cost figures for benchmarks (this invocation only: a
+        // resumed run counts from the checkpoint).
+        const auto        &t = solver.totals();
+        std::ostringstream row;
+        row << "wall_time(s)\tcpu_time(s)\tsteps\tcuts\tnewton_iterations\t"
+               "failed_iterations\tline_search_steps\tevaluations\t"
+               "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
+               "evaluate(s)\tassemble(s)\tsolve(s)\n"
+            << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
+            << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
+            << t.failed_iterations << '\t' << t.line_search_steps << '\t'
+            << t.evaluations << '\t' << steps << '\t' << full << '\t'
+            << continued << '\t' << cached << '\t' << t.evaluate << '\t'
+            << t.assemble << '\t' << t.solve << '\n';
+        fem::write_atomically(parameters.output.directory +
+                                "/run_statistics.tsv",
+                              row.str());
+      }
     return 0;
   }
 } // namespace

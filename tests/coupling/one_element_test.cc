@@ -12,6 +12,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
+#include <tuple>
 
 using namespace femxdem;
 using namespace dealii;
@@ -180,4 +182,96 @@ TEST(RveModel, SampleLibraryAssignmentIsDeterministic)
       }
   for (const unsigned int n : used)
     EXPECT_GT(n, 60u); // 320 points over 3 samples: none starved
+}
+
+namespace
+{
+  /** One DEM point of the test sample with @p configure applied. */
+  std::unique_ptr<fem::MaterialPoint>
+  make_point(
+    const std::function<void(coupling::RveModelParameters &)> &configure,
+    std::shared_ptr<coupling::RveModel>                       &model)
+  {
+    coupling::RveModelParameters p;
+    p.sample_files        = {sample_file()};
+    p.bulk_modulus        = 6e7;
+    p.shear_modulus       = 3e7;
+    p.tangent             = "sample moduli";
+    p.max_strain_per_step = 1e-5;
+    configure(p);
+    model = std::make_shared<coupling::RveModel>(p);
+    return model->create_material_point(fem::PointInfo());
+  }
+
+  Tensor<2, 3>
+  axial(const double e, const double shear = 0)
+  {
+    Tensor<2, 3> g;
+    g[2][2] = -e;
+    g[0][2] = shear;
+    return g;
+  }
+} // namespace
+
+// Continue trials below: a small correction of the last trial runs only its
+// own DEM steps from that trial's state (counted as continued); a large one,
+// and any trial after the committed gradient was asked for (a failed step),
+// re-runs the whole increment from the committed state. With the option off
+// every trial re-runs the increment.
+TEST(RvePoint, ContinuedTrialsRunOnlyTheCorrection)
+{
+  std::shared_ptr<coupling::RveModel> m0, m1;
+  auto                                restart = make_point([](auto &) {}, m0);
+  auto  cont = make_point([](auto &p) { p.continue_below = 0.2; }, m1);
+  auto &c    = coupling::rve_counters();
+  const Tensor<2, 3> a = axial(5e-4), b = axial(5.1e-4, 2e-6),
+                     far = axial(8e-4);
+
+  auto steps = [&](fem::MaterialPoint &point, const Tensor<2, 3> &g) {
+    const auto before = coupling::dem_particle_steps_total();
+    const auto full0 = c.full.load(), cont0 = c.continued.load();
+    const auto r = point.evaluate(g, 1.0);
+    EXPECT_TRUE(r.converged) << r.message;
+    return std::make_tuple(coupling::dem_particle_steps_total() - before,
+                           c.full.load() - full0,
+                           c.continued.load() - cont0);
+  };
+  const std::uint64_t n_p = m0->samples()[0]->state.particles.size();
+  // 5e-4 in steps of 1e-5: 50 DEM steps; the correction 1e-5: 1 -> 2 (min).
+  EXPECT_EQ(steps(*restart, a), std::make_tuple(50 * n_p, 1ul, 0ul));
+  EXPECT_EQ(steps(*restart, b), std::make_tuple(51 * n_p, 1ul, 0ul));
+  EXPECT_EQ(steps(*cont, a), std::make_tuple(50 * n_p, 1ul, 0ul));
+  EXPECT_EQ(steps(*cont, b), std::make_tuple(2 * n_p, 0ul, 1ul));
+  // Path dependence is small on this elastic-ish path: the stresses agree
+  // to a few percent of the stress norm.
+  const auto rs = restart->evaluate(b, 1.0).stress,
+             cs = cont->evaluate(b, 1.0).stress;
+  EXPECT_NE(rs, cs);
+  EXPECT_LT((rs - cs).norm(), 0.05 * rs.norm());
+  // Far from the last trial: the whole increment again.
+  EXPECT_EQ(steps(*cont, far), std::make_tuple(80 * n_p, 1ul, 0ul));
+  // The committed gradient (a failed step) drops the trial states.
+  cont->evaluate(Tensor<2, 3>(), 1.0);
+  EXPECT_EQ(steps(*cont, b), std::make_tuple(51 * n_p, 1ul, 0ul));
+}
+
+// DEM steps per trial = fixed per load step: the step's first trial sets n
+// for its later trials (51 -> 50 here), until a trial needs more than 1.25 n;
+// a commit starts the next step afresh.
+TEST(RvePoint, FixedStepsPerLoadStep)
+{
+  std::shared_ptr<coupling::RveModel> m;
+  auto point = make_point([](auto &p) { p.steps_per_step = true; }, m);
+  const std::uint64_t n_p   = m->samples()[0]->state.particles.size();
+  auto                steps = [&](const Tensor<2, 3> &g) {
+    const auto before = coupling::dem_particle_steps_total();
+    EXPECT_TRUE(point->evaluate(g, 1.0).converged);
+    return (coupling::dem_particle_steps_total() - before) / n_p;
+  };
+  EXPECT_EQ(steps(axial(5e-4)), 50u);
+  EXPECT_EQ(steps(axial(5.1e-4)), 50u);
+  EXPECT_EQ(steps(axial(6.2e-4)), 50u);
+  EXPECT_EQ(steps(axial(6.3e-4)), 63u); // > 1.25 x 50
+  point->commit();
+  EXPECT_EQ(steps(axial(6.3e-4 + 1e-4)), 10u);
 }
