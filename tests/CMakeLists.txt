@@ -221,3 +221,12 @@ add_test(NAME coupling.history_and_fields
          WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
 set_tests_properties(coupling.history_and_fields PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
                      PASS_REGULAR_EXPRESSION HISTORY_OK)
+
+# The time-vs-error benchmark's smoke grid (label bench_smoke): the script
+# runs and its rows are complete; the figures are benchmarks/time_vs_error.
+add_test(NAME bench_smoke.time_vs_error
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_time_vs_error_smoke.py
+                 ${CMAKE_BINARY_DIR} ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 ${CMAKE_CURRENT_BINARY_DIR}/time_vs_error_smoke)
+set_tests_properties(bench_smoke.time_vs_error PROPERTIES FIXTURES_REQUIRED dem_sample
+                     LABELS bench_smoke PASS_REGULAR_EXPRESSION "3 complete rows and 2 plots")

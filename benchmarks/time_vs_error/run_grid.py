@@ -1,0 +1,399 @@
+#!/usr/bin/python3
+"""FEM x DEM run time against error: runs a grid of settings per case,
+compares each run with the case's reference run, one TSV row per run.
+
+    benchmarks/time_vs_error/run_grid.py --build build [--grid smoke|full]
+        [--cases cube,triaxial_small,...] [--work DIR] [--out results.tsv]
+        [--threads N] [--end-time T] [--set SUBSECTION/KEY=VALUE] [--rerun]
+
+Every run is femxdem-bvp on a copy of a shipped case (scripts/prm_override.py)
+with Gauss-point data every step, no VTU, no RVE histories, no checkpoints.
+Runs are cached in --work (default <build>/time_vs_error): a run whose
+directory holds a run_statistics.tsv for the same settings is not repeated
+(--rerun repeats them). Columns of the TSV: README.md beside this script.
+
+Error measures, each against the reference run of the same case:
+  peak_error      |max F - max F_ref| / max F_ref of the case's load column
+  curve_error     relative L2 error of F(t) over the reference's times
+  B_sigma_rms/max, eps_d_p_rms/max   over Gauss points (absolute; points
+                  where either run has NaN B_sigma are left out), at the
+                  case's fixed times (linear in time between outputs)
+  stress_rms/max  |sigma - sigma_ref| / RMS |sigma_ref| over Gauss points
+The floor rows ("floor_*") repeat the default with load steps 2-4 % shorter:
+runs that differ only in their step sequence; their errors against the
+default (columns floor_*) measure the chaotic spread of the DEM, below which
+no error means anything.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from prm_override import override  # noqa: E402
+
+DEM = "Material 0/dem rve/"
+
+# Case: shipped prm, load column (sign: the compressive load positive),
+# times (fractions of End time) of the Gauss-point comparisons, its
+# default step, the reference settings.
+CASES = {
+    "cube": dict(
+        prm="apps/bvp/cases/cube_element/ctt.prm", load="F_z_5", sign=-1,
+        step=0.05),
+    "triaxial_small": dict(
+        prm="apps/bvp/cases/triaxial_specimen/small.prm", load="F_z_2",
+        sign=-1, step=0.05),
+    "strip_small": dict(
+        prm="apps/bvp/cases/strip_footing/small.prm", load="F_z_6", sign=-1,
+        step=0.05),
+    "biaxial_small": dict(
+        prm="apps/bvp/cases/plane_strain_biaxial/small.prm", load="F_z_5",
+        sign=-1, step=0.025),
+}
+FIELD_TIMES = (0.25, 0.5, 0.75, 1.0)
+
+
+def reference_settings(case):
+    """Reference: every RVE by DEM every time (no skip), Newton 1e-5 on the
+    residual with BFGS on the relaxed-network tangent, a quarter of the
+    default load step, a quarter of the default strain per DEM step."""
+    h = CASES[case]["step"] / 4
+    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-5",
+            "Newton/Maximum iterations": "60",
+            DEM + "Tangent": "relaxed network",
+            DEM + "Maximum strain per step": "2.5e-6",
+            "Time stepping/Initial step": repr(h),
+            "Time stepping/Maximum step": repr(h),
+            "Time stepping/Minimum step": "1e-5"}
+
+
+def grid(case, name):
+    """(label, settings) of the runs; settings on top of the shipped case."""
+    h = CASES[case]["step"]
+    step = lambda f: {"Time stepping/Maximum step": repr(h * f),
+                      "Time stepping/Initial step": repr(h * f / 2)}
+    bfgs = {"Newton/Variant": "BFGS"}
+    runs = [("default", {}), ("bfgs", bfgs)]
+    if name == "smoke":
+        return runs
+    relaxed = {**bfgs, DEM + "Tangent": "relaxed network"}
+    if name == "key":
+        # The settings that decide the front on the cube case (README).
+        return runs + [
+            ("floor_0.98", step(0.98)),
+            ("tangent=relaxed network,bfgs", relaxed),
+            ("bfgs,strain/step=5e-6",
+             {**bfgs, DEM + "Maximum strain per step": "5e-6"}),
+            ("bfgs,relaxed,strain/step=5e-6",
+             {**relaxed, DEM + "Maximum strain per step": "5e-6"}),
+            ("bfgs,tol=1e-2,strain/step=5e-6,step x0.5",
+             {**bfgs, DEM + "Maximum strain per step": "5e-6",
+              "Newton/Residual tolerance": "1e-2", **step(0.5)})]
+    if name == "reference-check":
+        # The reference with one knob refined at a time: how far the
+        # reference itself is from converged.
+        ref = reference_settings(case)
+        h4 = CASES[case]["step"] / 8
+        return [("refcheck strain/step/2",
+                 {**ref, DEM + "Maximum strain per step": "1.25e-6"}),
+                ("refcheck step/2",
+                 {**ref, "Time stepping/Initial step": repr(h4),
+                  "Time stepping/Maximum step": repr(h4)}),
+                ("refcheck tol/10", {**ref, "Newton/Residual tolerance":
+                                     "1e-6"})]
+    runs += [("floor_0.98", step(0.98)), ("floor_0.96", step(0.96)),
+             ("floor_1.02", step(1.02))]
+    for t in ("contact stiffness", "relaxed network", "probe"):
+        runs.append((f"tangent={t}", {DEM + "Tangent": t}))
+        runs.append((f"tangent={t},bfgs", {DEM + "Tangent": t, **bfgs}))
+    for tol in ("1e-2", "3e-3", "3e-4", "1e-4"):
+        runs.append((f"bfgs,tol={tol}",
+                     {**bfgs, "Newton/Residual tolerance": tol}))
+    runs.append(("bfgs,criterion=displacement 1e-2",
+                 {**bfgs, "Newton/Convergence criterion": "displacement",
+                  "Newton/Displacement tolerance": "1e-2"}))
+    runs.append(("criterion=displacement 1e-2",
+                 {"Newton/Convergence criterion": "displacement",
+                  "Newton/Displacement tolerance": "1e-2"}))
+    for f in (2.0, 0.5):
+        runs.append((f"bfgs,step x{f}", {**bfgs, **step(f)}))
+    for e in ("2e-5", "5e-6"):
+        runs.append((f"bfgs,strain/step={e}",
+                     {**bfgs, DEM + "Maximum strain per step": e}))
+    for c in ("0.1", "0.3"):
+        runs.append((f"bfgs,continue={c}",
+                     {**bfgs, DEM + "Continue trials below": c}))
+    runs.append(("bfgs,relaxed,tol=3e-3",
+                 {**relaxed, "Newton/Residual tolerance": "3e-3"}))
+    runs.append(("bfgs,relaxed,update=step",
+                 {**relaxed, DEM + "Tangent update": "step"}))
+    runs.append(("bfgs,relaxed,strain/step=2e-5",
+                 {**relaxed, DEM + "Maximum strain per step": "2e-5"}))
+    runs.append(("bfgs,relaxed,step x2",
+                 {**relaxed, **step(2.0)}))
+    for n in ("50", "200"):
+        runs.append((f"bfgs,relax={n}",
+                     {**bfgs, DEM + "Relaxation steps": n}))
+    runs.append(("bfgs,strain/step=5e-6,step x0.5",
+                 {**bfgs, DEM + "Maximum strain per step": "5e-6",
+                  **step(0.5)}))
+    runs.append(("bfgs,relaxed,strain/step=5e-6",
+                 {**relaxed, DEM + "Maximum strain per step": "5e-6"}))
+    runs.append(("bfgs,tol=1e-2,strain/step=5e-6,step x0.5",
+                 {**bfgs, DEM + "Maximum strain per step": "5e-6",
+                  "Newton/Residual tolerance": "1e-2", **step(0.5)}))
+    runs.append(("bfgs,fixed DEM steps",
+                 {**bfgs, DEM + "DEM steps per trial": "fixed per load step"}))
+    return runs
+
+
+def run_case(build, case, label, settings, work, threads, rerun):
+    """Runs one setting (or reuses its cached run); returns its directory."""
+    spec = CASES[case]
+    source = os.path.join(ROOT, spec["prm"])
+    safe = "".join(c if c.isalnum() or c in "=.,-" else "_" for c in label)
+    directory = os.path.join(work, case, safe)
+    stats = os.path.join(directory, "run_statistics.tsv")
+    stamp = os.path.join(directory, "settings.json")
+    if (not rerun and os.path.exists(stats) and os.path.exists(stamp)
+            and json.load(open(stamp)) == settings):
+        return directory
+    if os.path.isdir(directory):
+        for f in os.listdir(directory):
+            p = os.path.join(directory, f)
+            if os.path.isfile(p):
+                os.remove(p)
+    os.makedirs(directory, exist_ok=True)
+    full = {"Output/Directory": directory, "Output/Every": "1",
+            "Output/VTU": "false", "Output/Gauss point data": "true",
+            "Output/Checkpoint every": "0", DEM + "History points": "",
+            **settings}
+    with open(source) as f:
+        text = override(f.read(), full, os.path.dirname(source))
+    prm = os.path.join(directory, "case.prm")
+    with open(prm, "w") as f:
+        f.write(text)
+    log = os.path.join(directory, "log.txt")
+    start = time.time()
+    with open(log, "w") as out:
+        code = subprocess.call(
+            [os.path.join(build, "apps", "femxdem-bvp"), "--threads",
+             str(threads), prm], stdout=out, stderr=subprocess.STDOUT)
+    print(f"  {case:15s} {label:40s} exit {code} {time.time() - start:7.1f} s",
+          flush=True)
+    with open(stamp, "w") as f:
+        json.dump(settings, f)
+    return directory
+
+
+def read_tsv(path):
+    with open(path) as f:
+        rows = [r for r in csv.reader(f, delimiter="\t")
+                if r and not r[0].startswith("#")]
+    return rows[0], [[float(x) for x in r] for r in rows[1:]]
+
+
+def load_curve(directory, case):
+    header, rows = read_tsv(os.path.join(directory, "load_displacement.tsv"))
+    spec = CASES[case]
+    names = [h.split("[")[0] for h in header]
+    j = names.index(spec["load"])
+    t = np.array([r[1] for r in rows])
+    return t, spec["sign"] * np.array([r[j] for r in rows])
+
+
+def gauss_fields(directory):
+    """time -> dict of arrays, points sorted by position."""
+    out = {}
+    for f in sorted(os.listdir(directory)):
+        if not (f.startswith("gauss_points_") and f.endswith(".h5")):
+            continue
+        with h5py.File(os.path.join(directory, f), "r") as h:
+            order = np.lexsort((np.round(h["z"][()], 9),
+                                np.round(h["y"][()], 9),
+                                np.round(h["x"][()], 9)))
+            d = {k: h[k][()][order] for k in h if k != "time"}
+            out[float(h["time"][0])] = d
+    return out
+
+
+def fields_at(fields, t):
+    """Fields at time t, linear between the outputs around it."""
+    times = sorted(fields)
+    if t <= times[0]:
+        return fields[times[0]]
+    for a, b in zip(times, times[1:]):
+        if a <= t <= b:
+            w = 0 if b == a else (t - a) / (b - a)
+            return {k: (1 - w) * fields[a][k] + w * fields[b][k]
+                    for k in fields[a]}
+    return None  # the run did not get that far
+
+
+STRESS = ("stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_xz",
+          "stress_yz")
+
+
+def errors(directory, reference, case, end_time):
+    """Error measures of a run against the reference (NaN: not reached)."""
+    e = {}
+    t, F = load_curve(directory, case)
+    tr, Fr = load_curve(reference, case)
+    complete = t[-1] >= tr[-1] * (1 - 1e-9)
+    e["completed"] = int(complete)
+    peak_ref = np.max(Fr)
+    e["peak"] = float(np.max(F))
+    e["peak_error"] = (abs(np.max(F) - peak_ref) / abs(peak_ref)
+                       if complete else math.nan)
+    if complete:
+        Fi = np.interp(tr, t, F)
+        e["curve_error"] = math.sqrt(np.trapz((Fi - Fr) ** 2, tr) /
+                                     np.trapz(Fr ** 2, tr))
+    else:
+        e["curve_error"] = math.nan
+    run_f, ref_f = gauss_fields(directory), gauss_fields(reference)
+    acc = {k: [] for k in ("B_sigma", "eps_d_p", "stress")}
+    for frac in FIELD_TIMES:
+        a, b = fields_at(run_f, frac * end_time), fields_at(ref_f,
+                                                            frac * end_time)
+        if a is None or b is None:
+            for k in acc:
+                acc[k].append(None)
+            continue
+        for k in ("B_sigma", "eps_d_p"):
+            ok = np.isfinite(a[k]) & np.isfinite(b[k])
+            acc[k].append(a[k][ok] - b[k][ok])
+        ds = np.sqrt(sum((a[c] - b[c]) ** 2 *
+                         (1 if c[-2] == c[-1] else 2) for c in STRESS))
+        sr = np.sqrt(sum(b[c] ** 2 * (1 if c[-2] == c[-1] else 2)
+                         for c in STRESS))
+        acc["stress"].append(ds / math.sqrt(np.mean(sr ** 2)))
+    for k, values in acc.items():
+        if any(v is None for v in values):
+            e[k + "_rms"] = e[k + "_max"] = math.nan
+            continue
+        allv = np.concatenate(values)
+        e[k + "_rms"] = math.sqrt(np.mean(allv ** 2)) if allv.size else 0.
+        e[k + "_max"] = float(np.max(np.abs(allv))) if allv.size else 0.
+    return e
+
+
+STAT_COLUMNS = ("wall_time(s)", "cpu_time(s)", "steps", "cuts",
+                "newton_iterations", "failed_iterations", "line_search_steps",
+                "evaluations", "dem_particle_steps", "rve_full",
+                "rve_continued", "rve_cached")
+ERROR_COLUMNS = ("completed", "peak", "peak_error", "curve_error", "B_sigma_rms",
+                 "B_sigma_max", "eps_d_p_rms", "eps_d_p_max", "stress_rms",
+                 "stress_max")
+
+
+def statistics(directory):
+    path = os.path.join(directory, "run_statistics.tsv")
+    if not os.path.exists(path):
+        return {c: math.nan for c in STAT_COLUMNS}
+    header, rows = read_tsv(path)
+    return dict(zip(header, rows[0]))
+
+
+def end_time_of(directory):
+    with open(os.path.join(directory, "case.prm")) as f:
+        stack = []
+        for line in f:
+            w = line.split()
+            if w[:1] == ["subsection"]:
+                stack.append(" ".join(w[1:]))
+            elif w[:1] == ["end"]:
+                stack.pop()
+            elif (w[:3] == ["set", "End", "time"]
+                  and stack == ["Time stepping"]):
+                return float(line.split("=")[1].split("#")[0])
+    return 1.0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--build", required=True)
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check"), default="full")
+    parser.add_argument("--cases", default="cube")
+    parser.add_argument("--work")
+    parser.add_argument("--out")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--end-time", type=float,
+                        help="override every case's End time (smoke runs)")
+    parser.add_argument("--rerun", action="store_true")
+    parser.add_argument("--set", action="append", default=[],
+                        metavar="SUBSECTION/KEY=VALUE",
+                        help="an entry set in every run (e.g. another "
+                             "sample file)")
+    args = parser.parse_args()
+    build = os.path.abspath(args.build)
+    work = os.path.abspath(args.work or os.path.join(build, "time_vs_error"))
+    out = args.out or os.path.join(work, "results.tsv")
+    cases = args.cases.split(",")
+    for c in cases:
+        if c not in CASES:
+            sys.exit(f"run_grid.py: unknown case '{c}' (known: "
+                     f"{', '.join(CASES)})")
+    extra = ({"Time stepping/End time": repr(args.end_time)}
+             if args.end_time else {})
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep or "/" not in key:
+            sys.exit(f"run_grid.py: --set '{item}' is not "
+                     "'Subsection/Key=value'")
+        extra[key] = value
+    rows = []
+    for case in cases:
+        reference = run_case(build, case, "reference",
+                             {**reference_settings(case), **extra}, work,
+                             args.threads, args.rerun)
+        end_time = end_time_of(reference)
+        default = None
+        for label, settings in [("reference", reference_settings(case))] + \
+                grid(case, args.grid):
+            d = run_case(build, case, label, {**settings, **extra}, work,
+                         args.threads, args.rerun)
+            if label == "default":
+                default = d
+            row = {"case": case, "label": label,
+                   "settings": "; ".join(f"{k}={v}"
+                                         for k, v in settings.items())}
+            row.update(statistics(d))
+            try:
+                row.update(errors(d, reference, case, end_time))
+                if default is not None and label.startswith("floor"):
+                    # The chaotic spread: a floor run against the default.
+                    f = errors(d, default, case, end_time)
+                    row["floor_peak"] = f["peak_error"]
+                    row["floor_curve"] = f["curve_error"]
+                    row["floor_B_sigma_rms"] = f["B_sigma_rms"]
+            except (OSError, ValueError, IndexError) as e:
+                print(f"  {label}: no error measures ({e})")
+                row.update({c: math.nan for c in ERROR_COLUMNS})
+                row["completed"] = 0
+            rows.append(row)
+    columns = ("case", "label") + STAT_COLUMNS + ERROR_COLUMNS + (
+        "floor_peak", "floor_curve", "floor_B_sigma_rms", "settings")
+    with open(out + ".tmp", "w") as f:
+        f.write("\t".join(columns) + "\n")
+        for r in rows:
+            f.write("\t".join(
+                (f"{r.get(c, math.nan):.6g}"
+                 if isinstance(r.get(c, math.nan), float) else
+                 str(r.get(c, math.nan))) for c in columns) + "\n")
+    os.replace(out + ".tmp", out)
+    print(f"wrote {out} ({len(rows)} rows)")
+
+
+if __name__ == "__main__":
+    main()
