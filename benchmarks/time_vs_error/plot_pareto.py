@@ -48,7 +48,7 @@ def main(argv):
         os.path.dirname(os.path.abspath(argv[1])), "")
     for case in sorted({r["case"] for r in rows}):
         runs = [r for r in rows if r["case"] == case
-                and r["label"] != "reference"]
+                and not r["label"].startswith("reference")]
         for measure, floor_key, name in (
                 ("peak_error", "floor_peak", "relative peak-load error"),
                 ("B_sigma_rms", "floor_B_sigma_rms", "RMS B_sigma error")):

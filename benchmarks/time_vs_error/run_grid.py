@@ -63,12 +63,18 @@ CASES = {
 FIELD_TIMES = (0.25, 0.5, 0.75, 1.0)
 
 
+QUICK_REFERENCE = False
+
+
 def reference_settings(case):
     """Reference: every RVE by DEM every time (no skip), Newton 1e-5 on the
     residual with BFGS on the relaxed-network tangent, a quarter of the
-    default load step, a quarter of the default strain per DEM step."""
-    h = CASES[case]["step"] / 4
-    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-5",
+    default load step, a quarter of the default strain per DEM step.
+    --quick-reference: Newton 1e-4 and the default load step (the strain per
+    DEM step is the knob that decides the error: README.md)."""
+    h = CASES[case]["step"] / (1 if QUICK_REFERENCE else 4)
+    tol = "1e-4" if QUICK_REFERENCE else "1e-5"
+    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": tol,
             "Newton/Maximum iterations": "60",
             DEM + "Tangent": "relaxed network",
             DEM + "Maximum strain per step": "2.5e-6",
@@ -86,6 +92,8 @@ def grid(case, name):
     runs = [("default", {}), ("bfgs", bfgs)]
     if name == "smoke":
         return runs
+    # The shipped cases' Newton before BFGS became their default.
+    runs.append(("full newton", {"Newton/Variant": "full"}))
     relaxed = {**bfgs, DEM + "Tangent": "relaxed network"}
     if name == "key":
         # The settings that decide the front on the cube case (README).
@@ -104,13 +112,17 @@ def grid(case, name):
         # reference itself is from converged.
         ref = reference_settings(case)
         h4 = CASES[case]["step"] / 8
+        # (Newton cannot reach 1e-5 with 1.25e-6 per DEM step, nor 1e-6 at
+        # all: the strain refinement runs at 1e-4, and the tolerance is
+        # checked by loosening it.)
         return [("refcheck strain/step/2",
-                 {**ref, DEM + "Maximum strain per step": "1.25e-6"}),
+                 {**ref, DEM + "Maximum strain per step": "1.25e-6",
+                  "Newton/Residual tolerance": "1e-4"}),
                 ("refcheck step/2",
                  {**ref, "Time stepping/Initial step": repr(h4),
                   "Time stepping/Maximum step": repr(h4)}),
-                ("refcheck tol/10", {**ref, "Newton/Residual tolerance":
-                                     "1e-6"})]
+                ("refcheck tol x10", {**ref, "Newton/Residual tolerance":
+                                      "1e-4"})]
     runs += [("floor_0.98", step(0.98)), ("floor_0.96", step(0.96)),
              ("floor_1.02", step(1.02))]
     for t in ("contact stiffness", "relaxed network", "probe"):
@@ -335,7 +347,11 @@ def main():
                         metavar="SUBSECTION/KEY=VALUE",
                         help="an entry set in every run (e.g. another "
                              "sample file)")
+    parser.add_argument("--quick-reference", action="store_true",
+                        help="a cheaper reference (see reference_settings)")
     args = parser.parse_args()
+    global QUICK_REFERENCE
+    QUICK_REFERENCE = args.quick_reference
     build = os.path.abspath(args.build)
     work = os.path.abspath(args.work or os.path.join(build, "time_vs_error"))
     out = args.out or os.path.join(work, "results.tsv")
@@ -354,12 +370,13 @@ def main():
         extra[key] = value
     rows = []
     for case in cases:
-        reference = run_case(build, case, "reference",
+        ref_label = "reference_quick" if QUICK_REFERENCE else "reference"
+        reference = run_case(build, case, ref_label,
                              {**reference_settings(case), **extra}, work,
                              args.threads, args.rerun)
         end_time = end_time_of(reference)
         default = None
-        for label, settings in [("reference", reference_settings(case))] + \
+        for label, settings in [(ref_label, reference_settings(case))] + \
                 grid(case, args.grid):
             d = run_case(build, case, label, {**settings, **extra}, work,
                          args.threads, args.rerun)
