@@ -11,7 +11,8 @@ end of the file). Paths that the original resolves against its own folder
 (Mesh/File, every 'Sample files' list) are made absolute, so the copy may
 live anywhere; 'Output/Directory' is left alone unless overridden.
 
-Used by benchmarks/time_vs_error/run_grid.py; importable (override()).
+Used by benchmarks/time_vs_error/run_grid.py; importable (override(),
+value_of()).
 """
 import os
 import sys
@@ -23,6 +24,24 @@ def _absolute(value, base):
     parts = [p.strip() for p in value.split(",")]
     return ", ".join(p if (not p or os.path.isabs(p)) else
                      os.path.normpath(os.path.join(base, p)) for p in parts)
+
+
+def value_of(text, name):
+    """The value that @p text sets for 'A/B/key' (comment cut), or None."""
+    path, _, key = name.rpartition("/")
+    wanted = (tuple(p for p in path.split("/") if p), key)
+    stack = []
+    for line in text.splitlines():
+        words = line.split(None, 1)
+        if words and words[0] == "subsection":
+            stack.append(words[1].strip())
+        elif words and words[0] == "end":
+            stack.pop()
+        elif words and words[0] == "set" and "=" in line:
+            k, _, v = line.strip()[3:].partition("=")
+            if (tuple(stack), k.strip()) == wanted:
+                return v.split("#")[0].strip()
+    return None
 
 
 def override(text, settings, base_directory):

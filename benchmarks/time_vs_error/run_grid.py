@@ -39,7 +39,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from prm_override import override  # noqa: E402
+from prm_override import override, value_of  # noqa: E402
 
 DEM = "Material 0/dem rve/"
 
@@ -92,21 +92,6 @@ def grid(case, name):
     runs = [("default", {}), ("bfgs", bfgs)]
     if name == "smoke":
         return runs
-    # The shipped cases' Newton before BFGS became their default.
-    runs.append(("full newton", {"Newton/Variant": "full"}))
-    relaxed = {**bfgs, DEM + "Tangent": "relaxed network"}
-    if name == "key":
-        # The settings that decide the front on the cube case (README).
-        return runs + [
-            ("floor_0.98", step(0.98)),
-            ("tangent=relaxed network,bfgs", relaxed),
-            ("bfgs,strain/step=5e-6",
-             {**bfgs, DEM + "Maximum strain per step": "5e-6"}),
-            ("bfgs,relaxed,strain/step=5e-6",
-             {**relaxed, DEM + "Maximum strain per step": "5e-6"}),
-            ("bfgs,tol=1e-2,strain/step=5e-6,step x0.5",
-             {**bfgs, DEM + "Maximum strain per step": "5e-6",
-              "Newton/Residual tolerance": "1e-2", **step(0.5)})]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -123,6 +108,9 @@ def grid(case, name):
                   "Time stepping/Maximum step": repr(h4)}),
                 ("refcheck tol x10", {**ref, "Newton/Residual tolerance":
                                       "1e-4"})]
+    # The shipped cases' Newton before BFGS became their default.
+    runs.append(("full newton", {"Newton/Variant": "full"}))
+    relaxed = {**bfgs, DEM + "Tangent": "relaxed network"}
     runs += [("floor_0.98", step(0.98)), ("floor_0.96", step(0.96)),
              ("floor_1.02", step(1.02))]
     for t in ("contact stiffness", "relaxed network", "probe"):
@@ -166,7 +154,17 @@ def grid(case, name):
                   "Newton/Residual tolerance": "1e-2", **step(0.5)}))
     runs.append(("bfgs,fixed DEM steps",
                  {**bfgs, DEM + "DEM steps per trial": "fixed per load step"}))
+    if name == "key":
+        return [r for r in runs if r[0] in KEY_LABELS]
     return runs
+
+
+# The runs of the full grid that decide the front on the cube case (README):
+# the "key" grid of the larger cases.
+KEY_LABELS = ("default", "bfgs", "full newton", "floor_0.98",
+              "tangent=relaxed network,bfgs", "bfgs,strain/step=5e-6",
+              "bfgs,relaxed,strain/step=5e-6",
+              "bfgs,tol=1e-2,strain/step=5e-6,step x0.5")
 
 
 def run_case(build, case, label, settings, work, threads, rerun):
@@ -319,17 +317,8 @@ def statistics(directory):
 
 def end_time_of(directory):
     with open(os.path.join(directory, "case.prm")) as f:
-        stack = []
-        for line in f:
-            w = line.split()
-            if w[:1] == ["subsection"]:
-                stack.append(" ".join(w[1:]))
-            elif w[:1] == ["end"]:
-                stack.pop()
-            elif (w[:3] == ["set", "End", "time"]
-                  and stack == ["Time stepping"]):
-                return float(line.split("=")[1].split("#")[0])
-    return 1.0
+        value = value_of(f.read(), "Time stepping/End time")
+    return 1.0 if value is None else float(value)
 
 
 def main():
