@@ -63,6 +63,32 @@ namespace femxdem::coupling
                       Patterns::Integer(0),
                       "DEM steps at L = 0 after each increment");
     prm.declare_entry(
+      "Relaxation tolerance",
+      "0",
+      Patterns::Double(0),
+      "After each increment (and its Relaxation steps): DEM steps at L = 0 "
+      "until the unbalanced-force ratio (mean |net force| / mean |contact "
+      "force|, spec 2.5) is at most this, checked every Relaxation check "
+      "steps, at most Maximum relaxation steps (docs/quasi_static_rve.md); "
+      "0: off");
+    prm.declare_entry("Relaxation check",
+                      "10",
+                      Patterns::Integer(1),
+                      "DEM steps between two checks of Relaxation tolerance");
+    prm.declare_entry("Maximum relaxation steps",
+                      "1000",
+                      Patterns::Integer(1),
+                      "Cap of the steps added by Relaxation tolerance");
+    prm.declare_entry(
+      "Maximum inertial number",
+      "0",
+      Patterns::Double(0),
+      "The DEM steps of an increment are also at least those that keep the "
+      "inertial number I = |sym D| d_mean sqrt(rho / p) / (n dt) at most this, "
+      "p the committed mean pressure, at least a tenth of the sample's (spec "
+      "2.5: <= 1e-3, 1e-4 for clean rate "
+      "independence; docs/quasi_static_rve.md); 0: off");
+    prm.declare_entry(
       "Tangent",
       "relaxed network",
       Patterns::Selection(
@@ -184,6 +210,10 @@ namespace femxdem::coupling
                   "dem rve: Maximum strain per step must be positive"));
     min_steps        = prm.get_integer("Minimum steps");
     relaxation_steps = prm.get_integer("Relaxation steps");
+    relaxation_tolerance = prm.get_double("Relaxation tolerance");
+    relaxation_check     = prm.get_integer("Relaxation check");
+    max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
+    max_inertial_number  = prm.get_double("Maximum inertial number");
     tangent          = prm.get("Tangent");
     tangent_per_step = prm.get("Tangent update") == "step";
     continue_below   = prm.get_double("Continue trials below");
@@ -293,12 +323,14 @@ namespace femxdem::coupling
               applied / (double(n) * dt)));
             engine.run(n);
             std::uint64_t steps = n;
-            if (parameters.relaxation_steps > 0)
+            if (parameters.relaxation_steps > 0 ||
+                parameters.relaxation_tolerance > 0)
               {
                 engine.set_control(dem::CellControl::velocity_gradient_control(
                   Eigen::Matrix3d::Zero()));
                 engine.run(parameters.relaxation_steps);
                 steps += parameters.relaxation_steps;
+                steps += relax();
               }
             dem_particle_steps() += steps * engine.state().particles.size();
             trial_response = respond(engine, !network_tangent_per_step());
@@ -325,14 +357,51 @@ namespace femxdem::coupling
       }
 
       /** DEM steps of an increment: ceil with a relative slack of 1e-9, so
-       *  that round-off in D never adds a step (50 * (1 + 1e-16) -> 50). */
+       *  that round-off in D never adds a step (50 * (1 + 1e-16) -> 50).
+       *  With Maximum inertial number, also n >= |sym D| d_mean sqrt(rho /
+       *  p_n) / (I_max dt) (spec 2.5), p_n the committed mean pressure, at
+       *  least a tenth of the sample's. */
       std::uint64_t
       increment_steps(const Eigen::Matrix3d &D) const
       {
-        const double ratio =
-          D.cwiseAbs().maxCoeff() / parameters.max_strain_per_step;
+        double ratio = D.cwiseAbs().maxCoeff() / parameters.max_strain_per_step;
+        // p at least a tenth of the sample's own: a point unloaded towards
+        // p = 0 would otherwise ask for unboundedly many steps.
+        const double p = std::max(-trace(committed_response.stress) / 3.,
+                                  0.1 * sample->stress0.p);
+        if (parameters.max_inertial_number > 0 && p > 0)
+          ratio = std::max(ratio,
+                           (0.5 * (D + D.transpose())).norm() *
+                             engine.mean_particle_diameter() *
+                             std::sqrt(sample->parameters.contact.density *
+                                       sample->parameters.density_scaling / p) /
+                             (parameters.max_inertial_number *
+                              sample->parameters.time_step));
         return std::max<std::uint64_t>(parameters.min_steps,
                                        std::ceil(ratio * (1 - 1e-9)));
+      }
+
+      /** Relaxation tolerance: steps at L = 0 (the control already set) in
+       *  chunks of Relaxation check until the unbalanced-force ratio is at
+       *  most the tolerance or Maximum relaxation steps ran; returns them. */
+      std::uint64_t
+      relax()
+      {
+        std::uint64_t added = 0;
+        if (parameters.relaxation_tolerance <= 0)
+          return added;
+        while (engine.measurements().unbalanced_force_ratio >
+                 parameters.relaxation_tolerance &&
+               added < parameters.max_relaxation_steps)
+          {
+            const std::uint64_t chunk =
+              std::min<std::uint64_t>(parameters.relaxation_check,
+                                      parameters.max_relaxation_steps - added);
+            engine.run(chunk);
+            added += chunk;
+          }
+        rve_counters().relaxation_steps += added;
+        return added;
       }
 
       void

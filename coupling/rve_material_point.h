@@ -8,7 +8,12 @@
  * grad_u_n, is imposed as the velocity gradient L = D / (n dt) for
  *   n = max(Minimum steps, ceil(max_ij |D_ij| / Maximum strain per step))
  * DEM steps of the fixed time step dt, optionally followed by Relaxation
- * steps at L = 0; the Love-Weber stress (eq. 23) is returned. Each trial
+ * steps at L = 0; the Love-Weber stress (eq. 23) is returned. Two adaptive
+ * criteria of the RVE's own quasi-static state (docs/quasi_static_rve.md)
+ * may add steps: Maximum inertial number raises n until the inertial number
+ * I = |sym D| d_mean sqrt(rho / p_n) / (n dt) (GDR MiDi 2004) is below it,
+ * and Relaxation tolerance adds steps at L = 0 until the unbalanced-force
+ * ratio (spec N6) is below it. Each trial
  * starts from a copy of the committed RVE state, so rejected iterations and
  * cut steps leave no trace; a trial equal to the committed gradient (or to
  * the last trial) returns the stored response without running the DEM.
@@ -54,6 +59,17 @@ namespace femxdem::coupling
     double                   max_strain_per_step = 1e-5; ///< spec PC4 [-]
     unsigned int             min_steps           = 2;
     unsigned int             relaxation_steps    = 0;
+    /** Relaxation tolerance: after an increment (and its Relaxation steps),
+     *  steps at L = 0 until the unbalanced-force ratio is <= this, checked
+     *  every relaxation_check steps, at most max_relaxation_steps (0: off). */
+    double       relaxation_tolerance = 0.;
+    unsigned int max_relaxation_steps = 1000;
+    unsigned int relaxation_check     = 10;
+    /** Maximum inertial number: n is also at least the number of steps that
+     *  keeps I = |sym D| d_mean sqrt(rho / p_n) / (n dt) <= this, with p_n
+     *  the committed mean pressure, at least a tenth of the sample's (0: off;
+     *  the strain criterion only). */
+    double max_inertial_number = 0.;
     /** relaxed network | contact stiffness | sample moduli | probe */
     std::string tangent = "relaxed network";
     /** Tangent update = step: network tangents from the committed state,
@@ -150,6 +166,8 @@ namespace femxdem::coupling
   struct RveCounters
   {
     std::atomic<std::uint64_t> full{0}, continued{0}, cached{0};
+    /** DEM steps added by Relaxation tolerance (per RVE, summed). */
+    std::atomic<std::uint64_t> relaxation_steps{0};
   };
   RveCounters &
   rve_counters();

@@ -142,6 +142,13 @@ namespace femxdem::dem
       return current.measurements;
     }
 
+    /** Mean particle diameter d_mean [m] (of the inertial number). */
+    double
+    mean_particle_diameter() const
+    {
+      return mean_diameter;
+    }
+
     /** Verlet skin [m]. */
     double
     skin() const

@@ -67,14 +67,33 @@ QUICK_REFERENCE = False
 
 
 def reference_settings(case):
-    """Reference: every RVE by DEM every time (no skip), Newton 1e-5 on the
-    residual with BFGS on the relaxed-network tangent, a quarter of the
-    default load step, a quarter of the default strain per DEM step.
-    --quick-reference: Newton 1e-4 and the default load step (the strain per
-    DEM step is the knob that decides the error: README.md)."""
-    h = CASES[case]["step"] / (1 if QUICK_REFERENCE else 4)
-    tol = "1e-4" if QUICK_REFERENCE else "1e-5"
-    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": tol,
+    """Quasi-static reference: every RVE by DEM at every trial (no skip),
+    each increment loaded at 5e-6 per DEM step and then relaxed at L = 0 to
+    an unbalanced-force ratio of 1e-3 (at most 1000 steps), BFGS on the
+    sample-moduli tangent at a residual tolerance of 1e-4, half the default
+    load step. Without relaxation the answer keeps moving as the loading is
+    slowed (docs/quasi_static_rve.md); the earlier reference (2.5e-6 per DEM
+    step, no relaxation) is the row 'rate reference' (rate_reference()).
+    --quick-reference: the default load step."""
+    h = CASES[case]["step"] / (1 if QUICK_REFERENCE else 2)
+    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-4",
+            "Newton/Maximum iterations": "60",
+            DEM + "Tangent": "sample moduli",
+            DEM + "Maximum strain per step": "5e-6",
+            DEM + "Relaxation tolerance": "1e-3",
+            DEM + "Maximum relaxation steps": "1000",
+            "Time stepping/Initial step": repr(h),
+            "Time stepping/Maximum step": repr(h),
+            "Time stepping/Minimum step": "1e-5"}
+
+
+def rate_reference(case):
+    """The first reference: Newton 1e-5 with BFGS on the relaxed-network
+    tangent, a quarter of the default load step and of the default strain
+    per DEM step, no relaxation (17 % above the quasi-static peak on the
+    cube: README.md)."""
+    h = CASES[case]["step"] / 4
+    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-5",
             "Newton/Maximum iterations": "60",
             DEM + "Tangent": "relaxed network",
             DEM + "Maximum strain per step": "2.5e-6",
@@ -96,18 +115,17 @@ def grid(case, name):
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
         ref = reference_settings(case)
-        h4 = CASES[case]["step"] / 8
-        # (Newton cannot reach 1e-5 with 1.25e-6 per DEM step, nor 1e-6 at
-        # all: the strain refinement runs at 1e-4, and the tolerance is
-        # checked by loosening it.)
-        return [("refcheck strain/step/2",
-                 {**ref, DEM + "Maximum strain per step": "1.25e-6",
-                  "Newton/Residual tolerance": "1e-4"}),
+        h2 = float(ref["Time stepping/Maximum step"]) / 2
+        return [("refcheck relaxation cap x2",
+                 {**ref, DEM + "Maximum relaxation steps": "2000"}),
+                ("refcheck strain/step/2",
+                 {**ref, DEM + "Maximum strain per step": "2.5e-6"}),
                 ("refcheck step/2",
-                 {**ref, "Time stepping/Initial step": repr(h4),
-                  "Time stepping/Maximum step": repr(h4)}),
-                ("refcheck tol x10", {**ref, "Newton/Residual tolerance":
-                                      "1e-4"})]
+                 {**ref, "Time stepping/Initial step": repr(h2),
+                  "Time stepping/Maximum step": repr(h2)}),
+                ("refcheck tol x10",
+                 {**ref, "Newton/Residual tolerance": "1e-3"})]
+    runs.append(("rate reference", rate_reference(case)))
     # The shipped cases' Newton before BFGS became their default.
     runs.append(("full newton", {"Newton/Variant": "full"}))
     relaxed = {**bfgs, DEM + "Tangent": "relaxed network"}
@@ -154,6 +172,20 @@ def grid(case, name):
                   "Newton/Residual tolerance": "1e-2", **step(0.5)}))
     runs.append(("bfgs,fixed DEM steps",
                  {**bfgs, DEM + "DEM steps per trial": "fixed per load step"}))
+    # Adaptive DEM sub-stepping: the RVE's own quasi-static criteria.
+    fast = {**bfgs, "Newton/Residual tolerance": "1e-2"}
+    for u in ("1e-2", "1e-3"):
+        runs.append((f"bfgs,tol=1e-2,relax to {u}",
+                     {**fast, DEM + "Relaxation tolerance": u}))
+        runs.append((f"bfgs,tol=1e-2,strain/step=5e-6,relax to {u}",
+                     {**fast, DEM + "Relaxation tolerance": u,
+                      DEM + "Maximum strain per step": "5e-6"}))
+    for i in ("1e-3", "3e-4", "1e-4"):
+        runs.append((f"bfgs,tol=1e-2,I<={i}",
+                     {**fast, DEM + "Maximum inertial number": i}))
+    for e in ("2.5e-6", "1.25e-6"):
+        runs.append((f"bfgs,tol=1e-2,strain/step={e}",
+                     {**fast, DEM + "Maximum strain per step": e}))
     if name == "key":
         return [r for r in runs if r[0] in KEY_LABELS]
     return runs
@@ -242,6 +274,8 @@ def fields_at(fields, t):
     times = sorted(fields)
     if t <= times[0]:
         return fields[times[0]]
+    if times[-1] < t <= times[-1] + 1e-9 * max(1., abs(t)):
+        return fields[times[-1]]  # the last step's time carries round-off
     for a, b in zip(times, times[1:]):
         if a <= t <= b:
             w = 0 if b == a else (t - a) / (b - a)

@@ -5,6 +5,7 @@
 // Gauss points of a uniformly strained element carry the same stress.
 // The sample file comes from FEMXDEM_SAMPLE (made by a ctest fixture).
 #include "coupling/rve_material_point.h"
+#include "coupling/tensor_conversion.h"
 #include "dem/loading.h"
 #include "fem/quasi_static_solver.h"
 
@@ -274,4 +275,82 @@ TEST(RvePoint, FixedStepsPerLoadStep)
   EXPECT_EQ(steps(axial(6.3e-4)), 63u); // > 1.25 x 50
   point->commit();
   EXPECT_EQ(steps(axial(6.3e-4 + 1e-4)), 10u);
+}
+
+// Relaxation tolerance: after the loading steps the point runs steps at L = 0
+// in chunks of Relaxation check until the unbalanced-force ratio is at most
+// the tolerance. The same sample driven by hand (50 loading steps, then that
+// many steps at L = 0) is below the tolerance only at the last chunk, and
+// gives bitwise the point's stress; the cap stops it.
+TEST(RvePoint, RelaxationStopsAtTheUnbalancedTolerance)
+{
+  const double                        tol = 2e-3;
+  std::shared_ptr<coupling::RveModel> m, m_cap;
+  auto point  = make_point([&](auto &p) { p.relaxation_tolerance = tol; }, m);
+  auto capped = make_point(
+    [&](auto &p) {
+      p.relaxation_tolerance = 1e-12;
+      p.max_relaxation_steps = 25;
+      p.relaxation_check     = 10;
+    },
+    m_cap);
+  auto      &c      = coupling::rve_counters();
+  const auto before = c.relaxation_steps.load();
+  const auto r      = point->evaluate(axial(5e-4), 1.0);
+  const auto added  = c.relaxation_steps.load() - before;
+  ASSERT_TRUE(r.converged) << r.message;
+  ASSERT_GT(added, 0u);
+  EXPECT_EQ(added % 10, 0u);
+
+  const auto      &s = *m->samples()[0];
+  dem::PeriodicRve rve(s.parameters, s.state);
+  Eigen::Matrix3d  D = Eigen::Matrix3d::Zero();
+  D(2, 2)            = -5e-4;
+  rve.set_control(dem::CellControl::velocity_gradient_control(
+    D / (50. * s.parameters.time_step)));
+  rve.run(50);
+  rve.set_control(
+    dem::CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  rve.run(added - 10);
+  EXPECT_GT(rve.measurements().unbalanced_force_ratio, tol);
+  rve.run(10);
+  EXPECT_LE(rve.measurements().unbalanced_force_ratio, tol);
+  EXPECT_EQ(coupling::to_symmetric_tensor(rve.measurements().stress), r.stress);
+
+  const auto before_cap = c.relaxation_steps.load();
+  EXPECT_TRUE(capped->evaluate(axial(5e-4), 1.0).converged);
+  EXPECT_EQ(c.relaxation_steps.load() - before_cap, 25u); // 10 + 10 + 5
+}
+
+// Maximum inertial number: the steps of an increment are at least those that
+// keep I = |sym D| d_mean sqrt(rho / p) / (n dt) at the limit (p of the
+// committed state); a limit loose enough leaves the strain criterion's n.
+TEST(RvePoint, InertialNumberSetsTheStepsOfAnIncrement)
+{
+  std::shared_ptr<coupling::RveModel> m0;
+  make_point([](auto &) {}, m0);
+  const auto      &s = *m0->samples()[0];
+  dem::PeriodicRve rve(s.parameters, s.state);
+  const double     p = -rve.measurements().stress.trace() / 3.;
+  ASSERT_GT(p, 0.);
+  double d = 0;
+  for (const double r : s.state.particles.radius)
+    d += 2 * r;
+  d /= s.state.particles.size();
+  const double e = 5e-4; // |sym D| of axial(e) is e
+  const double i100 =
+    e * d *
+    std::sqrt(s.parameters.contact.density * s.parameters.density_scaling / p) /
+    (100. * s.parameters.time_step);
+  auto steps = [&](const double limit) {
+    std::shared_ptr<coupling::RveModel> m;
+    auto point = make_point([&](auto &q) { q.max_inertial_number = limit; }, m);
+    const std::uint64_t n_p    = s.state.particles.size();
+    const auto          before = coupling::dem_particle_steps_total();
+    EXPECT_TRUE(point->evaluate(axial(e), 1.0).converged);
+    return (coupling::dem_particle_steps_total() - before) / n_p;
+  };
+  EXPECT_EQ(steps(i100), 100u);
+  EXPECT_EQ(steps(i100 / 3), 300u);
+  EXPECT_EQ(steps(i100 * 10), 50u); // the strain criterion: 5e-4 / 1e-5
 }
