@@ -70,13 +70,14 @@ def reference_settings(case):
     """Quasi-static reference: every RVE by DEM at every trial (no skip),
     each increment loaded at 5e-6 per DEM step and then relaxed at L = 0 to
     an unbalanced-force ratio of 1e-3 (at most 1000 steps), BFGS on the
-    sample-moduli tangent at a residual tolerance of 1e-4, half the default
-    load step. Without relaxation the answer keeps moving as the loading is
+    sample-moduli tangent at a residual tolerance of 1e-3 (at 1e-4 the
+    relaxed RVEs' noise made Newton cut its steps to 1/14 of the default),
+    half the default load step. Without relaxation the answer keeps moving as the loading is
     slowed (docs/quasi_static_rve.md); the earlier reference (2.5e-6 per DEM
     step, no relaxation) is the row 'rate reference' (rate_reference()).
     --quick-reference: the default load step."""
     h = CASES[case]["step"] / (1 if QUICK_REFERENCE else 2)
-    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-4",
+    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-3",
             "Newton/Maximum iterations": "60",
             DEM + "Tangent": "sample moduli",
             DEM + "Maximum strain per step": "5e-6",
@@ -124,7 +125,7 @@ def grid(case, name):
                  {**ref, "Time stepping/Initial step": repr(h2),
                   "Time stepping/Maximum step": repr(h2)}),
                 ("refcheck tol x10",
-                 {**ref, "Newton/Residual tolerance": "1e-3"})]
+                 {**ref, "Newton/Residual tolerance": "1e-2"})]
     runs.append(("rate reference", rate_reference(case)))
     # The shipped cases' Newton before BFGS became their default.
     runs.append(("full newton", {"Newton/Variant": "full"}))
@@ -180,7 +181,7 @@ def grid(case, name):
         runs.append((f"bfgs,tol=1e-2,strain/step=5e-6,relax to {u}",
                      {**fast, DEM + "Relaxation tolerance": u,
                       DEM + "Maximum strain per step": "5e-6"}))
-    for i in ("1e-3", "3e-4", "1e-4"):
+    for i in ("1e-3", "3e-4"):
         runs.append((f"bfgs,tol=1e-2,I<={i}",
                      {**fast, DEM + "Maximum inertial number": i}))
     for e in ("2.5e-6", "1.25e-6"):
@@ -196,7 +197,8 @@ def grid(case, name):
 KEY_LABELS = ("default", "bfgs", "full newton", "floor_0.98",
               "tangent=relaxed network,bfgs", "bfgs,strain/step=5e-6",
               "bfgs,relaxed,strain/step=5e-6",
-              "bfgs,tol=1e-2,strain/step=5e-6,step x0.5")
+              "bfgs,tol=1e-2,strain/step=5e-6,step x0.5",
+              "bfgs,tol=1e-2,relax to 1e-3")
 
 
 def run_case(build, case, label, settings, work, threads, rerun):
