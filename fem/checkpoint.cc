@@ -19,13 +19,14 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace femxdem::fem
 {
   namespace
   {
     using namespace hdf5_io;
-    constexpr int         checkpoint_version = 1;
+    constexpr int         checkpoint_version = 2;
     const char           *checkpoint_format  = "femxdem-checkpoint";
     constexpr std::size_t response_doubles   = 9 + 6 + 36;
 
@@ -33,6 +34,43 @@ namespace femxdem::fem
     to_chars(const std::string &s)
     {
       return std::vector<char>(s.begin(), s.end());
+    }
+
+    /** "A/B/key" -> value of a ShortPRM listing. */
+    std::map<std::string, std::string>
+    prm_entries(const std::string &text)
+    {
+      std::map<std::string, std::string> entries;
+      std::vector<std::string>           path;
+      std::istringstream                 in(text);
+      std::string                        line;
+      while (std::getline(in, line))
+        {
+          line = Utilities::trim(line);
+          if (line.rfind("subsection ", 0) == 0)
+            path.push_back(Utilities::trim(line.substr(10)));
+          else if (line == "end" && !path.empty())
+            path.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            {
+              const auto  eq = line.find('=');
+              std::string name;
+              for (const auto &p : path)
+                name += p + "/";
+              name += Utilities::trim(line.substr(4, eq - 4));
+              entries[name] = eq == std::string::npos ?
+                                "" :
+                                Utilities::trim(line.substr(eq + 1));
+            }
+        }
+      return entries;
+    }
+
+    /** Entries a resume may change. */
+    bool
+    may_change_on_resume(const std::string &name)
+    {
+      return name == "Time stepping/End time" || name.rfind("Output/", 0) == 0;
     }
 
     std::string
@@ -137,6 +175,7 @@ namespace femxdem::fem
                 double(fe.degree),
                 double(quadrature.size()),
                 double(triangulation.n_global_active_cells())});
+        write(f, "problem_definition", to_chars(problem_definition));
         write(f, "series_rows", to_chars(join(series_rows)));
         write(f, "step_rows", to_chars(join(step_rows)));
         write(f, "summary_rows", to_chars(join(summary_rows)));
@@ -197,6 +236,35 @@ namespace femxdem::fem
     mismatch("polynomial degree", s[6], fe.degree);
     mismatch("Gauss points per cell", s[7], quadrature.size());
     mismatch("number of cells", s[8], triangulation.n_global_active_cells());
+    {
+      const auto saved_text = read<char>(f, manifest, "problem_definition");
+      const auto saved      = prm_entries(
+                   std::string(saved_text.begin(), saved_text.end())),
+                 here = prm_entries(problem_definition);
+      std::string differ;
+      for (const auto &[name, value] : here)
+        {
+          const auto        it  = saved.find(name);
+          const std::string old = it == saved.end() ? "(not set)" : it->second;
+          if (old != value && !may_change_on_resume(name))
+            differ +=
+              "\n  " + name + ": '" + old + "' there, '" + value + "' here";
+        }
+      for (const auto &[name, value] : saved)
+        if (here.count(name) == 0 && !may_change_on_resume(name))
+          differ += "\n  " + name + ": '" + value + "' there, (not set) here";
+      AssertThrow(differ.empty(),
+                  ExcMessage("checkpoint '" + manifest +
+                             "' was written with other parameters (a resume "
+                             "may change only Time stepping/End time and the "
+                             "Output subsection):" +
+                             differ));
+      AssertThrow(parameters.time.end_time > s[1] * (1 + 1e-12),
+                  ExcMessage("checkpoint '" + manifest + "' is at t = " +
+                             std::to_string(s[1]) + "; End time = " +
+                             std::to_string(parameters.time.end_time) +
+                             " leaves nothing to run (extend End time)"));
+    }
 
     // All rank files: this rank takes the cells and points it owns.
     std::map<std::uint64_t, std::vector<double>> cell_values;

@@ -425,7 +425,7 @@ namespace femxdem::fem
                       Patterns::Integer(0),
                       "Write <Directory>/checkpoint every N steps (HDF5, "
                       "atomic; femxdem-bvp --resume continues from it); 0: "
-                      "never");
+                      "never (a --max-steps stop always writes one)");
     prm.leave_subsection();
   }
 
@@ -556,6 +556,67 @@ namespace femxdem::fem
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     return ids;
+  }
+
+  void
+  BoundaryParameters::check_against_mesh(
+    const std::vector<types::boundary_id> &mesh_ids) const
+  {
+    std::string existing;
+    for (const auto id : mesh_ids)
+      existing += (existing.empty() ? "" : ", ") + std::to_string(id);
+    auto in_mesh = [&](const types::boundary_id id) {
+      return std::find(mesh_ids.begin(), mesh_ids.end(), id) != mesh_ids.end();
+    };
+    const std::string where = "Boundary conditions/";
+    for (const auto &c : dirichlet)
+      AssertThrow(in_mesh(c.boundary_id),
+                  ExcMessage(where + "Dirichlet boundaries: '" + c.text +
+                             "': the mesh has no boundary id " +
+                             std::to_string(c.boundary_id) +
+                             " (its boundary ids: " + existing + ")"));
+    for (const auto &c : neumann)
+      AssertThrow(in_mesh(c.boundary_id),
+                  ExcMessage(
+                    where + (c.is_pressure ? "Pressures" : "Tractions") +
+                    ": '" + c.text + "': the mesh has no boundary id " +
+                    std::to_string(c.boundary_id) +
+                    " (its boundary ids: " + existing + ")"));
+    AssertThrow(!dirichlet.empty(),
+                ExcMessage(where +
+                           "Dirichlet boundaries is empty: without a "
+                           "prescribed displacement the body can move as a "
+                           "rigid body and the problem has no unique solution "
+                           "(the mesh's boundary ids: " +
+                           existing + ")"));
+    for (std::size_t i = 0; i < dirichlet.size(); ++i)
+      for (std::size_t j = i + 1; j < dirichlet.size(); ++j)
+        if (dirichlet[i].boundary_id == dirichlet[j].boundary_id)
+          for (unsigned int d = 0; d < 3; ++d)
+            AssertThrow(
+              !(dirichlet[i].components[d] && dirichlet[j].components[d]),
+              ExcMessage(where + "Dirichlet boundaries: '" + dirichlet[i].text +
+                         "' and '" + dirichlet[j].text +
+                         "' both prescribe component " +
+                         std::string(1, char('x' + d)) + " of boundary id " +
+                         std::to_string(dirichlet[i].boundary_id) +
+                         "; give each component once"));
+    for (const auto &n : neumann)
+      {
+        std::array<bool, 3> fixed = {{false, false, false}};
+        for (const auto &c : dirichlet)
+          if (c.boundary_id == n.boundary_id)
+            for (unsigned int d = 0; d < 3; ++d)
+              fixed[d] = fixed[d] || c.components[d];
+        AssertThrow(!(fixed[0] && fixed[1] && fixed[2]),
+                    ExcMessage(where +
+                               (n.is_pressure ? "Pressures" : "Tractions") +
+                               ": '" + n.text + "': boundary id " +
+                               std::to_string(n.boundary_id) +
+                               " has all three displacement components "
+                               "prescribed (Dirichlet boundaries), so this "
+                               "load would do nothing; remove one of the two"));
+      }
   }
 
   void

@@ -168,6 +168,18 @@ namespace femxdem::fem
     /** Boundary ids that carry a condition, sorted, unique. */
     std::vector<types::boundary_id>
     loaded_boundaries() const;
+
+    /**
+     * Checks the conditions against the boundary ids @p mesh_ids of the mesh
+     * (before the first step), throwing a message that names the entry and
+     * the ids that exist: every condition's id is in the mesh; at least one
+     * Dirichlet condition (else rigid-body modes make K singular); no
+     * displacement component of a face is prescribed twice; no traction or
+     * pressure on a face whose three components are all prescribed (the load
+     * would be lost without a word).
+     */
+    void
+    check_against_mesh(const std::vector<types::boundary_id> &mesh_ids) const;
   };
 
   struct ProblemParameters

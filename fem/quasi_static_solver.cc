@@ -106,6 +106,13 @@ namespace femxdem::fem
   QuasiStaticSolver::setup()
   {
     create_mesh(parameters.mesh, input_directory, triangulation);
+    {
+      // Boundary conditions against the mesh's ids, before any step (the
+      // coarse mesh is on every rank; the union covers any partition).
+      std::vector<types::boundary_id> ids = triangulation.get_boundary_ids();
+      ids = Utilities::MPI::compute_set_union(ids, mpi_communicator);
+      parameters.boundary.check_against_mesh(ids);
+    }
 
     // Every material id in the mesh needs a model.
     for (const auto &cell : triangulation.active_cell_iterators())
@@ -1131,13 +1138,18 @@ namespace femxdem::fem
           dt = dt_try;
         next_dt                  = dt;
         const unsigned int every = parameters.output.checkpoint_every;
-        if (every > 0 && (step_number % every == 0 || last))
+        // A --max-steps stop always checkpoints, whatever Checkpoint every
+        // says: the job's progress is what it is for.
+        const bool stopping =
+          stop_after_step > 0 && step_number >= stop_after_step && !last;
+        if ((every > 0 && (step_number % every == 0 || last)) || stopping)
           write_checkpoint(parameters.output.directory + "/checkpoint");
-        if (stop_after_step > 0 && step_number >= stop_after_step && !last)
+        if (stopping)
           {
             pcout << "stopped after step " << step_number
-                  << " at t = " << current_time << " (resume with --resume)"
-                  << std::endl;
+                  << " at t = " << current_time << "; checkpoint written to "
+                  << parameters.output.directory
+                  << "/checkpoint (resume with --resume)" << std::endl;
             return;
           }
       }

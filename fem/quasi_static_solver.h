@@ -124,6 +124,16 @@ namespace femxdem::fem
     void
     read_checkpoint(const std::string &directory);
 
+    /** The input that defines the problem (the app's ShortPRM listing of
+     *  every entry), stored in checkpoints: read_checkpoint() refuses one
+     *  whose entries differ, except those a resume may change (Time
+     *  stepping/End time, the Output subsection), naming them. */
+    void
+    set_problem_definition(const std::string &short_prm)
+    {
+      problem_definition = short_prm;
+    }
+
     /** run() stops after this step number (job limits, tests); 0 = never. */
     void
     set_stop_after_step(const unsigned int step)
@@ -226,6 +236,7 @@ namespace femxdem::fem
     any_point_failed(std::string &message) const;
 
     MPI_Comm                                              mpi_communicator;
+    std::string problem_definition; ///< set_problem_definition()
     ProblemParameters                                     parameters;
     std::vector<std::shared_ptr<const ConstitutiveModel>> models;
     std::string                                           input_directory;

@@ -39,15 +39,18 @@ add_test(NAME app.rve_demo.regression
                  $<TARGET_FILE:femxdem-rve-demo> ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.reference)
 # Bad input: the message names the key and value, and the exit code is non-zero.
 set(expect_failure bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_failure.sh)
+# What expect_failure.sh prints for an input that was not cleanly refused
+# (success, a signal, an exit code other than 1): a test that matches fails.
+set(refused_badly "EXIT_ZERO;NOT_A_REFUSAL")
 add_test(NAME app.rve_demo.unknown_option
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve-demo> --particles 100 --bogus 1)
 set_tests_properties(app.rve_demo.unknown_option PROPERTIES
-                     PASS_REGULAR_EXPRESSION "unknown option '--bogus'" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "unknown option '--bogus'" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.rve_demo.bad_value
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve-demo> --particles abc)
 set_tests_properties(app.rve_demo.bad_value PROPERTIES
                      PASS_REGULAR_EXPRESSION "option --particles: 'abc' is not a number"
-                     FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.rve_demo.help COMMAND femxdem-rve-demo --help)
 set_tests_properties(app.rve_demo.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-rve-demo")
 set_tests_properties(app.rve_demo.regression app.rve_demo.unknown_option app.rve_demo.bad_value
@@ -66,7 +69,7 @@ set_tests_properties(app.rve.print_parameters PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME app.rve.unknown_entry
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/unknown_entry.prm)
 set_tests_properties(app.rve.unknown_entry PROPERTIES
-                     PASS_REGULAR_EXPRESSION "Number of particels" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "Number of particels" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.rve.bad_value
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_value.prm)
 set_tests_properties(app.rve.bad_value PROPERTIES
@@ -75,12 +78,12 @@ set_tests_properties(app.rve.bad_value PROPERTIES
 add_test(NAME app.rve.missing_file
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> no_such_file.prm)
 set_tests_properties(app.rve.missing_file PROPERTIES
-                     PASS_REGULAR_EXPRESSION "no_such_file.prm" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "no_such_file.prm" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.rve.bad_envelope
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_envelope.prm)
 set_tests_properties(app.rve.bad_envelope PROPERTIES
                      PASS_REGULAR_EXPRESSION "'Strength envelope': 'abc' is not a number"
-                     FAIL_REGULAR_EXPRESSION "EXIT_ZERO" LABELS app)
+                     FAIL_REGULAR_EXPRESSION "${refused_badly}" LABELS app)
 add_test(NAME app.rve.target_void_ratio
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_target.sh $<TARGET_FILE:femxdem-rve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_target_void_ratio.prm
@@ -97,7 +100,7 @@ add_test(NAME app.rve_analyze.synthetic
 add_test(NAME app.rve_analyze.too_few_ctt
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve-analyze> --output x --ctt a.tsv)
 set_tests_properties(app.rve_analyze.too_few_ctt PROPERTIES
-                     PASS_REGULAR_EXPRESSION "at least 4 --ctt" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "at least 4 --ctt" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 set_tests_properties(app.rve_analyze.synthetic app.rve_analyze.too_few_ctt PROPERTIES LABELS app)
 
 # scripts/localisation_map.py finds a synthetic band (label app).
@@ -151,15 +154,15 @@ set_tests_properties(app.bvp.print_parameters PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME app.bvp.bad_dirichlet
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_bad_dirichlet.prm)
 set_tests_properties(app.bvp.bad_dirichlet PROPERTIES
-                     PASS_REGULAR_EXPRESSION "Dirichlet boundaries.*5: zq" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "Dirichlet boundaries.*5: zq" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.bvp.bad_material
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_unknown_material.prm)
 set_tests_properties(app.bvp.bad_material PROPERTIES
-                     PASS_REGULAR_EXPRESSION "Yield stress = -5" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "Yield stress = -5" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.bvp.missing_file
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> no_such_case.prm)
 set_tests_properties(app.bvp.missing_file PROPERTIES
-                     PASS_REGULAR_EXPRESSION "no_such_case.prm" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "no_such_case.prm" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 set_tests_properties(app.bvp.ranks_and_threads app.bvp.help app.bvp.print_parameters
                      app.bvp.bad_dirichlet app.bvp.bad_material app.bvp.missing_file
                      PROPERTIES LABELS app)
@@ -168,7 +171,7 @@ set_tests_properties(app.bvp.ranks_and_threads app.bvp.help app.bvp.print_parame
 # refused with the usage and a non-zero exit.
 add_test(NAME app.rve.unknown_option COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> --bogus)
 set_tests_properties(app.rve.unknown_option PROPERTIES LABELS app
-                     PASS_REGULAR_EXPRESSION "unknown option '--bogus'" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "unknown option '--bogus'" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 # --print-parameters never overwrites a file (an input .prm given by slip):
 # both apps refuse, name the file, exit non-zero and leave it unchanged.
 add_test(NAME app.print_parameters_keeps_files
@@ -177,7 +180,7 @@ add_test(NAME app.print_parameters_keeps_files
 set_tests_properties(app.print_parameters_keeps_files PROPERTIES LABELS app PASS_REGULAR_EXPRESSION KEPT_OK)
 add_test(NAME app.rve.print_parameters_needs_file COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> --print-parameters)
 set_tests_properties(app.rve.print_parameters_needs_file PROPERTIES LABELS app
-                     PASS_REGULAR_EXPRESSION "usage: femxdem-rve" FAIL_REGULAR_EXPRESSION "EXIT_ZERO")
+                     PASS_REGULAR_EXPRESSION "usage: femxdem-rve" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 
 # A library of samples of several seeds (apps/bvp/samples/make_library.sh).
 add_test(NAME app.sample_library
@@ -230,3 +233,53 @@ add_test(NAME bench_smoke.time_vs_error
                  ${CMAKE_CURRENT_BINARY_DIR}/time_vs_error_smoke)
 set_tests_properties(bench_smoke.time_vs_error PROPERTIES FIXTURES_REQUIRED dem_sample
                      LABELS bench_smoke PASS_REGULAR_EXPRESSION "3 complete rows and 2 plots")
+
+# Hostile inputs (issue 13): each is refused with exit code 1 (never 0, never
+# a signal: expect_failure.sh) and a message naming what is wrong. Label
+# hostile, so that the count of clean refusals can only rise.
+set(hostile_dir ${CMAKE_CURRENT_SOURCE_DIR}/apps/hostile)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
+function(femxdem_hostile name regex)
+  add_test(NAME hostile.${name} COMMAND ${expect_failure} ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
+  set_tests_properties(hostile.${name} PROPERTIES LABELS "hostile;app"
+                       PASS_REGULAR_EXPRESSION "${regex}"
+                       FAIL_REGULAR_EXPRESSION "${refused_badly}")
+endfunction()
+set(bvp $<TARGET_FILE:femxdem-bvp>)
+set(rve $<TARGET_FILE:femxdem-rve>)
+femxdem_hostile(bvp.threads_zero "option --threads: '0' is not a positive integer" ${bvp} --threads 0 ${hostile_dir}/valid.prm)
+femxdem_hostile(bvp.threads_negative "option --threads: '-1' is not a positive integer" ${bvp} --threads -1 ${hostile_dir}/valid.prm)
+femxdem_hostile(bvp.max_steps_zero "option --max-steps: '0' is not a positive integer" ${bvp} --max-steps 0 ${hostile_dir}/valid.prm)
+femxdem_hostile(bvp.max_steps_negative "option --max-steps: '-3' is not a positive integer" ${bvp} --max-steps -3 ${hostile_dir}/valid.prm)
+femxdem_hostile(bvp.two_files "expected one .prm file, got 2 arguments" ${bvp} ${hostile_dir}/valid.prm ${hostile_dir}/valid.prm)
+femxdem_hostile(bvp.unknown_option "unknown option '--bogus'" ${bvp} --bogus ${hostile_dir}/valid.prm)
+femxdem_hostile(bvp.no_file "no .prm file given" ${bvp})
+femxdem_hostile(bvp.directory "'${hostile_dir}' is a directory" ${bvp} ${hostile_dir})
+femxdem_hostile(rve.directory "'${hostile_dir}' is a directory" ${rve} ${hostile_dir})
+femxdem_hostile(bvp.empty "empty.prm' sets no entry" ${bvp} ${hostile_dir}/empty.prm)
+femxdem_hostile(rve.empty "empty.prm' sets no entry" ${rve} ${hostile_dir}/empty.prm)
+femxdem_hostile(bvp.duplicate_entry "line 15: 'Time stepping/End time' is already set on line 13" ${bvp} ${hostile_dir}/duplicate_entry.prm)
+femxdem_hostile(rve.duplicate_entry "line 15: 'Time stepping/End time' is already set on line 13" ${rve} ${hostile_dir}/duplicate_entry.prm)
+femxdem_hostile(rve.two_files "expected one .prm file, got 2 arguments" ${rve} ${hostile_dir}/valid.prm ${hostile_dir}/valid.prm)
+femxdem_hostile(bvp.pressure_missing_id "Pressures: '7: 1e4': the mesh has no boundary id 7 \\(its boundary ids: 0, 1, 2, 3, 4, 5\\)" ${bvp} ${hostile_dir}/pressure_missing_id.prm)
+femxdem_hostile(bvp.dirichlet_missing_id "Dirichlet boundaries: '9: z: -1e-3\\*t': the mesh has no boundary id 9" ${bvp} ${hostile_dir}/dirichlet_missing_id.prm)
+femxdem_hostile(bvp.dirichlet_twice "both prescribe component z of boundary id 5" ${bvp} ${hostile_dir}/dirichlet_twice.prm)
+femxdem_hostile(bvp.pressure_on_fixed_face "Pressures: '5: 1e4': boundary id 5 has all three displacement components prescribed" ${bvp} ${hostile_dir}/pressure_on_fixed_face.prm)
+femxdem_hostile(bvp.no_dirichlet "Dirichlet boundaries is empty" ${bvp} ${hostile_dir}/no_dirichlet.prm)
+# Accepted, not refused: a UTF-8 byte-order mark, and --version.
+add_test(NAME hostile.bvp.byte_order_mark
+         COMMAND bash -c "printf '\\xEF\\xBB\\xBF' > bom.prm && cat $1 >> bom.prm && $0 bom.prm" ${bvp} ${hostile_dir}/valid.prm
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
+set_tests_properties(hostile.bvp.byte_order_mark PROPERTIES LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION "done: 1 steps")
+foreach(app bvp rve)
+  add_test(NAME hostile.${app}.version COMMAND ${${app}} --version)
+  set_tests_properties(hostile.${app}.version PROPERTIES LABELS "hostile;app"
+                       PASS_REGULAR_EXPRESSION "femxdem-${app} \\(femxdem\\) revision [0-9a-f]+.*, build type")
+endforeach()
+add_test(NAME hostile.bvp.max_steps_checkpoint
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_max_steps_checkpoint.sh ${bvp} ${hostile_dir}/valid.prm)
+set_tests_properties(hostile.bvp.max_steps_checkpoint PROPERTIES LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION MAX_STEPS_CHECKPOINT_OK
+                     FAIL_REGULAR_EXPRESSION NO_CHECKPOINT_MESSAGE)

@@ -6,7 +6,9 @@
 //   femxdem-bvp case.prm
 //   mpirun -np 2 femxdem-bvp --threads 1 case.prm
 //   femxdem-bvp --print-parameters all.prm
+#include "apps/command_line.h"
 #include "apps/error_message.h"
+#include "apps/parameter_file.h"
 #include "apps/parameter_listing.h"
 #include "coupling/rve_material_point.h"
 #include "fem/model_factory.h"
@@ -44,7 +46,7 @@ namespace
     "usage: femxdem-bvp [--threads N] [--resume] [--max-steps N] <file.prm>\n"
     "       femxdem-bvp --print-parameters <new file>   (every entry with its documentation;\n"
     "                                                   an existing file is refused)\n"
-    "       femxdem-bvp --help\n"
+    "       femxdem-bvp --help | --version\n"
     "Runs the quasi-static boundary-value problem of <file.prm>; run under mpirun for\n"
     "several ranks. --threads N: threads per rank for the material points (default:\n"
     "all cores, or DEAL_II_NUM_THREADS). --resume: continue from <Output directory>/checkpoint\n"
@@ -74,9 +76,7 @@ namespace
     const fem::ModelRegistry registry = make_registry();
     ParameterHandler         prm;
     declare_all(prm, registry);
-    AssertThrow(std::filesystem::exists(file),
-                ExcMessage("parameter file '" + file + "' does not exist"));
-    prm.parse_input(file);
+    femxdem::apps::read_parameter_file(prm, file);
 
     fem::ProblemParameters parameters;
     parameters.parse_parameters(prm);
@@ -90,14 +90,23 @@ namespace
     for (unsigned int id = 0; id < fem::ModelRegistry::n_material_ids; ++id)
       models.push_back(registry.create(prm, id, context));
 
+    fem::QuasiStaticSolver solver(comm, parameters, models, directory);
+    {
+      std::ostringstream listing;
+      prm.print_parameters(listing, ParameterHandler::ShortPRM);
+      solver.set_problem_definition(listing.str());
+    }
+    solver.setup();
+    // Written once the mesh and the boundary conditions have been accepted,
+    // so that a refused input leaves an earlier run's parameters.prm alone.
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
         std::filesystem::create_directories(parameters.output.directory);
-        std::ofstream out(parameters.output.directory + "/parameters.prm");
+        std::ostringstream out;
         prm.print_parameters(out, ParameterHandler::ShortPRM);
+        fem::write_atomically(parameters.output.directory + "/parameters.prm",
+                              out.str());
       }
-    fem::QuasiStaticSolver solver(comm, parameters, models, directory);
-    solver.setup();
     if (resume)
       solver.read_checkpoint(parameters.output.directory + "/checkpoint");
     solver.set_stop_after_step(max_steps);
@@ -153,57 +162,73 @@ namespace
 int
 main(int argc, char **argv)
 {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  unsigned int             threads = numbers::invalid_unsigned_int;
-  for (std::size_t i = 0; i + 1 < args.size(); ++i)
-    if (args[i] == "--threads")
-      {
-        try
-          {
-            threads = std::stoul(args[i + 1]);
-          }
-        catch (...)
-          {
-            std::cerr << "femxdem-bvp: option --threads: '" << args[i + 1]
-                      << "' is not a number\n";
-            return 1;
-          }
-        args.erase(args.begin() + i, args.begin() + i + 2);
-        break;
-      }
-  bool         resume    = false;
-  unsigned int max_steps = 0;
-  for (std::size_t i = 0; i < args.size(); ++i)
-    if (args[i] == "--resume")
-      {
-        resume = true;
-        args.erase(args.begin() + i);
-        break;
-      }
-  for (std::size_t i = 0; i + 1 < args.size(); ++i)
-    if (args[i] == "--max-steps")
-      {
-        try
-          {
-            max_steps = std::stoul(args[i + 1]);
-          }
-        catch (...)
-          {
-            std::cerr << "femxdem-bvp: option --max-steps: '" << args[i + 1]
-                      << "' is not a number\n";
-            return 1;
-          }
-        args.erase(args.begin() + i, args.begin() + i + 2);
-        break;
-      }
+  // The command line is checked before MPI and TBB start (--threads 0 would
+  // abort inside TBB).
+  std::vector<std::string> args;
+  unsigned int             threads   = numbers::invalid_unsigned_int;
+  bool                     resume    = false;
+  unsigned int             max_steps = 0;
+  try
+    {
+      const std::vector<std::string> all(argv + 1, argv + argc);
+      for (std::size_t i = 0; i < all.size(); ++i)
+        {
+          const std::string &a     = all[i];
+          auto               value = [&]() -> const std::string               &{
+            if (i + 1 >= all.size())
+              throw std::invalid_argument("option " + a + " needs a value");
+            return all[++i];
+          };
+          if (a == "--threads")
+            threads = femxdem::apps::positive_integer_option(a, value());
+          else if (a == "--max-steps")
+            max_steps = femxdem::apps::positive_integer_option(a, value());
+          else if (a == "--resume")
+            resume = true;
+          else if (a == "--print-parameters")
+            {
+              args.push_back(a);
+              args.push_back(value());
+            }
+          else if (a == "--help" || a == "-h" || a == "--version")
+            args.push_back(a);
+          else if (a.rfind("-", 0) == 0 && a.size() > 1)
+            throw std::invalid_argument("unknown option '" + a + "'");
+          else
+            args.push_back(a);
+        }
+      if (args.size() >
+          (!args.empty() && args[0] == "--print-parameters" ? 2u : 1u))
+        {
+          std::string list;
+          for (const auto &x : args)
+            list += " '" + x + "'";
+          throw std::invalid_argument("expected one .prm file, got " +
+                                      std::to_string(args.size()) +
+                                      " arguments:" + list);
+        }
+      if (args.empty())
+        throw std::invalid_argument("no .prm file given");
+    }
+  catch (const std::invalid_argument &e)
+    {
+      std::cerr << "femxdem-bvp: " << e.what() << "\n" << usage;
+      return 1;
+    }
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, threads);
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   try
     {
-      if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h"))
+      if (args[0] == "--help" || args[0] == "-h")
         {
           if (root)
             std::cout << usage;
+          return 0;
+        }
+      if (args[0] == "--version")
+        {
+          if (root)
+            std::cout << femxdem::apps::version_text("femxdem-bvp") << "\n";
           return 0;
         }
       if (args.size() == 2 && args[0] == "--print-parameters")
@@ -215,12 +240,6 @@ main(int argc, char **argv)
               femxdem::apps::write_parameter_listing(prm, args[1]);
             }
           return 0;
-        }
-      if (args.size() != 1 || args[0].rfind("--", 0) == 0)
-        {
-          if (root)
-            std::cerr << usage;
-          return 1;
         }
       return run(args[0], resume, max_steps);
     }

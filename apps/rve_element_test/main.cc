@@ -5,7 +5,9 @@
 //
 //   femxdem-rve case.prm
 //   femxdem-rve --print-parameters all.prm
+#include "apps/command_line.h"
 #include "apps/error_message.h"
+#include "apps/parameter_file.h"
 #include "apps/parameter_listing.h"
 #include <deal.II/base/parameter_handler.h>
 
@@ -529,7 +531,7 @@ namespace
   {
     ParameterHandler prm;
     declare_parameters(prm);
-    prm.parse_input(parameter_file);
+    femxdem::apps::read_parameter_file(prm, parameter_file);
 
     dem::RveParameters parameters;
     parameters.contact = femxdem::coupling::parse_contact_parameters(prm);
@@ -633,26 +635,39 @@ main(int argc, char **argv)
       const std::string usage =
         "usage: femxdem-rve <file.prm>\n"
         "       femxdem-rve --print-parameters <new file>  (all entries with docs;\n"
-        "                                                    an existing file is refused)\n";
-      if (argc == 2 &&
-          (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h"))
+        "                                                    an existing file is refused)\n"
+        "       femxdem-rve --help | --version\n";
+      const std::string first = argc > 1 ? argv[1] : "";
+      if (argc == 2 && (first == "--help" || first == "-h"))
         {
           std::cout << usage;
           return 0;
         }
-      if (argc == 3 && std::string(argv[1]) == "--print-parameters")
+      if (argc == 2 && first == "--version")
+        {
+          std::cout << femxdem::apps::version_text("femxdem-rve") << "\n";
+          return 0;
+        }
+      if (argc == 3 && first == "--print-parameters")
         {
           ParameterHandler prm;
           declare_parameters(prm);
           femxdem::apps::write_parameter_listing(prm, argv[2]);
           return 0;
         }
-      const std::string first  = argc > 1 ? argv[1] : "";
-      const bool        option = first.rfind("--", 0) == 0;
+      const bool option = first.size() > 1 && first[0] == '-';
       if (argc != 2 || option)
         {
-          if (option && first != "--print-parameters")
+          if (argc == 1)
+            std::cerr << "femxdem-rve: no .prm file given\n";
+          else if (first == "--print-parameters")
+            std::cerr
+              << "femxdem-rve: --print-parameters needs one file name\n";
+          else if (option)
             std::cerr << "femxdem-rve: unknown option '" << first << "'\n";
+          else
+            std::cerr << "femxdem-rve: expected one .prm file, got " << argc - 1
+                      << " arguments\n";
           std::cerr << usage;
           return 1;
         }

@@ -30,7 +30,8 @@ for d in ref stopped killed corrupt other; do make_prm $d; done
 "$bvp" --threads 1 --max-steps 3 stopped.prm > stopped1.log
 grep -q "stopped after step 3" stopped1.log
 "$bvp" --threads 1 --resume stopped.prm > stopped2.log
-grep -q "resumed from .* at step 2" stopped2.log
+# A --max-steps stop checkpoints at its own step (Checkpoint every = 2).
+grep -q "resumed from .* at step 3" stopped2.log
 cmp ref/load_displacement.tsv stopped/load_displacement.tsv
 same_histories ref stopped
 echo "stop/resume: identical"
@@ -47,6 +48,8 @@ echo "kill -9/resume: identical"
 
 cp -r ref corrupt
 head -c 300 ref/checkpoint/rank_0.h5 > corrupt/checkpoint/rank_0.h5
+# (End time extended, an allowed change: ref's checkpoint is at its end.)
+sed -i 's/set End time = 0.1/set End time = 0.2/' corrupt.prm
 if "$bvp" --threads 1 --resume corrupt.prm > corrupt.log 2>&1; then echo "corrupt checkpoint accepted"; exit 1; fi
 grep -q "rank_0.h5" corrupt.log || { cat corrupt.log; exit 1; }
 echo "corrupt checkpoint refused"
@@ -56,4 +59,21 @@ sed -i 's/set Subdivisions = 1, 1, 2/set Subdivisions = 1, 1, 3/' other.prm
 if "$bvp" --threads 1 --resume other.prm > other.log 2>&1; then echo "mismatched checkpoint accepted"; exit 1; fi
 grep -q "does not match this problem" other.log || { cat other.log; exit 1; }
 echo "mismatched checkpoint refused"
+
+# Other parameters (not the mesh): refused with the entries that differ.
+cp -r ref material
+make_prm material
+sed -i -e 's/set End time = 0.1/set End time = 0.2/' \
+       -e 's/^\( *\)set Tangent = \(.*\)$/\1set Tangent = contact stiffness/' material.prm
+if "$bvp" --threads 1 --resume material.prm > material.log 2>&1; then echo "checkpoint of other parameters accepted"; exit 1; fi
+grep -q "was written with other parameters" material.log &&
+  grep -q "Material 0/dem rve/Tangent: 'sample moduli' there, 'contact stiffness' here" material.log ||
+  { cat material.log; exit 1; }
+echo "checkpoint of other parameters refused"
+# End time not beyond the checkpoint: nothing to run, refused.
+cp -r ref ended
+make_prm ended
+if "$bvp" --threads 1 --resume ended.prm > ended.log 2>&1; then echo "finished checkpoint resumed"; exit 1; fi
+grep -q "leaves nothing to run" ended.log || { cat ended.log; exit 1; }
+echo "resume of a finished run refused"
 echo RESTART_OK
