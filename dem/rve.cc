@@ -387,7 +387,27 @@ namespace femxdem::dem
     update_pair_stiffnesses();
 
     if (rve_parameters.time_step > 0.)
-      current.time_step = rve_parameters.time_step;
+      {
+        // A given time step is checked against the critical one of the
+        // current network at every rebuild (spec N4): above it the run
+        // would blow up; far below it, it would run 1e6 times longer than
+        // needed without a word.
+        const double critical = critical_time_step();
+        DEM_REQUIRE(rve_parameters.time_step <= critical,
+                    "Numerics/Time step = "
+                      << rve_parameters.time_step
+                      << " s is above the critical time step " << critical
+                      << " s of the packing at step " << current.step
+                      << " (spec N4; set 0 for safety x critical)");
+        DEM_REQUIRE(rve_parameters.time_step >= 1e-6 * critical,
+                    "Numerics/Time step = "
+                      << rve_parameters.time_step
+                      << " s is below 1e-6 of the critical time step "
+                      << critical
+                      << " s: the run would take a million times the steps it "
+                         "needs (set 0 for safety x critical)");
+        current.time_step = rve_parameters.time_step;
+      }
     else
       current.time_step =
         rve_parameters.time_step_safety * critical_time_step();

@@ -7,6 +7,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <fstream>
+#include <sstream>
 
 namespace femxdem::fem
 {
@@ -96,10 +97,19 @@ namespace femxdem::fem
           }
         catch (const std::exception &e)
           {
+            // deal.II's reason only (its "Additional information"), on one
+            // line: not the developer banner and stack trace.
+            std::ostringstream info;
+            if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
+              d->print_info(info);
+            else
+              info << e.what();
+            std::string reason;
+            for (const auto &w : Utilities::split_string_list(info.str(), '\n'))
+              reason += (reason.empty() ? "" : " ") + Utilities::trim(w);
             AssertThrow(false,
-                        ExcMessage(
-                          "Mesh: File = '" + path +
-                          "' is not a readable Gmsh mesh: " + e.what()));
+                        ExcMessage("Mesh: File = '" + path +
+                                   "' is not a readable Gmsh mesh: " + reason));
           }
       }
 

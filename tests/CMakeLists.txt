@@ -283,3 +283,15 @@ add_test(NAME hostile.bvp.max_steps_checkpoint
 set_tests_properties(hostile.bvp.max_steps_checkpoint PROPERTIES LABELS "hostile;app"
                      PASS_REGULAR_EXPRESSION MAX_STEPS_CHECKPOINT_OK
                      FAIL_REGULAR_EXPRESSION NO_CHECKPOINT_MESSAGE)
+# A mesh that cannot be read: one line naming the file and deal.II's reason,
+# not its developer banner and stack trace.
+femxdem_hostile(bvp.mesh_unreadable "broken.msh' is not a readable Gmsh mesh: The string <.Nodes> is not recognized" ${bvp} ${hostile_dir}/mesh_unreadable.prm)
+set_property(TEST hostile.bvp.mesh_unreadable APPEND PROPERTY FAIL_REGULAR_EXPRESSION "Stacktrace")
+# A DEM time step above the critical one, or a million times below it:
+# refused at the start, naming both (not NaN widths or a minute of steps).
+femxdem_hostile(rve.time_step_large "Time step = 0.001 s is above the critical time step [0-9.e-]+ s" ${rve} ${hostile_dir}/rve_time_step_large.prm)
+femxdem_hostile(rve.time_step_tiny "Time step = 1e-300 s is below 1e-6 of the critical time step" ${rve} ${hostile_dir}/rve_time_step_tiny.prm)
+# femxdem-rve-analyze: a series of another test passed as --ctt is refused.
+femxdem_hostile(rve_analyze.not_a_ctt "isotropic_series.tsv' is not a conventional triaxial test \\(--ctt\\)"
+                $<TARGET_FILE:femxdem-rve-analyze> --output hostile_analysis --ctt ${hostile_dir}/isotropic_series.tsv
+                ${hostile_dir}/isotropic_series.tsv ${hostile_dir}/isotropic_series.tsv ${hostile_dir}/isotropic_series.tsv)

@@ -12,6 +12,7 @@
 // DIR/analysis.txt holds one 'key = value' line per result.
 #include "dem/degradation_fits.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -93,6 +94,43 @@ namespace
     return s;
   }
 
+  /** Refuses a series passed as --ctt that is not a conventional triaxial
+   *  test. A CTT holds sigma_3 = p - q/3 while q rises; isotropic, CSR and
+   *  1D paths raise sigma_3 with p (or keep q near 0), a TTT at constant p
+   *  lowers it by q/3. Judged on the last stage (the shearing) when the
+   *  series has a stage column, else on all rows. Without this check such a
+   *  series fits nonsense silently (h_a = 4.9e157, R^2 = 1). */
+  void
+  check_is_ctt(const Series &s)
+  {
+    const bool   staged = s.columns.count("stage") > 0;
+    const double last   = staged ? *std::max_element(s.column("stage").begin(),
+                                                   s.column("stage").end()) :
+                                   0.;
+    double       lo_q = 1e300, hi_q = -1e300, lo_3 = 1e300, hi_3 = -1e300;
+    for (std::size_t k = 0; k < s.rows; ++k)
+      if (!staged || s.column("stage")[k] == last)
+        {
+          const double q = s.column("q")[k], s3 = s.column("p")[k] - q / 3.;
+          lo_q = std::min(lo_q, q);
+          hi_q = std::max(hi_q, q);
+          lo_3 = std::min(lo_3, s3);
+          hi_3 = std::max(hi_3, s3);
+        }
+    const double rq = hi_q - lo_q, r3 = hi_3 - lo_3;
+    if (!(rq > 0 && r3 <= 0.2 * rq))
+      {
+        std::ostringstream m;
+        m << "series '" << s.name
+          << "' is not a conventional triaxial test (--ctt): over its "
+          << (staged ? "last stage" : "rows") << " sigma_3 = p - q/3 varies by "
+          << r3 << " Pa against q's " << rq
+          << " Pa (a CTT holds sigma_3 while q rises); pass other paths with "
+             "--paths";
+        throw std::runtime_error(m.str());
+      }
+  }
+
   std::string
   base_name(const std::string &path)
   {
@@ -155,8 +193,9 @@ main(int argc, char **argv)
       for (const std::string &f : ctt)
         {
           all.push_back(read_series(f));
-          const Series &s    = all.back();
-          std::size_t   best = 0;
+          const Series &s = all.back();
+          check_is_ctt(s);
+          std::size_t best = 0;
           for (std::size_t k = 0; k < s.rows; ++k)
             if (s.column("q")[k] > s.column("q")[best])
               best = k;

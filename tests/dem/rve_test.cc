@@ -328,29 +328,49 @@ TEST(PeriodicRve, BadInputIsRejectedWithTheValue)
                  "'friction coefficient' = -0.1");
 }
 
+// A given time step above the critical one of the packing is refused at the
+// first step (the first neighbour-list build), naming both; the blow-up
+// detector still stops a run whose particles jump (here a particle given a
+// velocity of 10 radii per step), naming the step and the particle.
 TEST(PeriodicRve, BlowUpStopsWithAnError)
 {
   RveParameters parameters = frictionless_elastic();
-  parameters.time_step     = 2e-7; // ~40x the critical time step
-  // Overlapping pair: the explicit scheme is unstable and must be caught.
+  parameters.time_step                 = 2e-7; // ~40x the critical time step
   const std::vector<Eigen::Vector3d> x = {{50e-6, 60e-6, 60e-6},
                                           {50e-6 + 1.9 * R, 60e-6, 60e-6}};
-  PeriodicRve                        rve(parameters,
-                  make_rve_state(120e-6 * Eigen::Matrix3d::Identity(),
-                                 x,
-                                 {R, R},
-                                 parameters));
+  const Eigen::Matrix3d              h = 120e-6 * Eigen::Matrix3d::Identity();
   try
     {
-      rve.run(100000);
-      FAIL() << "unstable run did not throw";
+      PeriodicRve rve(parameters, make_rve_state(h, x, {R, R}, parameters));
+      rve.run(1);
+      FAIL() << "a time step 40x the critical one was accepted";
     }
   catch (const Error &e)
     {
       const std::string what = e.what();
-      EXPECT_TRUE(what.find("unstable at step") != std::string::npos ||
-                  what.find("blew up") != std::string::npos)
+      EXPECT_NE(what.find("Numerics/Time step = 2e-07 s is above the "
+                          "critical time step"),
+                std::string::npos)
         << what;
+    }
+  parameters.time_step = 0.; // automatic
+  PeriodicRve rve(parameters, make_rve_state(h, x, {R, R}, parameters));
+  rve.run(1); // sets the automatic time step
+  RveState state = rve.state();
+  ASSERT_GT(state.time_step, 0.);
+  state.particles.velocity[1] =
+    Eigen::Vector3d(10. * R / state.time_step, 0., 0.);
+  rve.set_state(state);
+  try
+    {
+      rve.run(10);
+      FAIL() << "a particle jumping 10 radii per step did not throw";
+    }
+  catch (const Error &e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("unstable at step"), std::string::npos) << what;
+      EXPECT_NE(what.find("particle 1"), std::string::npos) << what;
     }
 }
 
