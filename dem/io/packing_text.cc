@@ -3,11 +3,13 @@
 #include "dem/assert.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -22,6 +24,7 @@ namespace femxdem::dem
     bool        have_cell = false;
     std::string line;
     std::size_t line_number = 0;
+    std::vector<std::size_t> sphere_lines;
     while (std::getline(in, line))
       {
         ++line_number;
@@ -82,11 +85,40 @@ namespace femxdem::dem
                                      << " is not positive");
         packing.positions.emplace_back(values[0], values[1], values[2]);
         packing.radii.push_back(values[3]);
+        sphere_lines.push_back(line_number);
       }
     DEM_REQUIRE(have_cell,
                 "packing file '" << file_name << "' has no 'cell' line");
     DEM_REQUIRE(!packing.radii.empty(),
                 "packing file '" << file_name << "' has no particles");
+    // Spheres more than half a cell outside it (a unit or sign slip), and
+    // spheres at the position of another (a duplicated line: the pair would
+    // overlap completely and blow the RVE up at step 0).
+    const Eigen::Matrix3d h_inverse = packing.h.inverse();
+    std::map<std::array<long long, 3>, std::size_t> seen;
+    for (std::size_t i = 0; i < packing.positions.size(); ++i)
+      {
+        const Eigen::Vector3d s = h_inverse * packing.positions[i];
+        DEM_REQUIRE(s.minCoeff() >= -0.5 && s.maxCoeff() < 1.5,
+                    "packing file '"
+                      << file_name << "', line " << sphere_lines[i]
+                      << ": sphere at (" << packing.positions[i][0] << ", "
+                      << packing.positions[i][1] << ", "
+                      << packing.positions[i][2]
+                      << ") m lies outside its cell (reduced coordinates "
+                      << s[0] << ", " << s[1] << ", " << s[2]
+                      << "; a periodic packing has them in [0, 1))");
+        std::array<long long, 3> key;
+        for (int d = 0; d < 3; ++d)
+          key[d] = std::llround((s[d] - std::floor(s[d])) * 1e9) % 1000000000;
+        const auto [it, fresh] = seen.emplace(key, i);
+        DEM_REQUIRE(fresh,
+                    "packing file '"
+                      << file_name << "', line " << sphere_lines[i]
+                      << ": sphere at the position of the one "
+                         "on line "
+                      << sphere_lines[it->second] << " (a duplicated line?)");
+      }
     return packing;
   }
 

@@ -520,12 +520,31 @@ namespace femxdem::dem
       r.doubles(g, "radius", n, p.radius);
       r.doubles(g, "mass", n, p.mass);
       r.doubles(g, "inertia", n, p.inertia);
+      // Every particle dataset finite, named with the particle (a NaN would
+      // otherwise surface as "kinetic energy is not finite" at step 0).
+      const std::pair<const char *, const std::vector<Eigen::Vector3d> *>
+        vector_sets[] = {{"position", &p.position},
+                         {"reduced_position", &p.reduced_position},
+                         {"velocity", &p.velocity},
+                         {"angular_velocity", &p.angular_velocity},
+                         {"force", &p.force},
+                         {"torque", &p.torque}};
+      const std::pair<const char *, const std::vector<double> *> scalar_sets[] =
+        {{"radius", &p.radius}, {"mass", &p.mass}, {"inertia", &p.inertia}};
       for (std::size_t i = 0; i < n; ++i)
-        DEM_REQUIRE(std::isfinite(p.radius[i]) && p.radius[i] > 0. &&
-                      p.reduced_position[i].allFinite() &&
-                      p.velocity[i].allFinite(),
-                    "'" << file_name << "': particle " << i
-                        << " has a non-finite or non-positive value");
+        {
+          for (const auto &[name, v] : vector_sets)
+            DEM_REQUIRE((*v)[i].allFinite(),
+                        "'" << file_name << "': dataset 'particles/" << name
+                            << "', particle " << i << ": (" << (*v)[i][0]
+                            << ", " << (*v)[i][1] << ", " << (*v)[i][2]
+                            << ") is not finite");
+          for (const auto &[name, v] : scalar_sets)
+            DEM_REQUIRE(std::isfinite((*v)[i]) && (*v)[i] > 0.,
+                        "'" << file_name << "': dataset 'particles/" << name
+                            << "', particle " << i << ": " << (*v)[i]
+                            << " is not finite and positive");
+        }
     }
     {
       Handle g(group("cell"), H5Gclose);

@@ -65,6 +65,19 @@ TEST(PackingText, BadFilesAreRejectedWithLineAndValue)
     "is not positive");
   expect_error(::testing::TempDir() + "does_not_exist.txt",
                "cannot open packing file");
+  expect_error(
+    write_file("outside.txt",
+               cell + "1e-5 2e-5 3e-5 5e-6\n1e-5 2e-3 3e-5 5e-6\n"),
+    "line 3: sphere at (1e-05, 0.002, 3e-05) m lies outside its cell");
+  expect_error(write_file("duplicate.txt",
+                          cell + "1e-5 2e-5 3e-5 5e-6\n5e-5 5e-5 5e-5 5e-6\n"
+                                 "1e-5 2e-5 3e-5 5e-6\n"),
+               "line 4: sphere at the position of the one on line 2");
+  // Periodic images: a position one cell away is the same sphere.
+  expect_error(write_file("image.txt",
+                          cell +
+                            "1e-5 2e-5 3e-5 5e-6\n1.1e-4 2e-5 3e-5 5e-6\n"),
+               "line 3: sphere at the position of the one on line 2");
 }
 
 TEST(PackingText, SpatialSortAndTilingKeepTheSpheres)

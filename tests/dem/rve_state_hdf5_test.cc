@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -114,6 +115,12 @@ TEST(RveStateHdf5, BadFilesAreRefused)
   broken.particles.mass.pop_back();
   write_rve_state_hdf5(dir + "broken.h5", broken, parameters.contact);
   expect_error(dir + "broken.h5", "dataset 'mass'");
+
+  // A NaN in a particle dataset: refused naming the dataset and particle.
+  RveState nan_position                 = state;
+  nan_position.particles.position[3][1] = std::nan("");
+  write_rve_state_hdf5(dir + "nan.h5", nan_position, parameters.contact);
+  expect_error(dir + "nan.h5", "dataset 'particles/position', particle 3");
 }
 
 // The byte image used in FEM x DEM checkpoints: exact, continues
