@@ -295,3 +295,10 @@ femxdem_hostile(rve.time_step_tiny "Time step = 1e-300 s is below 1e-6 of the cr
 femxdem_hostile(rve_analyze.not_a_ctt "isotropic_series.tsv' is not a conventional triaxial test \\(--ctt\\)"
                 $<TARGET_FILE:femxdem-rve-analyze> --output hostile_analysis --ctt ${hostile_dir}/isotropic_series.tsv
                 ${hostile_dir}/isotropic_series.tsv ${hostile_dir}/isotropic_series.tsv ${hostile_dir}/isotropic_series.tsv)
+
+# compare_tsv.py (the rank and thread comparisons) fails on every kind of
+# difference: NaN, Inf, extra cells, empty tables (label meta).
+add_test(NAME meta.compare_tsv
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_tsv.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_tsv.py)
+set_tests_properties(meta.compare_tsv PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION COMPARE_TSV_OK)
