@@ -51,8 +51,10 @@ add_test(NAME app.rve_demo.bad_value
 set_tests_properties(app.rve_demo.bad_value PROPERTIES
                      PASS_REGULAR_EXPRESSION "option --particles: 'abc' is not a number"
                      FAIL_REGULAR_EXPRESSION "${refused_badly}")
-add_test(NAME app.rve_demo.help COMMAND femxdem-rve-demo --help)
-set_tests_properties(app.rve_demo.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-rve-demo")
+# --help: the usage AND exit code 0 (the usage alone is also printed for bad
+# arguments, with exit code 1).
+add_test(NAME app.rve_demo.help COMMAND bash -c "$0 --help && echo HELP_EXIT_0" $<TARGET_FILE:femxdem-rve-demo>)
+set_tests_properties(app.rve_demo.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-rve-demo.*HELP_EXIT_0")
 set_tests_properties(app.rve_demo.regression app.rve_demo.unknown_option app.rve_demo.bad_value
                      app.rve_demo.help PROPERTIES LABELS app)
 
@@ -144,8 +146,8 @@ add_test(NAME app.bvp.ranks_and_threads
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.bvp.ranks_and_threads PROPERTIES PASS_REGULAR_EXPRESSION "RANKS_AND_THREADS_AGREE"
                      PROCESSORS 2)
-add_test(NAME app.bvp.help COMMAND femxdem-bvp --help)
-set_tests_properties(app.bvp.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-bvp")
+add_test(NAME app.bvp.help COMMAND bash -c "$0 --help && echo HELP_EXIT_0" $<TARGET_FILE:femxdem-bvp>)
+set_tests_properties(app.bvp.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: femxdem-bvp.*HELP_EXIT_0")
 add_test(NAME app.bvp.print_parameters
          COMMAND bash -c "rm -f bvp_all.prm && $0 --print-parameters bvp_all.prm && grep -q 'set Dirichlet boundaries' bvp_all.prm && grep -q 'subsection von Mises' bvp_all.prm && echo PRINTED"
                  $<TARGET_FILE:femxdem-bvp>

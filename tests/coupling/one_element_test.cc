@@ -112,7 +112,8 @@ TEST(OneElement, EqualsRveModeOnAStrainControlledPath)
     }
   std::cout << "largest relative stress difference FEM x DEM vs RVE mode: "
             << worst << std::endl;
-  EXPECT_LT(worst, 1e-9);
+  // Observed 8.3e-13 (docs/verification.md); asserted with a margin of 12x.
+  EXPECT_LT(worst, 1e-11);
   // The RVE really deformed: the stress changed from the sample's.
   EXPECT_GT(
     (rve.measurements().stress - sample.state.measurements.stress).norm(),
