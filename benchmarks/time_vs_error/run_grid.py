@@ -209,9 +209,15 @@ def run_case(build, case, label, settings, work, threads, rerun):
     directory = os.path.join(work, case, safe)
     stats = os.path.join(directory, "run_statistics.tsv")
     stamp = os.path.join(directory, "settings.json")
-    if (not rerun and os.path.exists(stats) and os.path.exists(stamp)
-            and json.load(open(stamp)) == settings):
-        return directory
+    # The stamp holds the settings and the shipped case's text: a run is
+    # reused only if neither changed (an edited case invalidates its rows).
+    with open(source) as f:
+        case_text = f.read()
+    stamp_value = {"settings": settings, "case": case_text}
+    if (not rerun and os.path.exists(stats) and os.path.exists(stamp)):
+        old = json.load(open(stamp))
+        if old == stamp_value:
+            return directory
     if os.path.isdir(directory):
         for f in os.listdir(directory):
             p = os.path.join(directory, f)
@@ -236,7 +242,7 @@ def run_case(build, case, label, settings, work, threads, rerun):
     print(f"  {case:15s} {label:40s} exit {code} {time.time() - start:7.1f} s",
           flush=True)
     with open(stamp, "w") as f:
-        json.dump(settings, f)
+        json.dump(stamp_value, f)
     return directory
 
 
