@@ -304,3 +304,7 @@ add_test(NAME meta.compare_tsv
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_tsv.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_tsv.py)
 set_tests_properties(meta.compare_tsv PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION COMPARE_TSV_OK)
+# Output places that take no files, found before any work is done.
+femxdem_hostile(bvp.output_unwritable "Output/Directory = '/proc': cannot write files there" ${bvp} ${hostile_dir}/output_unwritable.prm)
+femxdem_hostile(rve.output_unwritable "Output/Directory = '/proc': cannot write files there" ${rve} ${hostile_dir}/rve_output_unwritable.prm)
+femxdem_hostile(rve.save_sample_unwritable "Sample/Save sample \\(the folder of '/proc/sample.h5'\\) = '/proc': cannot write files there" ${rve} ${hostile_dir}/save_sample_unwritable.prm)

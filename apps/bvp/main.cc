@@ -8,6 +8,7 @@
 //   femxdem-bvp --print-parameters all.prm
 #include "apps/command_line.h"
 #include "apps/error_message.h"
+#include "apps/output_directory.h"
 #include "apps/parameter_file.h"
 #include "apps/parameter_listing.h"
 #include "coupling/rve_material_point.h"
@@ -80,6 +81,9 @@ namespace
 
     fem::ProblemParameters parameters;
     parameters.parse_parameters(prm);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      femxdem::apps::ensure_writable_directory(parameters.output.directory,
+                                               "Output/Directory");
     const std::string directory =
       std::filesystem::absolute(file).parent_path().string();
     fem::ModelContext context;

@@ -7,6 +7,7 @@
 //   femxdem-rve --print-parameters all.prm
 #include "apps/command_line.h"
 #include "apps/error_message.h"
+#include "apps/output_directory.h"
 #include "apps/parameter_file.h"
 #include "apps/parameter_listing.h"
 #include <deal.II/base/parameter_handler.h>
@@ -541,18 +542,15 @@ namespace
     const std::string directory = prm.get("Directory");
     const bool        test_mode = prm.get_bool("Test mode");
     prm.leave_subsection();
-    // Create the directory and its parents (mkdir -p).
-    for (std::size_t slash = directory.find('/', 1);;
-         slash             = directory.find('/', slash + 1))
-      {
-                    mkdir(directory.substr(0, slash).c_str(), 0755);
-                    if (slash == std::string::npos)
-          break;
-      }
-    struct stat info;
-    AssertThrow(stat(directory.c_str(), &info) == 0 && S_ISDIR(info.st_mode),
-                ExcMessage("Output: cannot create directory '" + directory +
-                           "'"));
+    // The output folder, and the folders of the samples to save, must take
+    // files before the (possibly long) preparation starts.
+    femxdem::apps::ensure_writable_directory(directory, "Output/Directory");
+    prm.enter_subsection("Sample");
+    for (const char *key : {"Save sample", "Save unbonded sample"})
+      if (!prm.get(key).empty())
+        femxdem::apps::ensure_writable_parent(prm.get(key),
+                                              std::string("Sample/") + key);
+    prm.leave_subsection();
 
     dem::ElementTestSettings settings;
     prm.enter_subsection("Element test");
