@@ -38,8 +38,8 @@ namespace femxdem::apps
     {
       std::ofstream out(probe);
       out << "probe\n";
-      out.flush();
-      ok = static_cast<bool>(out);
+      out.close();
+      ok = !out.fail();
     }
     const int error = errno;
     fs::remove(probe, ec);
@@ -53,6 +53,10 @@ namespace femxdem::apps
   inline void
   ensure_writable_parent(const std::string &path, const std::string &what)
   {
+    AssertThrow(!path.empty() && path.back() != '/' &&
+                  !std::filesystem::is_directory(path),
+                dealii::ExcMessage(what + " = '" + path +
+                                   "' is a folder; give a file name"));
     const std::string parent =
       std::filesystem::path(path).parent_path().string();
     ensure_writable_directory(parent.empty() ? "." : parent,

@@ -12,13 +12,17 @@
  *  - no entry is set twice in the same subsection (deal.II keeps the last
  *    value without a word): both line numbers are named;
  *  - a UTF-8 byte-order mark (written by some Windows editors) is skipped.
- * Lines ending in a backslash continue on the next line, as in deal.II.
+ * Keywords are matched case-insensitively and trimmed lines ending in a
+ * backslash continue on the next line, as in deal.II. A file with `include`
+ * lines is not checked for duplicates across the included files (an
+ * include counts as setting entries).
  */
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -39,6 +43,9 @@ namespace femxdem::apps
     AssertThrow(!fs::is_directory(file),
                 ExcMessage("parameter file '" + file +
                            "' is a directory; give a .prm file"));
+    AssertThrow(fs::is_regular_file(file),
+                ExcMessage("parameter file '" + file +
+                           "' is not a regular file; give a .prm file"));
     std::ifstream in(file, std::ios::binary);
     AssertThrow(in, ExcMessage("cannot read parameter file '" + file + "'"));
     std::ostringstream buffer;
@@ -57,8 +64,7 @@ namespace femxdem::apps
         ++number;
         if (logical.empty())
           start = number;
-        if (!line.empty() && line.back() == '\r')
-          line.pop_back();
+        line = dealii::Utilities::trim(line);
         if (!line.empty() && line.back() == '\\')
           {
             logical += line.substr(0, line.size() - 1);
@@ -68,25 +74,30 @@ namespace femxdem::apps
         std::string l = logical.substr(0, logical.find('#'));
         logical.clear();
         l = dealii::Utilities::trim(l);
-        if (l.rfind("subsection ", 0) == 0 || l.rfind("subsection\t", 0) == 0)
+        std::string lower = l;
+        for (char &c : lower)
+          c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        auto keyword = [&](const std::string &k) {
+          return lower.size() > k.size() &&
+                 lower.compare(0, k.size(), k) == 0 &&
+                 (lower[k.size()] == ' ' || lower[k.size()] == '\t');
+        };
+        if (keyword("subsection"))
           path.push_back(dealii::Utilities::trim(l.substr(10)));
-        else if (l == "end" && !path.empty())
+        else if (lower == "end" && !path.empty())
           path.pop_back();
-        else if (l.rfind("set ", 0) == 0 || l.rfind("set\t", 0) == 0)
+        else if (keyword("include"))
+          ++n_set; // entries of another file: counted, not checked here
+        else if (keyword("set"))
           {
             const auto  eq  = l.find('=');
             std::string key = dealii::Utilities::trim(
               l.substr(3,
                        eq == std::string::npos ? std::string::npos : eq - 3));
-            // deal.II treats runs of blanks in a name as one blank.
-            std::string compact;
-            for (const char c : key)
-              if (!(c == ' ' && !compact.empty() && compact.back() == ' '))
-                compact += (c == '\t' ? ' ' : c);
             std::string name;
             for (const auto &s : path)
               name += s + "/";
-            name += compact;
+            name += key;
             const auto [it, inserted] = first_line.emplace(name, start);
             AssertThrow(inserted,
                         ExcMessage("parameter file '" + file + "', line " +

@@ -389,10 +389,15 @@ namespace femxdem::dem
     if (rve_parameters.time_step > 0.)
       {
         // A given time step is checked against the critical one of the
-        // current network at every rebuild (spec N4): above it the run
-        // would blow up; far below it, it would run 1e6 times longer than
-        // needed without a word.
-        const double critical = critical_time_step();
+        // network at the engine's first neighbour-list build (spec N4):
+        // above it the run would blow up; far below it, it would run 1e6
+        // times longer than needed without a word. Once only: the critical
+        // step of the candidate pairs changes as the packing deforms, and
+        // FEM x DEM points fix safety x critical of their sample as a given
+        // step (the blow-up detector guards the rest of the run).
+        const double critical =
+          time_step_checked ? rve_parameters.time_step : critical_time_step();
+        time_step_checked = true;
         DEM_REQUIRE(rve_parameters.time_step <= critical,
                     "Numerics/Time step = "
                       << rve_parameters.time_step

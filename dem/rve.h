@@ -198,6 +198,9 @@ namespace femxdem::dem
 
     /** Which instantiation of run_steps the scene uses. */
     int feature_index = 0;
+    /** The given time step was checked against the critical one (once per
+     *  engine, at its first neighbour-list build). */
+    bool time_step_checked = false;
 
     // Workspace: not part of the state, reused to avoid allocation.
     NeighborSearch             search;

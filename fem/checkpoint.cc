@@ -17,6 +17,7 @@
 #include "fem/hdf5_io.h"
 
 #include <filesystem>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -70,7 +71,11 @@ namespace femxdem::fem
     bool
     may_change_on_resume(const std::string &name)
     {
-      return name == "Time stepping/End time" || name.rfind("Output/", 0) == 0;
+      // Not Output/Summary variables: summary.tsv's header and earlier rows
+      // come from the checkpoint.
+      return name == "Time stepping/End time" ||
+             (name.rfind("Output/", 0) == 0 &&
+              name != "Output/Summary variables");
     }
 
     std::string
@@ -257,13 +262,15 @@ namespace femxdem::fem
                   ExcMessage("checkpoint '" + manifest +
                              "' was written with other parameters (a resume "
                              "may change only Time stepping/End time and the "
-                             "Output subsection):" +
+                             "Output subsection but its Summary variables):" +
                              differ));
+      std::ostringstream times;
+      times << std::setprecision(10) << "checkpoint '" << manifest
+            << "' is at t = " << s[1]
+            << "; End time = " << parameters.time.end_time
+            << " leaves nothing to run (extend End time)";
       AssertThrow(parameters.time.end_time > s[1] * (1 + 1e-12),
-                  ExcMessage("checkpoint '" + manifest + "' is at t = " +
-                             std::to_string(s[1]) + "; End time = " +
-                             std::to_string(parameters.time.end_time) +
-                             " leaves nothing to run (extend End time)"));
+                  ExcMessage(times.str()));
     }
 
     // All rank files: this rank takes the cells and points it owns.

@@ -173,7 +173,8 @@ namespace femxdem::fem
      * Checks the conditions against the boundary ids @p mesh_ids of the mesh
      * (before the first step), throwing a message that names the entry and
      * the ids that exist: every condition's id is in the mesh; at least one
-     * Dirichlet condition (else rigid-body modes make K singular); no
+     * Dirichlet condition (without any, rigid-body modes make K singular;
+     * one that leaves some rigid-body mode free is not detected); no
      * displacement component of a face is prescribed twice; no traction or
      * pressure on a face whose three components are all prescribed (the load
      * would be lost without a word).

@@ -271,10 +271,10 @@ femxdem_hostile(bvp.pressure_on_fixed_face "Pressures: '5: 1e4': boundary id 5 h
 femxdem_hostile(bvp.no_dirichlet "Dirichlet boundaries is empty" ${bvp} ${hostile_dir}/no_dirichlet.prm)
 # Accepted, not refused: a UTF-8 byte-order mark, and --version.
 add_test(NAME hostile.bvp.byte_order_mark
-         COMMAND bash -c "printf '\\xEF\\xBB\\xBF' > bom.prm && cat $1 >> bom.prm && $0 bom.prm" ${bvp} ${hostile_dir}/valid.prm
+         COMMAND bash -c "printf '\\xEF\\xBB\\xBF' > bom.prm && cat $1 >> bom.prm && $0 bom.prm && echo BOM_EXIT_0" ${bvp} ${hostile_dir}/valid.prm
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
 set_tests_properties(hostile.bvp.byte_order_mark PROPERTIES LABELS "hostile;app"
-                     PASS_REGULAR_EXPRESSION "done: 1 steps")
+                     PASS_REGULAR_EXPRESSION "done: 1 steps.*BOM_EXIT_0")
 foreach(app bvp rve)
   add_test(NAME hostile.${app}.version COMMAND ${${app}} --version)
   set_tests_properties(hostile.${app}.version PROPERTIES LABELS "hostile;app"
@@ -308,3 +308,6 @@ set_tests_properties(meta.compare_tsv PROPERTIES LABELS meta PASS_REGULAR_EXPRES
 femxdem_hostile(bvp.output_unwritable "Output/Directory = '/proc': cannot write files there" ${bvp} ${hostile_dir}/output_unwritable.prm)
 femxdem_hostile(rve.output_unwritable "Output/Directory = '/proc': cannot write files there" ${rve} ${hostile_dir}/rve_output_unwritable.prm)
 femxdem_hostile(rve.save_sample_unwritable "Sample/Save sample \\(the folder of '/proc/sample.h5'\\) = '/proc': cannot write files there" ${rve} ${hostile_dir}/save_sample_unwritable.prm)
+femxdem_hostile(bvp.duplicate_upper_case "line 10: 'Material 0/Model' is already set on line 6" ${bvp} ${hostile_dir}/duplicate_upper_case.prm)
+femxdem_hostile(bvp.not_a_regular_file "'/dev/zero' is not a regular file" ${bvp} /dev/zero)
+femxdem_hostile(bvp.option_twice "option --threads given twice" ${bvp} --threads 1 --threads 2 ${hostile_dir}/valid.prm)

@@ -26,6 +26,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 using namespace dealii;
@@ -175,9 +176,12 @@ main(int argc, char **argv)
   try
     {
       const std::vector<std::string> all(argv + 1, argv + argc);
+      std::set<std::string>          seen;
       for (std::size_t i = 0; i < all.size(); ++i)
         {
-          const std::string &a     = all[i];
+          const std::string &a = all[i];
+          if (a.rfind("--", 0) == 0 && !seen.insert(a).second)
+            throw std::invalid_argument("option " + a + " given twice");
           auto               value = [&]() -> const std::string               &{
             if (i + 1 >= all.size())
               throw std::invalid_argument("option " + a + " needs a value");
@@ -193,6 +197,10 @@ main(int argc, char **argv)
             {
               args.push_back(a);
               args.push_back(value());
+              if (args.back().rfind("-", 0) == 0)
+                throw std::invalid_argument(
+                  "--print-parameters needs a file name, got '" + args.back() +
+                  "'");
             }
           else if (a == "--help" || a == "-h" || a == "--version")
             args.push_back(a);

@@ -17,8 +17,10 @@ def verdict(a, b, *extra):
     pa, pb = os.path.join(work, "a.tsv"), os.path.join(work, "b.tsv")
     open(pa, "w").write(a)
     open(pb, "w").write(b)
-    return subprocess.run([sys.executable, tool, pa, pb, *extra],
-                          capture_output=True).returncode
+    r = subprocess.run([sys.executable, tool, pa, pb, *extra],
+                       capture_output=True, text=True)
+    # A crash (a Python traceback) is not a verdict.
+    return -1 if "Traceback" in r.stderr else r.returncode
 
 
 cases = [  # (name, a, b, expected exit code)
@@ -29,6 +31,7 @@ cases = [  # (name, a, b, expected exit code)
     ("NaN in the first row switches nothing off",
      H + "0\t0\tnan\n1\t0.5\t2.0\n", H + "0\t0\tnan\n1\t0.5\t3.0\n", 1),
     ("both NaN", H + "0\t0\tnan\n", H + "0\t0\tnan\n", 0),
+    ("the same Inf", H + "0\t0\tinf\n1\t0\t1\n", H + "0\t0\tinf\n1\t0\t1\n", 0),
     ("Inf against a number", H + "0\t0\tinf\n1\t0\t1\n", H + "0\t0\t5\n1\t0\t1\n", 1),
     ("Inf does not widen the tolerance",
      H + "0\t0\tinf\n1\t0\t1\n", H + "0\t0\tinf\n1\t0\t2\n", 1),

@@ -338,9 +338,11 @@ TEST(RvePoint, InertialNumberSetsTheStepsOfAnIncrement)
   for (const double r : s.state.particles.radius)
     d += 2 * r;
   d /= s.state.particles.size();
-  const double e = 5e-4; // |sym D| of axial(e) is e
+  // With a shear part, |sym D| (Frobenius, the inertial number's norm) =
+  // sqrt(e^2 + g^2 / 2) differs from max |D_ij| = e: a wrong norm changes n.
+  const double e = 5e-4, g = 4e-4;
   const double i100 =
-    e * d *
+    std::sqrt(e * e + g * g / 2) * d *
     std::sqrt(s.parameters.contact.density * s.parameters.density_scaling / p) /
     (100. * s.parameters.time_step);
   auto steps = [&](const double limit) {
@@ -348,7 +350,7 @@ TEST(RvePoint, InertialNumberSetsTheStepsOfAnIncrement)
     auto point = make_point([&](auto &q) { q.max_inertial_number = limit; }, m);
     const std::uint64_t n_p    = s.state.particles.size();
     const auto          before = coupling::dem_particle_steps_total();
-    EXPECT_TRUE(point->evaluate(axial(e), 1.0).converged);
+    EXPECT_TRUE(point->evaluate(axial(e, g), 1.0).converged);
     return (coupling::dem_particle_steps_total() - before) / n_p;
   };
   EXPECT_EQ(steps(i100), 100u);
