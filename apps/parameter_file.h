@@ -18,11 +18,12 @@
  * include counts as setting entries).
  */
 
+#include "fem/parameters.h"
+
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -54,59 +55,20 @@ namespace femxdem::apps
     if (text.rfind("\xEF\xBB\xBF", 0) == 0)
       text.erase(0, 3);
 
-    std::vector<std::string>            path;       // open subsections
     std::map<std::string, unsigned int> first_line; // "a/b/key" -> line
-    std::istringstream                  lines(text);
-    std::string                         line, logical;
-    unsigned int                        number = 0, start = 0, n_set = 0;
-    while (std::getline(lines, line))
+    unsigned int                        n_set = 0;
+    for (const auto &st : femxdem::fem::prm_statements(text))
       {
-        ++number;
-        if (logical.empty())
-          start = number;
-        line = dealii::Utilities::trim(line);
-        if (!line.empty() && line.back() == '\\')
-          {
-            logical += line.substr(0, line.size() - 1);
-            continue;
-          }
-        logical += line;
-        std::string l = logical.substr(0, logical.find('#'));
-        logical.clear();
-        l = dealii::Utilities::trim(l);
-        std::string lower = l;
-        for (char &c : lower)
-          c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        auto keyword = [&](const std::string &k) {
-          return lower.size() > k.size() &&
-                 lower.compare(0, k.size(), k) == 0 &&
-                 (lower[k.size()] == ' ' || lower[k.size()] == '\t');
-        };
-        if (keyword("subsection"))
-          path.push_back(dealii::Utilities::trim(l.substr(10)));
-        else if (lower == "end" && !path.empty())
-          path.pop_back();
-        else if (keyword("include"))
-          ++n_set; // entries of another file: counted, not checked here
-        else if (keyword("set"))
-          {
-            const auto  eq  = l.find('=');
-            std::string key = dealii::Utilities::trim(
-              l.substr(3,
-                       eq == std::string::npos ? std::string::npos : eq - 3));
-            std::string name;
-            for (const auto &s : path)
-              name += s + "/";
-            name += key;
-            const auto [it, inserted] = first_line.emplace(name, start);
-            AssertThrow(inserted,
-                        ExcMessage("parameter file '" + file + "', line " +
-                                   std::to_string(start) + ": '" + name +
-                                   "' is already set on line " +
-                                   std::to_string(it->second) +
-                                   "; set each entry once"));
-            ++n_set;
-          }
+        ++n_set; // an include sets the entries of another file
+        if (st.include)
+          continue; // (not checked for duplicates across files here)
+        const auto [it, inserted] = first_line.emplace(st.name, st.line);
+        AssertThrow(inserted,
+                    ExcMessage("parameter file '" + file + "', line " +
+                               std::to_string(st.line) + ": '" + st.name +
+                               "' is already set on line " +
+                               std::to_string(it->second) +
+                               "; set each entry once"));
       }
     AssertThrow(n_set > 0,
                 ExcMessage("parameter file '" + file +

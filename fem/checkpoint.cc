@@ -42,28 +42,9 @@ namespace femxdem::fem
     prm_entries(const std::string &text)
     {
       std::map<std::string, std::string> entries;
-      std::vector<std::string>           path;
-      std::istringstream                 in(text);
-      std::string                        line;
-      while (std::getline(in, line))
-        {
-          line = Utilities::trim(line);
-          if (line.rfind("subsection ", 0) == 0)
-            path.push_back(Utilities::trim(line.substr(10)));
-          else if (line == "end" && !path.empty())
-            path.pop_back();
-          else if (line.rfind("set ", 0) == 0)
-            {
-              const auto  eq = line.find('=');
-              std::string name;
-              for (const auto &p : path)
-                name += p + "/";
-              name += Utilities::trim(line.substr(4, eq - 4));
-              entries[name] = eq == std::string::npos ?
-                                "" :
-                                Utilities::trim(line.substr(eq + 1));
-            }
-        }
+      for (const auto &st : prm_statements(text))
+        if (!st.include)
+          entries[st.name] = st.value;
       return entries;
     }
 

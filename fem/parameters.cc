@@ -5,6 +5,8 @@
 #include <deal.II/lac/vector.h>
 
 #include <algorithm>
+#include <cctype>
+#include <sstream>
 
 namespace femxdem::fem
 {
@@ -556,6 +558,61 @@ namespace femxdem::fem
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     return ids;
+  }
+
+  std::vector<PrmStatement>
+  prm_statements(const std::string &text)
+  {
+    std::vector<PrmStatement> statements;
+    std::vector<std::string>  path; // open subsections
+    std::istringstream        lines(text);
+    std::string               line, logical;
+    unsigned int              number = 0, start = 0;
+    while (std::getline(lines, line))
+      {
+        ++number;
+        if (logical.empty())
+          start = number;
+        line = Utilities::trim(line);
+        if (!line.empty() && line.back() == '\\')
+          {
+            logical += line.substr(0, line.size() - 1);
+            continue;
+          }
+        logical += line;
+        std::string l = Utilities::trim(logical.substr(0, logical.find('#')));
+        logical.clear();
+        std::string lower = l;
+        for (char &c : lower)
+          c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        auto keyword = [&](const std::string &k) {
+          return lower.size() > k.size() &&
+                 lower.compare(0, k.size(), k) == 0 &&
+                 (lower[k.size()] == ' ' || lower[k.size()] == '\t');
+        };
+        if (keyword("subsection"))
+          path.push_back(Utilities::trim(l.substr(10)));
+        else if (lower == "end" && !path.empty())
+          path.pop_back();
+        else if (keyword("include"))
+          statements.push_back({Utilities::trim(l.substr(7)), "", start, true});
+        else if (keyword("set"))
+          {
+            const auto  eq = l.find('=');
+            std::string name;
+            for (const auto &s : path)
+              name += s + "/";
+            name += Utilities::trim(
+              l.substr(3,
+                       eq == std::string::npos ? std::string::npos : eq - 3));
+            statements.push_back(
+              {name,
+               eq == std::string::npos ? "" : Utilities::trim(l.substr(eq + 1)),
+               start,
+               false});
+          }
+      }
+    return statements;
   }
 
   void

@@ -183,6 +183,26 @@ namespace femxdem::fem
     check_against_mesh(const std::vector<types::boundary_id> &mesh_ids) const;
   };
 
+  /** One 'set' (or 'include') statement of a .prm text. */
+  struct PrmStatement
+  {
+    /** "Subsection/Sub/key" as written (for include: the file name). */
+    std::string  name;
+    std::string  value;       ///< after '=', trimmed ('' for include)
+    unsigned int line    = 0; ///< first line of the statement (1-based)
+    bool         include = false;
+  };
+
+  /**
+   * The set and include statements of a .prm text, in order, with their
+   * subsection paths, read as deal.II reads them: keywords case-insensitive,
+   * '#' starts a comment, a trimmed line ending in a backslash continues on
+   * the next line. Used by the apps' input checks (apps/parameter_file.h)
+   * and the checkpoint's parameter digest (fem/checkpoint.cc).
+   */
+  std::vector<PrmStatement>
+  prm_statements(const std::string &text);
+
   struct ProblemParameters
   {
     MeshParameters           mesh;
