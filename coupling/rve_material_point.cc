@@ -401,6 +401,9 @@ namespace femxdem::coupling
             added += chunk;
           }
         rve_counters().relaxation_steps += added;
+        if (engine.measurements().unbalanced_force_ratio >
+            parameters.relaxation_tolerance)
+          ++rve_counters().relaxation_capped;
         return added;
       }
 

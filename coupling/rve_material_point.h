@@ -166,8 +166,10 @@ namespace femxdem::coupling
   struct RveCounters
   {
     std::atomic<std::uint64_t> full{0}, continued{0}, cached{0};
-    /** DEM steps added by Relaxation tolerance (per RVE, summed). */
-    std::atomic<std::uint64_t> relaxation_steps{0};
+    /** DEM steps added by Relaxation tolerance (per RVE, summed), and the
+     *  relaxations that stopped at Maximum relaxation steps above the
+     *  tolerance. */
+    std::atomic<std::uint64_t> relaxation_steps{0}, relaxation_capped{0};
   };
   RveCounters &
   rve_counters();

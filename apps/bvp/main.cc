@@ -132,6 +132,8 @@ namespace
     const double cached = Utilities::MPI::sum(double(counters.cached), comm);
     const double relaxation =
       Utilities::MPI::sum(double(counters.relaxation_steps), comm);
+    const double capped =
+      Utilities::MPI::sum(double(counters.relaxation_capped), comm);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
         if (steps > 0)
@@ -146,16 +148,17 @@ namespace
         // resumed run counts from the checkpoint).
         const auto        &t = solver.totals();
         std::ostringstream row;
-        row << "wall_time(s)\tcpu_time(s)\tsteps\tcuts\tnewton_iterations\t"
-               "failed_iterations\tline_search_steps\tevaluations\t"
-               "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
-               "evaluate(s)\tassemble(s)\tsolve(s)\trve_relaxation_steps\n"
-            << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
-            << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
-            << t.failed_iterations << '\t' << t.line_search_steps << '\t'
-            << t.evaluations << '\t' << steps << '\t' << full << '\t'
-            << continued << '\t' << cached << '\t' << t.evaluate << '\t'
-            << t.assemble << '\t' << t.solve << '\t' << relaxation << '\n';
+        row
+          << "wall_time(s)\tcpu_time(s)\tsteps\tcuts\tnewton_iterations\t"
+             "failed_iterations\tline_search_steps\tevaluations\t"
+             "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
+             "evaluate(s)\tassemble(s)\tsolve(s)\trve_relaxation_steps\trve_relaxation_capped\n"
+          << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
+          << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
+          << t.failed_iterations << '\t' << t.line_search_steps << '\t'
+          << t.evaluations << '\t' << steps << '\t' << full << '\t' << continued
+          << '\t' << cached << '\t' << t.evaluate << '\t' << t.assemble << '\t'
+          << t.solve << '\t' << relaxation << '\t' << capped << '\n';
         fem::write_atomically(parameters.output.directory +
                                 "/run_statistics.tsv",
                               row.str());

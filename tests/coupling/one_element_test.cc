@@ -295,10 +295,12 @@ TEST(RvePoint, RelaxationStopsAtTheUnbalancedTolerance)
       p.relaxation_check     = 10;
     },
     m_cap);
-  auto      &c      = coupling::rve_counters();
-  const auto before = c.relaxation_steps.load();
-  const auto r      = point->evaluate(axial(5e-4), 1.0);
-  const auto added  = c.relaxation_steps.load() - before;
+  auto      &c       = coupling::rve_counters();
+  const auto before  = c.relaxation_steps.load();
+  const auto capped0 = c.relaxation_capped.load();
+  const auto r       = point->evaluate(axial(5e-4), 1.0);
+  const auto added   = c.relaxation_steps.load() - before;
+  EXPECT_EQ(c.relaxation_capped.load(), capped0); // reached the tolerance
   ASSERT_TRUE(r.converged) << r.message;
   ASSERT_GT(added, 0u);
   EXPECT_EQ(added % 10, 0u);
@@ -312,15 +314,21 @@ TEST(RvePoint, RelaxationStopsAtTheUnbalancedTolerance)
   rve.run(50);
   rve.set_control(
     dem::CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
-  rve.run(added - 10);
-  EXPECT_GT(rve.measurements().unbalanced_force_ratio, tol);
-  rve.run(10);
+  // Above the tolerance at every check before the last (the first chunk
+  // below it ends the relaxation), below it at the last.
+  for (std::uint64_t done = 0; done < added; done += 10)
+    {
+      EXPECT_GT(rve.measurements().unbalanced_force_ratio, tol)
+        << "after " << done << " relaxation steps";
+      rve.run(10);
+    }
   EXPECT_LE(rve.measurements().unbalanced_force_ratio, tol);
   EXPECT_EQ(coupling::to_symmetric_tensor(rve.measurements().stress), r.stress);
 
   const auto before_cap = c.relaxation_steps.load();
   EXPECT_TRUE(capped->evaluate(axial(5e-4), 1.0).converged);
   EXPECT_EQ(c.relaxation_steps.load() - before_cap, 25u); // 10 + 10 + 5
+  EXPECT_EQ(c.relaxation_capped.load(), capped0 + 1);     // counted
 }
 
 // Maximum inertial number: the steps of an increment are at least those that
