@@ -113,8 +113,9 @@ set_tests_properties(app.localisation_map PROPERTIES PASS_REGULAR_EXPRESSION "LO
 
 # The paper-claims checker reports every claim, 'not-run' when its inputs are missing.
 add_test(NAME app.check_paper_claims.empty
-         COMMAND bash -c "mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign | grep -c 'verdict=not-run' | grep -qx 15 && echo ALL_NOT_RUN"
+         COMMAND bash -c "set -o pipefail && mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign > empty_campaign/claims.txt && grep -c 'verdict=not-run' empty_campaign/claims.txt | grep -qx 15 && echo ALL_NOT_RUN"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# (The script's own exit code counts: it is no longer lost in a pipe.)
 set_tests_properties(app.check_paper_claims.empty PROPERTIES PASS_REGULAR_EXPRESSION "ALL_NOT_RUN" LABELS app)
 
 # FEM core (label fem): deal.II tests with an MPI-aware GoogleTest main, run
