@@ -367,9 +367,11 @@ namespace femxdem::coupling
         double ratio = D.cwiseAbs().maxCoeff() / parameters.max_strain_per_step;
         // p at least a tenth of the sample's own: a point unloaded towards
         // p = 0 would otherwise ask for unboundedly many steps.
-        const double p = std::max(-trace(committed_response.stress) / 3.,
-                                  0.1 * sample->stress0.p);
-        if (parameters.max_inertial_number > 0 && p > 0)
+        const double p = parameters.max_inertial_number > 0 ?
+                           std::max(-trace(committed_response.stress) / 3.,
+                                    0.1 * sample->stress0.p) :
+                           0.;
+        if (p > 0)
           ratio = std::max(ratio,
                            (0.5 * (D + D.transpose())).norm() *
                              engine.mean_particle_diameter() *

@@ -395,22 +395,24 @@ namespace femxdem::dem
         // step of the candidate pairs changes as the packing deforms, and
         // FEM x DEM points fix safety x critical of their sample as a given
         // step (the blow-up detector guards the rest of the run).
-        const double critical =
-          time_step_checked ? rve_parameters.time_step : critical_time_step();
-        time_step_checked = true;
-        DEM_REQUIRE(rve_parameters.time_step <= critical,
-                    "Numerics/Time step = "
-                      << rve_parameters.time_step
-                      << " s is above the critical time step " << critical
-                      << " s of the packing at step " << current.step
-                      << " (spec N4; set 0 for safety x critical)");
-        DEM_REQUIRE(rve_parameters.time_step >= 1e-6 * critical,
-                    "Numerics/Time step = "
-                      << rve_parameters.time_step
-                      << " s is below 1e-6 of the critical time step "
-                      << critical
-                      << " s: the run would take a million times the steps it "
-                         "needs (set 0 for safety x critical)");
+        if (!time_step_checked)
+          {
+            const double critical = critical_time_step();
+            DEM_REQUIRE(rve_parameters.time_step <= critical,
+                        "Numerics/Time step = "
+                          << rve_parameters.time_step
+                          << " s is above the critical time step " << critical
+                          << " s of the packing at step " << current.step
+                          << " (spec N4; set 0 for safety x critical)");
+            DEM_REQUIRE(rve_parameters.time_step >= 1e-6 * critical,
+                        "Numerics/Time step = "
+                          << rve_parameters.time_step
+                          << " s is below 1e-6 of the critical time step "
+                          << critical
+                          << " s: the run would take a million times the "
+                             "steps it needs (set 0 for safety x critical)");
+            time_step_checked = true;
+          }
         current.time_step = rve_parameters.time_step;
       }
     else

@@ -96,21 +96,18 @@ namespace
       models.push_back(registry.create(prm, id, context));
 
     fem::QuasiStaticSolver solver(comm, parameters, models, directory);
-    {
-      std::ostringstream listing;
-      prm.print_parameters(listing, ParameterHandler::ShortPRM);
-      solver.set_problem_definition(listing.str());
-    }
+    std::ostringstream
+      listing; // every entry: checkpoint digest, parameters.prm
+    prm.print_parameters(listing, ParameterHandler::ShortPRM);
+    solver.set_problem_definition(listing.str());
     solver.setup();
     // Written once the mesh and the boundary conditions have been accepted,
     // so that a refused input leaves an earlier run's parameters.prm alone.
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
         std::filesystem::create_directories(parameters.output.directory);
-        std::ostringstream out;
-        prm.print_parameters(out, ParameterHandler::ShortPRM);
         fem::write_atomically(parameters.output.directory + "/parameters.prm",
-                              out.str());
+                              listing.str());
       }
     if (resume)
       solver.read_checkpoint(parameters.output.directory + "/checkpoint");

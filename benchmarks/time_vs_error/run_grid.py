@@ -228,8 +228,7 @@ def run_case(build, case, label, settings, work, threads, rerun):
             "Output/VTU": "false", "Output/Gauss point data": "true",
             "Output/Checkpoint every": "0", DEM + "History points": "",
             **settings}
-    with open(source) as f:
-        text = override(f.read(), full, os.path.dirname(source))
+    text = override(case_text, full, os.path.dirname(source))
     prm = os.path.join(directory, "case.prm")
     with open(prm, "w") as f:
         f.write(text)
