@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace femxdem::coupling
@@ -126,6 +127,36 @@ namespace femxdem::coupling
       "from that trial state instead of re-running the increment from the "
       "committed state (cheaper, but path dependent: benchmarks/"
       "time_vs_error); 0: always re-run");
+    prm.declare_entry(
+      "Elastic prediction",
+      "false",
+      Patterns::Bool(),
+      "A point whose last DEM increment was elastic (no bond broke, no "
+      "contact opened or closed, and its stress change within Elastic "
+      "prediction tolerance of the prediction) predicts its stress from its "
+      "last DEM state without running DEM: along the last increment's "
+      "strain by that increment's secant, across it by the tangent; only "
+      "while the strain step keeps its direction (cosine >= 0.9 with the "
+      "last step), q/p moves by at most Elastic prediction stress ratio from "
+      "the DEM state's, and for at most Elastic prediction every steps in a "
+      "row. The next DEM run applies the whole pending strain "
+      "(docs/elastic_prediction.md)");
+    prm.declare_entry("Elastic prediction tolerance",
+                      "0.05",
+                      Patterns::Double(0),
+                      "Largest |Delta sigma_DEM - Delta sigma_predicted| / "
+                      "|Delta sigma_predicted| of a DEM increment for the "
+                      "point to count as elastic [-]");
+    prm.declare_entry("Elastic prediction stress ratio",
+                      "0.1",
+                      Patterns::Double(0),
+                      "Largest change of eta = q/p of a prediction from the "
+                      "last DEM state [-]");
+    prm.declare_entry("Elastic prediction every",
+                      "5",
+                      Patterns::Integer(1),
+                      "A predicting point runs DEM at least every this many "
+                      "load steps");
     prm.declare_entry("Probe strain", "1e-6", Patterns::Double(0), "[-]");
     prm.declare_entry("Probe steps", "20", Patterns::Integer(1));
     prm.declare_entry(
@@ -218,6 +249,12 @@ namespace femxdem::coupling
     tangent_per_step = prm.get("Tangent update") == "step";
     continue_below   = prm.get_double("Continue trials below");
     steps_per_step   = prm.get("DEM steps per trial") == "fixed per load step";
+    elastic_prediction   = prm.get_bool("Elastic prediction");
+    elastic_prediction_tolerance =
+      prm.get_double("Elastic prediction tolerance");
+    elastic_prediction_stress_ratio =
+      prm.get_double("Elastic prediction stress ratio");
+    elastic_prediction_every = prm.get_integer("Elastic prediction every");
     probe_strain     = prm.get_double("Probe strain");
     probe_steps      = prm.get_integer("Probe steps");
     bulk_modulus     = prm.get_double("Bulk modulus");
@@ -257,6 +294,7 @@ namespace femxdem::coupling
       {
         committed_response = respond(engine);
         trial_response     = committed_response;
+        dem_response       = committed_response;
         update_state_variables(committed_state);
         if (!history_base.empty())
           {
@@ -287,7 +325,11 @@ namespace femxdem::coupling
             ++rve_counters().cached;
             return trial_response;
           }
-        const Eigen::Matrix3d D = to_eigen(grad_u - committed_grad_u);
+        if (parameters.elastic_prediction && predict(grad_u))
+          return trial_response;
+        // The increment from the committed DEM state (after predicted steps
+        // it carries their pending strain).
+        const Eigen::Matrix3d D = to_eigen(grad_u - dem_grad_u);
         // Continue from the engine's trial state when this trial is a small
         // correction of it (Continue trials below); else re-run the whole
         // increment from the committed state.
@@ -348,12 +390,71 @@ namespace femxdem::coupling
             has_trial = false;
             return failed;
           }
-        trial_grad_u  = grad_u;
-        engine_grad_u = grad_u;
-        engine_valid  = true;
-        has_trial     = true;
-        last_is_trial = true;
+        trial_grad_u    = grad_u;
+        engine_grad_u   = grad_u;
+        engine_valid    = true;
+        has_trial       = true;
+        last_is_trial   = true;
+        trial_predicted = false;
         return trial_response;
+      }
+
+      /**
+       * Elastic prediction: if the last DEM increment was elastic, fewer than
+       * Elastic prediction every steps were predicted since, this step's
+       * strain keeps the last step's direction and the predicted stress
+       * ratio is within the tolerance of the DEM state's, sets the trial to
+       * sigma_d + C_d : sym(grad_u - grad_u_d) (tangent C_d) and returns true.
+       */
+      bool
+      predict(const Tensor<2, 3> &grad_u)
+      {
+        if (!elastic || skipped_steps >= parameters.elastic_prediction_every)
+          return false;
+        const SymmetricTensor<2, 3> step =
+          symmetrize(grad_u - committed_grad_u);
+        const double norms = step.norm() * last_increment.norm();
+        if (!(norms > 0) || step * last_increment < 0.9 * norms)
+          return false;
+        fem::MaterialResponse r;
+        r.stress = dem_response.stress +
+                   predicted_change(symmetrize(grad_u - dem_grad_u));
+        r.tangent      = dem_response.tangent;
+        r.predicted    = true;
+        const auto eta = [](const SymmetricTensor<2, 3> &sigma) {
+          const double p = -trace(sigma) / 3.;
+          return p > 0 ? std::sqrt(1.5) * deviator(sigma).norm() / p :
+                         std::numeric_limits<double>::quiet_NaN();
+        };
+        const double change =
+          std::abs(eta(r.stress) - eta(dem_response.stress));
+        if (!(change <= parameters.elastic_prediction_stress_ratio))
+          return false; // also when p <= 0 (NaN)
+        ++rve_counters().predicted;
+        trial_response  = r;
+        trial_grad_u    = grad_u;
+        has_trial       = true;
+        last_is_trial   = true;
+        trial_predicted = true;
+        return true;
+      }
+
+      /**
+       * Predicted stress change for the strain d from the last DEM state:
+       * the part of d along the last DEM increment's strain e follows that
+       * increment's secant (its stress change scaled), the rest the tangent
+       * of the last DEM state: alpha Delta sigma_e / |e| + C_d : (d - alpha
+       * e / |e|), alpha = d : e / |e|. Without a last increment, C_d : d.
+       */
+      SymmetricTensor<2, 3>
+      predicted_change(const SymmetricTensor<2, 3> &d) const
+      {
+        const double e = last_dem_strain.norm();
+        if (!(e > 0))
+          return dem_response.tangent * d;
+        const double alpha = d * last_dem_strain / e;
+        return (alpha / e) * last_dem_stress +
+               dem_response.tangent * (d - (alpha / e) * last_dem_strain);
       }
 
       /** DEM steps of an increment: ceil with a relative slack of 1e-9, so
@@ -414,6 +515,26 @@ namespace femxdem::coupling
       {
         if (!last_is_trial)
           return;
+        last_increment = symmetrize(trial_grad_u - committed_grad_u);
+        if (trial_predicted)
+          {
+            // The committed DEM state stays; its pending strain is
+            // trial_grad_u - dem_grad_u.
+            committed_grad_u   = trial_grad_u;
+            committed_response = trial_response;
+            engine_valid       = false;
+            step_dem_steps     = 0;
+            has_trial          = false;
+            last_is_trial      = false;
+            trial_predicted    = false;
+            ++skipped_steps;
+            ++n_commits;
+            write_history();
+            return;
+          }
+        if (parameters.elastic_prediction)
+          update_elastic(committed_state.measurements,
+                         engine.state().measurements);
         committed_state    = engine.state();
         committed_grad_u   = trial_grad_u;
         engine_grad_u      = committed_grad_u;
@@ -424,9 +545,38 @@ namespace femxdem::coupling
           committed_response.tangent = respond(engine).tangent;
         has_trial     = false;
         last_is_trial = false;
+        dem_grad_u    = committed_grad_u;
+        dem_response  = committed_response;
+        skipped_steps = 0;
         update_state_variables(committed_state);
         ++n_commits;
         write_history();
+      }
+
+      /**
+       * At the commit of a DEM trial (before the DEM state moves on): the
+       * increment was elastic if no bond broke, no contact opened or closed,
+       * and its stress change is within Elastic prediction tolerance of what
+       * predicted_change() gave for it (so sliding contacts and a changing
+       * stiffness show); then its strain and stress change become the
+       * secant of later predictions.
+       */
+      void
+      update_elastic(const dem::Measurements &before,
+                     const dem::Measurements &after)
+      {
+        const SymmetricTensor<2, 3> d_eps =
+          symmetrize(trial_grad_u - dem_grad_u);
+        const SymmetricTensor<2, 3> d_sigma =
+          trial_response.stress - dem_response.stress;
+        const SymmetricTensor<2, 3> guess = predicted_change(d_eps);
+        elastic = after.n_broken_bonds == before.n_broken_bonds &&
+                  after.n_active_contacts == before.n_active_contacts &&
+                  last_dem_strain.norm() > 0 &&
+                  (d_sigma - guess).norm() <=
+                    parameters.elastic_prediction_tolerance * guess.norm();
+        last_dem_strain = d_eps;
+        last_dem_stress = d_sigma;
       }
 
       void
@@ -435,7 +585,10 @@ namespace femxdem::coupling
         values = state_variables;
       }
 
-      /** [grad_u_n][stress_n][tangent_n][RVE state image] */
+      /** [grad_u_n][stress_n][tangent_n][n_commits][grad_u, stress, tangent
+       *  of the DEM state][last step's strain][last DEM increment's strain and
+       *  stress change][skipped steps][elastic][RVE state
+       *  image] */
       void
       save(std::vector<char> &bytes) const override
       {
@@ -448,6 +601,14 @@ namespace femxdem::coupling
         put(committed_response.stress);
         put(committed_response.tangent);
         put(n_commits);
+        put(dem_grad_u);
+        put(dem_response.stress);
+        put(dem_response.tangent);
+        put(last_increment);
+        put(last_dem_strain);
+        put(last_dem_stress);
+        put(skipped_steps);
+        put(elastic);
         dem::append_rve_state_bytes(committed_state, bytes);
       }
 
@@ -465,6 +626,14 @@ namespace femxdem::coupling
         get(committed_response.stress);
         get(committed_response.tangent);
         get(n_commits);
+        get(dem_grad_u);
+        get(dem_response.stress);
+        get(dem_response.tangent);
+        get(last_increment);
+        get(last_dem_strain);
+        get(last_dem_stress);
+        get(skipped_steps);
+        get(elastic);
         committed_response.converged = true;
         try
           {
@@ -483,7 +652,7 @@ namespace femxdem::coupling
                      " particles, the sample '" + sample->file + "' " +
                      std::to_string(sample->state.particles.size())));
         engine.set_state(committed_state);
-        engine_grad_u  = committed_grad_u;
+        engine_grad_u  = dem_grad_u;
         engine_valid   = true;
         trial_response = committed_response;
         has_trial      = false;
@@ -628,6 +797,19 @@ namespace femxdem::coupling
       std::uint64_t                    step_dem_steps = 0;
       fem::MaterialResponse            committed_response, trial_response;
       bool                             has_trial = false, last_is_trial = false;
+      /** Elastic prediction: the gradient and response of committed_state
+       *  (the last DEM state; committed_grad_u and committed_response run
+       *  ahead of it after predicted steps), the last committed step's strain,
+       *  the steps predicted since the last DEM run, and whether that run's
+       *  increment was elastic. */
+      Tensor<2, 3>          dem_grad_u;
+      fem::MaterialResponse dem_response;
+      SymmetricTensor<2, 3> last_increment;
+      /** Strain and stress change of the last DEM increment (the secant). */
+      SymmetricTensor<2, 3>            last_dem_strain, last_dem_stress;
+      std::uint32_t                    skipped_steps   = 0;
+      bool                             elastic         = false;
+      bool                             trial_predicted = false;
       std::vector<double>              state_variables;
       std::string                      history_base;
       unsigned int                     n_commits = 0;

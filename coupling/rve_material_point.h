@@ -23,6 +23,10 @@
  * then costs the DEM steps of its correction, at the price of a path
  * dependence whose error benchmarks/time_vs_error measures. A failed step
  * (the solver evaluates the committed gradient) drops the trial states.
+ * With Elastic prediction, a point whose last DEM increment was elastic (no
+ * bond broke, no contact opened or closed, its stress change as predicted
+ * within a tolerance) predicts its stress linearly from its last DEM state
+ * (docs/elastic_prediction.md).
  *
  * Tangent: "relaxed network" (default; elastic stiffness of the current
  * contact network with the particles relaxed to equilibrium,
@@ -82,6 +86,19 @@ namespace femxdem::coupling
     /** DEM steps per trial = fixed per load step: the n of a step's first
      *  trial serves all its Newton trials. */
     bool         steps_per_step   = false;
+    /** Elastic prediction (docs/elastic_prediction.md): a point whose last
+     *  DEM increment was elastic (network unchanged, stress change within
+     *  elastic_prediction_tolerance of its prediction) answers from its last
+     *  DEM state, sigma = sigma_d + predicted_change(sym(grad_u - grad_u_d))
+     *  (secant of the last DEM increment along its strain, tangent across),
+     *  while the step keeps the last step's direction (cosine >= 0.9), q/p
+     *  stays within elastic_prediction_stress_ratio of the DEM state's, and
+     *  at most elastic_prediction_every steps in a row; the pending strain
+     *  is applied by the point's next DEM run. */
+    bool         elastic_prediction              = false;
+    double       elastic_prediction_tolerance    = 0.05;
+    double       elastic_prediction_stress_ratio = 0.1;
+    unsigned int elastic_prediction_every        = 5;
     double       probe_strain     = 1e-6;
     unsigned int probe_steps      = 20;
     /** Numerics of the RVEs (the contact model comes from the samples). */
@@ -166,6 +183,8 @@ namespace femxdem::coupling
   struct RveCounters
   {
     std::atomic<std::uint64_t> full{0}, continued{0}, cached{0};
+    /** Evaluations answered by Elastic prediction, without DEM. */
+    std::atomic<std::uint64_t> predicted{0};
     /** DEM steps added by Relaxation tolerance (per RVE, summed), and the
      *  relaxations that stopped at Maximum relaxation steps above the
      *  tolerance. */

@@ -1,6 +1,7 @@
 // Checkpoint and restart of QuasiStaticSolver (see quasi_static_solver.h).
 //
-// Layout of <directory>/ (format "femxdem-checkpoint", version 1):
+// Layout of <directory>/ (format "femxdem-checkpoint", version 3: 2 added
+// the problem definition, 3 the dem rve elastic-prediction fields):
 //   manifest.h5   rank 0: time, step, next dt, ranks, dofs, degree, quadrature,
 //                 cells; the time series rows and PVD records so far
 //   rank_<r>.h5   per rank: cell_keys [n_c], cell_dofs [n_c x dofs_per_cell]
@@ -27,7 +28,7 @@ namespace femxdem::fem
   namespace
   {
     using namespace hdf5_io;
-    constexpr int         checkpoint_version = 2;
+    constexpr int         checkpoint_version = 3;
     const char           *checkpoint_format  = "femxdem-checkpoint";
     constexpr std::size_t response_doubles   = 9 + 6 + 36;
 

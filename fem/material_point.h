@@ -47,6 +47,9 @@ namespace femxdem::fem
     SymmetricTensor<2, 3> stress;
     SymmetricTensor<4, 3> tangent;
     bool                  converged = true;
+    /** The model predicted this response without running its full
+     *  computation (e.g. an RVE's elastic prediction); counted per step. */
+    bool predicted = false;
     /** Why the evaluation failed (empty when converged). */
     std::string message;
   };

@@ -720,8 +720,16 @@ namespace femxdem::fem
       }
 
     // Converged: commit.
+    double n_predicted = 0;
     for (const auto &p : points)
-      p->material->commit();
+      {
+        n_predicted += p->response.predicted;
+        p->material->commit();
+      }
+    stats.predicted_fraction =
+      Utilities::MPI::sum(n_predicted, mpi_communicator) /
+      std::max(1.,
+               Utilities::MPI::sum(double(points.size()), mpi_communicator));
     solution         = trial_solution;
     ghosted_solution = solution;
     current_time     = t_new;
@@ -1131,7 +1139,13 @@ namespace femxdem::fem
                 << stats.residual_norms.back() << std::defaultfloat
                 << std::setprecision(6) << "  " << std::fixed
                 << std::setprecision(3) << seconds_since(t0) << " s"
-                << std::defaultfloat << std::setprecision(6) << std::endl;
+                << std::defaultfloat << std::setprecision(6);
+        if (parameters.output.verbosity >= 1 && stats.predicted_fraction > 0)
+          pcout << "  predicted " << std::fixed << std::setprecision(1)
+                << 100 * stats.predicted_fraction << " %" << std::defaultfloat
+                << std::setprecision(6);
+        if (parameters.output.verbosity >= 1)
+          pcout << std::endl;
         if (stats.newton_iterations <= tp.easy_iterations)
           dt = std::min(dt_try * tp.growth_factor, tp.maximum_step);
         else

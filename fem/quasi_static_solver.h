@@ -65,6 +65,8 @@ namespace femxdem::fem
     std::vector<double> residual_norms;  ///< |R_free| after each update
     std::vector<double> increment_norms; ///< |du| of each solve
     double              force_scale = 0;
+    /** Points whose accepted response was predicted, over all points. */
+    double      predicted_fraction = 0;
     double      evaluate_seconds = 0, assemble_seconds = 0, solve_seconds = 0;
     std::string failure;
   };

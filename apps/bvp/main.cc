@@ -127,6 +127,8 @@ namespace
     const double continued =
       Utilities::MPI::sum(double(counters.continued), comm);
     const double cached = Utilities::MPI::sum(double(counters.cached), comm);
+    const double predicted =
+      Utilities::MPI::sum(double(counters.predicted), comm);
     const double relaxation =
       Utilities::MPI::sum(double(counters.relaxation_steps), comm);
     const double capped =
@@ -140,22 +142,24 @@ namespace
             << " particle-steps/s over the material evaluations (all ranks and "
                "threads); RVE evaluations: "
             << full << " from the committed state, " << continued
-            << " continued, " << cached << " cached" << std::endl;
+            << " continued, " << cached << " cached, " << predicted
+            << " predicted" << std::endl;
         // One row of cost figures for benchmarks (this invocation only: a
         // resumed run counts from the checkpoint).
         const auto        &t = solver.totals();
         std::ostringstream row;
-        row
-          << "wall_time(s)\tcpu_time(s)\tsteps\tcuts\tnewton_iterations\t"
-             "failed_iterations\tline_search_steps\tevaluations\t"
-             "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
-             "evaluate(s)\tassemble(s)\tsolve(s)\trve_relaxation_steps\trve_relaxation_capped\n"
-          << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
-          << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
-          << t.failed_iterations << '\t' << t.line_search_steps << '\t'
-          << t.evaluations << '\t' << steps << '\t' << full << '\t' << continued
-          << '\t' << cached << '\t' << t.evaluate << '\t' << t.assemble << '\t'
-          << t.solve << '\t' << relaxation << '\t' << capped << '\n';
+        row << "wall_time(s)\tcpu_time(s)\tsteps\tcuts\tnewton_iterations\t"
+               "failed_iterations\tline_search_steps\tevaluations\t"
+               "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
+               "evaluate(s)\tassemble(s)\tsolve(s)\trve_relaxation_steps\t"
+               "rve_relaxation_capped\trve_predicted\n"
+            << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
+            << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
+            << t.failed_iterations << '\t' << t.line_search_steps << '\t'
+            << t.evaluations << '\t' << steps << '\t' << full << '\t'
+            << continued << '\t' << cached << '\t' << t.evaluate << '\t'
+            << t.assemble << '\t' << t.solve << '\t' << relaxation << '\t'
+            << capped << '\t' << predicted << '\n';
         fem::write_atomically(parameters.output.directory +
                                 "/run_statistics.tsv",
                               row.str());

@@ -187,6 +187,22 @@ def grid(case, name):
     for e in ("2.5e-6", "1.25e-6"):
         runs.append((f"bfgs,tol=1e-2,strain/step={e}",
                      {**fast, DEM + "Maximum strain per step": e}))
+    # Elastic prediction (docs/elastic_prediction.md), on the unrelaxed
+    # default and on the relaxed runs it is meant for.
+    relax3 = {**fast, DEM + "Relaxation tolerance": "1e-3"}
+    ep = {DEM + "Elastic prediction": "true"}
+    runs.append(("bfgs,elastic", {**bfgs, **ep}))
+    runs.append(("bfgs,elastic tol=0.3", {**bfgs, **ep,
+                 DEM + "Elastic prediction tolerance": "0.3"}))
+    runs.append(("bfgs,tol=1e-2,relax to 1e-3,elastic", {**relax3, **ep}))
+    for key, value, tag in (("tolerance", "0.1", "tol=0.1"),
+                            ("tolerance", "0.02", "tol=0.02"),
+                            ("every", "10", "every=10"),
+                            ("every", "2", "every=2"),
+                            ("stress ratio", "0.05", "ratio=0.05")):
+        runs.append((f"bfgs,tol=1e-2,relax to 1e-3,elastic {tag}",
+                     {**relax3, **ep,
+                      DEM + f"Elastic prediction {key}": value}))
     if name == "key":
         return [r for r in runs if r[0] in KEY_LABELS]
     return runs
@@ -198,7 +214,8 @@ KEY_LABELS = ("default", "bfgs", "full newton", "floor_0.98",
               "tangent=relaxed network,bfgs", "bfgs,strain/step=5e-6",
               "bfgs,relaxed,strain/step=5e-6",
               "bfgs,tol=1e-2,strain/step=5e-6,step x0.5",
-              "bfgs,tol=1e-2,relax to 1e-3")
+              "bfgs,tol=1e-2,relax to 1e-3",
+              "bfgs,tol=1e-2,relax to 1e-3,elastic")
 
 
 def run_case(build, case, label, settings, work, threads, rerun):
@@ -342,7 +359,7 @@ def errors(directory, reference, case, end_time):
 STAT_COLUMNS = ("wall_time(s)", "cpu_time(s)", "steps", "cuts",
                 "newton_iterations", "failed_iterations", "line_search_steps",
                 "evaluations", "dem_particle_steps", "rve_full",
-                "rve_continued", "rve_cached")
+                "rve_continued", "rve_cached", "rve_predicted")
 ERROR_COLUMNS = ("completed", "peak", "peak_error", "curve_error", "B_sigma_rms",
                  "B_sigma_max", "eps_d_p_rms", "eps_d_p_max", "stress_rms",
                  "stress_max")
@@ -377,6 +394,10 @@ def main():
                         metavar="SUBSECTION/KEY=VALUE",
                         help="an entry set in every run (e.g. another "
                              "sample file)")
+    parser.add_argument("--only", default="",
+                        help="run only these labels of the grid (';' "
+                             "separated, as labels hold ','; the reference "
+                             "always runs)")
     parser.add_argument("--quick-reference", action="store_true",
                         help="a cheaper reference (see reference_settings)")
     args = parser.parse_args()
@@ -406,8 +427,15 @@ def main():
                              args.threads, args.rerun)
         end_time = end_time_of(reference)
         default = None
+        only = set(filter(None, args.only.split(";")))
+        chosen = [r for r in grid(case, args.grid)
+                  if not only or r[0] in only]
+        if only - {r[0] for r in grid(case, args.grid)}:
+            sys.exit("run_grid.py: --only: not in the grid: " +
+                     ", ".join(sorted(only - {r[0] for r in
+                                              grid(case, args.grid)})))
         for label, settings in [(ref_label, reference_settings(case))] + \
-                grid(case, args.grid):
+                chosen:
             d = run_case(build, case, label, {**settings, **extra}, work,
                          args.threads, args.rerun)
             if label == "default":

@@ -365,3 +365,89 @@ TEST(RvePoint, InertialNumberSetsTheStepsOfAnIncrement)
   EXPECT_EQ(steps(i100 / 3), 300u);
   EXPECT_EQ(steps(i100 * 10), 50u); // the strain criterion: 5e-4 / 1e-5
 }
+
+// Elastic prediction, on the quasi-static (relaxed) path where it is meant
+// to be used. Two DEM increments of the same axial strain make the secant;
+// if the second matched the tangent prediction of the first within the
+// tolerance, the next steps are predicted without DEM as sigma_2 + (sigma_2
+// - sigma_1); after Elastic prediction every of them the point runs DEM
+// with the whole pending strain, bitwise as a point that never predicted
+// and jumped to that strain in one increment; a reversed step, a zero
+// tolerance and a zero stress-ratio limit each run DEM; a checkpoint
+// record taken while strain is pending restores the same continuation.
+TEST(RvePoint, ElasticPredictionSkipsDemAndCarriesThePendingStrain)
+{
+  const auto configure = [](coupling::RveModelParameters &p) {
+    p.relaxation_tolerance     = 1e-3;
+    p.max_relaxation_steps     = 3000;
+    p.elastic_prediction       = true;
+    p.elastic_prediction_every = 3;
+    // q/p moves by about 0.05 per 1e-4 of axial strain here.
+    p.elastic_prediction_stress_ratio = 0.2;
+  };
+  std::shared_ptr<coupling::RveModel> m, m_ref, m_strict, m_ratio, m_copy;
+  auto                                point = make_point(configure, m);
+  auto                                ref   = make_point(
+    [](auto &p) {
+      p.relaxation_tolerance = 1e-3;
+      p.max_relaxation_steps = 3000;
+    },
+    m_ref);
+  auto strict = make_point(
+    [&](auto &p) {
+      configure(p);
+      p.elastic_prediction_tolerance = 0;
+    },
+    m_strict);
+  auto ratio = make_point(
+    [&](auto &p) {
+      configure(p);
+      p.elastic_prediction_stress_ratio = 0;
+    },
+    m_ratio);
+  auto      &c     = coupling::rve_counters();
+  const auto count = [&](fem::MaterialPoint &pt, const double e) {
+    const auto steps0 = coupling::dem_particle_steps_total();
+    const auto pred0  = c.predicted.load();
+    const auto r      = pt.evaluate(axial(e), 1.0);
+    EXPECT_TRUE(r.converged) << r.message;
+    pt.commit();
+    const bool predicted = c.predicted.load() > pred0;
+    EXPECT_EQ(predicted, r.predicted);
+    EXPECT_EQ(predicted, coupling::dem_particle_steps_total() == steps0);
+    return std::make_pair(predicted, r.stress);
+  };
+  const auto s1 = count(*point, 1e-4), s2 = count(*point, 2e-4);
+  EXPECT_FALSE(s1.first); // no secant yet
+  EXPECT_FALSE(s2.first); // the first secant is tested by this increment
+  const auto s3 = count(*point, 3e-4);
+  ASSERT_TRUE(s3.first) << "the second relaxed increment of the bonded "
+                           "sample was not elastic within 5 %";
+  const SymmetricTensor<2, 3> extrapolated =
+    s2.second + (s2.second - s1.second);
+  EXPECT_LT((s3.second - extrapolated).norm(), 1e-12 * s3.second.norm());
+  EXPECT_TRUE(count(*point, 4e-4).first);
+  EXPECT_TRUE(count(*point, 5e-4).first);
+  // A checkpoint record with 3e-4 of strain pending.
+  std::vector<char> record;
+  point->save(record);
+  auto copy = make_point(configure, m_copy);
+  copy->load(record);
+
+  const auto s6 = count(*point, 6e-4); // Elastic prediction every = 3
+  EXPECT_FALSE(s6.first);
+  EXPECT_EQ(count(*copy, 6e-4), s6);
+  count(*ref, 1e-4);
+  count(*ref, 2e-4);
+  EXPECT_EQ(count(*ref, 6e-4).second, s6.second); // 2e-4 -> 6e-4 in one run
+
+  const auto reversed = count(*point, 5e-4);
+  EXPECT_FALSE(reversed.first);
+  EXPECT_EQ(count(*copy, 5e-4), reversed);
+
+  for (const double e : {1e-4, 2e-4, 3e-4, 4e-4})
+    {
+      EXPECT_FALSE(count(*strict, e).first) << e;
+      EXPECT_FALSE(count(*ratio, e).first) << e;
+    }
+}
