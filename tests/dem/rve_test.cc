@@ -175,11 +175,15 @@ TEST(PeriodicRve, MixedControlHoldsLateralStress)
   control.max_strain_rate               = 250.;
   rve.set_control(control);
   const double zz0 = rve.state().cell.strain(2, 2);
+  const double t0  = rve.state().time; // after the compaction
   rve.run(30000);
   const Eigen::Matrix3d &s = rve.measurements().stress;
-  EXPECT_NEAR(rve.state().cell.strain(2, 2) - zz0,
-              -50. * rve.state().time - (-50. * 0.),
-              1.);
+  // The axial strain of the stage is the imposed rate times its duration
+  // (-4.4e-3 here), to the round-off of 30,000 accumulated time steps
+  // (observed 1.8e-10 relative).
+  const double d_zz = rve.state().cell.strain(2, 2) - zz0;
+  EXPECT_LT(d_zz, -1e-3);
+  EXPECT_NEAR(d_zz, -50. * (rve.state().time - t0), 1e-8 * std::abs(d_zz));
   EXPECT_NEAR(s(0, 0), -50e3, 0.03 * 50e3);
   EXPECT_NEAR(s(1, 1), -50e3, 0.03 * 50e3);
   EXPECT_LT(s(2, 2), s(0, 0)) << "axial stress exceeds the confinement";
