@@ -72,6 +72,15 @@ namespace femxdem::coupling
       "force|, spec 2.5) is at most this, checked every Relaxation check "
       "steps, at most Maximum relaxation steps (docs/quasi_static_rve.md); "
       "0: off");
+    prm.declare_entry(
+      "Relaxation stress tolerance",
+      "0",
+      Patterns::Double(0),
+      "After each increment: DEM steps at L = 0 until the stress changes by "
+      "at most this times |sigma| (Frobenius) over one Relaxation check "
+      "window (at least one window); with Relaxation tolerance as well, "
+      "the first criterion met stops; at most Maximum relaxation steps "
+      "(docs/quasi_static_rve.md); 0: off");
     prm.declare_entry("Relaxation check",
                       "10",
                       Patterns::Integer(1),
@@ -242,6 +251,7 @@ namespace femxdem::coupling
     min_steps        = prm.get_integer("Minimum steps");
     relaxation_steps = prm.get_integer("Relaxation steps");
     relaxation_tolerance = prm.get_double("Relaxation tolerance");
+    relaxation_stress_tolerance = prm.get_double("Relaxation stress tolerance");
     relaxation_check     = prm.get_integer("Relaxation check");
     max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
     max_inertial_number  = prm.get_double("Maximum inertial number");
@@ -366,7 +376,8 @@ namespace femxdem::coupling
             engine.run(n);
             std::uint64_t steps = n;
             if (parameters.relaxation_steps > 0 ||
-                parameters.relaxation_tolerance > 0)
+                parameters.relaxation_tolerance > 0 ||
+                parameters.relaxation_stress_tolerance > 0)
               {
                 engine.set_control(dem::CellControl::velocity_gradient_control(
                   Eigen::Matrix3d::Zero()));
@@ -484,17 +495,27 @@ namespace femxdem::coupling
                                        std::ceil(ratio * (1 - 1e-9)));
       }
 
-      /** Relaxation tolerance: steps at L = 0 (the control already set) in
-       *  chunks of Relaxation check until the unbalanced-force ratio is at
-       *  most the tolerance or Maximum relaxation steps ran; returns them. */
+      /** Relaxation tolerance / Relaxation stress tolerance: steps at L = 0
+       *  (the control already set) in chunks of Relaxation check until the
+       *  unbalanced-force ratio is at most its tolerance, or the stress moved
+       *  by at most its tolerance times |sigma| over the last chunk (each
+       *  criterion only if its tolerance is positive), or Maximum relaxation
+       *  steps ran; returns the steps. */
       std::uint64_t
       relax()
       {
-        std::uint64_t added = 0;
-        if (parameters.relaxation_tolerance <= 0)
+        std::uint64_t added      = 0;
+        const double  force_tol  = parameters.relaxation_tolerance;
+        const double  stress_tol = parameters.relaxation_stress_tolerance;
+        if (force_tol <= 0 && stress_tol <= 0)
           return added;
-        while (engine.measurements().unbalanced_force_ratio >
-                 parameters.relaxation_tolerance &&
+        const auto balanced = [&]() {
+          return force_tol > 0 &&
+                 engine.measurements().unbalanced_force_ratio <= force_tol;
+        };
+        Eigen::Matrix3d last   = engine.measurements().stress;
+        bool            steady = false;
+        while (!balanced() && !steady &&
                added < parameters.max_relaxation_steps)
           {
             const std::uint64_t chunk =
@@ -502,10 +523,13 @@ namespace femxdem::coupling
                                       parameters.max_relaxation_steps - added);
             engine.run(chunk);
             added += chunk;
+            const Eigen::Matrix3d &now = engine.measurements().stress;
+            steady =
+              stress_tol > 0 && (now - last).norm() <= stress_tol * now.norm();
+            last = now;
           }
         rve_counters().relaxation_steps += added;
-        if (engine.measurements().unbalanced_force_ratio >
-            parameters.relaxation_tolerance)
+        if (!balanced() && !steady)
           ++rve_counters().relaxation_capped;
         return added;
       }

@@ -13,7 +13,8 @@
  * may add steps: Maximum inertial number raises n until the inertial number
  * I = |sym D| d_mean sqrt(rho / p_n) / (n dt) (GDR MiDi 2004) is below it,
  * and Relaxation tolerance adds steps at L = 0 until the unbalanced-force
- * ratio (spec N6) is below it. Each trial
+ * ratio (spec N6) is below it (or, Relaxation stress tolerance, until the
+ * stress is steady to a tolerance over Relaxation check steps). Each trial
  * starts from a copy of the committed RVE state, so rejected iterations and
  * cut steps leave no trace; a trial equal to the committed gradient (or to
  * the last trial) returns the stored response without running the DEM.
@@ -67,6 +68,10 @@ namespace femxdem::coupling
      *  steps at L = 0 until the unbalanced-force ratio is <= this, checked
      *  every relaxation_check steps, at most max_relaxation_steps (0: off). */
     double       relaxation_tolerance = 0.;
+    /** Relaxation stress tolerance: also stop (or, alone, run the steps at
+     *  L = 0 until) the stress moved by at most this times |sigma| over one
+     *  relaxation_check window (0: off). */
+    double       relaxation_stress_tolerance = 0.;
     unsigned int max_relaxation_steps = 1000;
     unsigned int relaxation_check     = 10;
     /** Maximum inertial number: n is also at least the number of steps that

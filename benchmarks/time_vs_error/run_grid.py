@@ -187,6 +187,18 @@ def grid(case, name):
     for e in ("2.5e-6", "1.25e-6"):
         runs.append((f"bfgs,tol=1e-2,strain/step={e}",
                      {**fast, DEM + "Maximum strain per step": e}))
+    # The stress-steadiness test of the relaxation, alone (unbalanced force
+    # off), and with a faster loading before it.
+    for u in ("1e-2", "3e-3", "1e-3", "3e-4"):
+        runs.append((f"bfgs,tol=1e-2,relax stress {u}",
+                     {**fast, DEM + "Relaxation stress tolerance": u}))
+    runs.append(("bfgs,tol=1e-2,relax stress 3e-3,check=50",
+                 {**fast, DEM + "Relaxation stress tolerance": "3e-3",
+                  DEM + "Relaxation check": "50"}))
+    for u in ("3e-3", "1e-3"):
+        runs.append((f"bfgs,tol=1e-2,strain/step=2e-5,relax stress {u}",
+                     {**fast, DEM + "Relaxation stress tolerance": u,
+                      DEM + "Maximum strain per step": "2e-5"}))
     # Elastic prediction (docs/elastic_prediction.md), on the unrelaxed
     # default and on the relaxed runs it is meant for.
     relax3 = {**fast, DEM + "Relaxation tolerance": "1e-3"}

@@ -331,6 +331,67 @@ TEST(RvePoint, RelaxationStopsAtTheUnbalancedTolerance)
   EXPECT_EQ(c.relaxation_capped.load(), capped0 + 1);     // counted
 }
 
+// Relaxation stress tolerance: the steps at L = 0 stop at the first chunk of
+// Relaxation check steps over which the stress moved by at most the
+// tolerance times |sigma|; the same sample driven by hand moves by more at
+// every chunk before it and gives bitwise the point's stress. With both
+// criteria the first one met stops (here the stress test, long before the
+// unbalanced force reaches 1e-12).
+TEST(RvePoint, RelaxationStopsWhenTheStressIsSteady)
+{
+  const double                        tol = 1e-3;
+  std::shared_ptr<coupling::RveModel> m, m_both;
+  auto                                point = make_point(
+    [&](auto &p) {
+      p.relaxation_stress_tolerance = tol;
+      p.max_relaxation_steps        = 5000;
+    },
+    m);
+  auto both = make_point(
+    [&](auto &p) {
+      p.relaxation_stress_tolerance = tol;
+      p.relaxation_tolerance        = 1e-12;
+      p.max_relaxation_steps        = 5000;
+    },
+    m_both);
+  auto      &c       = coupling::rve_counters();
+  const auto before  = c.relaxation_steps.load();
+  const auto capped0 = c.relaxation_capped.load();
+  const auto r       = point->evaluate(axial(5e-4), 1.0);
+  const auto added   = c.relaxation_steps.load() - before;
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_EQ(c.relaxation_capped.load(), capped0);
+  ASSERT_GT(added, 10u); // not steady after the first chunk
+  EXPECT_LT(added, 5000u);
+  EXPECT_EQ(added % 10, 0u);
+
+  const auto      &s = *m->samples()[0];
+  dem::PeriodicRve rve(s.parameters, s.state);
+  Eigen::Matrix3d  D = Eigen::Matrix3d::Zero();
+  D(2, 2)            = -5e-4;
+  rve.set_control(dem::CellControl::velocity_gradient_control(
+    D / (50. * s.parameters.time_step)));
+  rve.run(50);
+  rve.set_control(
+    dem::CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  for (std::uint64_t done = 0; done < added; done += 10)
+    {
+      const Eigen::Matrix3d last = rve.measurements().stress;
+      rve.run(10);
+      const Eigen::Matrix3d &now    = rve.measurements().stress;
+      const double           change = (now - last).norm() / now.norm();
+      if (done + 10 < added)
+        EXPECT_GT(change, tol) << "after " << done + 10 << " steps";
+      else
+        EXPECT_LE(change, tol);
+    }
+  EXPECT_EQ(coupling::to_symmetric_tensor(rve.measurements().stress), r.stress);
+
+  const auto before_both = c.relaxation_steps.load();
+  EXPECT_EQ(both->evaluate(axial(5e-4), 1.0).stress, r.stress);
+  EXPECT_EQ(c.relaxation_steps.load() - before_both, added);
+}
+
 // Maximum inertial number: the steps of an increment are at least those that
 // keep I = |sym D| d_mean sqrt(rho / p) / (n dt) at the limit (p of the
 // committed state); a limit loose enough leaves the strain criterion's n.
