@@ -213,6 +213,22 @@ namespace
     g[0][2] = shear;
     return g;
   }
+
+  /** The sample driven as a point's first increment axial(5e-4): 50 steps
+   *  at the PC4 rate, then left at L = 0 (the relaxation's control). */
+  dem::PeriodicRve
+  loaded_by_hand(const coupling::RveSample &s)
+  {
+    dem::PeriodicRve rve(s.parameters, s.state);
+    Eigen::Matrix3d  D = Eigen::Matrix3d::Zero();
+    D(2, 2)            = -5e-4;
+    rve.set_control(dem::CellControl::velocity_gradient_control(
+      D / (50. * s.parameters.time_step)));
+    rve.run(50);
+    rve.set_control(
+      dem::CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+    return rve;
+  }
 } // namespace
 
 // Continue trials below: a small correction of the last trial runs only its
@@ -305,15 +321,7 @@ TEST(RvePoint, RelaxationStopsAtTheUnbalancedTolerance)
   ASSERT_GT(added, 0u);
   EXPECT_EQ(added % 10, 0u);
 
-  const auto      &s = *m->samples()[0];
-  dem::PeriodicRve rve(s.parameters, s.state);
-  Eigen::Matrix3d  D = Eigen::Matrix3d::Zero();
-  D(2, 2)            = -5e-4;
-  rve.set_control(dem::CellControl::velocity_gradient_control(
-    D / (50. * s.parameters.time_step)));
-  rve.run(50);
-  rve.set_control(
-    dem::CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  dem::PeriodicRve rve = loaded_by_hand(*m->samples()[0]);
   // Above the tolerance at every check before the last (the first chunk
   // below it ends the relaxation), below it at the last.
   for (std::uint64_t done = 0; done < added; done += 10)
@@ -365,15 +373,7 @@ TEST(RvePoint, RelaxationStopsWhenTheStressIsSteady)
   EXPECT_LT(added, 5000u);
   EXPECT_EQ(added % 10, 0u);
 
-  const auto      &s = *m->samples()[0];
-  dem::PeriodicRve rve(s.parameters, s.state);
-  Eigen::Matrix3d  D = Eigen::Matrix3d::Zero();
-  D(2, 2)            = -5e-4;
-  rve.set_control(dem::CellControl::velocity_gradient_control(
-    D / (50. * s.parameters.time_step)));
-  rve.run(50);
-  rve.set_control(
-    dem::CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  dem::PeriodicRve rve = loaded_by_hand(*m->samples()[0]);
   for (std::uint64_t done = 0; done < added; done += 10)
     {
       const Eigen::Matrix3d last = rve.measurements().stress;
