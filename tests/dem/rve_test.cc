@@ -460,8 +460,9 @@ TEST(PeriodicRve, ContactLanesMatchScalarLawBitwise)
   // The SIMD contact kernels (bonded_rolling_twisting_lanes.h: 2 lanes, and
   // 4 with AVX2 where the processor has it) must give exactly the scalar
   // law's state: a bonded sample sheared until bonds break, compared every
-  // 250 steps, for the full model and with rolling (beta = 0), van der Waals
-  // (F_v = 0) or bonds switched off (each a different compiled kernel).
+  // 250 steps, for every compiled kernel: bonds, rolling (beta > 0) and van
+  // der Waals attraction (F_v > 0) each on or off, and with bonds weak enough
+  // that all of them break.
 #ifdef FEMXDEM_NATIVE_BUILD
   GTEST_SKIP() << "FEMXDEM_NATIVE=ON: Eigen's -march=native vector paths sum "
                   "in other orders than the lanes, so the two agree to "
@@ -480,17 +481,36 @@ TEST(PeriodicRve, ContactLanesMatchScalarLawBitwise)
   std::vector<int> widths{2};
   if (PeriodicRve(parameters, packing.state()).contact_lanes_in_use() == 4)
     widths.push_back(4);
-  for (const std::string variant : {"full", "no_rolling", "no_vdw", "no_bonds"})
+  // All 8 compiled feature sets (bonds x rolling x adhesion), and one where
+  // every bond breaks (the bonded kernel with no intact bond left).
+  struct Variant
+  {
+    bool   bonds, rolling, adhesion;
+    double bond_strength;
+  };
+  std::vector<Variant> variants;
+  for (const bool b : {true, false})
+    for (const bool r : {true, false})
+      for (const bool a : {true, false})
+        variants.push_back({b, r, a, 1e6});
+  variants.push_back({true, true, true, 1e4});
+  for (const Variant &v : variants)
     {
       RveParameters p = parameters;
-      if (variant == "no_rolling")
+      if (!v.rolling)
         p.contact.shape_factor = 0.;
-      if (variant == "no_vdw")
+      if (!v.adhesion)
         p.contact.van_der_waals_force = 0.;
+      p.contact.bond_compressive_strength = v.bond_strength;
+      const std::string name = std::string(v.bonds ? "bonds" : "no bonds") +
+                               (v.rolling ? ", rolling" : ", no rolling") +
+                               (v.adhesion ? ", adhesion" : ", no adhesion") +
+                               (v.bond_strength < 1e6 ? ", weak bonds" : "");
       PeriodicRve prepared(p, packing.state());
-      if (variant != "no_bonds")
+      if (v.bonds)
         prepared.install_bonds();
       const std::size_t bonds = prepared.state().bonds.n_intact;
+      EXPECT_EQ(bonds > 0, v.bonds) << name;
       for (const int width : widths)
         {
           PeriodicRve lanes(p, prepared.state());
@@ -504,14 +524,17 @@ TEST(PeriodicRve, ContactLanesMatchScalarLawBitwise)
               lanes.run(250);
               scalar.run(250);
               ASSERT_TRUE(lanes.state() == scalar.state())
-                << variant << ", " << width << " lanes: states differ after "
+                << name << ", " << width << " lanes: states differ after "
                 << lanes.state().step << " steps";
             }
-          if (bonds > 0)
+          if (bonds > 0 && v.bond_strength < 1e6)
+            EXPECT_EQ(lanes.state().bonds.n_intact, 0u)
+              << name << ": a bond survived";
+          else if (bonds > 0)
             {
               EXPECT_LT(lanes.state().bonds.n_intact, bonds)
-                << variant << ": no bond broke";
-              EXPECT_GT(lanes.state().bonds.n_intact, 0u) << variant;
+                << name << ": no bond broke";
+              EXPECT_GT(lanes.state().bonds.n_intact, 0u) << name;
             }
         }
     }
