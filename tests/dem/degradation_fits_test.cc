@@ -75,6 +75,73 @@ TEST(DegradationFits, EvolutionLawFitsRecoverParameters)
   EXPECT_EQ(fn.residuals.size(), eps.size());
 }
 
+// Eqs. 29 and 28 checked independently of the product's own formulas: values at
+// hand-computed points, and a fit of data written out here from the paper's
+// form B = eps / (h_a + h_b eps) (a wrong hyperbolic_degradation would
+// still recover its own parameters from its own data), noisy data against
+// the closed-form least squares of the linearised 1/B = h_a / eps + h_b.
+TEST(DegradationFits, EvolutionLawsAgainstTheirClosedForms)
+{
+  // 0.01 / (0.01 + 0.9 * 0.01) = 0.01 / 0.019; 0.05 / (0.01 + 0.045).
+  EXPECT_DOUBLE_EQ(hyperbolic_degradation(0.01, 0.01, 0.9), 0.01 / 0.019);
+  EXPECT_NEAR(hyperbolic_degradation(0.05, 0.01, 0.9),
+              0.9090909090909090,
+              1e-15);
+  EXPECT_DOUBLE_EQ(hyperbolic_degradation(0., 0.01, 0.9), 0.);
+  // Eq. 28 likewise: 1 - exp(-35 * 0.01^0.8) with 0.01^0.8 = 0.025118864...
+  EXPECT_NEAR(exponential_degradation(0.01, 35., 0.8),
+              1. - std::exp(-35. * 0.0251188643150958),
+              1e-14);
+  {
+    std::vector<double> e28, b28;
+    for (int k = 1; k <= 30; ++k)
+      {
+        e28.push_back(0.003 * k);
+        b28.push_back(1. - std::exp(-20. * std::pow(0.003 * k, 0.7)));
+      }
+    const FitResult f28 = fit_exponential_degradation(e28, b28);
+    ASSERT_TRUE(f28.converged);
+    EXPECT_NEAR(f28.parameters[0], 20., 1e-6 * 20.);
+    EXPECT_NEAR(f28.parameters[1], 0.7, 1e-6);
+  }
+
+  const double        h_a = 0.004, h_b = 1.1;
+  std::vector<double> eps, b, noisy;
+  RandomStream        noise(5);
+  for (int k = 1; k <= 30; ++k)
+    {
+      const double e = 0.003 * k;
+      eps.push_back(e);
+      b.push_back(e / (h_a + h_b * e));
+      noisy.push_back(b.back() * (1. + 0.01 * (2. * noise.uniform() - 1.)));
+    }
+  const FitResult f = fit_hyperbolic_degradation(eps, b);
+  ASSERT_TRUE(f.converged);
+  EXPECT_NEAR(f.parameters[0], h_a, 1e-9);
+  EXPECT_NEAR(f.parameters[1], h_b, 1e-7);
+
+  // Linearised least squares: x = 1/eps, y = 1/B, y = h_a x + h_b.
+  double       sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(eps.size());
+  for (std::size_t i = 0; i < eps.size(); ++i)
+    {
+      const double x = 1. / eps[i], y = 1. / noisy[i];
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+    }
+  const double    a_lin = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const double    b_lin = (sy - a_lin * sx) / n;
+  const FitResult fn    = fit_hyperbolic_degradation(eps, noisy);
+  ASSERT_TRUE(fn.converged);
+  // Both estimators of 1 % noise land near the truth and near each other.
+  EXPECT_NEAR(fn.parameters[0], h_a, 0.1 * h_a);
+  EXPECT_NEAR(fn.parameters[1], h_b, 0.03 * h_b);
+  EXPECT_NEAR(fn.parameters[0], a_lin, 0.1 * h_a);
+  EXPECT_NEAR(fn.parameters[1], b_lin, 0.03 * h_b);
+}
+
 TEST(DegradationFits, EnvelopeFitRecoversParameters)
 {
   const StrengthEnvelope truth{1.1, 15e3, 600e3, 1.8};
