@@ -25,6 +25,10 @@ target_link_libraries(rve_state_hdf5_test PRIVATE femxdem_dem_io)
 add_test(NAME meta.layering
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(meta.layering PROPERTIES LABELS meta)
+# The layering check itself, on fake trees with one violation each.
+add_test(NAME meta.layering_detects
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering_detects.sh ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering.sh)
+set_tests_properties(meta.layering_detects PROPERTIES LABELS meta)
 # Skipped in FEMXDEM_NATIVE builds, where all code may use the host's AVX.
 if(NOT FEMXDEM_NATIVE)
   add_test(NAME meta.avx_confined
