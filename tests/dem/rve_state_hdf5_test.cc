@@ -121,6 +121,26 @@ TEST(RveStateHdf5, BadFilesAreRefused)
   nan_position.particles.position[3][1] = std::nan("");
   write_rve_state_hdf5(dir + "nan.h5", nan_position, parameters.contact);
   expect_error(dir + "nan.h5", "dataset 'particles/position', particle 3");
+
+  // A file of another format version (here a future one): refused naming
+  // both versions. The attribute of a good file is rewritten in place.
+  write_rve_state_hdf5(dir + "version.h5", state, parameters.contact);
+  {
+    const hid_t f =
+      H5Fopen((dir + "version.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t a       = H5Aopen(f, "version", H5P_DEFAULT);
+    const int   version = rve_state_format_version + 1;
+    ASSERT_GE(a, 0);
+    ASSERT_GE(H5Awrite(a, H5T_NATIVE_INT, &version), 0);
+    H5Aclose(a);
+    H5Fclose(f);
+  }
+  expect_error(dir + "version.h5",
+               "has format version " +
+                 std::to_string(rve_state_format_version + 1) +
+                 ", this build reads version " +
+                 std::to_string(rve_state_format_version));
 }
 
 // The byte image used in FEM x DEM checkpoints: exact, continues
