@@ -29,6 +29,10 @@ set_tests_properties(meta.layering PROPERTIES LABELS meta)
 add_test(NAME meta.layering_detects
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering_detects.sh ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering.sh)
 set_tests_properties(meta.layering_detects PROPERTIES LABELS meta)
+add_test(NAME meta.compare_series
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_series.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_series.py ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.series)
+set_tests_properties(meta.compare_series PROPERTIES LABELS meta)
 # Skipped in FEMXDEM_NATIVE builds, where all code may use the host's AVX.
 if(NOT FEMXDEM_NATIVE)
   add_test(NAME meta.avx_confined
@@ -40,7 +44,7 @@ endif()
 # App regression runs (label app).
 add_test(NAME app.rve_demo.regression
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_demo.sh
-                 $<TARGET_FILE:femxdem-rve-demo> ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.reference)
+                 $<TARGET_FILE:femxdem-rve-demo> ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.series)
 # Bad input: the message names the key and value, and the exit code is non-zero.
 set(expect_failure bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_failure.sh)
 # What expect_failure.sh prints for an input that was not cleanly refused
@@ -66,7 +70,7 @@ set_tests_properties(app.rve_demo.regression app.rve_demo.unknown_option app.rve
 add_test(NAME app.rve.ctt_regression
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_ctt.sh $<TARGET_FILE:femxdem-rve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.prm
-                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.reference)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.series)
 add_test(NAME app.rve.print_parameters
          COMMAND bash -c "rm -f all.prm && $0 --print-parameters all.prm && grep -q 'set Bond compressive strength' all.prm && grep -q 'subsection Element test' all.prm && echo PRINTED"
                  $<TARGET_FILE:femxdem-rve>

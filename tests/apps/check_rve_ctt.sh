@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Regression run of femxdem-rve on tests/apps/rve_ctt_small.prm:
-#  1. the series has its header and rows, the final p, q and intact bonds
-#     match tests/apps/rve_ctt_small.reference within the stated tolerances,
-#     and the prepared sample was saved as HDF5;
+#  1. the series has its header and rows, and all of it matches
+#     tests/apps/rve_ctt_small.series (compare_series.py: every row and
+#     column within 1e-6 of the column's scale), and the prepared sample
+#     was saved as HDF5;
 #  2. the same test started from the saved sample (Source = hdf5) writes a
 #     bit-identical series (save/load continues exactly).
 set -euo pipefail
@@ -32,21 +33,10 @@ if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   /usr/bin/python3 "$here/../../scripts/plot_series.py" series.tsv plot.png > /dev/null
   [[ -s plot.png ]] || { echo "plot_series.py wrote no PNG"; exit 1; }
 fi
-last=$(grep -v '^#' series.tsv | tail -1)
-/usr/bin/python3 - "$last" "$reference" <<'PY'
-import sys
-v = [float(x) for x in sys.argv[1].split()]
-values = {'p': v[11], 'q': v[12], 'void_ratio': v[13], 'intact_bonds': v[17], 'axial_strain': v[3]}
-ok = True
-for line in open(sys.argv[2]):
-    if line.strip() and not line.startswith('#'):
-        name, ref, tol = line.split()
-        ref, tol = float(ref), float(tol)
-        good = abs(values[name] - ref) <= tol * abs(ref)
-        ok &= good
-        print(f"{name}: {values[name]:.6g} reference {ref:.6g} (tolerance {tol:.1%}) {'ok' if good else 'FAIL'}")
-sys.exit(0 if ok else 1)
-PY
+# The whole trajectory against the reference (deterministic to round-off
+# of the same compiler; every row and column within 1e-6 of its column's
+# scale).
+/usr/bin/python3 "$here/compare_series.py" series.tsv "$reference"
 # 3. With an eq. 27 envelope the series gains eta_f and B_sigma (eq. 26),
 #    the other columns unchanged; B_sigma recomputed here from p, q, B_0.
 cat from_sample.prm > with_envelope.prm
