@@ -157,10 +157,25 @@ namespace femxdem::dem
     for (const Eigen::Vector3d &d : current.displacement_since_rebuild)
       max_displacement_squared =
         std::max(max_displacement_squared, d.squaredNorm());
+    // The masses and the time step follow this engine's parameters, not
+    // those the state was made with (a sample saved with another density,
+    // density scaling or time-step safety): m = rho s (4/3) pi R^3, I = 0.4 m
+    // R^2 (as make_rve_state), dt = the given step or safety x critical of
+    // the state's pair list (set by the next rebuild if it has none yet).
+    const double density =
+      rve_parameters.contact.density * rve_parameters.density_scaling;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double r               = current.particles.radius[i];
+        current.particles.mass[i]    = density * 4. / 3. * M_PI * r * r * r;
+        current.particles.inertia[i] = 0.4 * current.particles.mass[i] * r * r;
+      }
     stiffness_translational.resize(n);
     stiffness_rotational.resize(n);
     update_pair_stiffnesses();
     select_features();
+    if (!current.needs_rebuild) // else the first step's rebuild sets it
+      update_time_step();
   }
 
   void
@@ -386,15 +401,21 @@ namespace femxdem::dem
     ++current.n_rebuilds;
     update_pair_stiffnesses();
 
+    update_time_step();
+  }
+
+  void
+  PeriodicRve::update_time_step()
+  {
     if (rve_parameters.time_step > 0.)
       {
         // A given time step is checked against the critical one of the
-        // network at the engine's first neighbour-list build (spec N4):
-        // above it the run would blow up; far below it, it would run 1e6
-        // times longer than needed without a word. Once only: the critical
-        // step of the candidate pairs changes as the packing deforms, and
-        // FEM x DEM points fix safety x critical of their sample as a given
-        // step (the blow-up detector guards the rest of the run).
+        // network once per engine (spec N4): above it the run would blow up;
+        // far below it, it would run 1e6 times longer than needed without a
+        // word. Once only: the critical step of the candidate pairs changes
+        // as the packing deforms, and FEM x DEM points fix safety x critical
+        // of their sample as a given step (the blow-up detector guards the
+        // rest of the run).
         if (!time_step_checked)
           {
             const double critical = critical_time_step();
@@ -858,7 +879,8 @@ namespace femxdem::dem
     const double pressure = -m.stress.trace() / 3.;
     m.inertial_number =
       pressure > 0. ? D.norm() * mean_diameter *
-                        std::sqrt(rve_parameters.contact.density / pressure) :
+                        std::sqrt(rve_parameters.contact.density *
+                                  rve_parameters.density_scaling / pressure) :
                       0.;
     DEM_REQUIRE(std::isfinite(kinetic),
                 "RVE blew up at step " << current.step

@@ -201,6 +201,10 @@ namespace femxdem::dem
     /** The given time step was checked against the critical one (once per
      *  engine, at its first neighbour-list build). */
     bool time_step_checked = false;
+    /** current.time_step from the parameters: the given Time step (checked
+     *  against the critical one once per engine) or safety x critical. */
+    void
+    update_time_step();
 
     // Workspace: not part of the state, reused to avoid allocation.
     NeighborSearch             search;

@@ -57,7 +57,8 @@ namespace femxdem::dem
     double mean_contact_force = 0.;
     /** Translational + rotational kinetic energy of the fluctuations [J]. */
     double kinetic_energy = 0.;
-    /** I = |D| d_mean sqrt(rho/p), |D| the Frobenius norm (spec 2.5) [-]. */
+    /** I = |D| d_mean sqrt(rho/p), |D| the Frobenius norm (spec 2.5), rho
+     *  the inertial density (Density x Density scaling) [-]. */
     double inertial_number = 0.;
 
     bool

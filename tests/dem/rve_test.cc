@@ -410,6 +410,60 @@ TEST(PeriodicRve, DensityScalingScalesMassesAndTimeStep)
               1e-12 * scaled.state().time_step);
 }
 
+// A state made under other parameters (a saved sample) takes this engine's:
+// masses and inertias from its density and density scaling, the time step
+// from its safety factor (or given step) at once, not at the next
+// neighbour-list rebuild; the inertial number uses the inertial (scaled)
+// density. Before the fix a loaded sample kept the masses and the time step
+// it was saved with, so Time step safety and Density scaling did nothing.
+TEST(PeriodicRve, LoadedStateFollowsTheEngineParameters)
+{
+  RveParameters parameters;
+  GasParameters gas;
+  gas.n_particles = 60;
+  gas.seed        = 4;
+  PeriodicRve made(parameters, generate_periodic_gas(gas, parameters));
+  ASSERT_TRUE(
+    compact_isotropically(made, 50e3, 1000., 0.05, 1e-1, 100000).converged);
+  const RveState saved = made.state();
+  ASSERT_FALSE(saved.needs_rebuild);
+
+  RveParameters other    = parameters;
+  other.density_scaling  = 4.;
+  other.time_step_safety = 0.25;
+  other.contact.density  = 2000.;
+  PeriodicRve  loaded(other, saved);
+  const double ratio = 4. * 2000. / parameters.contact.density;
+  for (std::size_t i = 0; i < saved.particles.size(); ++i)
+    {
+      EXPECT_NEAR(loaded.state().particles.mass[i],
+                  ratio * saved.particles.mass[i],
+                  1e-12 * ratio * saved.particles.mass[i]);
+      EXPECT_NEAR(loaded.state().particles.inertia[i],
+                  ratio * saved.particles.inertia[i],
+                  1e-12 * ratio * saved.particles.inertia[i]);
+    }
+  EXPECT_DOUBLE_EQ(loaded.state().time_step,
+                   0.25 * loaded.critical_time_step());
+  EXPECT_NE(loaded.state().time_step, saved.time_step);
+
+  // Same positions and velocity gradient: I scales with sqrt(rho s).
+  Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+  L(2, 2)           = -10.;
+  PeriodicRve same(parameters, saved);
+  same.set_control(CellControl::velocity_gradient_control(L));
+  loaded.set_control(CellControl::velocity_gradient_control(L));
+  same.run(1); // one step: the pressures still agree to ~1e-6
+  loaded.run(1);
+  ASSERT_GT(same.measurements().inertial_number, 0.);
+  EXPECT_NEAR(loaded.measurements().inertial_number /
+                same.measurements().inertial_number,
+              std::sqrt(ratio),
+              1e-3 * std::sqrt(ratio));
+  // The engine made with the state's own parameters leaves it as it was.
+  EXPECT_EQ(PeriodicRve(parameters, saved).state(), saved);
+}
+
 TEST(PeriodicRve, AffineFieldIsNotDamped)
 {
   // A gas without contacts under a prescribed velocity gradient: particles
