@@ -236,6 +236,13 @@ add_test(NAME coupling.history_and_fields
 set_tests_properties(coupling.history_and_fields PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
                      PASS_REGULAR_EXPRESSION HISTORY_OK)
 
+# The stability sweeps' smoke version (label stability): each numerical
+# parameter of the DEM reaches the RVE and the time step is converged.
+add_test(NAME stability.sweeps_smoke
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_sweeps_smoke.py
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stability_smoke)
+set_tests_properties(stability.sweeps_smoke PROPERTIES LABELS stability)
+
 # The time-vs-error benchmark's smoke grid (label bench_smoke): the script
 # runs and its rows are complete; the figures are benchmarks/time_vs_error.
 add_test(NAME bench_smoke.time_vs_error

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""ctest stability.sweeps_smoke: benchmarks/stability/run_sweeps.py --smoke
+(two values per sweep, CTT to 0.5 % from the bonded 150-sphere sample) runs,
+writes every TSV and PNG, and each numerical parameter behaves as
+docs/stability.md says:
+  - Time step safety 0.25 against 0.5: the same response (q_peak within
+    1 %, the q(eps) curve within 3 % L2; measured 0.34 % and 1.8 %);
+  - inertial number 1e-2 against 1e-3: q_peak at least 20 % higher (the
+    rate effect; measured +98 %): the rate reaches the RVE;
+  - Density scaling 10 against 1: a different run (more than 1 % in
+    q_peak; measured +7.7 %) in fewer steps: the scaling reaches the RVE
+    (a saved sample used to keep its masses and time step);
+  - Local damping 0.5 against 0.7: a different run (the damping reaches it).
+    usage: check_sweeps_smoke.py <build dir> <work dir>
+"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+build, work = sys.argv[1], sys.argv[2]
+here = os.path.dirname(os.path.abspath(__file__))
+script = os.path.join(here, "..", "..", "benchmarks", "stability",
+                      "run_sweeps.py")
+shutil.rmtree(work, ignore_errors=True)
+subprocess.check_call([sys.executable, script, "--build", build, "--smoke",
+                       "--work", work, "--tests", "ctt"])
+failures = []
+
+
+def rows(sweep):
+    path = os.path.join(work, f"ctt_{sweep}.tsv")
+    with open(path) as f:
+        r = list(csv.DictReader(f, delimiter="\t"))
+    if len(r) != 2:
+        failures.append(f"{path}: {len(r)} rows, expected 2")
+    if not os.path.getsize(os.path.join(work, f"ctt_{sweep}.png")):
+        failures.append(f"ctt_{sweep}.png is empty")
+    return {float(x["value"]): x for x in r}
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+s = rows("safety")
+check(abs(float(s[0.5]["q_peak_dev"])) <= 0.01,
+      f"safety 0.5 vs 0.25: q_peak {float(s[0.5]['q_peak_dev']):+.2%} (<= 1 %)")
+check(float(s[0.5]["curve_dev"]) <= 0.03,
+      f"safety 0.5 vs 0.25: curve {float(s[0.5]['curve_dev']):.2%} (<= 3 %)")
+check(float(s[0.25]["steps"]) > 1.8 * float(s[0.5]["steps"]),
+      "safety 0.25 takes about twice the steps of 0.5")
+r = rows("rate")
+check(float(r[0.01]["q_peak_dev"]) >= 0.2,
+      f"I = 1e-2 vs 1e-3: q_peak {float(r[0.01]['q_peak_dev']):+.1%} (>= +20 %)")
+d = rows("density")
+check(abs(float(d[10]["q_peak_dev"])) > 0.01,
+      f"density scaling 10 vs 1: q_peak {float(d[10]['q_peak_dev']):+.2%} (> 1 %)")
+check(float(d[10]["steps"]) < 0.5 * float(d[1]["steps"]),
+      "density scaling 10 runs in fewer steps (sqrt 10 larger time step)")
+m = rows("damping")
+check(float(m[0.5]["curve_dev"]) > 0,
+      f"damping 0.5 vs 0.7: curve {float(m[0.5]['curve_dev']):.2%} (> 0)")
+if failures:
+    print(f"{len(failures)} failed")
+    sys.exit(1)
+print("stability sweeps smoke ok")
