@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -462,6 +464,117 @@ TEST(PeriodicRve, LoadedStateFollowsTheEngineParameters)
               1e-3 * std::sqrt(ratio));
   // The engine made with the state's own parameters leaves it as it was.
   EXPECT_EQ(PeriodicRve(parameters, saved).state(), saved);
+}
+
+// Large strain (issue 14): a simple shear to 50 % and a compression to 30 %
+// axial strain at 50 kPa lateral stress. Every 2.5 % of strain, every pair
+// of spheres that overlap (brute-force O(N^2) minimum-image search) is in
+// the engine's pair list as an active pair with the same periodic image,
+// and every active pair of the engine overlaps: the skewed cell, the
+// Verlet list and the images lose no contact.
+TEST(PeriodicRve, LargeStrainLosesNoContact)
+{
+  RveParameters parameters;
+  parameters.contact.bond_compressive_strength = 1e5; // bonds break away
+  GasParameters gas;
+  gas.n_particles = 200;
+  gas.seed        = 11;
+  PeriodicRve packing(parameters, generate_periodic_gas(gas, parameters));
+  ASSERT_TRUE(
+    compact_isotropically(packing, 50e3, 1000., 0.02, 1e-2, 300000).converged);
+  packing.install_bonds();
+
+  const auto check_contacts = [](const RveState &s, const std::string &when) {
+    std::vector<PairCandidate> touching;
+    find_pairs_brute_force(s.particles, s.cell, 0., touching);
+    std::size_t active = 0;
+    for (std::size_t k = 0; k < s.pairs.size(); ++k)
+      if (s.pair_active[k] && s.pairs.bond[k] == no_bond)
+        {
+          ++active;
+          const auto   i = key_first(s.pairs.keys[k]);
+          const auto   j = key_second(s.pairs.keys[k]);
+          const double d = (s.particles.position[j] - s.particles.position[i] +
+                            s.cell.h * s.pairs.image_shift[k])
+                             .norm();
+          EXPECT_LE(d,
+                    (1. + 1e-4) *
+                      (s.particles.radius[i] + s.particles.radius[j]))
+            << when << ": active pair " << i << "-" << j << " does not touch";
+        }
+    // A pair's activity is that of the last force evaluation, before the
+    // last position update: a pair may touch now and not yet be active (or
+    // the reverse), by at most a step's relative displacement.
+    std::size_t found = 0;
+    for (const PairCandidate &c : touching)
+      {
+        const auto i = key_first(c.key), j = key_second(c.key);
+        const auto it =
+          std::lower_bound(s.pairs.keys.begin(), s.pairs.keys.end(), c.key);
+        std::ptrdiff_t listed = -1;
+        for (auto k = std::size_t(it - s.pairs.keys.begin());
+             k < s.pairs.size() && s.pairs.keys[k] == c.key;
+             ++k)
+          if (s.pairs.image_shift[k] == c.image_shift)
+            listed = std::ptrdiff_t(k);
+        EXPECT_GE(listed, 0)
+          << when << ": touching pair " << i << "-" << j << " (image "
+          << c.image_shift.transpose() << ") is not in the pair list";
+        if (listed < 0)
+          continue;
+        const double overlap =
+          s.particles.radius[i] + s.particles.radius[j] -
+          (s.particles.position[j] - s.particles.position[i] +
+           s.cell.h * c.image_shift)
+            .norm();
+        if (s.pair_active[listed])
+          ++found;
+        else
+          EXPECT_LT(overlap, 1e-4 * s.particles.radius[i])
+            << when << ": pair " << i << "-" << j << " overlaps by " << overlap
+            << " m but is not active";
+      }
+    EXPECT_GT(found, s.particles.size()); // a real packing, Z > 2
+    return active;
+  };
+
+  {
+    PeriodicRve     rve(parameters, packing.state());
+    Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+    L(0, 2)           = 2000.; // gamma = 2 eps_xz: 50 % at eps_xz = 0.25
+    rve.set_control(CellControl::velocity_gradient_control(L));
+    const double dt = rve.state().time_step;
+    for (int k = 1; k <= 20; ++k)
+      {
+        const double target = 0.025 * k; // shear strain gamma_xz
+        while (rve.state().cell.h(0, 2) / rve.state().cell.h(2, 2) <
+               target * (1. - 1e-12))
+          rve.run(std::max<std::uint64_t>(
+            1,
+            std::uint64_t(
+              (target - rve.state().cell.h(0, 2) / rve.state().cell.h(2, 2)) /
+              (2000. * dt))));
+        check_contacts(rve.state(), "shear " + std::to_string(target));
+      }
+    EXPECT_GT(rve.state().n_rebuilds, 5u);
+  }
+  {
+    PeriodicRve rve(parameters, packing.state());
+    CellControl control;
+    control.mode[0] = control.mode[1] = ComponentControl::stress;
+    control.target[0] = control.target[1] = -50e3;
+    control.target[2]                     = -1000.; // axial strain rate [1/s]
+    control.max_strain_rate               = 2000.;
+    rve.set_control(control);
+    const double zz0 = rve.state().cell.strain(2, 2);
+    for (int k = 1; k <= 12; ++k)
+      {
+        const double target = -0.025 * k;
+        while (rve.state().cell.strain(2, 2) - zz0 > target)
+          rve.run(200);
+        check_contacts(rve.state(), "compression " + std::to_string(target));
+      }
+  }
 }
 
 TEST(PeriodicRve, AffineFieldIsNotDamped)
