@@ -14,6 +14,9 @@ Sweeps (the others at their defaults; femxdem-rve from a saved sample):
             reference: 0.05
   damping   Local damping 0 ... 0.9; reference: the default 0.7
   density   Density scaling 1 ... 100; reference: 1
+  floor     the default run with the strain rate changed by 0.5-2 %: the
+            chaotic spread of the RVE (floor_fine: the same at Time step
+            safety 0.1)
 For each run: the peak deviator q_peak and the axial strain at it, the void
 ratio and B_N at the end, the mean inertial number of the shearing stage
 (the series' own column), steps and wall time; q_peak_dev (relative to the
@@ -52,9 +55,19 @@ SWEEPS = {
                     log=False, label="Local damping"),
     "density": dict(values=[1, 3, 10, 30, 100], reference=1, log=True,
                     label="Density scaling"),
+    # The chaotic floor: the default run with the strain rate changed by
+    # 0.5-2 % (a different step sequence, the same physics), at the default
+    # Time step safety (0.5) and at 0.1.
+    "floor": dict(values=[0.98, 0.99, 0.995, 1.0, 1.005, 1.01, 1.02],
+                  reference=1.0, log=False,
+                  label="strain rate / that of I = 1e-3 (safety 0.5)"),
+    "floor_fine": dict(values=[0.98, 0.99, 0.995, 1.0, 1.005, 1.01, 1.02],
+                       reference=1.0, log=False,
+                       label="strain rate / that of I = 1e-3 (safety 0.1)"),
 }
 SMOKE = {"rate": [1e-3, 1e-2], "safety": [0.25, 0.5],
-         "damping": [0.5, 0.7], "density": [1, 10]}
+         "damping": [0.5, 0.7], "density": [1, 10], "floor": [1.0, 1.01],
+         "floor_fine": [1.0, 1.01]}
 # The rate of the other sweeps: I = 1e-3 (spec 2.5's quasi-static limit).
 BASE_INERTIAL = 1e-3
 
@@ -64,8 +77,13 @@ def strain_rate(inertial_number):
 
 
 def prm_text(sample, test, sweep, value, final_strain, directory):
-    rate = strain_rate(value if sweep == "rate" else BASE_INERTIAL)
     numerics, contact = [], []
+    inertial = value if sweep == "rate" else BASE_INERTIAL
+    rate = strain_rate(inertial)
+    if sweep in ("floor", "floor_fine"):
+        rate *= value
+    if sweep == "floor_fine":
+        numerics.append("  set Time step safety = 0.1")
     if sweep == "safety":
         numerics.append(f"  set Time step safety = {value!r}")
     if sweep == "density":
@@ -77,9 +95,15 @@ def prm_text(sample, test, sweep, value, final_strain, directory):
     test_lines = [f"  set Type = {test}",
                   f"  set Axial strain rate = {rate!r}",
                   f"  set Final axial strain = {final_strain!r}",
-                  "  set Output interval = 500"]
+                  # about 90 rows at I >= 1e-3, whatever the rate
+                  "  set Output interval = "
+                  f"{max(5, min(500, int(500 * BASE_INERTIAL / inertial)))}"]
     if test == "ctt":
         test_lines.append(f"  set Confining pressure = {CONFINING!r}")
+        # The lateral stress servo must be able to follow the axial rate
+        # (its default cap is 200 1/s): at most 5x the axial rate.
+        if 5 * rate > 200.:
+            test_lines.append(f"  set Maximum strain rate = {5 * rate!r}")
     else:
         # CSR is stress-driven (spec: the stress levels); its rate is the
         # strain-rate cap of the servo.
@@ -210,7 +234,8 @@ def plot(sweep, test, rows, spec, png):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--sweeps", default="rate,safety,damping,density")
+    parser.add_argument("--sweeps",
+                        default="rate,safety,damping,density,floor,floor_fine")
     parser.add_argument("--tests", default="ctt")
     parser.add_argument("--work")
     parser.add_argument("--jobs", type=int, default=2)

@@ -3,8 +3,10 @@
 (two values per sweep, CTT to 0.5 % from the bonded 150-sphere sample) runs,
 writes every TSV and PNG, and each numerical parameter behaves as
 docs/stability.md says:
-  - Time step safety 0.25 against 0.5: the same response (q_peak within
-    1 %, the q(eps) curve within 3 % L2; measured 0.34 % and 1.8 %);
+  - Time step safety 0.25 against 0.5: the same response before the peak
+    (to 0.5 % strain: q within 1 %, the q(eps) curve within 3 % L2;
+    measured 0.34 % and 1.8 %; the peak itself is 3.8 % higher at 0.5,
+    docs/stability.md);
   - inertial number 1e-2 against 1e-3: q_peak at least 20 % higher (the
     rate effect; measured +98 %): the rate reaches the RVE;
   - Density scaling 10 against 1: a different run (more than 1 % in
