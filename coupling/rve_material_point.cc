@@ -415,7 +415,8 @@ namespace femxdem::coupling
        * Elastic prediction every steps were predicted since, this step's
        * strain keeps the last step's direction and the predicted stress
        * ratio is within the tolerance of the DEM state's, sets the trial to
-       * sigma_d + C_d : sym(grad_u - grad_u_d) (tangent C_d) and returns true.
+       * sigma_d + predicted_change(sym(grad_u - grad_u_d)) (tangent C_d) and
+       * returns true.
        */
       bool
       predict(const Tensor<2, 3> &grad_u)
