@@ -1,7 +1,8 @@
 // Checkpoint and restart of QuasiStaticSolver (see quasi_static_solver.h).
 //
-// Layout of <directory>/ (format "femxdem-checkpoint", version 3: 2 added
-// the problem definition, 3 the dem rve elastic-prediction fields):
+// Layout of <directory>/ (format "femxdem-checkpoint", version 4: 2 added
+// the problem definition, 3 the dem rve elastic-prediction fields, 4 the
+// checksums):
 //   manifest.h5   rank 0: time, step, next dt, ranks, dofs, degree, quadrature,
 //                 cells; the time series rows and PVD records so far
 //   rank_<r>.h5   per rank: cell_keys [n_c], cell_dofs [n_c x dofs_per_cell]
@@ -9,7 +10,11 @@
 //                 point_cell_keys / point_q [n_p], point_response
 //                 [n_p x 51] (grad_u, stress, tangent as stored by the
 //                 solver), point_offsets [n_p + 1] and point_bytes (the
-//                 MaterialPoint::save records).
+//                 MaterialPoint::save records), point_checksums [n_p]
+//                 (FNV-1a of each point's response and record) and
+//                 cell_checksum [1] (of cell_keys and cell_dofs); a resume
+//                 verifies them all, and that the values are finite, before
+//                 it changes anything.
 // Written into <directory>.tmp, then the old checkpoint is renamed away and
 // the new one into place, so a crash at any moment leaves a complete one.
 #include "fem/mesh.h"
@@ -17,6 +22,7 @@
 
 #include "fem/hdf5_io.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <map>
@@ -28,7 +34,7 @@ namespace femxdem::fem
   namespace
   {
     using namespace hdf5_io;
-    constexpr int         checkpoint_version = 3;
+    constexpr int         checkpoint_version = 4;
     const char           *checkpoint_format  = "femxdem-checkpoint";
     constexpr std::size_t response_doubles   = 9 + 6 + 36;
 
@@ -58,6 +64,20 @@ namespace femxdem::fem
       return name == "Time stepping/End time" ||
              (name.rfind("Output/", 0) == 0 &&
               name != "Output/Summary variables");
+    }
+
+    /** FNV-1a (64 bit) of @p n bytes, continuing from @p h: the checksum
+     *  of a point's record (its response doubles, then its bytes) and of a
+     *  rank's cell data, verified before a resume changes anything. */
+    std::uint64_t
+    fnv1a(const void       *data,
+          const std::size_t n,
+          std::uint64_t     h = 0xcbf29ce484222325ull)
+    {
+      const auto *b = static_cast<const unsigned char *>(data);
+      for (std::size_t i = 0; i < n; ++i)
+        h = (h ^ b[i]) * 0x100000001b3ull;
+      return h;
     }
 
     std::string
@@ -104,6 +124,7 @@ namespace femxdem::fem
     std::vector<std::uint32_t>           point_q;
     std::vector<double>                  cell_dofs, responses;
     std::vector<char>                    blob, record;
+    std::vector<std::uint64_t>           checksums;
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -134,6 +155,11 @@ namespace femxdem::fem
               p->material->save(record);
               blob.insert(blob.end(), record.begin(), record.end());
               offsets.push_back(blob.size());
+              checksums.push_back(fnv1a(
+                record.data(),
+                record.size(),
+                fnv1a(responses.data() + responses.size() - response_doubles,
+                      response_doubles * sizeof(double))));
             }
         }
     {
@@ -145,6 +171,14 @@ namespace femxdem::fem
       write(f, "point_response", responses);
       write(f, "point_offsets", offsets);
       write(f, "point_bytes", blob);
+      write(f, "point_checksums", checksums);
+      write(f,
+            "cell_checksum",
+            std::vector<std::uint64_t>{
+              fnv1a(cell_dofs.data(),
+                    cell_dofs.size() * sizeof(double),
+                    fnv1a(cell_keys.data(),
+                          cell_keys.size() * sizeof(std::uint64_t)))});
     }
     if (rank == 0)
       {
@@ -280,13 +314,53 @@ namespace femxdem::fem
         const auto resp    = read<double>(rf, name, "point_response");
         const auto offsets = read<std::uint64_t>(rf, name, "point_offsets");
         const auto blob    = read<char>(rf, name, "point_bytes");
+        const auto sums     = read<std::uint64_t>(rf, name, "point_checksums");
+        const auto cell_sum = read<std::uint64_t>(rf, name, "cell_checksum");
         AssertThrow(values.size() == keys.size() * per_cell &&
                       pq.size() == pkeys.size() &&
                       resp.size() == pkeys.size() * response_doubles &&
                       offsets.size() == pkeys.size() + 1 &&
-                      offsets.back() == blob.size(),
+                      offsets.back() == blob.size() &&
+                      sums.size() == pkeys.size() && cell_sum.size() == 1,
                     ExcMessage("checkpoint '" + name +
                                "': inconsistent dataset sizes"));
+        // Every record is checked before anything is applied (a point's
+        // load() may rewrite its RVE history file).
+        AssertThrow(
+          cell_sum[0] ==
+            fnv1a(values.data(),
+                  values.size() * sizeof(double),
+                  fnv1a(keys.data(), keys.size() * sizeof(std::uint64_t))),
+          ExcMessage("checkpoint '" + name +
+                     "': the cell data (cell_keys, cell_dofs) fail their "
+                     "checksum (damaged file)"));
+        for (std::size_t c = 0; c < values.size(); ++c)
+          AssertThrow(std::isfinite(values[c]),
+                      ExcMessage("checkpoint '" + name +
+                                 "': cell_dofs holds a non-finite value"));
+        for (std::size_t p = 0; p < pkeys.size(); ++p)
+          {
+            const std::string point = "Gauss point " + std::to_string(pq[p]) +
+                                      " of cell key " +
+                                      std::to_string(pkeys[p]);
+            AssertThrow(offsets[p] <= offsets[p + 1] &&
+                          offsets[p + 1] <= blob.size(),
+                        ExcMessage("checkpoint '" + name +
+                                   "': bad point_offsets at " + point));
+            const double *r = resp.data() + p * response_doubles;
+            for (std::size_t k = 0; k < response_doubles; ++k)
+              AssertThrow(std::isfinite(r[k]),
+                          ExcMessage("checkpoint '" + name +
+                                     "': point_response of " + point +
+                                     " holds a non-finite value"));
+            AssertThrow(sums[p] ==
+                          fnv1a(blob.data() + offsets[p],
+                                offsets[p + 1] - offsets[p],
+                                fnv1a(r, response_doubles * sizeof(double))),
+                        ExcMessage("checkpoint '" + name + "': the record of " +
+                                   point +
+                                   " fails its checksum (damaged file)"));
+          }
         for (std::size_t c = 0; c < keys.size(); ++c)
           if (own.count(keys[c]))
             cell_values[keys[c]].assign(values.begin() + c * per_cell,
@@ -338,7 +412,18 @@ namespace femxdem::fem
                     p->response.tangent[a[0]][a[1]][b[0]][b[1]] = v[k++];
                   }
               p->response.converged = true;
-              p->material->load(pv->second.second);
+              try
+                {
+                  p->material->load(pv->second.second);
+                }
+              catch (const std::exception &e)
+                {
+                  AssertThrow(false,
+                              ExcMessage(
+                                "checkpoint '" + directory + "': Gauss point " +
+                                std::to_string(p->info.q_point) + " of cell " +
+                                cell->id().to_string() + ": " + e.what()));
+                }
             }
         }
     solution.compress(VectorOperation::insert);

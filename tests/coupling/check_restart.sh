@@ -5,7 +5,10 @@
 #     files of its history points included (no row lost or repeated);
 #  2. the same after a kill -9 once the first checkpoint exists;
 #  3. a corrupted checkpoint and a checkpoint of another mesh are refused
-#     with a message naming the file / the mismatch.
+#     with a message naming the file / the mismatch;
+#  4. a flipped byte in one RVE record and a NaN in a stored response are
+#     refused (checksum, finiteness) naming the file and the Gauss point,
+#     and no RVE history file is changed.
 set -euo pipefail
 bvp=$1 prm=$2 sample=$3
 work=$(mktemp -d restart.XXXX)
@@ -76,4 +79,26 @@ make_prm ended
 if "$bvp" --threads 1 --resume ended.prm > ended.log 2>&1; then echo "finished checkpoint resumed"; exit 1; fi
 grep -q "leaves nothing to run" ended.log || { cat ended.log; exit 1; }
 echo "resume of a finished run refused"
+
+# Damage inside a valid HDF5 file (one byte of one RVE record; a NaN in a
+# stored response): refused by the record's checksum / the finiteness check,
+# naming the file and the Gauss point, before any RVE history file changes.
+damage() { # name, python statement on the open rank file f
+  cp -r ref "$1"
+  make_prm "$1"
+  sed -i 's/set End time = 0.1/set End time = 0.2/' "$1.prm"
+  /usr/bin/python3 - "$1/checkpoint/rank_0.h5" "$2" <<'PY'
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    exec(sys.argv[2])
+PY
+  cp -r "$1/rve_history" "$1.histories"
+  if "$bvp" --threads 1 --resume "$1.prm" > "$1.log" 2>&1; then echo "$1 checkpoint accepted"; exit 1; fi
+  for f in "$1.histories"/*.tsv; do cmp "$f" "$1/rve_history/$(basename "$f")"; done
+}
+damage flipped 'd = f["point_bytes"]; i = len(d) // 2; d[i] = np.int8(d[i] ^ 1)'
+grep -q "rank_0.h5': the record of Gauss point [0-9]* of cell key [0-9]* fails its checksum" flipped.log || { cat flipped.log; exit 1; }
+damage nan_response 'd = f["point_response"]; d[60] = np.nan'
+grep -q "rank_0.h5': point_response of Gauss point [0-9]* of cell key [0-9]* holds a non-finite value" nan_response.log || { cat nan_response.log; exit 1; }
+echo "damaged records refused, RVE histories untouched"
 echo RESTART_OK
