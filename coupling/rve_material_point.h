@@ -13,7 +13,7 @@
  * may add steps: Maximum inertial number raises n until the inertial number
  * I = |sym D| d_mean sqrt(rho / p_n) / (n dt) (GDR MiDi 2004) is below it,
  * and Relaxation tolerance adds steps at L = 0 until the unbalanced-force
- * ratio (spec N6) is below it (or, Relaxation stress tolerance, until the
+ * ratio (spec 2.5) is below it (or, Relaxation stress tolerance, until the
  * stress is steady to a tolerance over Relaxation check steps). Each trial
  * starts from a copy of the committed RVE state, so rejected iterations and
  * cut steps leave no trace; a trial equal to the committed gradient (or to

@@ -8,7 +8,7 @@
  * Cemented Soils", Fractal Fract. 8(2):119, Table 1. Defaults are Table 1
  * (sample I, bond compressive strength 5 MPa). Units SI.
  * Equation numbers refer to the paper; tags (P1, B6, ...) to
- * shared/docs/dem_model_spec.md.
+ * docs/model.md.
  */
 
 namespace femxdem::dem

@@ -29,6 +29,13 @@ set_tests_properties(meta.layering PROPERTIES LABELS meta)
 add_test(NAME meta.layering_detects
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering_detects.sh ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_layering.sh)
 set_tests_properties(meta.layering_detects PROPERTIES LABELS meta)
+# Every model tag the code cites is defined in docs/model.md (and the
+# check catches a made-up one).
+add_test(NAME meta.model_tags
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_model_tags.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME meta.model_tags_detects
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_model_tags.sh ${PROJECT_SOURCE_DIR} --self-test)
+set_tests_properties(meta.model_tags meta.model_tags_detects PROPERTIES LABELS meta)
 add_test(NAME meta.compare_series
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_series.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_series.py ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.series)

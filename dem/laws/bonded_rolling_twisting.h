@@ -4,7 +4,7 @@
 /**
  * @file
  * Bonded contact law of He, Li & Rui (2024), Fractal Fract. 8(2):119, eqs.
- * 1-16, as resolved in shared/docs/dem_model_spec.md section 1:
+ * 1-16, as resolved in docs/model.md section 1:
  *
  *  - particle interaction (spec P1-P9, V1-V4): linear normal spring with a
  *    constant van der Waals attraction F_v (eq. 1), incremental shear spring

@@ -1,5 +1,5 @@
 // Unit tests of the bonded contact law against the numbers of
-// shared/docs/dem_model_spec.md sections 0 and 5.2, and single-contact loading
+// docs/model.md section 0 (numbers in docs/verification.md), and single-contact loading
 // paths driven through BondedRollingTwistingLaw::compute.
 #include "dem/laws/bonded_rolling_twisting.h"
 
