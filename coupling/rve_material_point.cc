@@ -216,6 +216,22 @@ namespace femxdem::coupling
     declare_rve_numerics(prm);
   }
 
+  RveModelParameters::Tangent
+  RveModelParameters::parse_tangent(const std::string &name)
+  {
+    if (name == "relaxed network")
+      return Tangent::relaxed_network;
+    if (name == "contact stiffness")
+      return Tangent::contact_stiffness;
+    if (name == "sample moduli")
+      return Tangent::sample_moduli;
+    AssertThrow(name == "probe",
+                ExcMessage("dem rve: Tangent '" + name +
+                           "' is not relaxed network, contact stiffness, "
+                           "sample moduli or probe"));
+    return Tangent::probe;
+  }
+
   void
   RveModelParameters::parse_parameters(ParameterHandler  &prm,
                                        const std::string &input_directory,
@@ -255,7 +271,7 @@ namespace femxdem::coupling
     relaxation_check     = prm.get_integer("Relaxation check");
     max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
     max_inertial_number  = prm.get_double("Maximum inertial number");
-    tangent          = prm.get("Tangent");
+    tangent                     = parse_tangent(prm.get("Tangent"));
     tangent_per_step = prm.get("Tangent update") == "step";
     continue_below   = prm.get_double("Continue trials below");
     steps_per_step   = prm.get("DEM steps per trial") == "fixed per load step";
@@ -389,7 +405,7 @@ namespace femxdem::coupling
             trial_response = respond(engine, !network_tangent_per_step());
             if (network_tangent_per_step())
               trial_response.tangent = committed_response.tangent;
-            if (parameters.tangent == "probe")
+            if (parameters.tangent == RveModelParameters::Tangent::probe)
               trial_response.tangent = probe_tangent();
           }
         catch (const std::exception &e)
@@ -699,8 +715,10 @@ namespace femxdem::coupling
       network_tangent_per_step() const
       {
         return parameters.tangent_per_step &&
-               (parameters.tangent == "relaxed network" ||
-                parameters.tangent == "contact stiffness");
+               (parameters.tangent ==
+                  RveModelParameters::Tangent::relaxed_network ||
+                parameters.tangent ==
+                  RveModelParameters::Tangent::contact_stiffness);
       }
 
       fem::MaterialResponse
@@ -710,10 +728,11 @@ namespace femxdem::coupling
         r.stress = to_symmetric_tensor(rve.measurements().stress);
         if (!with_tangent)
           return r;
-        if (parameters.tangent == "sample moduli")
+        if (parameters.tangent == RveModelParameters::Tangent::sample_moduli)
           r.tangent =
             fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);
-        else if (parameters.tangent == "relaxed network")
+        else if (parameters.tangent ==
+                 RveModelParameters::Tangent::relaxed_network)
           r.tangent =
             to_symmetric_tensor(dem::relaxed_contact_stiffness_tensor(rve));
         else

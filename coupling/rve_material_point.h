@@ -79,8 +79,19 @@ namespace femxdem::coupling
      *  the committed mean pressure, at least a tenth of the sample's (0: off;
      *  the strain criterion only). */
     double max_inertial_number = 0.;
-    /** relaxed network | contact stiffness | sample moduli | probe */
-    std::string tangent = "relaxed network";
+    /** The tangent returned with the stress (entry Tangent). */
+    enum class Tangent
+    {
+      relaxed_network,
+      contact_stiffness,
+      sample_moduli,
+      probe
+    };
+    Tangent tangent = Tangent::relaxed_network;
+    /** The Tangent entry's value for @p name ("relaxed network", ...);
+     *  throws naming the value otherwise. */
+    static Tangent
+    parse_tangent(const std::string &name);
     /** Tangent update = step: network tangents from the committed state,
      *  kept through a step (default: evaluation, recomputed per trial). */
     bool         tangent_per_step = false;

@@ -198,7 +198,7 @@ namespace
     p.sample_files        = {sample_file()};
     p.bulk_modulus        = 6e7;
     p.shear_modulus       = 3e7;
-    p.tangent             = "sample moduli";
+    p.tangent = coupling::RveModelParameters::Tangent::sample_moduli;
     p.max_strain_per_step = 1e-5;
     configure(p);
     model = std::make_shared<coupling::RveModel>(p);
