@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # check_ranks.sh <femxdem-bvp> <case.prm> <sample.h5> <compare_tsv.py> <python>:
 # the FEM x DEM problem on 1 rank x 1 thread, 2 ranks x 1 thread and
-# 1 rank x 2 threads gives the same load-displacement series to round-off.
+# 1 rank x 2 threads gives the same load-displacement, step and summary
+# tables and the same Gauss-point fields (every dataset of every step,
+# points matched by position) to round-off.
 set -euo pipefail
 bvp=$1 prm=$2 sample=$3 compare=$4 python=$5
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -9,13 +11,23 @@ work=$(mktemp -d ranks.XXXX)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 run() {
-  sed -e "s|@DIR@|$1|" -e "s|@SAMPLE@|$sample|" "$prm" > "$1.prm"
+  sed -e "s|@DIR@|$1|" -e "s|@SAMPLE@|$sample|" \
+      -e 's|  set Checkpoint every = 2|  set Checkpoint every = 2\n  set Gauss point data = true\n  set Summary variables = B_sigma_error, B_sigma|' "$prm" > "$1.prm"
   mpirun --oversubscribe -np "$2" "$bvp" --threads "$3" "$1.prm" > "$1.log"
   grep "^done:" "$1.log"
 }
 run np1 1 1
 run np2 2 1
 run th2 1 2
-"$python" "$compare" np1/load_displacement.tsv np2/load_displacement.tsv --rtol 1e-6 --atol 1e-8
-"$python" "$compare" np1/load_displacement.tsv th2/load_displacement.tsv --rtol 1e-6 --atol 1e-8
+here=$(cd "$(dirname "$0")" && pwd)
+for other in np2 th2; do
+  # steps.tsv without the linear-solver iterations and the timings (they
+  # depend on the partition and the machine): step, time, dt, Newton and
+  # line-search counts, residual.
+  for d in np1 "$other"; do cut -f1-5,7 "$d/steps.tsv" > "$d/steps_physics.tsv"; done
+  for t in load_displacement.tsv steps_physics.tsv summary.tsv; do
+    "$python" "$compare" "np1/$t" "$other/$t" --rtol "${RTOL:-1e-8}" --atol "${ATOL:-1e-12}"
+  done
+  "$python" "$here/../apps/compare_gauss_points.py" np1 "$other" --rtol "${GP_RTOL:-1e-8}"
+done
 echo RANKS_AND_THREADS_AGREE
