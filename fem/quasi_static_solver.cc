@@ -23,11 +23,13 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <set>
 #include <sstream>
 
 namespace femxdem::fem
@@ -1097,6 +1099,46 @@ namespace femxdem::fem
         }
         std::filesystem::rename(name + ".tmp", name);
       }
+  }
+
+  unsigned int
+  QuasiStaticSolver::remove_earlier_outputs(const std::string &directory)
+  {
+    namespace fs = std::filesystem;
+    if (!fs::is_directory(directory))
+      return 0;
+    const auto numbered = [](const std::string &name,
+                             const std::string &prefix) {
+      // prefix + 4 or more digits + '.' + anything (solution_0003.0.vtu).
+      if (name.rfind(prefix, 0) != 0)
+        return false;
+      std::size_t i = prefix.size(), digits = 0;
+      while (i < name.size() &&
+             std::isdigit(static_cast<unsigned char>(name[i])))
+        ++i, ++digits;
+      return digits >= 4 && i < name.size() && name[i] == '.';
+    };
+    const std::set<std::string> series      = {"load_displacement.tsv",
+                                               "steps.tsv",
+                                               "summary.tsv",
+                                               "solution.pvd",
+                                               "solution.xdmf",
+                                               "run_statistics.tsv"};
+    const std::set<std::string> checkpoints = {"checkpoint",
+                                               "checkpoint.old",
+                                               "checkpoint.tmp"};
+    unsigned int                removed     = 0;
+    for (const auto &entry : fs::directory_iterator(directory))
+      {
+        const std::string name = entry.path().filename().string();
+        if (entry.is_directory() && checkpoints.count(name))
+          removed += fs::remove_all(entry.path()) > 0;
+        else if (entry.is_regular_file() &&
+                 (series.count(name) || numbered(name, "solution_") ||
+                  numbered(name, "gauss_points_")))
+          removed += fs::remove(entry.path());
+      }
+    return removed;
   }
 
   void

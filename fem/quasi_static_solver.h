@@ -126,6 +126,16 @@ namespace femxdem::fem
     void
     read_checkpoint(const std::string &directory);
 
+    /** A fresh run's policy for the output directory @p directory (rank 0,
+     *  after setup() accepted the input): the files an earlier run of this
+     *  solver wrote there are removed, so that a shorter run leaves none of
+     *  the earlier run's numbered outputs (solution_NNNN.*,
+     *  gauss_points_NNNN.h5), series, PVD/XDMF records or checkpoint beside
+     *  its own; other files are left alone. Returns the number removed. A
+     *  resumed run keeps them (it continues them). */
+    static unsigned int
+    remove_earlier_outputs(const std::string &directory);
+
     /** The input that defines the problem (the app's ShortPRM listing of
      *  every entry), stored in checkpoints: read_checkpoint() refuses one
      *  whose entries differ, except those a resume may change (Time

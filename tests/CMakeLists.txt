@@ -303,6 +303,10 @@ foreach(app bvp rve)
   set_tests_properties(hostile.${app}.version PROPERTIES LABELS "hostile;app"
                        PASS_REGULAR_EXPRESSION "femxdem-${app} \\(femxdem\\) revision [0-9a-f]+.*, build type")
 endforeach()
+add_test(NAME hostile.bvp.fresh_run_outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_fresh_run_outputs.sh ${bvp} ${hostile_dir}/valid.prm)
+set_tests_properties(hostile.bvp.fresh_run_outputs PROPERTIES LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION FRESH_RUN_OUTPUTS_OK)
 add_test(NAME hostile.bvp.max_steps_checkpoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_max_steps_checkpoint.sh ${bvp} ${hostile_dir}/valid.prm)
 set_tests_properties(hostile.bvp.max_steps_checkpoint PROPERTIES LABELS "hostile;app"

@@ -105,10 +105,30 @@ namespace
     // so that a refused input leaves an earlier run's parameters.prm alone.
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
+        // A fresh run replaces an earlier run's outputs in its directory
+        // (a resumed one continues them): its numbered fields, series and
+        // checkpoint go, other files stay. RVE history files are rewritten
+        // by the points that write them; those of points an earlier run
+        // selected and this one does not stay (the points write their first
+        // snapshot during setup, before this).
+        if (!resume)
+          {
+            const std::string  dir = parameters.output.directory;
+            const unsigned int removed =
+              fem::QuasiStaticSolver::remove_earlier_outputs(dir);
+            if (removed > 0)
+              std::cout << "femxdem-bvp: removed " << removed
+                        << " outputs of an earlier run in '" << dir
+                        << "' (a fresh run; --resume continues a run)"
+                        << std::endl;
+          }
         std::filesystem::create_directories(parameters.output.directory);
         fem::write_atomically(parameters.output.directory + "/parameters.prm",
                               listing.str());
       }
+    // The removal happens before any rank writes (the first output comes
+    // after this barrier).
+    MPI_Barrier(comm);
     if (resume)
       solver.read_checkpoint(parameters.output.directory + "/checkpoint");
     solver.set_stop_after_step(max_steps);
