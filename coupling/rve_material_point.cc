@@ -164,8 +164,8 @@ namespace femxdem::coupling
     prm.declare_entry("Elastic prediction every",
                       "5",
                       Patterns::Integer(1),
-                      "A predicting point runs DEM at least every this many "
-                      "load steps");
+                      "At most this many load steps in a row are predicted "
+                      "(DEM runs at least every this + 1 steps)");
     prm.declare_entry("Probe strain", "1e-6", Patterns::Double(0), "[-]");
     prm.declare_entry("Probe steps", "20", Patterns::Integer(1));
     prm.declare_entry(
@@ -693,8 +693,9 @@ namespace femxdem::coupling
                      " particles, the sample '" + sample->file + "' " +
                      std::to_string(sample->state.particles.size())));
         engine.set_state(committed_state);
-        engine_grad_u  = dem_grad_u;
-        engine_valid   = true;
+        engine_grad_u = dem_grad_u;
+        // As after the commit it restores: invalid after a predicted step.
+        engine_valid   = dem_grad_u == committed_grad_u;
         trial_response = committed_response;
         has_trial      = false;
         last_is_trial  = false;

@@ -1107,37 +1107,61 @@ namespace femxdem::fem
     namespace fs = std::filesystem;
     if (!fs::is_directory(directory))
       return 0;
-    const auto numbered = [](const std::string &name,
-                             const std::string &prefix) {
-      // prefix + 4 or more digits + '.' + anything (solution_0003.0.vtu).
+    // prefix + 4 or more digits, an optional ".<rank>", then one of the
+    // solver's extensions (solution_0003.0.vtu, gauss_points_0003.h5).
+    const auto numbered = [](const std::string           &name,
+                             const std::string           &prefix,
+                             const std::set<std::string> &extensions) {
       if (name.rfind(prefix, 0) != 0)
         return false;
       std::size_t i = prefix.size(), digits = 0;
-      while (i < name.size() &&
-             std::isdigit(static_cast<unsigned char>(name[i])))
+      const auto  digit = [&](const std::size_t k) {
+        return k < name.size() &&
+               std::isdigit(static_cast<unsigned char>(name[k]));
+      };
+      while (digit(i))
         ++i, ++digits;
-      return digits >= 4 && i < name.size() && name[i] == '.';
+      if (digits < 4 || i >= name.size() || name[i] != '.')
+        return false;
+      std::size_t j = i + 1;
+      if (digit(j))
+        {
+          while (digit(j))
+            ++j;
+          if (j >= name.size() || name[j] != '.')
+            return false;
+          i = j;
+        }
+      return extensions.count(name.substr(i + 1)) > 0;
     };
-    const std::set<std::string> series      = {"load_displacement.tsv",
-                                               "steps.tsv",
-                                               "summary.tsv",
-                                               "solution.pvd",
-                                               "solution.xdmf",
-                                               "run_statistics.tsv"};
-    const std::set<std::string> checkpoints = {"checkpoint",
-                                               "checkpoint.old",
-                                               "checkpoint.tmp"};
-    unsigned int                removed     = 0;
+    const std::set<std::string> series  = {"load_displacement.tsv",
+                                           "steps.tsv",
+                                           "summary.tsv",
+                                           "solution.pvd",
+                                           "solution.xdmf",
+                                           "run_statistics.tsv"};
+    unsigned int                removed = 0;
     for (const auto &entry : fs::directory_iterator(directory))
       {
         const std::string name = entry.path().filename().string();
-        if (entry.is_directory() && checkpoints.count(name))
-          removed += fs::remove_all(entry.path()) > 0;
-        else if (entry.is_regular_file() &&
-                 (series.count(name) || numbered(name, "solution_") ||
-                  numbered(name, "gauss_points_")))
+        if (entry.is_regular_file() &&
+            (series.count(name) ||
+             numbered(name, "solution_", {"vtu", "pvtu", "h5"}) ||
+             numbered(name, "gauss_points_", {"h5"})))
           removed += fs::remove(entry.path());
       }
+    // The earlier run's checkpoint is kept aside, not deleted (a run started
+    // without --resume by mistake loses nothing): checkpoint.previous. Its
+    // temporary and old copies go.
+    const fs::path checkpoint = fs::path(directory) / "checkpoint";
+    if (fs::exists(checkpoint / "manifest.h5"))
+      {
+        fs::remove_all(fs::path(directory) / "checkpoint.previous");
+        fs::rename(checkpoint, fs::path(directory) / "checkpoint.previous");
+        ++removed;
+      }
+    for (const char *aside : {"checkpoint.old", "checkpoint.tmp"})
+      removed += fs::remove_all(fs::path(directory) / aside) > 0;
     return removed;
   }
 

@@ -128,11 +128,12 @@ namespace femxdem::fem
 
     /** A fresh run's policy for the output directory @p directory (rank 0,
      *  after setup() accepted the input): the files an earlier run of this
-     *  solver wrote there are removed, so that a shorter run leaves none of
-     *  the earlier run's numbered outputs (solution_NNNN.*,
-     *  gauss_points_NNNN.h5), series, PVD/XDMF records or checkpoint beside
-     *  its own; other files are left alone. Returns the number removed. A
-     *  resumed run keeps them (it continues them). */
+     *  solver wrote there are removed (solution_NNNN[.r].vtu/pvtu/h5,
+     *  gauss_points_NNNN.h5, solution.pvd/xdmf, its .tsv series), so that a
+     *  shorter run leaves none beside its own, and its checkpoint is moved
+     *  to checkpoint.previous (not deleted); other files are left alone.
+     *  Returns the number of outputs removed or moved. A resumed run keeps
+     *  them (it continues them). */
     static unsigned int
     remove_earlier_outputs(const std::string &directory);
 

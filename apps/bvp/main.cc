@@ -106,8 +106,9 @@ namespace
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
         // A fresh run replaces an earlier run's outputs in its directory
-        // (a resumed one continues them): its numbered fields, series and
-        // checkpoint go, other files stay. RVE history files are rewritten
+        // (a resumed one continues them): its numbered fields and series go,
+        // its checkpoint moves to checkpoint.previous, other files stay. RVE
+        // history files are rewritten
         // by the points that write them; those of points an earlier run
         // selected and this one does not stay (the points write their first
         // snapshot during setup, before this).
@@ -119,7 +120,8 @@ namespace
             if (removed > 0)
               std::cout << "femxdem-bvp: removed " << removed
                         << " outputs of an earlier run in '" << dir
-                        << "' (a fresh run; --resume continues a run)"
+                        << "' (a fresh run; its checkpoint, if any, is now "
+                           "checkpoint.previous; --resume continues a run)"
                         << std::endl;
           }
         std::filesystem::create_directories(parameters.output.directory);

@@ -2,8 +2,9 @@
 # A fresh run replaces an earlier run's outputs in its directory: after a
 # 4-step run with fields and checkpoints, a 2-step fresh run into the same
 # directory leaves none of the earlier numbered files (solution_0003/0004,
-# gauss_points_0003/0004), no earlier checkpoint, a load table of its own
-# steps only, and other files alone; an input refused before the run leaves
+# gauss_points_0003/0004), the earlier checkpoint moved to
+# checkpoint.previous, a load table of its own steps only, and other files
+# (also solution_2024.csv) alone; an input refused before the run leaves
 # the earlier outputs untouched; a --resume keeps them.
 #   check_fresh_run_outputs.sh <femxdem-bvp> <valid.prm>
 set -u
@@ -22,6 +23,7 @@ fail() { echo "FAIL: $*"; ls "$work/out"; exit 1; }
 [ -f "$work/out/solution_0004.pvtu" ] && [ -f "$work/out/gauss_points_0004.h5" ] &&
   [ -f "$work/out/checkpoint/manifest.h5" ] || fail "the long run wrote no step-4 outputs"
 echo "notes" > "$work/out/notes.txt"
+echo "data" > "$work/out/solution_2024.csv"
 # A refused input changes nothing.
 before=$(cd "$work/out" && ls -R | md5sum)
 if "$bvp" "$work/bad.prm" > "$work/bad.log" 2>&1; then fail "bad input accepted"; fi
@@ -32,7 +34,8 @@ for f in solution_0003.pvtu solution_0003.0.vtu solution_0004.pvtu gauss_points_
   [ ! -e "$work/out/$f" ] || fail "$f of the earlier run is still there"
 done
 [ -f "$work/out/solution_0002.pvtu" ] && [ -f "$work/out/gauss_points_0002.h5" ] || fail "the short run's own files are missing"
-[ -f "$work/out/notes.txt" ] || fail "a file of the user's was removed"
+[ -f "$work/out/notes.txt" ] && [ -f "$work/out/solution_2024.csv" ] || fail "a file of the user's was removed"
+[ -f "$work/out/checkpoint.previous/manifest.h5" ] || fail "the earlier checkpoint was not kept aside"
 rows=$(grep -v '^#' "$work/out/load_displacement.tsv" | tail -n +2 | wc -l)
 [ "$rows" = 3 ] || fail "load table has $rows rows, expected 3 (steps 0-2)"
 grep -c "solution_" "$work/out/solution.pvd" | grep -qx 3 || fail "solution.pvd lists other than 3 steps"

@@ -38,7 +38,7 @@ check() {
   [[ -d "$root/$dir" ]] || return 0
   local file line name target
   while IFS= read -r file; do
-    while IFS= read -r line; do
+    while IFS= read -r line || [[ -n $line ]]; do
       if [[ $line =~ ^[[:space:]]*#[[:space:]]*include[[:space:]]*\<([^>]*)\> ]]; then
         name=${BASH_REMATCH[1]}
         if [[ -n $system_pattern && $name =~ $system_pattern ]]; then
@@ -59,6 +59,9 @@ check() {
     done < "$file"
   done < <(find "$root/$dir" -type f \( -name '*.h' -o -name '*.cc' -o -name '*.cpp' -o -name '*.hpp' \))
 }
+for d in dem fem; do
+  [[ -d "$root/$d" ]] || { echo "no $d/ folder under $root"; exit 1; }
+done
 check dem '^(deal\.II/|mpi\.h$|fem/|coupling/)' "fem coupling apps"
 check fem '^(dem/|coupling/)' "dem coupling apps"
 
@@ -70,6 +73,10 @@ if [[ -d "$root/fem" && -d "$root/dem" ]]; then
     [[ $generic == *" $t "* ]] || types+=("$t")
   done < <(grep -rhoE '^[[:space:]]*(struct|class|enum class|using)[[:space:]]+[A-Z][A-Za-z0-9_]+' \
              --include='*.h' "$root/dem" | awk '{print $NF}' | sort -u)
+  if ((${#types[@]} == 0)); then
+    echo "no DEM types found in dem/ headers: the extraction is broken"
+    exit 1
+  fi
   pattern='(^|[^A-Za-z0-9_])dem::'
   if ((${#types[@]})); then
     pattern+="|\\b($(IFS='|'; echo "${types[*]}"))\\b"

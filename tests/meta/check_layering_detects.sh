@@ -39,5 +39,13 @@ expect_refusal "fem/ includes dem/" fem/solver.cc '#include "dem/rve.h"'
 expect_refusal "fem/ includes ../dem/ (relative)" fem/solver.cc '#include "../dem/rve.h"'
 expect_refusal "fem/ names a DEM type" fem/solver.cc 'void f(const PeriodicRve &);'
 expect_refusal "fem/ names dem::" fem/solver.cc 'using femxdem::dem::Foo;'
+# An include on a last line without a newline.
+make_tree
+printf '#include "fem/solver.h"' >> "$work/repo/dem/rve.cc"
+if bash "$check" "$work/repo" > "$work/out" 2>&1; then
+  echo "FAIL: not caught: an include on a last line without newline"; status=1
+else
+  echo "caught: an include on a last line without newline"
+fi
 [[ $status -eq 0 ]] && echo "layering check catches every kind"
 exit $status

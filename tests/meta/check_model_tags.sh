@@ -14,6 +14,7 @@ cited() {
   grep -rhoE --include='*.h' --include='*.cc' "$@" "${sources[@]}" 2>/dev/null
 }
 status=0
+missing=" "
 tags=$( {
   cited '\bspec (PC|MC|[KPVBFCNTM])[0-9]{1,2}\b' | sed 's/^spec //'
   cited '\b(PC|MC|[KPVBFCNT])[0-9]{1,2}\b' | grep -vE '^K0$'
@@ -26,6 +27,7 @@ for t in $tags; do
   n=$((n + 1))
   if ! grep -q "\*\*$t\*\*" "$model"; then
     echo "tag $t is cited in the code but not defined in docs/model.md"
+    missing+="$t "
     status=1
   fi
 done
@@ -37,13 +39,21 @@ for s in $sections; do
   n=$((n + 1))
   if ! grep -qE "^#+ §${s//./\\.}( |$)" "$model"; then
     echo "section §$s is cited in the code but has no heading in docs/model.md"
+    missing+="$s "
     status=1
   fi
 done
+# Extraction that finds (almost) nothing means the sources moved or a
+# pattern broke: fail rather than pass on nothing (60 tags in 2026-12).
+if (( n < 30 )); then
+  echo "only $n cited tags and sections found: the extraction is broken"
+  exit 1
+fi
 if [[ $extra == --self-test ]]; then
-  # The made-up tag, AMBIG-99 and §9.9 must have been reported.
-  [[ $status -ne 0 ]] && { echo "self-test: made-up tags caught"; exit 0; }
-  echo "self-test: made-up tags NOT caught"; exit 1
+  # Each of the made-up tag, AMBIG-99 and §9.9 must have been reported.
+  [[ $status -ne 0 && $missing == *" ZZ99 "* && $missing == *" AMBIG-99 "* &&
+     $missing == *" 9.9 "* ]] && { echo "self-test: each made-up tag caught"; exit 0; }
+  echo "self-test: made-up tags NOT all caught (reported:$missing)"; exit 1
 fi
 [[ $status -eq 0 ]] && echo "all $n cited model tags and sections resolve in docs/model.md"
 exit $status
