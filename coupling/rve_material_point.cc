@@ -9,6 +9,7 @@
 #include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "fem/models/linear_elastic.h"
+#include "fem/quasi_static_solver.h"
 #include "fem/write_atomically.h"
 
 #include <deal.II/base/utilities.h>
@@ -450,9 +451,8 @@ namespace femxdem::coupling
         r.tangent      = dem_response.tangent;
         r.predicted    = true;
         const auto eta = [](const SymmetricTensor<2, 3> &sigma) {
-          const double p = -trace(sigma) / 3.;
-          return p > 0 ? std::sqrt(1.5) * deviator(sigma).norm() / p :
-                         std::numeric_limits<double>::quiet_NaN();
+          const auto [p, q] = fem::soil_invariants(sigma);
+          return p > 0 ? q / p : std::numeric_limits<double>::quiet_NaN();
         };
         const double change =
           std::abs(eta(r.stress) - eta(dem_response.stress));

@@ -51,6 +51,17 @@ namespace femxdem::dem
     }
   } // namespace
 
+  namespace
+  {
+    /** rho (4/3) pi R^3 [kg]: the one formula of make_rve_state() and
+     *  PeriodicRve::set_state(). */
+    double
+    sphere_mass(const double density, const double r)
+    {
+      return density * 4. / 3. * M_PI * r * r * r;
+    }
+  } // namespace
+
   RveState
   make_rve_state(const Eigen::Matrix3d              &h,
                  const std::vector<Eigen::Vector3d> &positions,
@@ -76,9 +87,7 @@ namespace femxdem::dem
                                 << " m (must be positive)");
         Eigen::Vector3d s = state.cell.h_inverse * positions[i];
         wrap_reduced_position(s);
-        const double mass =
-          density * 4. / 3. * M_PI * radii[i] * radii[i] * radii[i];
-        state.particles.add(s, radii[i], mass);
+        state.particles.add(s, radii[i], sphere_mass(density, radii[i]));
         state.particles.position.back() = state.cell.h * s;
       }
     state.displacement_since_rebuild.assign(positions.size(),
@@ -167,7 +176,7 @@ namespace femxdem::dem
     for (std::size_t i = 0; i < n; ++i)
       {
         const double r               = current.particles.radius[i];
-        current.particles.mass[i]    = density * 4. / 3. * M_PI * r * r * r;
+        current.particles.mass[i]    = sphere_mass(density, r);
         current.particles.inertia[i] = 0.4 * current.particles.mass[i] * r * r;
       }
     stiffness_translational.resize(n);
