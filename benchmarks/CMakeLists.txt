@@ -10,3 +10,6 @@ if(benchmark_FOUND)
   add_executable(femxdem-contact-network contact_network/contact_network.cc)
   target_link_libraries(femxdem-contact-network PRIVATE femxdem_dem femxdem_dem_io benchmark::benchmark_main)
 endif()
+
+add_executable(femxdem-relaxation-study quasi_static_rve/relaxation_study.cc)
+target_link_libraries(femxdem-relaxation-study PRIVATE femxdem_dem femxdem_dem_io)

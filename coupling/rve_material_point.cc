@@ -82,6 +82,19 @@ namespace femxdem::coupling
       "window (at least one window); with Relaxation tolerance as well, "
       "the first criterion met stops; at most Maximum relaxation steps "
       "(docs/quasi_static_rve.md); 0: off");
+    prm.declare_entry(
+      "Relaxation method",
+      "damped",
+      Patterns::Selection("damped|FIRE"),
+      "How the steps at L = 0 (Relaxation steps / tolerance) move the "
+      "particles: damped = the engine's steps (Cundall local damping); FIRE "
+      "= fast inertial relaxation (velocities mixed towards the forces, "
+      "stopped at negative power, adaptive time step up to FIRE time step "
+      "factor x the engine's; docs/quasi_static_rve.md)");
+    prm.declare_entry("FIRE time step factor",
+                      "2",
+                      Patterns::Double(1),
+                      "Largest FIRE time step over the engine's [-]");
     prm.declare_entry("Relaxation check",
                       "10",
                       Patterns::Integer(1),
@@ -269,6 +282,8 @@ namespace femxdem::coupling
     relaxation_steps = prm.get_integer("Relaxation steps");
     relaxation_tolerance = prm.get_double("Relaxation tolerance");
     relaxation_stress_tolerance = prm.get_double("Relaxation stress tolerance");
+    relaxation_fire             = prm.get("Relaxation method") == "FIRE";
+    fire_time_step_factor       = prm.get_double("FIRE time step factor");
     relaxation_check     = prm.get_integer("Relaxation check");
     max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
     max_inertial_number  = prm.get_double("Maximum inertial number");
@@ -388,6 +403,7 @@ namespace femxdem::coupling
                 ++rve_counters().full;
                 engine.set_state(committed_state);
               }
+            engine.stop_fire(); // also after a relaxation that threw
             engine.set_control(dem::CellControl::velocity_gradient_control(
               applied / (double(n) * dt)));
             engine.run(n);
@@ -398,9 +414,17 @@ namespace femxdem::coupling
               {
                 engine.set_control(dem::CellControl::velocity_gradient_control(
                   Eigen::Matrix3d::Zero()));
+                if (parameters.relaxation_fire)
+                  {
+                    dem::FireRelaxation fire;
+                    fire.max_time_step_factor =
+                      parameters.fire_time_step_factor;
+                    engine.start_fire(fire);
+                  }
                 engine.run(parameters.relaxation_steps);
                 steps += parameters.relaxation_steps;
                 steps += relax();
+                engine.stop_fire();
               }
             dem_particle_steps() += steps * engine.state().particles.size();
             trial_response = respond(engine, !network_tangent_per_step());

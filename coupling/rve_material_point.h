@@ -72,6 +72,11 @@ namespace femxdem::coupling
      *  L = 0 until) the stress moved by at most this times |sigma| over one
      *  relaxation_check window (0: off). */
     double       relaxation_stress_tolerance = 0.;
+    /** Relaxation method = FIRE: the steps at L = 0 are FIRE steps
+     *  (dem::FireRelaxation) with time steps up to fire_time_step_factor x
+     *  the engine's; else the engine's damped steps. */
+    bool         relaxation_fire       = false;
+    double       fire_time_step_factor = 2.;
     unsigned int max_relaxation_steps = 1000;
     unsigned int relaxation_check     = 10;
     /** Maximum inertial number: n is also at least the number of steps that

@@ -830,10 +830,70 @@ namespace femxdem::dem
   }
 
   void
+  PeriodicRve::start_fire(const FireRelaxation &parameters)
+  {
+    DEM_REQUIRE(parameters.max_time_step_factor >= 1. &&
+                  parameters.increase >= 1. && parameters.decrease > 0. &&
+                  parameters.decrease < 1. && parameters.alpha_start > 0. &&
+                  parameters.alpha_start < 1. && parameters.alpha_shrink > 0. &&
+                  parameters.alpha_shrink <= 1.,
+                "FIRE parameters out of range (time step factor >= 1, "
+                "increase >= 1, decrease and alpha start in (0, 1), alpha "
+                "shrink in (0, 1])");
+    fire           = parameters;
+    fire_active    = true;
+    fire_time_step = current.time_step;
+    fire_alpha     = fire.alpha_start;
+    fire_positive  = 0;
+  }
+
+  void
+  PeriodicRve::stop_fire()
+  {
+    fire_active = false;
+  }
+
+  void
+  PeriodicRve::fire_power_check()
+  {
+    const ParticleArrays &p     = current.particles;
+    double                power = 0.;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      power +=
+        p.force[i].dot(p.velocity[i]) + p.torque[i].dot(p.angular_velocity[i]);
+    if (power > 0.)
+      {
+        if (++fire_positive > fire.delay)
+          {
+            fire_time_step =
+              std::min(fire_time_step * fire.increase,
+                       fire.max_time_step_factor * current.time_step);
+            fire_alpha *= fire.alpha_shrink;
+          }
+      }
+    else
+      {
+        fire_positive = 0;
+        fire_time_step =
+          std::max(fire_time_step * fire.decrease, current.time_step);
+        fire_alpha = fire.alpha_start;
+        for (std::size_t i = 0; i < p.size(); ++i)
+          {
+            current.particles.velocity[i].setZero();
+            current.particles.angular_velocity[i].setZero();
+          }
+      }
+  }
+
+  void
   PeriodicRve::integrate(const double dt)
   {
     ParticleArrays &p     = current.particles;
-    const double    alpha = rve_parameters.contact.local_damping;
+    const double    alpha = fire_active && !fire.local_damping ?
+                              0. :
+                              rve_parameters.contact.local_damping;
+    if (fire_active)
+      fire_power_check();
     current.cell.advance(next_velocity_gradient, dt);
     const Eigen::Matrix3d &h     = current.cell.h;
     const Eigen::Matrix3d &h_inv = current.cell.h_inverse;
@@ -862,6 +922,31 @@ namespace femxdem::dem
           }
         p.velocity[i] += dt * a;
         p.angular_velocity[i] += dt * w;
+      }
+    if (fire_active)
+      {
+        // v <- (1 - a) v + a |v| F / |F|, rotations likewise (whole-system
+        // norms).
+        double v2 = 0., f2 = 0., w2 = 0., t2 = 0.;
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            v2 += p.velocity[i].squaredNorm();
+            f2 += p.force[i].squaredNorm();
+            w2 += p.angular_velocity[i].squaredNorm();
+            t2 += p.torque[i].squaredNorm();
+          }
+        const double a  = fire_alpha;
+        const double cv = f2 > 0. ? a * std::sqrt(v2 / f2) : 0.;
+        const double cw = t2 > 0. ? a * std::sqrt(w2 / t2) : 0.;
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            p.velocity[i] = (1. - a) * p.velocity[i] + cv * p.force[i];
+            p.angular_velocity[i] =
+              (1. - a) * p.angular_velocity[i] + cw * p.torque[i];
+          }
+      }
+    for (std::size_t i = 0; i < n; ++i)
+      {
         const Eigen::Vector3d step = dt * p.velocity[i];
         p.reduced_position[i] += h_inv * step;
         p.position[i] = h * p.reduced_position[i];
@@ -920,7 +1005,7 @@ namespace femxdem::dem
                 return;
               }
           }
-        const double dt = current.time_step;
+        const double dt = fire_active ? fire_time_step : current.time_step;
         compute_forces<Features>(dt);
         // A bond broken in this step may change the feature set; the
         // remaining work of this step is identical, so switch afterwards.

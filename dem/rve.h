@@ -63,6 +63,31 @@ namespace femxdem::dem
                  const std::vector<double>          &radii,
                  const RveParameters                &parameters);
 
+  /**
+   * FIRE relaxation (fast inertial relaxation engine: Bitzek et al., PRL 97,
+   * 170201, 2006; the semi-implicit-Euler form of Guenole et al., Comput.
+   * Mater. Sci. 175, 109584, 2020; spec N5): while active, each
+   * step mixes the velocities towards the force direction, v <- (1 - a) v +
+   * a |v| F / |F| (rotations likewise with the torques), grows the time step
+   * by `increase` (at most max_time_step_factor x the engine's step) and
+   * shrinks a by alpha_shrink after `delay` steps of positive power P = F.v
+   * + T.omega, and at P <= 0 stops every particle, halves the step (never
+   * below the engine's) and resets a. Meant for steps at a fixed cell
+   * (L = 0): the static state it reaches is the same, only the path there is
+   * faster. Dimensionless parameters.
+   */
+  struct FireRelaxation
+  {
+    double       max_time_step_factor = 2.;
+    unsigned int delay                = 5;
+    double       increase             = 1.1;
+    double       decrease             = 0.5;
+    double       alpha_start          = 0.1;
+    double       alpha_shrink         = 0.99;
+    /** Keep Cundall local damping on during FIRE steps. */
+    bool local_damping = false;
+  };
+
   /** A periodic RVE: state + parameters + control + reusable workspace. */
   class PeriodicRve
   {
@@ -156,6 +181,15 @@ namespace femxdem::dem
       return skin_distance;
     }
 
+    /** Run FIRE steps (FireRelaxation) from now on, starting at the
+     *  engine's time step with a = alpha_start. */
+    void
+    start_fire(const FireRelaxation &fire);
+
+    /** Back to the damped steps at the engine's time step. */
+    void
+    stop_fire();
+
     /** Critical time step of the current network (spec N4), unscaled by safety
      * [s]. */
     double
@@ -235,6 +269,16 @@ namespace femxdem::dem
     double          interaction_range        = 0.;
     double          max_displacement_squared = 0.;
     std::uint64_t   remaining_steps          = 0;
+    /** FIRE state (start_fire()): parameters, its time step, mixing factor
+     *  and steps of positive power in a row. */
+    bool           fire_active = false;
+    FireRelaxation fire;
+    double         fire_time_step = 0.;
+    double         fire_alpha     = 0.;
+    unsigned int   fire_positive  = 0;
+    /** FIRE's update of the step (before the velocities move). */
+    void
+    fire_power_check();
   };
 } // namespace femxdem::dem
 

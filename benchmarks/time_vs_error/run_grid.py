@@ -125,7 +125,9 @@ def grid(case, name):
                  {**ref, "Time stepping/Initial step": repr(h2),
                   "Time stepping/Maximum step": repr(h2)}),
                 ("refcheck tol x10",
-                 {**ref, "Newton/Residual tolerance": "1e-2"})]
+                 {**ref, "Newton/Residual tolerance": "1e-2"}),
+                ("refcheck FIRE",
+                 {**ref, DEM + "Relaxation method": "FIRE"})]
     runs.append(("rate reference", rate_reference(case)))
     # The shipped cases' Newton before BFGS became their default.
     runs.append(("full newton", {"Newton/Variant": "full"}))
@@ -215,6 +217,48 @@ def grid(case, name):
         runs.append((f"bfgs,tol=1e-2,relax to 1e-3,elastic {tag}",
                      {**relax3, **ep,
                       DEM + f"Elastic prediction {key}": value}))
+    # FIRE relaxation (docs/quasi_static_rve.md): the same quasi-static
+    # criterion reached in fewer steps; and the chaotic floor of the relaxed
+    # runs (load steps 2 % shorter or longer).
+    fire = {DEM + "Relaxation method": "FIRE"}
+    runs.append(("bfgs,tol=1e-2,relax to 1e-3,floor_0.98",
+                 {**relax3, **step(0.98)}))
+    runs.append(("bfgs,tol=1e-2,relax to 1e-3,floor_1.02",
+                 {**relax3, **step(1.02)}))
+    runs.append(("bfgs,tol=1e-2,relax to 1e-3,FIRE", {**relax3, **fire}))
+    runs.append(("bfgs,tol=1e-2,relax to 1e-3,FIRE x3",
+                 {**relax3, **fire, DEM + "FIRE time step factor": "3"}))
+    runs.append(("bfgs,tol=1e-2,relax to 1e-3,FIRE,floor_0.98",
+                 {**relax3, **fire, **step(0.98)}))
+    runs.append(("bfgs,tol=1e-2,relax to 1e-3,FIRE,floor_1.02",
+                 {**relax3, **fire, **step(1.02)}))
+    runs.append(("bfgs,tol=1e-2,relax to 1e-2,FIRE",
+                 {**fast, **fire, DEM + "Relaxation tolerance": "1e-2"}))
+    for e in ("2e-5", "5e-5"):
+        runs.append((f"bfgs,tol=1e-2,strain/step={e},relax to 1e-3,FIRE",
+                     {**relax3, **fire, DEM + "Maximum strain per step": e}))
+    for u, cap in (("1e-4", "3000"), ("3e-4", "2000")):
+        runs.append((f"bfgs,tol=1e-2,relax to {u},FIRE",
+                     {**fast, **fire, DEM + "Relaxation tolerance": u,
+                      DEM + "Maximum relaxation steps": cap}))
+    for n in ("150", "200", "300", "400", "600"):
+        runs.append((f"bfgs,tol=1e-2,relax={n},FIRE",
+                     {**fast, **fire, DEM + "Relaxation steps": n}))
+    fire300 = {**fast, **fire, DEM + "Relaxation steps": "300"}
+    runs.append(("bfgs,tol=1e-2,relax=300,FIRE,floor_0.98",
+                 {**fire300, **step(0.98)}))
+    runs.append(("bfgs,tol=1e-2,relax=300,FIRE,floor_1.02",
+                 {**fire300, **step(1.02)}))
+    runs.append(("bfgs,tol=1e-2,relax=300,FIRE x3",
+                 {**fire300, DEM + "FIRE time step factor": "3"}))
+    runs.append(("bfgs,tol=1e-2,strain/step=2e-5,relax=300,FIRE",
+                 {**fire300, DEM + "Maximum strain per step": "2e-5"}))
+    runs.append(("bfgs,relax=300,FIRE",
+                 {**bfgs, **fire, DEM + "Relaxation steps": "300"}))
+    runs.append(("bfgs,tol=1e-2,relax=300",
+                 {**fast, DEM + "Relaxation steps": "300"}))
+    runs.append(("bfgs,relax to 1e-3,FIRE",
+                 {**bfgs, **fire, DEM + "Relaxation tolerance": "1e-3"}))
     if name == "key":
         return [r for r in runs if r[0] in KEY_LABELS]
     return runs

@@ -76,6 +76,23 @@ namespace
     s.particles.velocity[1] = Eigen::Vector3d(-0.5, 0., 0.);
     return s;
   }
+
+  /** n spheres of a seeded gas compacted isotropically to 50 kPa (to an
+   *  unbalanced-force ratio of 1e-2) and bonded. */
+  PeriodicRve
+  bonded_packing(const RveParameters &parameters,
+                 const unsigned int   n,
+                 const unsigned int   seed)
+  {
+    GasParameters gas;
+    gas.n_particles = n;
+    gas.seed        = seed;
+    PeriodicRve packing(parameters, generate_periodic_gas(gas, parameters));
+    EXPECT_TRUE(compact_isotropically(packing, 50e3, 1000., 0.02, 1e-2, 300000)
+                  .converged);
+    packing.install_bonds();
+    return packing;
+  }
 } // namespace
 
 TEST(PeriodicRve, UndampedFrictionlessCollisionConservesEnergy)
@@ -476,13 +493,7 @@ TEST(PeriodicRve, LargeStrainLosesNoContact)
 {
   RveParameters parameters;
   parameters.contact.bond_compressive_strength = 1e5; // bonds break away
-  GasParameters gas;
-  gas.n_particles = 200;
-  gas.seed        = 11;
-  PeriodicRve packing(parameters, generate_periodic_gas(gas, parameters));
-  ASSERT_TRUE(
-    compact_isotropically(packing, 50e3, 1000., 0.02, 1e-2, 300000).converged);
-  packing.install_bonds();
+  PeriodicRve packing = bonded_packing(parameters, 200, 11);
 
   const auto check_contacts = [](const RveState &s, const std::string &when) {
     std::vector<PairCandidate> touching;
@@ -707,4 +718,68 @@ TEST(PeriodicRve, ContactLanesMatchScalarLawBitwise)
     }
   PeriodicRve rve(parameters, packing.state());
   EXPECT_THROW(rve.set_contact_lanes(3), Error);
+}
+
+// FIRE relaxation (dem::FireRelaxation, docs/quasi_static_rve.md): a bonded
+// packing loaded by 1e-3 and then held at L = 0 reaches an unbalanced-force
+// ratio of 1e-3 in fewer steps with FIRE than with the damped steps, at a
+// stress within a few per cent of theirs (the static states differ only by
+// the path); the FIRE time step grows above the engine's and stays below
+// the cap; stop_fire() gives the engine's step back; bad parameters throw.
+TEST(PeriodicRve, FireRelaxesFasterToTheSameState)
+{
+  PeriodicRve     packing = bonded_packing(RveParameters(), 200, 5);
+  const double    dt      = packing.state().time_step;
+  Eigen::Matrix3d D       = Eigen::Matrix3d::Zero();
+  D(2, 2)                 = -1e-5 / dt;
+  D(0, 0) = D(1, 1) = 0.3e-5 / dt;
+  packing.set_control(CellControl::velocity_gradient_control(D));
+  packing.run(100);
+  packing.set_control(
+    CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  ASSERT_GT(packing.measurements().unbalanced_force_ratio, 1e-2);
+
+  const auto relax = [](PeriodicRve &rve) {
+    int steps = 0;
+    while (rve.measurements().unbalanced_force_ratio > 1e-3 && steps < 20000)
+      {
+        rve.run(10);
+        steps += 10;
+      }
+    return steps;
+  };
+  PeriodicRve    damped   = packing;
+  const int      n_damped = relax(damped);
+  PeriodicRve    fire     = packing;
+  FireRelaxation f;
+  f.max_time_step_factor = 2.;
+  fire.start_fire(f);
+  const double t0     = fire.state().time;
+  const int    n_fire = relax(fire);
+  const double t_fire = fire.state().time - t0;
+  ASSERT_LT(n_damped, 20000);
+  EXPECT_LT(n_fire, 0.7 * n_damped)
+    << "FIRE " << n_fire << " steps, damped " << n_damped;
+  EXPECT_LE(fire.measurements().unbalanced_force_ratio, 1e-3);
+  const Eigen::Matrix3d &s_d = damped.measurements().stress;
+  const Eigen::Matrix3d &s_f = fire.measurements().stress;
+  EXPECT_LT((s_f - s_d).norm(), 0.05 * s_d.norm()) << "damped\n"
+                                                   << s_d << "\nFIRE\n"
+                                                   << s_f;
+  // Its steps lie between the engine's and the cap, and grew.
+  EXPECT_GT(t_fire, 1.2 * n_fire * dt);
+  EXPECT_LE(t_fire, (1. + 1e-12) * 2. * n_fire * dt);
+  fire.stop_fire();
+  const double t1 = fire.state().time;
+  fire.run(1);
+  EXPECT_NEAR(fire.state().time - t1, dt, 1e-9 * dt); // time ~ 1e5 dt
+
+  FireRelaxation bad;
+  bad.decrease = 1.;
+  femxdem::testing::expect_error([&] { fire.start_fire(bad); },
+                                 "FIRE parameters out of range");
+  bad                      = FireRelaxation();
+  bad.max_time_step_factor = 0.5;
+  femxdem::testing::expect_error([&] { fire.start_fire(bad); },
+                                 "FIRE parameters out of range");
 }
