@@ -257,7 +257,7 @@ add_test(NAME bench_smoke.time_vs_error
                  ${CMAKE_BINARY_DIR} ${FEMXDEM_COUPLING_DIR}/sample_150.h5
                  ${CMAKE_CURRENT_BINARY_DIR}/time_vs_error_smoke)
 set_tests_properties(bench_smoke.time_vs_error PROPERTIES FIXTURES_REQUIRED dem_sample
-                     LABELS bench_smoke PASS_REGULAR_EXPRESSION "3 complete rows and 2 plots")
+                     LABELS bench_smoke PASS_REGULAR_EXPRESSION "4 complete rows and 2 plots")
 
 # Hostile inputs (issue 13): each is refused with exit code 1 (never 0, never
 # a signal: expect_failure.sh) and a message naming what is wrong. Label

@@ -55,12 +55,14 @@ def main(argv):
             pts = [(number(r["wall_time(s)"]), number(r[measure]))
                    for r in runs]
             fig, ax = plt.subplots(figsize=(7.5, 5))
+            # Every floor row ('floor_x' of the old default, 'L,floor_x' of
+            # run L): the largest spread of any setting in the grid.
             floors = [number(r.get(floor_key)) for r in runs
-                      if r["label"].startswith("floor")]
+                      if "floor_" in r["label"]]
             floors = [x for x in floors if math.isfinite(x)]
             if floors:
                 ax.axvspan(1e-4, max(floors), color="0.9",
-                           label="chaotic floor (step sequence)")
+                           label="chaotic floor (step sequence, largest)")
             for (t, e), r in zip(pts, runs):
                 if not (math.isfinite(t) and math.isfinite(e)):
                     continue

@@ -19,10 +19,15 @@ Error measures, each against the reference run of the same case:
                   where either run has NaN B_sigma are left out), at the
                   case's fixed times (linear in time between outputs)
   stress_rms/max  |sigma - sigma_ref| / RMS |sigma_ref| over Gauss points
-The floor rows ("floor_*") repeat the default with load steps 2-4 % shorter:
-runs that differ only in their step sequence; their errors against the
-default (columns floor_*) measure the chaotic spread of the DEM, below which
-no error means anything.
+The floor rows ("floor_*") repeat the old default with load steps 2-4 %
+shorter or longer, "L,floor_x" the run L: runs that differ only in their step
+sequence; their errors against that run (columns floor_*) measure the chaotic
+spread of the DEM, below which no error means anything.
+Row "default" (and "default,...") is the shipped case as it is; every other
+row (and the
+reference) sets BASE first (the settings the grid was built on: no RVE
+relaxation, Newton tolerance 1e-3), so that rows keep their meaning when the
+shipped defaults change; "old default" is BASE alone.
 """
 import argparse
 import csv
@@ -64,6 +69,13 @@ FIELD_TIMES = (0.25, 0.5, 0.75, 1.0)
 
 
 QUICK_REFERENCE = False
+
+# Under every run but 'default' (the shipped case as it is): the settings the
+# grid was built on, before the shipped cases took 300 FIRE relaxation steps
+# and Newton tolerance 1e-2, so that the rows keep their meaning when the
+# shipped defaults change ('old default' is this alone).
+BASE = {DEM + "Relaxation method": "damped", DEM + "Relaxation steps": "0",
+        "Newton/Residual tolerance": "1e-3"}
 
 
 def reference_settings(case):
@@ -109,9 +121,12 @@ def grid(case, name):
     step = lambda f: {"Time stepping/Maximum step": repr(h * f),
                       "Time stepping/Initial step": repr(h * f / 2)}
     bfgs = {"Newton/Variant": "BFGS"}
-    runs = [("default", {}), ("bfgs", bfgs)]
+    runs = [("default", {}), ("old default", {}), ("bfgs", bfgs)]
     if name == "smoke":
         return runs
+    # The shipped default's own chaotic floor (no BASE under 'default,...').
+    for f in (0.96, 0.98, 1.02, 1.04):
+        runs.append((f"default,floor_{f}", step(f)))
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -125,9 +140,7 @@ def grid(case, name):
                  {**ref, "Time stepping/Initial step": repr(h2),
                   "Time stepping/Maximum step": repr(h2)}),
                 ("refcheck tol x10",
-                 {**ref, "Newton/Residual tolerance": "1e-2"}),
-                ("refcheck FIRE",
-                 {**ref, DEM + "Relaxation method": "FIRE"})]
+                 {**ref, "Newton/Residual tolerance": "1e-2"})]
     runs.append(("rate reference", rate_reference(case)))
     # The shipped cases' Newton before BFGS became their default.
     runs.append(("full newton", {"Newton/Variant": "full"}))
@@ -479,10 +492,10 @@ def main():
     for case in cases:
         ref_label = "reference_quick" if QUICK_REFERENCE else "reference"
         reference = run_case(build, case, ref_label,
-                             {**reference_settings(case), **extra}, work,
-                             args.threads, args.rerun)
+                             {**BASE, **reference_settings(case), **extra},
+                             work, args.threads, args.rerun)
         end_time = end_time_of(reference)
-        default = None
+        directories = {}
         only = set(filter(None, args.only.split(";")))
         chosen = [r for r in grid(case, args.grid)
                   if not only or r[0] in only]
@@ -492,19 +505,27 @@ def main():
                                               grid(case, args.grid)})))
         for label, settings in [(ref_label, reference_settings(case))] + \
                 chosen:
-            d = run_case(build, case, label, {**settings, **extra}, work,
-                         args.threads, args.rerun)
-            if label == "default":
-                default = d
+            base = ({} if label == "default" or label.startswith("default,")
+                    else BASE)
+            d = run_case(build, case, label, {**base, **settings, **extra},
+                         work, args.threads, args.rerun)
+            directories[label] = d
+            # The chaotic spread: 'floor_x' against the old default, 'L,floor_x'
+            # against L (the same run with load steps x times as long).
+            if label.startswith("floor"):
+                floor_of = directories.get("old default")
+            elif ",floor_" in label:
+                floor_of = directories.get(label.rsplit(",floor_", 1)[0])
+            else:
+                floor_of = None
             row = {"case": case, "label": label,
                    "settings": "; ".join(f"{k}={v}"
                                          for k, v in settings.items())}
             row.update(statistics(d))
             try:
                 row.update(errors(d, reference, case, end_time))
-                if default is not None and label.startswith("floor"):
-                    # The chaotic spread: a floor run against the default.
-                    f = errors(d, default, case, end_time)
+                if floor_of is not None:
+                    f = errors(d, floor_of, case, end_time)
                     row["floor_peak"] = f["peak_error"]
                     row["floor_curve"] = f["curve_error"]
                     row["floor_B_sigma_rms"] = f["B_sigma_rms"]
