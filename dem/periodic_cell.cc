@@ -24,8 +24,18 @@ namespace femxdem::dem
   void
   PeriodicCell::advance(const Eigen::Matrix3d &L, const double dt)
   {
+    const Eigen::Matrix3d next = (Eigen::Matrix3d::Identity() + dt * L) * h;
+    // Always on: an inverted or collapsed cell would silently flip the sign
+    // of the stress (sigma = -1/V sum ...) instead of failing.
+    const double volume = next.determinant();
+    DEM_REQUIRE(volume > 0. && std::isfinite(volume),
+                "the cell's velocity gradient inverts or collapses it in one "
+                "step: volume "
+                  << volume << " m^3 after (I + dt L) with dt L = "
+                  << (dt * L).format(Eigen::IOFormat(4, 0, " ", "; "))
+                  << " (strain per DEM step too large?)");
     velocity_gradient = L;
-    h                 = (Eigen::Matrix3d::Identity() + dt * L) * h;
+    h                 = next;
     h_inverse         = h.inverse();
     strain += 0.5 * dt * (L + L.transpose());
   }

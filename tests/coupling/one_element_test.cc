@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -511,4 +512,42 @@ TEST(RvePoint, ElasticPredictionSkipsDemAndCarriesThePendingStrain)
       EXPECT_FALSE(count(*strict, e).first) << e;
       EXPECT_FALSE(count(*ratio, e).first) << e;
     }
+}
+
+// An engine error inside an evaluation (a blow-up, an inverted cell: every
+// DEM check throws dem::Error) is a failed evaluation, not a crash:
+// evaluate() returns converged = false with the engine's message and the
+// sample named, and the point still answers the committed state (what the
+// solver asks for when it cuts the step; that a failed evaluation cuts the
+// step is StepCutting.RefusedEvaluationCutsTheStepAndTheRunCompletes). A
+// real blow-up is hard to provoke here: below the critical step the
+// explicit scheme stays stable however large the strain per DEM step, and
+// FIRE halves its own step when the power turns negative (seen: 50 %
+// strain in 5 steps, and FIRE allowed 20x the engine's step, both ran).
+// So the increment is 150 % compression in one DEM step, which inverts the
+// cell (before PeriodicCell::advance checked the volume this ran on with a
+// negative volume and a stress of the wrong sign).
+TEST(RvePoint, EngineErrorIsAFailedEvaluation)
+{
+  std::shared_ptr<coupling::RveModel> m;
+  auto                                point = make_point(
+    [](auto &p) {
+      p.max_strain_per_step = 10.;
+      p.min_steps           = 1;
+    },
+    m);
+  const auto failed = point->evaluate(axial(1.5), 1.0);
+  EXPECT_FALSE(failed.converged);
+  EXPECT_NE(failed.message.find("DEM RVE (" + sample_file() + "): "),
+            std::string::npos)
+    << failed.message;
+  EXPECT_NE(failed.message.find("inverts or collapses it in one step"),
+            std::string::npos)
+    << failed.message;
+  const auto committed = point->evaluate(Tensor<2, 3>(), 1.0);
+  EXPECT_TRUE(committed.converged) << committed.message;
+  EXPECT_TRUE(std::isfinite(committed.stress.norm()));
+  EXPECT_GT(committed.stress.norm(), 0.);
+  const auto small = point->evaluate(axial(1e-5), 1.0);
+  EXPECT_TRUE(small.converged) << small.message;
 }

@@ -6,6 +6,8 @@
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
 
+#include "expect_error.h"
+
 #include <gtest/gtest.h>
 
 using namespace femxdem::dem;
@@ -105,4 +107,23 @@ TEST(NeighborSearch, TooSmallCellIsRejected)
   const ParticleArrays       p = random_particles(5, h, 1);
   std::vector<PairCandidate> found;
   EXPECT_THROW(find_pairs_brute_force(p, cell, 1e-6, found), Error);
+}
+
+// The cell refuses a step that inverts or collapses it (the stress would
+// change sign silently), and keeps its matrix; a large but admissible step
+// is taken.
+TEST(PeriodicCell, StepThatInvertsTheCellIsRefused)
+{
+  PeriodicCell cell;
+  cell.set_matrix(1e-4 * Eigen::Matrix3d::Identity());
+  Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+  L(2, 2)           = -1.5;
+  femxdem::testing::expect_error([&] { cell.advance(L, 1.); },
+                                 "inverts or collapses it in one step");
+  EXPECT_EQ(cell.h, 1e-4 * Eigen::Matrix3d::Identity());
+  L(2, 2) = -1.;
+  femxdem::testing::expect_error([&] { cell.advance(L, 1.); }, "volume 0 m^3");
+  L(2, 2) = -0.9;
+  cell.advance(L, 1.);
+  EXPECT_NEAR(cell.h(2, 2), 1e-5, 1e-18);
 }
