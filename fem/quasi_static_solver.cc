@@ -231,6 +231,32 @@ namespace femxdem::fem
           << " material points on "
           << Utilities::MPI::n_mpi_processes(mpi_communicator) << " rank(s) x "
           << MultithreadInfo::n_threads() << " thread(s)" << std::endl;
+    // The cost balance of the partition (cells weighted by cost_per_point):
+    // the relative material-point cost each rank carries.
+    const unsigned int n_ranks =
+      Utilities::MPI::n_mpi_processes(mpi_communicator);
+    if (n_ranks > 1)
+      {
+        double local_cost = 0;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (cell->is_locally_owned())
+            local_cost += models[cell->material_id()]->cost_per_point() * n_q;
+        const std::vector<double> cost =
+          Utilities::MPI::all_gather(mpi_communicator, local_cost);
+        double total = 0, largest = 0;
+        for (const double x : cost)
+          {
+            total += x;
+            largest = std::max(largest, x);
+          }
+        std::ostringstream line;
+        line << "partition: material-point cost per rank";
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          line << (r == 0 ? " " : ", ") << std::setprecision(4) << cost[r];
+        line << " (largest / mean " << std::fixed << std::setprecision(2)
+             << largest / (total / n_ranks) << ")";
+        pcout << line.str() << std::endl;
+      }
   }
 
   void

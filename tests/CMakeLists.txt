@@ -222,6 +222,15 @@ deal_ii_setup_target(coupling_one_element_test)
 add_test(NAME coupling.one_element COMMAND coupling_one_element_test WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
 set_tests_properties(coupling.one_element PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
                      ENVIRONMENT FEMXDEM_SAMPLE=${FEMXDEM_COUPLING_DIR}/sample_150.h5)
+# Cost-weighted partition: on 2 ranks each carries about half the cost
+# (largest / mean about 1.00; a partition by cells would give ~1.99).
+add_test(NAME app.bvp.cost_partition
+         COMMAND bash -c "sed -e \"s|@SAMPLE@|$1|\" -e 's|@DIR@|partition_out|' $2 > partition.prm && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 $0 partition.prm && echo PARTITION_RUN_OK"
+                 $<TARGET_FILE:femxdem-bvp> ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_partition.prm
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.bvp.cost_partition PROPERTIES FIXTURES_REQUIRED dem_sample PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "partition: material-point cost per rank [0-9.e+]+, [0-9.e+]+ \\(largest / mean 1\\.0[0-5]\\).*PARTITION_RUN_OK")
 add_test(NAME coupling.restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_restart.sh $<TARGET_FILE:femxdem-bvp>
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
