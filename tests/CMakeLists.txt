@@ -244,6 +244,13 @@ set_tests_properties(coupling.restart PROPERTIES FIXTURES_REQUIRED dem_sample LA
                      PASS_REGULAR_EXPRESSION RESTART_OK)
 set_tests_properties(coupling.ranks_and_threads PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
                      PASS_REGULAR_EXPRESSION RANKS_AND_THREADS_AGREE PROCESSORS 2)
+add_test(NAME coupling.tangents
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_tangents.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 ${FEMXDEM_PYTHON}
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(coupling.tangents PROPERTIES FIXTURES_REQUIRED dem_sample LABELS coupling
+                     PASS_REGULAR_EXPRESSION TANGENTS_AGREE)
 add_test(NAME coupling.history_and_fields
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_history.sh $<TARGET_FILE:femxdem-bvp>
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
