@@ -82,7 +82,10 @@ namespace femxdem::dem
     DEM_REQUIRE(moduli.bulk > 0. && moduli.shear > 0.,
                 "elastic probe gave non-positive moduli K = "
                   << moduli.bulk << " Pa, G = " << moduli.shear
-                  << " Pa (sample not in contact?)");
+                  << " Pa at p = " << -rve.measurements().stress.trace() / 3.
+                  << " Pa: the packing is not elastic under the probe (not in "
+                     "contact, or it rearranges: bonds crushed, overlaps "
+                     "large)");
     return moduli;
   }
 

@@ -1211,10 +1211,16 @@ namespace femxdem::fem
             pcout << "  step cut at t = " << current_time << " (dt " << dt_try
                   << " -> " << dt << "): " << stats.failure << std::endl;
             AssertThrow(dt >= tp.minimum_step,
-                        ExcMessage("load step cut below Minimum step = " +
-                                   std::to_string(tp.minimum_step) +
-                                   " at t = " + std::to_string(current_time) +
-                                   ": " + stats.failure));
+                        ExcMessage(
+                          "load step cut below Minimum step = " +
+                          std::to_string(tp.minimum_step) + " at t = " +
+                          std::to_string(current_time) + ": " + stats.failure +
+                          " (the load may exceed what the material "
+                          "can carry, or the step is one Newton "
+                          "cannot take: see the step-cut lines "
+                          "above; outputs and the last checkpoint "
+                          "up to t = " +
+                          std::to_string(current_time) + " are kept)"));
             continue;
           }
         const bool fields = parameters.output.every > 0 ?

@@ -231,6 +231,16 @@ add_test(NAME app.bvp.cost_partition
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.bvp.cost_partition PROPERTIES FIXTURES_REQUIRED dem_sample PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "partition: material-point cost per rank [0-9.e+]+, [0-9.e+]+ \\(largest / mean 1\\.0[0-5]\\).*PARTITION_RUN_OK")
+# Extreme inputs (issue 14, section 3), the quick cases: each finishes with
+# finite tables or is refused naming the cause; never a crash, hang or NaN.
+add_test(NAME stability.extreme_inputs_smoke
+         COMMAND ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/stability/extreme_inputs.py
+                 --build ${PROJECT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/extreme_smoke
+                 --timeout 120 --sample ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 --only "confinement 100 MPa,size ratio 10,bonds 1000x stronger,pressure beyond strength,ramp that inverts an element")
+set_tests_properties(stability.extreme_inputs_smoke PROPERTIES FIXTURES_REQUIRED dem_sample
+                     LABELS stability PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "5 of 5 cases finished or refused with the cause named")
 add_test(NAME coupling.restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_restart.sh $<TARGET_FILE:femxdem-bvp>
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5

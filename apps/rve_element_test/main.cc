@@ -319,19 +319,31 @@ namespace
                             parameters,
                             preparation,
                             prm.get_double("Preparation friction"));
-    AssertThrow(prepared.converged,
-                ExcMessage(
-                  target_e > 0. ?
-                    "Sample: no preparation friction in [" +
-                      prm.get("Preparation friction range") +
-                      "] gave the target void ratio " +
-                      std::to_string(target_e) + " within " +
-                      std::to_string(prepared.iterations) +
-                      " preparations (closest e = " +
-                      std::to_string(prepared.void_ratio) + " with friction " +
-                      std::to_string(prepared.preparation_friction) + ")" :
-                    "Sample: preparation did not reach equilibrium within " +
-                      std::to_string(preparation.max_steps) + " steps"));
+    const auto to_text = [](const double x) {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    };
+    AssertThrow(
+      prepared.converged,
+      ExcMessage(
+        target_e > 0. ?
+          "Sample: no preparation friction in [" +
+            prm.get("Preparation friction range") +
+            "] gave the target void ratio " + std::to_string(target_e) +
+            " within " + std::to_string(prepared.iterations) +
+            " preparations (closest e = " +
+            std::to_string(prepared.void_ratio) + " with friction " +
+            std::to_string(prepared.preparation_friction) + ")" :
+          "Sample: preparation did not reach equilibrium within " +
+            std::to_string(preparation.max_steps) + " steps: at the end p = " +
+            to_text(-prepared.state.measurements.stress.trace() / 3.) +
+            " Pa (Preparation pressure " + prm.get("Preparation pressure") +
+            " Pa), unbalanced-force ratio " +
+            to_text(prepared.state.measurements.unbalanced_force_ratio) +
+            " (needs <= " + to_text(preparation.unbalanced_tolerance) +
+            "); very low or very high pressures need more steps "
+            "(spec 4.3)"));
     dem::PeriodicRve rve(parameters, prepared.state);
     const double     k0 = prepared.k0;
     log << "prepared with friction " << prepared.preparation_friction << " ("

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 using femxdem::fem::DefinedStatistics;
@@ -46,7 +47,9 @@ TEST(PointStatistics, NoDefinedValueGivesNaN)
 TEST(WriteAtomically, ReplacesWholeOrNotAtAll)
 {
   namespace fs     = std::filesystem;
-  const fs::path d = fs::temp_directory_path() / "femxdem_write_atomically";
+  // One folder per process: the fem tests also run on 2 MPI ranks.
+  const fs::path d = fs::temp_directory_path() /
+                     ("femxdem_write_atomically_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   const std::string path = (d / "table.tsv").string();
