@@ -284,6 +284,11 @@ namespace femxdem::coupling
     relaxation_stress_tolerance = prm.get_double("Relaxation stress tolerance");
     relaxation_fire             = prm.get("Relaxation method") == "FIRE";
     fire_time_step_factor       = prm.get_double("FIRE time step factor");
+    AssertThrow(!relaxation_fire || relaxation_steps > 0 ||
+                  relaxation_tolerance > 0 || relaxation_stress_tolerance > 0,
+                ExcMessage("dem rve: 'Relaxation method = FIRE' relaxes "
+                           "nothing without 'Relaxation steps', 'Relaxation "
+                           "tolerance' or 'Relaxation stress tolerance' > 0"));
     relaxation_check     = prm.get_integer("Relaxation check");
     max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
     max_inertial_number  = prm.get_double("Maximum inertial number");

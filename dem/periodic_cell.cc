@@ -28,12 +28,16 @@ namespace femxdem::dem
     // Always on: an inverted or collapsed cell would silently flip the sign
     // of the stress (sigma = -1/V sum ...) instead of failing.
     const double volume = next.determinant();
-    DEM_REQUIRE(volume > 0. && std::isfinite(volume),
+    // |dt L_ij| < 0.5 also rules out a step that inverts two directions
+    // (positive determinant).
+    DEM_REQUIRE(volume > 0. && std::isfinite(volume) &&
+                  (dt * L).cwiseAbs().maxCoeff() < 0.5,
                 "the cell's velocity gradient inverts or collapses it in one "
                 "step: volume "
                   << volume << " m^3 after (I + dt L) with dt L = "
                   << (dt * L).format(Eigen::IOFormat(4, 0, " ", "; "))
-                  << " (strain per DEM step too large?)");
+                  << " (|dt L_ij| must stay below 0.5: strain per DEM step "
+                     "too large?)");
     velocity_gradient = L;
     h                 = next;
     h_inverse         = h.inverse();

@@ -106,6 +106,8 @@ namespace femxdem::dem
   void
   PeriodicRve::set_state(const RveState &state)
   {
+    stop_fire(); // a FIRE state belongs to the packing it relaxed
+    fire_moved_dt           = 0.;
     const ParticleArrays &p = state.particles;
     const std::size_t     n = p.size();
     DEM_REQUIRE(n > 0, "RVE state has no particles");
@@ -840,6 +842,9 @@ namespace femxdem::dem
                 "FIRE parameters out of range (time step factor >= 1, "
                 "increase >= 1, decrease and alpha start in (0, 1), alpha "
                 "shrink in (0, 1])");
+    DEM_REQUIRE(cell_control.prescribe_velocity_gradient &&
+                  cell_control.velocity_gradient.isZero(0.),
+                "FIRE relaxation needs a fixed cell (control L = 0)");
     fire           = parameters;
     fire_active    = true;
     fire_time_step = current.time_step;
@@ -894,6 +899,7 @@ namespace femxdem::dem
                               rve_parameters.contact.local_damping;
     if (fire_active)
       fire_power_check();
+    fire_moved_dt = fire_active ? dt : 0.;
     current.cell.advance(next_velocity_gradient, dt);
     const Eigen::Matrix3d &h     = current.cell.h;
     const Eigen::Matrix3d &h_inv = current.cell.h_inverse;
@@ -1005,8 +1011,15 @@ namespace femxdem::dem
                 return;
               }
           }
+        if (fire_active) // the cap follows the engine's step (rebuilds)
+          fire_time_step =
+            std::min(fire_time_step,
+                     fire.max_time_step_factor * current.time_step);
         const double dt = fire_active ? fire_time_step : current.time_step;
-        compute_forces<Features>(dt);
+        // The contact histories advance by the relative velocities times the
+        // step that moved the particles last (the previous one): after a
+        // FIRE step that is FIRE's, which may differ from this step's.
+        compute_forces<Features>(fire_moved_dt > 0. ? fire_moved_dt : dt);
         // A bond broken in this step may change the feature set; the
         // remaining work of this step is identical, so switch afterwards.
         update_velocity_gradient(dt);

@@ -276,6 +276,10 @@ namespace femxdem::dem
     double         fire_time_step = 0.;
     double         fire_alpha     = 0.;
     unsigned int   fire_positive  = 0;
+    /** The step of the last position update if it was a FIRE step (the
+     *  contact-history increments of the next force evaluation use it), 0
+     *  otherwise. */
+    double fire_moved_dt = 0.;
     /** FIRE's update of the step (before the velocities move). */
     void
     fire_power_check();

@@ -73,6 +73,7 @@ CASES = {
              "0: x; 2: y; 4: z; 5: z: -2*t",
          "Material 0/dem rve/Maximum strain per step": "1e-3",
          "Material 0/dem rve/Relaxation steps": "0",
+         "Material 0/dem rve/Relaxation method": "damped",
          "Time stepping/Initial step": "0.05",
          "Time stepping/Maximum step": "0.1",
          "Output/VTU": "false", "Output/Checkpoint every": "1",

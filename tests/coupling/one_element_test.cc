@@ -551,3 +551,35 @@ TEST(RvePoint, EngineErrorIsAFailedEvaluation)
   const auto small = point->evaluate(axial(1e-5), 1.0);
   EXPECT_TRUE(small.converged) << small.message;
 }
+
+// 'Relaxation method = FIRE' without any relaxation would relax nothing:
+// refused at parse time with the entries named; with Relaxation steps the
+// point runs them (counted) and answers a finite stress.
+TEST(RvePoint, FireWithoutRelaxationIsRefused)
+{
+  try
+    {
+      make_run(1, "  set Relaxation method = FIRE\n");
+      FAIL() << "FIRE without relaxation accepted";
+    }
+  catch (const std::exception &e)
+    {
+      EXPECT_NE(std::string(e.what()).find(
+                  "'Relaxation method = FIRE' relaxes nothing without"),
+                std::string::npos)
+        << e.what();
+    }
+  std::shared_ptr<coupling::RveModel> m;
+  auto                                point = make_point(
+    [](auto &p) {
+      p.relaxation_fire  = true;
+      p.relaxation_steps = 100;
+    },
+    m);
+  const auto before = coupling::dem_particle_steps_total();
+  const auto r      = point->evaluate(axial(5e-4), 1.0);
+  ASSERT_TRUE(r.converged) << r.message;
+  const std::uint64_t n_p = m->samples()[0]->state.particles.size();
+  EXPECT_EQ(coupling::dem_particle_steps_total() - before, (50 + 100) * n_p);
+  EXPECT_TRUE(std::isfinite(r.stress.norm()));
+}

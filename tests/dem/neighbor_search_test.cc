@@ -110,8 +110,8 @@ TEST(NeighborSearch, TooSmallCellIsRejected)
 }
 
 // The cell refuses a step that inverts or collapses it (the stress would
-// change sign silently), and keeps its matrix; a large but admissible step
-// is taken.
+// change sign silently), also one that inverts two directions at once, and
+// keeps its matrix; a large but admissible step (|dt L_ij| < 0.5) is taken.
 TEST(PeriodicCell, StepThatInvertsTheCellIsRefused)
 {
   PeriodicCell cell;
@@ -123,7 +123,12 @@ TEST(PeriodicCell, StepThatInvertsTheCellIsRefused)
   EXPECT_EQ(cell.h, 1e-4 * Eigen::Matrix3d::Identity());
   L(2, 2) = -1.;
   femxdem::testing::expect_error([&] { cell.advance(L, 1.); }, "volume 0 m^3");
-  L(2, 2) = -0.9;
+  L(2, 2) = -0.4;
   cell.advance(L, 1.);
-  EXPECT_NEAR(cell.h(2, 2), 1e-5, 1e-18);
+  EXPECT_NEAR(cell.h(2, 2), 0.6e-4, 1e-18);
+  // Two directions inverted: a positive determinant, still refused.
+  L       = Eigen::Matrix3d::Zero();
+  L(0, 0) = L(1, 1) = -1.5;
+  femxdem::testing::expect_error([&] { cell.advance(L, 1.); },
+                                 "inverts or collapses it in one step");
 }

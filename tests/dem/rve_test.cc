@@ -770,9 +770,15 @@ TEST(PeriodicRve, FireRelaxesFasterToTheSameState)
   EXPECT_GT(t_fire, 1.2 * n_fire * dt);
   EXPECT_LE(t_fire, (1. + 1e-12) * 2. * n_fire * dt);
   fire.stop_fire();
-  const double t1 = fire.state().time;
+  const double t1 = fire.state().time, engine_dt = fire.state().time_step;
   fire.run(1);
-  EXPECT_NEAR(fire.state().time - t1, dt, 1e-9 * dt); // time ~ 1e5 dt
+  EXPECT_NEAR(fire.state().time - t1, engine_dt, 1e-9 * engine_dt);
+  // FIRE needs a fixed cell.
+  fire.set_control(CellControl::velocity_gradient_control(D));
+  femxdem::testing::expect_error([&] { fire.start_fire(f); },
+                                 "needs a fixed cell");
+  fire.set_control(
+    CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
 
   FireRelaxation bad;
   bad.decrease = 1.;
