@@ -13,3 +13,6 @@ endif()
 
 add_executable(femxdem-relaxation-study quasi_static_rve/relaxation_study.cc)
 target_link_libraries(femxdem-relaxation-study PRIVATE femxdem_dem femxdem_dem_io)
+
+add_executable(femxdem-long-hold stability/long_hold.cc)
+target_link_libraries(femxdem-long-hold PRIVATE femxdem_dem femxdem_dem_io)
