@@ -3,7 +3,9 @@
 # the same problem on 1 rank x 1 thread, 2 ranks x 1 thread and 1 rank x 2
 # threads gives the same load-displacement series (to the linear solver's
 # round-off: the AMG-preconditioned CG differs in the last bits between
-# thread counts, ~1e-12 of the column scale) and the same number of steps.
+# thread counts, ~1e-12 of the column scale) and the same number of steps;
+# a run stopped after step 3 and resumed is bit-identical to the
+# uninterrupted one on 1 and on 2 ranks.
 set -euo pipefail
 bvp=$1 prm=$2 compare=$3 python=$4
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -38,4 +40,21 @@ for (x1, y1, z1, e1), (x2, y2, z2, e2) in zip(key(a), key(b)):
     assert (x1, y1, z1) == (x2, y2, z2) and abs(e1 - e2) <= 1e-9 + 1e-7 * abs(e1), (e1, e2)
 print("gauss point data agree")
 PY
+# Stop and resume of the pure FEM problem (no DEM), on 1 and on 2 ranks:
+# stopped after step 3 (--max-steps checkpoints there) and resumed, every
+# table and Gauss-point file is bit-identical to the uninterrupted run of
+# the same rank count (steps.tsv without its timing columns).
+here=$(cd "$(dirname "$0")" && pwd)
+resume() { # name ranks reference
+  sed "s|@DIR@|$1|" case.prm > "$1.prm"
+  mpirun --oversubscribe -np "$2" "$bvp" --threads 1 --max-steps 3 "$1.prm" > "$1.first.log"
+  mpirun --oversubscribe -np "$2" "$bvp" --threads 1 --resume "$1.prm" > "$1.log"
+  grep -q "resumed from .* at step 3" "$1.log" || { cat "$1.log"; exit 1; }
+  for t in load_displacement.tsv summary.tsv; do cmp "$3/$t" "$1/$t"; done
+  cut -f1-5,7 "$3/steps.tsv" > a; cut -f1-5,7 "$1/steps.tsv" > b; cmp a b
+  "$python" "$here/compare_gauss_points.py" "$3" "$1" --rtol 0
+}
+resume resumed1 1 np1
+resume resumed2 2 np2
+echo "stop/resume of the pure FEM problem: bit-identical on 1 and 2 ranks"
 echo "RANKS_AND_THREADS_AGREE"

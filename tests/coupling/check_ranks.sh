@@ -4,7 +4,8 @@
 # 1 rank x 2 threads, and runs stopped after step 3 on 1 (2) ranks and
 # resumed on 2 (1), give the same load-displacement, step and summary
 # tables and the same Gauss-point fields (every dataset of every step,
-# points matched by position) to round-off.
+# points matched by position) to round-off; a 2-rank run stopped and
+# resumed on 2 ranks is bit-identical to the uninterrupted 2-rank run.
 set -euo pipefail
 bvp=$1 prm=$2 sample=$3 compare=$4 python=$5
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -35,6 +36,8 @@ run th2 1 2
 # key, whichever rank wrote it): 1 -> 2 and 2 -> 1 ranks.
 resume_on r1to2 1 2
 resume_on r2to1 2 1
+# And on the same 2 ranks: bit-identical to the uninterrupted 2-rank run.
+resume_on r2to2 2 2
 here=$(cd "$(dirname "$0")" && pwd)
 for other in np2 th2 r1to2 r2to1; do
   # steps.tsv without the linear-solver iterations and the timings (they
@@ -46,4 +49,9 @@ for other in np2 th2 r1to2 r2to1; do
   done
   "$python" "$here/../apps/compare_gauss_points.py" np1 "$other" --rtol "${GP_RTOL:-1e-8}"
 done
+for t in load_displacement.tsv summary.tsv; do cmp "np2/$t" "r2to2/$t"; done
+cut -f1-5,7 r2to2/steps.tsv > r2to2/steps_physics.tsv
+cmp np2/steps_physics.tsv r2to2/steps_physics.tsv
+"$python" "$here/../apps/compare_gauss_points.py" np2 r2to2 --rtol 0
+echo "2-rank stop/resume: bit-identical"
 echo RANKS_AND_THREADS_AGREE
