@@ -263,13 +263,17 @@ namespace femxdem::fem
                    std::string(saved_text.begin(), saved_text.end())),
                  here = prm_entries(problem_definition);
       std::string differ;
+      bool        newer_entries = false;
       for (const auto &[name, value] : here)
         {
           const auto        it  = saved.find(name);
           const std::string old = it == saved.end() ? "(not set)" : it->second;
           if (old != value && !may_change_on_resume(name))
-            differ +=
-              "\n  " + name + ": '" + old + "' there, '" + value + "' here";
+            {
+              differ +=
+                "\n  " + name + ": '" + old + "' there, '" + value + "' here";
+              newer_entries |= it == saved.end();
+            }
         }
       for (const auto &[name, value] : saved)
         if (here.count(name) == 0 && !may_change_on_resume(name))
@@ -279,7 +283,12 @@ namespace femxdem::fem
                              "' was written with other parameters (a resume "
                              "may change only Time stepping/End time and the "
                              "Output subsection but its Summary variables):" +
-                             differ));
+                             differ +
+                             (newer_entries ?
+                                "\n(an entry that is not set there is newer "
+                                "than the checkpoint: it was written by an "
+                                "older femxdem, which this one cannot resume)" :
+                                "")));
       std::ostringstream times;
       times << std::setprecision(10) << "checkpoint '" << manifest
             << "' is at t = " << s[1]

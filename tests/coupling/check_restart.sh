@@ -101,4 +101,23 @@ grep -q "rank_0.h5': the record of Gauss point [0-9]* of cell key [0-9]* fails i
 damage nan_response 'd = f["point_response"]; d[60] = np.nan'
 grep -q "rank_0.h5': point_response of Gauss point [0-9]* of cell key [0-9]* holds a non-finite value" nan_response.log || { cat nan_response.log; exit 1; }
 echo "damaged records refused, RVE histories untouched"
+
+# A checkpoint of an older femxdem (an entry of today's parameters missing
+# from its problem definition): refused, naming the entry and saying why.
+cp -r ref older
+make_prm older
+sed -i 's/set End time = 0.1/set End time = 0.2/' older.prm
+/usr/bin/python3 - older/checkpoint/manifest.h5 <<'PY'
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    text = bytes(f["problem_definition"][:]).decode()
+    kept = "\n".join(l for l in text.split("\n") if "Relaxation method" not in l)
+    assert kept != text, "no 'Relaxation method' entry to remove"
+    del f["problem_definition"]
+    f["problem_definition"] = np.frombuffer(kept.encode(), dtype=np.int8)
+PY
+if "$bvp" --threads 1 --resume older.prm > older.log 2>&1; then echo "older checkpoint accepted"; exit 1; fi
+grep -q "Relaxation method: '(not set)' there, 'damped' here" older.log &&
+  grep -q "written by an older femxdem" older.log || { cat older.log; exit 1; }
+echo "checkpoint of an older version refused"
 echo RESTART_OK
