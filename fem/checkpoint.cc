@@ -60,8 +60,17 @@ namespace femxdem::fem
     may_change_on_resume(const std::string &name)
     {
       // Not Output/Summary variables: summary.tsv's header and earlier rows
-      // come from the checkpoint.
+      // come from the checkpoint. The step control and Newton's iteration
+      // cap may change: they change the path from the checkpoint on (a run
+      // stopped at the Minimum step resumes with a smaller one), not the
+      // problem.
       return name == "Time stepping/End time" ||
+             name == "Time stepping/Minimum step" ||
+             name == "Time stepping/Maximum step" ||
+             name == "Time stepping/Cut factor" ||
+             name == "Time stepping/Growth factor" ||
+             name == "Time stepping/Easy iterations" ||
+             name == "Newton/Maximum iterations" ||
              (name.rfind("Output/", 0) == 0 &&
               name != "Output/Summary variables");
     }
@@ -281,8 +290,11 @@ namespace femxdem::fem
       AssertThrow(differ.empty(),
                   ExcMessage("checkpoint '" + manifest +
                              "' was written with other parameters (a resume "
-                             "may change only Time stepping/End time and the "
-                             "Output subsection but its Summary variables):" +
+                             "may change only End time, Minimum step, Maximum "
+                             "step, Cut factor, Growth factor and Easy "
+                             "iterations of Time stepping, Newton/Maximum "
+                             "iterations and the Output subsection but its "
+                             "Summary variables):" +
                              differ +
                              (newer_entries ?
                                 "\n(an entry that is not set there is newer "

@@ -1210,6 +1210,11 @@ namespace femxdem::fem
             dt = dt_try * tp.cut_factor;
             pcout << "  step cut at t = " << current_time << " (dt " << dt_try
                   << " -> " << dt << "): " << stats.failure << std::endl;
+            // Stopping at the Minimum step: the last converged state is
+            // checkpointed first (also when Checkpoint every is 0), so that
+            // the run can resume with other step controls.
+            if (dt < tp.minimum_step && step_number > 0)
+              write_checkpoint(parameters.output.directory + "/checkpoint");
             AssertThrow(dt >= tp.minimum_step,
                         ExcMessage(
                           "load step cut below Minimum step = " +
@@ -1218,9 +1223,14 @@ namespace femxdem::fem
                           " (the load may exceed what the material "
                           "can carry, or the step is one Newton "
                           "cannot take: see the step-cut lines "
-                          "above; outputs and the last checkpoint "
-                          "up to t = " +
-                          std::to_string(current_time) + " are kept)"));
+                          "above; outputs up to t = " +
+                          std::to_string(current_time) + " are kept" +
+                          (step_number > 0 ?
+                             std::string(", and a checkpoint of that state "
+                                         "(--resume, e.g. with a smaller "
+                                         "Minimum step)") :
+                             std::string()) +
+                          ")"));
             continue;
           }
         const bool fields = parameters.output.every > 0 ?

@@ -241,6 +241,14 @@ add_test(NAME stability.extreme_inputs_smoke
 set_tests_properties(stability.extreme_inputs_smoke PROPERTIES FIXTURES_REQUIRED dem_sample
                      LABELS stability PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "5 of 5 cases finished or refused with the cause named")
+# A run stopped at the Minimum step leaves a checkpoint of its last
+# converged state and resumes from it with a smaller Minimum step.
+add_test(NAME app.bvp.minimum_step_checkpoint
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_minimum_step_checkpoint.sh
+                 $<TARGET_FILE:femxdem-bvp> ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_ranks.prm
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.bvp.minimum_step_checkpoint PROPERTIES
+                     LABELS "app;stability" PASS_REGULAR_EXPRESSION MINIMUM_STEP_CHECKPOINT_OK)
 add_test(NAME coupling.restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_restart.sh $<TARGET_FILE:femxdem-bvp>
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
