@@ -159,11 +159,7 @@ namespace femxdem::dem
     mean_diameter      = diameter / n;
     skin_distance      = rve_parameters.skin_factor * r_min;
     interaction_range  = 2. * r_max + skin_distance;
-    const double width = current.cell.perpendicular_widths().minCoeff();
-    DEM_REQUIRE(width > 2. * interaction_range,
-                "periodic cell too small: perpendicular width "
-                  << width << " m must exceed twice the interaction range "
-                  << interaction_range << " m (largest diameter + skin)");
+    require_cell_wide_enough();
     max_displacement_squared = 0.;
     for (const Eigen::Vector3d &d : current.displacement_since_rebuild)
       max_displacement_squared =
@@ -1084,6 +1080,20 @@ namespace femxdem::dem
           run_steps<decltype(features)>(n);
         });
       }
+    // Always on: the state a run leaves must be one this engine accepts
+    // (the constructor's check), not only at its next neighbour rebuild, or
+    // a committed or checkpointed state could not be loaded again.
+    require_cell_wide_enough();
+  }
+
+  void
+  PeriodicRve::require_cell_wide_enough() const
+  {
+    const double width = current.cell.perpendicular_widths().minCoeff();
+    DEM_REQUIRE(width > 2. * interaction_range,
+                "periodic cell too small: perpendicular width "
+                  << width << " m must exceed twice the interaction range "
+                  << interaction_range << " m (largest diameter + skin)");
   }
 
   int

@@ -204,6 +204,11 @@ namespace femxdem::dem
     void
     compute_forces(const double dt);
 
+    /** Throw dem::Error unless every perpendicular width of the cell
+     *  exceeds twice the interaction range (largest diameter + skin). */
+    void
+    require_cell_wide_enough() const;
+
     /** Wrap reduced positions into [0, 1) and refresh the Cartesian ones. */
     void
     wrap_positions();
