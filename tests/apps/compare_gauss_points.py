@@ -15,14 +15,12 @@ import sys
 import h5py
 import numpy as np
 
+from tolerance_option import pop_float_option
+
 
 def main(argv):
     args = list(argv[1:])
-    rtol = 1e-9
-    if "--rtol" in args:
-        i = args.index("--rtol")
-        rtol = float(args[i + 1])
-        del args[i:i + 2]
+    rtol = pop_float_option(args, "--rtol", 1e-9)
     if len(args) != 2:
         print(__doc__)
         return 2

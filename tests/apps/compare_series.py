@@ -9,6 +9,8 @@ fails."""
 import math
 import sys
 
+from tolerance_option import pop_float_option
+
 
 def rows(path):
     with open(path) as f:
@@ -18,11 +20,7 @@ def rows(path):
 
 def main(argv):
     args = list(argv[1:])
-    rtol = 1e-6
-    if "--rtol" in args:
-        i = args.index("--rtol")
-        rtol = float(args[i + 1])
-        del args[i:i + 2]
+    rtol = pop_float_option(args, "--rtol", 1e-6)
     if len(args) != 2:
         print(__doc__)
         return 2

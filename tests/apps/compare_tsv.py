@@ -10,6 +10,8 @@ with '#' are comments."""
 import math
 import sys
 
+from tolerance_option import pop_float_option
+
 
 def read(path):
     with open(path) as f:
@@ -29,11 +31,8 @@ def number(v):
 
 def main(argv):
     args = [a for a in argv[1:]]
-    rtol, atol = 1e-9, 1e-12
-    if "--rtol" in args:
-        i = args.index("--rtol"); rtol = float(args[i + 1]); del args[i:i + 2]
-    if "--atol" in args:
-        i = args.index("--atol"); atol = float(args[i + 1]); del args[i:i + 2]
+    rtol = pop_float_option(args, "--rtol", 1e-9)
+    atol = pop_float_option(args, "--atol", 1e-12)
     if len(args) != 2:
         print(__doc__); return 2
     try:
