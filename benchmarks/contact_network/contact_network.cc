@@ -3,7 +3,7 @@
 // network' and 'contact stiffness' in FEM x DEM runs.
 //   FEMXDEM_SAMPLE=apps/bvp/samples/sample_150.h5 femxdem-contact-network
 #include "dem/contact_network.h"
-#include "dem/io/rve_state_hdf5.h"
+#include "benchmarks/sample_rve.h"
 #include "dem/rve.h"
 
 #include <benchmark/benchmark.h>
@@ -44,12 +44,7 @@ namespace
       if (file == nullptr)
         throw std::runtime_error(
           "set FEMXDEM_SAMPLE to a sample saved by femxdem-rve");
-      RveStateFileContents contents = read_rve_state_hdf5(file);
-      RveParameters        parameters;
-      parameters.contact = contents.parameters;
-      auto r = std::make_unique<PeriodicRve>(parameters, contents.state);
-      r->refresh_measurements();
-      return r;
+      return femxdem::benchmarks::load_sample_rve(file);
     }();
     return *rve;
   }

@@ -9,7 +9,7 @@
 //   femxdem-relaxation-study sample.h5 [alpha=0.7] [lateral=0.3] [tol=1e-3]
 //       [cap=5000] [damped|fire|fire_ld] [FIRE step factor=2] [rate=1e-5]
 // (alpha: local damping of the damped steps; fire_ld keeps it on in FIRE).
-#include "dem/io/rve_state_hdf5.h"
+#include "benchmarks/sample_rve.h"
 #include "dem/rve.h"
 
 #include <cmath>
@@ -39,11 +39,8 @@ main(int argc, char **argv)
   fire.max_time_step_factor     = argc > 7 ? std::atof(argv[7]) : 2.;
   fire.local_damping            = method == "fire_ld";
   const double         rate     = argc > 8 ? std::atof(argv[8]) : 1e-5;
-  RveStateFileContents contents = read_rve_state_hdf5(file);
-  RveParameters        parameters;
-  parameters.contact = contents.parameters;
-  PeriodicRve rve(parameters, contents.state);
-  rve.refresh_measurements();
+  const auto           sample   = femxdem::benchmarks::load_sample_rve(file);
+  PeriodicRve         &rve      = *sample;
   const double dt = rve.state().time_step;
   auto         c  = rve.parameters().contact;
   c.local_damping = alpha;

@@ -5,7 +5,7 @@
 // sigma_zz [Pa] (tension positive), kinetic energy [J], unbalanced-force
 // ratio, volume strain of the cell since the start, intact bonds.
 //   femxdem-long-hold sample.h5 fixed|servo N > hold.tsv
-#include "dem/io/rve_state_hdf5.h"
+#include "benchmarks/sample_rve.h"
 #include "dem/rve.h"
 
 #include <cstdio>
@@ -30,11 +30,8 @@ main(int argc, char **argv)
       std::fprintf(stderr, "femxdem-long-hold: N_steps must be >= 200\n");
       return 1;
     }
-  RveStateFileContents contents = read_rve_state_hdf5(argv[1]);
-  RveParameters        parameters;
-  parameters.contact = contents.parameters;
-  PeriodicRve rve(parameters, contents.state);
-  rve.refresh_measurements();
+  const auto   sample = femxdem::benchmarks::load_sample_rve(argv[1]);
+  PeriodicRve &rve    = *sample;
   const double p0 = -rve.measurements().stress.trace() / 3.;
   rve.set_control(
     std::string(argv[2]) == "fixed" ?
