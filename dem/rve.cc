@@ -3,19 +3,9 @@
 #include "dem/assert.h"
 #include "dem/conventions.h"
 #include "dem/laws/bonded_rolling_twisting.h"
-#include "dem/laws/bonded_rolling_twisting_lanes.h"
 
 #include <algorithm>
 #include <cmath>
-
-// The lane kernels read these structs as arrays of doubles, in declaration
-// order (bonded_rolling_twisting_lanes.h).
-static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
-static_assert(sizeof(femxdem::dem::PairStiffness) == 5 * sizeof(double));
-static_assert(sizeof(femxdem::dem::ParticleContactHistory) ==
-              7 * sizeof(double));
-static_assert(sizeof(femxdem::dem::BondProperties) == 12 * sizeof(double));
-static_assert(sizeof(femxdem::dem::BondHistory) == 8 * sizeof(double));
 
 namespace femxdem::dem
 {
@@ -452,7 +442,6 @@ namespace femxdem::dem
   void
   PeriodicRve::compute_forces(const double dt)
   {
-    using Law             = BondedRollingTwistingLaw<Features>;
     ParticleArrays &p     = current.particles;
     PairList       &pairs = current.pairs;
     BondList       &bonds = current.bonds;
@@ -473,34 +462,24 @@ namespace femxdem::dem
     double          sum_force    = 0.;
     std::uint64_t   n_active = 0, n_bonded = 0, n_touching = 0;
     servo_stiffness.setZero();
-    static const BondHistory no_bond_history;
 
     // Blocks of pair_block pairs (their scratch stays in L1), each in two
     // passes. Pass 1: branch vector of every pair of the block and the list of
-    // those that are bonded or touching. Pass 2: the lane kernels (groups of
-    // 4 or 2 such pairs, which compute distance, normal and frame rotation
-    // themselves), then the scalar law for the rest, whose distance, normal
-    // and frame rotation pass 1 computes in separate loops (independent
-    // pairs: the square roots and divisions pipeline).
+    // those that are bonded or touching. Pass 2: the contact-law kernel on
+    // groups of 4, 2 and 1 such pairs (it computes distance, normal and frame
+    // rotation itself).
     const std::size_t n_pairs = pairs.size();
-    for (auto &component : pair_geometry)
-      component.resize(pair_block); // once: no allocation in a step
-    pair_near.resize(pair_block);
-    std::uint32_t *const near  = pair_near.data();
-    double *const        bx    = pair_geometry[0].data();
-    double *const        by    = pair_geometry[1].data();
-    double *const        bz    = pair_geometry[2].data();
-    double *const        nx    = pair_geometry[3].data();
-    double *const        ny    = pair_geometry[4].data();
-    double *const        nz    = pair_geometry[5].data();
-    double *const        dist2 = pair_geometry[6].data();
-    double *const        dist  = pair_geometry[7].data();
-    double *const        qx    = pair_geometry[8].data();
-    double *const        qy    = pair_geometry[9].data();
-    double *const        qz    = pair_geometry[10].data();
-    double *const        qg    = pair_geometry[11].data();
-    // Plain-array view of the same data for the lane kernels (layouts:
-    // static_asserts at the top of this file).
+    block.resize(pair_block); // once: no allocation in a step
+    std::uint32_t *const near  = block.near.data();
+    double *const        bx    = block.bx.data();
+    double *const        by    = block.by.data();
+    double *const        bz    = block.bz.data();
+    double *const        nx    = block.nx.data();
+    double *const        ny    = block.ny.data();
+    double *const        nz    = block.nz.data();
+    double *const        dist2 = block.squared_distance.data();
+    // Plain-array view of the same data for the kernel (field layouts:
+    // static_asserts in bonded_rolling_twisting.h).
     lanes::BlockView view;
     view.bx               = bx;
     view.by               = by;
@@ -561,47 +540,16 @@ namespace femxdem::dem
                 current.pair_active[k] = 0;
               }
           }
-        // Contacts [0, scalar_begin) go to the lane kernels (groups of four,
-        // then one of two), which compute their distance, normal and frame
-        // rotation themselves; the rest to the scalar law, with these computed
-        // here. The group loops below stop at scalar_begin.
-        std::size_t scalar_begin = 0;
+        // Contacts [0, lanes_end) go to the kernel in groups of four (AVX2)
+        // then one of two, the rest one at a time.
+        std::size_t lanes_end = 0;
         if (contact_lanes == 4)
-          scalar_begin = m_near / 4 * 4 + (m_near % 4) / 2 * 2;
+          lanes_end = m_near / 4 * 4 + (m_near % 4) / 2 * 2;
         else if (contact_lanes == 2)
-          scalar_begin = m_near / 2 * 2;
-        for (std::size_t t = scalar_begin; t < m_near; ++t)
-          {
-            const std::size_t l = near[t];
-            const double      d = std::sqrt(dist2[l]);
-            dist[l]             = d;
-            nx[l]               = bx[l] / d;
-            ny[l]               = by[l] / d;
-            nz[l]               = bz[l] / d;
-          }
-        // The frame rotation of each pair (spec 2.6): q and the Cayley factor.
-        for (std::size_t t = scalar_begin; t < m_near; ++t)
-          {
-            const std::size_t     l = near[t];
-            const std::size_t     k = k0 + l;
-            const Eigen::Vector3d normal(nx[l], ny[l], nz[l]);
-            const std::uint32_t   i = key_first(pairs.keys[k]);
-            const std::uint32_t   j = key_second(pairs.keys[k]);
-            const Eigen::Vector3d q = frame_rotation_half_vector(
-              pairs.normal[k],
-              normal,
-              0.5 * dt *
-                (p.angular_velocity[i] + p.angular_velocity[j]).dot(normal));
-            qx[l] = q[0];
-            qy[l] = q[1];
-            qz[l] = q[2];
-            qg[l] = cayley_factor(q);
-          }
+          lanes_end = m_near / 2 * 2;
 
-        // Pass 2: the contact law in groups of four (AVX2) or two contacts in
-        // SIMD lanes (the same operations as the scalar law, bitwise), the
-        // rest with the scalar law. Bonds, particles and sums are finished in
-        // contact order, so the accumulation is that of a scalar loop.
+        // Pass 2. Finishing a contact: bond removal, particle sums, stress
+        // and servo stiffness.
         const auto finish = [&](const std::size_t      k,
                                 const std::size_t      l,
                                 const bool             touching,
@@ -676,99 +624,60 @@ namespace femxdem::dem
             }
         };
 
-        std::size_t t = 0;
-        if (contact_lanes > 1)
-          {
-            view.first_pair         = k0;
-            const auto finish_group = [&](const int width) {
-              for (int s = 0; s < width; ++s)
-                {
-                  const std::size_t l = near[t + s];
-                  finish(k0 + l,
-                         l,
-                         lane_results.touching[s] != 0,
-                         lane_results.broken[s] != 0,
-                         Eigen::Vector3d(lane_results.force[0][s],
-                                         lane_results.force[1][s],
-                                         lane_results.force[2][s]),
-                         Eigen::Vector3d(lane_results.torque_2[0][s],
-                                         lane_results.torque_2[1][s],
-                                         lane_results.torque_2[2][s]),
-                         Eigen::Vector3d(lane_results.torque_1[0][s],
-                                         lane_results.torque_1[1][s],
-                                         lane_results.torque_1[2][s]),
-                         lane_results.force_norm[s]);
-                }
-            };
+        // The kernel on groups of W = 4 (AVX2), 2 and 1 contacts, one per
+        // lane (bonded_rolling_twisting_kernel.h: the same code for every
+        // W); contacts are finished in order, so the accumulation is that
+        // of a scalar loop.
+        view.first_pair          = k0;
+        std::size_t t            = 0;
+        const auto  finish_group = [&](const int width) {
+          for (int s = 0; s < width; ++s)
+            {
+              const std::size_t l = near[t + s];
+              finish(k0 + l,
+                     l,
+                     lane_results.touching[s] != 0,
+                     lane_results.broken[s] != 0,
+                     Eigen::Vector3d(lane_results.force[0][s],
+                                     lane_results.force[1][s],
+                                     lane_results.force[2][s]),
+                     Eigen::Vector3d(lane_results.torque_2[0][s],
+                                     lane_results.torque_2[1][s],
+                                     lane_results.torque_2[2][s]),
+                     Eigen::Vector3d(lane_results.torque_1[0][s],
+                                     lane_results.torque_1[1][s],
+                                     lane_results.torque_1[2][s]),
+                     lane_results.force_norm[s]);
+            }
+        };
 #ifdef FEMXDEM_HAVE_AVX2_LANES
-            if (contact_lanes == 4)
-              for (; t + 4 <= scalar_begin; t += 4)
-                {
-                  lanes::compute_group_avx2<Features::bonds,
-                                            Features::rolling,
-                                            Features::adhesion>(c,
-                                                                view,
-                                                                t,
-                                                                lane_results);
-                  finish_group(4);
-                }
+        if (contact_lanes == 4)
+          for (; t + 4 <= lanes_end; t += 4)
+            {
+              lanes::compute_group_avx2<Features::bonds,
+                                        Features::rolling,
+                                        Features::adhesion>(c,
+                                                            view,
+                                                            t,
+                                                            lane_results);
+              finish_group(4);
+            }
 #endif
-            for (; t + 2 <= scalar_begin; t += 2)
-              {
-                lanes::compute_group<2,
-                                     Features::bonds,
-                                     Features::rolling,
-                                     Features::adhesion>(c,
-                                                         view,
-                                                         t,
-                                                         lane_results);
-                finish_group(2);
-              }
+        for (; t + 2 <= lanes_end; t += 2)
+          {
+            lanes::compute_group<2,
+                                 Features::bonds,
+                                 Features::rolling,
+                                 Features::adhesion>(c, view, t, lane_results);
+            finish_group(2);
           }
         for (; t < m_near; ++t)
           {
-            const std::size_t     l = near[t];
-            const std::size_t     k = k0 + l;
-            const std::uint32_t   i = key_first(pairs.keys[k]);
-            const std::uint32_t   j = key_second(pairs.keys[k]);
-            const Eigen::Vector3d branch(bx[l], by[l], bz[l]);
-            const std::int32_t    b = Features::bonds ? pairs.bond[k] : no_bond;
-            const double          ri = p.radius[i], rj = p.radius[j];
-            const Eigen::Vector3d relative_velocity =
-              p.velocity[j] - p.velocity[i] + L * branch;
-            const ContactKinematics kin =
-              compute_contact_kinematics(branch,
-                                         Eigen::Vector3d(nx[l], ny[l], nz[l]),
-                                         dist[l],
-                                         relative_velocity,
-                                         p.angular_velocity[i],
-                                         p.angular_velocity[j],
-                                         ri,
-                                         rj,
-                                         Eigen::Vector3d(qx[l], qy[l], qz[l]),
-                                         qg[l],
-                                         dt);
-            const BondProperties *bond =
-              b == no_bond ? nullptr : &bonds.properties[b];
-            const auto r =
-              Law::compute(c,
-                           pair_stiffnesses[k],
-                           kin,
-                           pairs.history[k],
-                           bond,
-                           b == no_bond ? no_bond_history : bonds.history[b]);
-            pairs.history[k] = r.particle_history;
-            if (b != no_bond && !r.bond_broken)
-              bonds.history[b] = r.bond_history;
-            const Eigen::Vector3d f2 = r.force.force(kin.normal);
-            finish(k,
-                   l,
-                   r.touching,
-                   r.bond_broken,
-                   f2,
-                   kin.lever_2.cross(f2) + r.force.moment,
-                   kin.lever_1.cross(f2) + r.force.moment,
-                   f2.norm());
+            lanes::compute_group<1,
+                                 Features::bonds,
+                                 Features::rolling,
+                                 Features::adhesion>(c, view, t, lane_results);
+            finish_group(1);
           }
       }
 

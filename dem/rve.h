@@ -252,14 +252,28 @@ namespace femxdem::dem
     /** Particle-interaction stiffnesses of each pair (derived from the
      *  radii and the contact parameters; refreshed with the pair list). */
     std::vector<PairStiffness> pair_stiffnesses;
-    /** Per-pair branch (x, y, z), normal (x, y, z), squared distance,
-     *  distance, frame-rotation half vector (x, y, z) and Cayley factor of
-     *  the current step (compute_forces pass 1). */
-    std::array<std::vector<double>, 12> pair_geometry;
-    /** Block positions of the pairs that are bonded or touching this step
-     *  (the only ones pass 2 visits). */
-    std::vector<std::uint32_t> pair_near;
-    /** Pairs per block of compute_forces (scratch 12 x 8 x 64 B = 6 KiB). */
+    /** Scratch of one block of pairs in compute_forces (indexed by the
+     *  block position): branch, normal and squared distance of the current
+     *  step, and the positions of the pairs that are bonded or touching
+     *  (the only ones the contact law visits). */
+    struct BlockScratch
+    {
+      std::vector<double>        bx, by, bz;       ///< branch [m]
+      std::vector<double>        nx, ny, nz;       ///< normal [-]
+      std::vector<double>        squared_distance; ///< |branch|^2 [m^2]
+      std::vector<std::uint32_t> near;
+      /** Sizes every array to @p n (allocates only the first time). */
+      void
+      resize(const std::size_t n)
+      {
+        for (std::vector<double> *a : {&bx, &by, &bz, &nx, &ny, &nz})
+          a->resize(n);
+        squared_distance.resize(n);
+        near.resize(n);
+      }
+    };
+    BlockScratch block;
+    /** Pairs per block of compute_forces (scratch 7 x 8 x 64 B = 3.5 KiB). */
     static constexpr std::size_t pair_block = 64;
     void
                                 update_pair_stiffnesses();

@@ -1,5 +1,4 @@
 #include "dem/laws/bonded_rolling_twisting.h"
-#include "dem/laws/bonded_rolling_twisting_lanes.h"
 
 #include "dem/assert.h"
 

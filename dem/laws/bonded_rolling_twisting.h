@@ -34,12 +34,13 @@
  */
 
 #include "dem/contact_parameters.h"
+#include "dem/laws/bonded_rolling_twisting_kernel.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace femxdem::dem
 {
@@ -245,156 +246,12 @@ namespace femxdem::dem
     Eigen::Vector3d rolling_increment;  ///< Delta theta_r [rad] (K6)
     /**
      * Rotation carrying stored tangential vectors with the contact frame
-     * (spec K7, 2.6), see frame_rotation_matrix().
+     * (spec K7, 2.6; lanes::contact_kinematics()).
      */
     Eigen::Matrix3d frame_rotation;
     Eigen::Vector3d lever_1; ///< x_c - x_1 [m] (K4)
     Eigen::Vector3d lever_2; ///< x_c - x_2 [m] (K4)
   };
-
-  /**
-   * The two steps of the Cundall-Thornton frame update (spec 2.6) as one
-   * rotation: rotation vector theta = n_old x n_new + twist n_new (the
-   * tilt of the normal plus the twist by the mean spin,
-   * twist = 1/2 dt (w1 + w2) . n_new), applied in Cayley form
-   * R = I + g ([q]x + [q]x^2), q = theta/2, g = 2/(1 + |q|^2). R is exactly
-   * orthogonal (no magnitude drift, no rescale needed) and matches the true
-   * rotation to O(|theta|^3) per step, where the first-order form
-   * F - F x theta of YADE/PFC errs at O(|theta|^2) and needs a rescale: over
-   * a quarter turn at 1e-3 rad per step this keeps a rigidly rotated contact
-   * objective to ~1e-6 instead of ~1e-4 (test
-   * BondedContactLaw.RigidRotationIsObjective). Built once per contact, it
-   * serves the four stored vectors of a bonded contact.
-   */
-  inline Eigen::Vector3d
-  frame_rotation_half_vector(const Eigen::Vector3d &old_normal,
-                             const Eigen::Vector3d &new_normal,
-                             const double           twist)
-  {
-    return 0.5 * (old_normal.cross(new_normal) + twist * new_normal);
-  }
-
-  /** Cayley factor g = 2 / (1 + |q|^2) of frame_rotation_matrix(). */
-  inline double
-  cayley_factor(const Eigen::Vector3d &q)
-  {
-    return 2. / (1. + q.squaredNorm());
-  }
-
-  /** R = I + g ([q]x + [q]x^2) of frame_rotation_matrix(). */
-  inline Eigen::Matrix3d
-  cayley_rotation(const Eigen::Vector3d &q, const double g)
-  {
-    const double    s = q.squaredNorm();
-    Eigen::Matrix3d r;
-    r << 1. + g * (q[0] * q[0] - s), g * (q[0] * q[1] - q[2]),
-      g * (q[0] * q[2] + q[1]), g * (q[1] * q[0] + q[2]),
-      1. + g * (q[1] * q[1] - s), g * (q[1] * q[2] - q[0]),
-      g * (q[2] * q[0] - q[1]), g * (q[2] * q[1] + q[0]),
-      1. + g * (q[2] * q[2] - s);
-    return r;
-  }
-
-  inline Eigen::Matrix3d
-  frame_rotation_matrix(const Eigen::Vector3d &old_normal,
-                        const Eigen::Vector3d &new_normal,
-                        const double           twist)
-  {
-    const Eigen::Vector3d q =
-      frame_rotation_half_vector(old_normal, new_normal, twist);
-    return cayley_rotation(q, cayley_factor(q));
-  }
-
-  /**
-   * Kinematics of a pair (spec K1-K6) whose normal and centre distance are
-   * already known (PeriodicRve computes them for all pairs in a separate
-   * pass, so that the square root and divisions are off each contact's
-   * dependency chain).
-   * @param branch x2 (+ periodic image shift) - x1 [m]
-   * @param normal branch / |branch| [-]
-   * @param distance |branch| [m]
-   * @param relative_velocity v2 - v1 of the centres, including the affine
-   *        part L H k of a periodic image (spec PC3) [m/s]
-   * @param angular_velocity_1, angular_velocity_2 [rad/s]
-   * @param frame_half_vector, frame_factor q and g of the frame rotation
-   *        (frame_rotation_half_vector(), cayley_factor())
-   * @param dt time step [s]
-   */
-  inline ContactKinematics
-  compute_contact_kinematics(const Eigen::Vector3d &branch,
-                             const Eigen::Vector3d &normal,
-                             const double           distance,
-                             const Eigen::Vector3d &relative_velocity,
-                             const Eigen::Vector3d &angular_velocity_1,
-                             const Eigen::Vector3d &angular_velocity_2,
-                             const double           radius_1,
-                             const double           radius_2,
-                             const Eigen::Vector3d &frame_half_vector,
-                             const double           frame_factor,
-                             const double           dt)
-  {
-    ContactKinematics k;
-    k.normal  = normal;
-    k.overlap = radius_1 + radius_2 - distance;
-    k.lever_1 = (radius_1 - 0.5 * k.overlap) * k.normal;
-    k.lever_2 = k.lever_1 - branch;
-    const Eigen::Vector3d contact_velocity =
-      relative_velocity + angular_velocity_2.cross(k.lever_2) -
-      angular_velocity_1.cross(k.lever_1);
-    const Eigen::Vector3d increment = contact_velocity * dt;
-    k.normal_increment              = increment.dot(k.normal);
-    k.shear_increment               = increment - k.normal_increment * k.normal;
-    const Eigen::Vector3d rotation =
-      (angular_velocity_2 - angular_velocity_1) * dt;
-    k.twisting_increment = rotation.dot(k.normal);
-    k.rolling_increment  = rotation - k.twisting_increment * k.normal;
-    k.frame_rotation     = cayley_rotation(frame_half_vector, frame_factor);
-    return k;
-  }
-
-  /** Kinematics of a pair (spec K1-K6), the normal computed from @p branch. */
-  inline ContactKinematics
-  compute_contact_kinematics(const Eigen::Vector3d &branch,
-                             const Eigen::Vector3d &relative_velocity,
-                             const Eigen::Vector3d &angular_velocity_1,
-                             const Eigen::Vector3d &angular_velocity_2,
-                             const double           radius_1,
-                             const double           radius_2,
-                             const Eigen::Vector3d &old_normal,
-                             const double           dt)
-  {
-    const double          distance = branch.norm();
-    const Eigen::Vector3d normal   = branch / distance;
-    const Eigen::Vector3d q        = frame_rotation_half_vector(
-      old_normal,
-      normal,
-      0.5 * dt * (angular_velocity_1 + angular_velocity_2).dot(normal));
-    return compute_contact_kinematics(branch,
-                                      normal,
-                                      distance,
-                                      relative_velocity,
-                                      angular_velocity_1,
-                                      angular_velocity_2,
-                                      radius_1,
-                                      radius_2,
-                                      q,
-                                      cayley_factor(q),
-                                      dt);
-  }
-
-  /**
-   * Carry a tangential vector with the contact frame (spec K7, 2.6): apply
-   * the frame rotation and project onto the new tangent plane (removing
-   * round-off drift only, since the rotation is orthogonal).
-   */
-  inline Eigen::Vector3d
-  rotate_tangential(const Eigen::Vector3d   &vector,
-                    const ContactKinematics &kinematics)
-  {
-    Eigen::Vector3d rotated = kinematics.frame_rotation * vector;
-    rotated -= rotated.dot(kinematics.normal) * kinematics.normal;
-    return rotated;
-  }
 
   /** Force and moment of one contact on particle 2. */
   struct ContactForce
@@ -426,26 +283,183 @@ namespace femxdem::dem
     bool         broken = false;
   };
 
-  /** Scale @p vector to magnitude at most @p limit >= 0. */
-  inline void
-  cap_magnitude(Eigen::Vector3d &vector, const double limit)
+  // The named field layouts of the kernel (bonded_rolling_twisting_kernel.h)
+  // are those of the structs the engine keeps in its arrays.
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
+  static_assert(sizeof(PairStiffness) ==
+                  lanes::PairStiffnessLayout::size * sizeof(double) &&
+                offsetof(PairStiffness, shear) ==
+                  lanes::PairStiffnessLayout::shear * sizeof(double) &&
+                offsetof(PairStiffness, rolling) ==
+                  lanes::PairStiffnessLayout::rolling * sizeof(double) &&
+                offsetof(PairStiffness, twisting) ==
+                  lanes::PairStiffnessLayout::twisting * sizeof(double) &&
+                offsetof(PairStiffness, contact_radius) ==
+                  lanes::PairStiffnessLayout::contact_radius * sizeof(double));
+  static_assert(
+    sizeof(BondProperties) ==
+      lanes::BondPropertiesLayout::size * sizeof(double) &&
+    offsetof(BondProperties, shear_stiffness) ==
+      lanes::BondPropertiesLayout::shear_stiffness * sizeof(double) &&
+    offsetof(BondProperties, rolling_stiffness) ==
+      lanes::BondPropertiesLayout::rolling_stiffness * sizeof(double) &&
+    offsetof(BondProperties, twisting_stiffness) ==
+      lanes::BondPropertiesLayout::twisting_stiffness * sizeof(double) &&
+    offsetof(BondProperties, tensile_capacity) ==
+      lanes::BondPropertiesLayout::tensile_capacity * sizeof(double) &&
+    offsetof(BondProperties, inverse_capacity_range) ==
+      lanes::BondPropertiesLayout::inverse_capacity_range * sizeof(double) &&
+    offsetof(BondProperties, shear_factor) ==
+      lanes::BondPropertiesLayout::shear_factor * sizeof(double) &&
+    offsetof(BondProperties, rolling_factor) ==
+      lanes::BondPropertiesLayout::rolling_factor * sizeof(double) &&
+    offsetof(BondProperties, twisting_factor) ==
+      lanes::BondPropertiesLayout::twisting_factor * sizeof(double));
+  // The histories hold Eigen vectors (not standard layout for offsetof):
+  // their sizes here, their field positions in the test
+  // BondedContactLaw.KernelLayoutsMatchTheStructs.
+  static_assert(sizeof(ParticleContactHistory) ==
+                lanes::ParticleHistoryLayout::size * sizeof(double));
+  static_assert(sizeof(BondHistory) ==
+                lanes::BondHistoryLayout::size * sizeof(double));
+
+  /**
+   * The scalar law with Eigen types: each function converts to the one-lane
+   * form and runs the kernel (bonded_rolling_twisting_kernel.h), the same
+   * code the engine runs on 1, 2 or 4 contacts at a time.
+   */
+  namespace scalar
   {
-    const double magnitude_squared = vector.squaredNorm();
-    if (magnitude_squared > limit * limit)
-      vector *= limit / std::sqrt(magnitude_squared);
+    using O = lanes::Ops<1>;
+
+    inline O::Vec
+    lane(const Eigen::Vector3d &v)
+    {
+      return {v[0], v[1], v[2]};
+    }
+
+    inline Eigen::Vector3d
+    eigen(const O::Vec &v)
+    {
+      return {v.x, v.y, v.z};
+    }
+
+    inline lanes::Kinematics<1>
+    lane(const ContactKinematics &k)
+    {
+      lanes::Kinematics<1> l;
+      l.normal             = lane(k.normal);
+      l.overlap            = k.overlap;
+      l.lever_1            = lane(k.lever_1);
+      l.lever_2            = lane(k.lever_2);
+      l.normal_increment   = k.normal_increment;
+      l.shear_increment    = lane(k.shear_increment);
+      l.twisting_increment = k.twisting_increment;
+      l.rolling_increment  = lane(k.rolling_increment);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          l.frame.r[a][b] = k.frame_rotation(a, b);
+      return l;
+    }
+
+    inline lanes::PairConstants<1>
+    lane(const PairStiffness &k)
+    {
+      return {k.normal, k.shear, k.rolling, k.twisting, k.contact_radius};
+    }
+
+    inline lanes::BondConstants<1>
+    lane(const BondProperties &b)
+    {
+      return {b.normal_stiffness,
+              b.shear_stiffness,
+              b.rolling_stiffness,
+              b.twisting_stiffness,
+              b.tensile_capacity,
+              b.inverse_capacity_range,
+              b.shear_factor,
+              b.rolling_factor,
+              b.twisting_factor};
+    }
+
+    inline lanes::BondState<1>
+    lane(const BondHistory &h)
+    {
+      return {h.normal_force,
+              lane(h.shear_force),
+              lane(h.rolling_moment),
+              h.twisting_moment};
+    }
+
+    inline BondHistory
+    eigen(const lanes::BondState<1> &h)
+    {
+      BondHistory out;
+      out.normal_force    = h.normal_force;
+      out.shear_force     = eigen(h.shear_force);
+      out.rolling_moment  = eigen(h.rolling_moment);
+      out.twisting_moment = h.twisting_moment;
+      return out;
+    }
+  } // namespace scalar
+
+  /**
+   * Kinematics of a pair (spec K1-K7; lanes::contact_kinematics()).
+   * @param branch x2 (+ periodic image shift) - x1 [m]
+   * @param relative_velocity v2 - v1 of the centres, including the affine
+   *        part L H k of a periodic image (spec PC3) [m/s]
+   * @param angular_velocity_1, angular_velocity_2 [rad/s]
+   * @param old_normal the previous step's normal [-]
+   * @param dt time step [s]
+   */
+  inline ContactKinematics
+  compute_contact_kinematics(const Eigen::Vector3d &branch,
+                             const Eigen::Vector3d &relative_velocity,
+                             const Eigen::Vector3d &angular_velocity_1,
+                             const Eigen::Vector3d &angular_velocity_2,
+                             const double           radius_1,
+                             const double           radius_2,
+                             const Eigen::Vector3d &old_normal,
+                             const double           dt)
+  {
+    using namespace scalar;
+    const lanes::Kinematics<1> l =
+      lanes::contact_kinematics<1>(lane(branch),
+                                   std::sqrt(branch.squaredNorm()),
+                                   lane(relative_velocity),
+                                   lane(angular_velocity_1),
+                                   lane(angular_velocity_2),
+                                   radius_1,
+                                   radius_2,
+                                   lane(old_normal),
+                                   dt);
+    ContactKinematics k;
+    k.normal             = eigen(l.normal);
+    k.overlap            = l.overlap;
+    k.lever_1            = eigen(l.lever_1);
+    k.lever_2            = eigen(l.lever_2);
+    k.normal_increment   = l.normal_increment;
+    k.shear_increment    = eigen(l.shear_increment);
+    k.twisting_increment = l.twisting_increment;
+    k.rolling_increment  = eigen(l.rolling_increment);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        k.frame_rotation(a, b) = l.frame.r[a][b];
+    return k;
   }
 
   /**
    * The particle (unbonded) interaction of He et al. (2024) eqs. 1-4 with
-   * van der Waals attraction and Jiang et al. (2015) rolling/twisting limits.
+   * van der Waals attraction and Jiang et al. (2015) rolling/twisting limits
+   * (lanes::particle_interaction()).
    */
   template <class Features>
   struct ParticleInteractionLaw
   {
     /**
      * New force and history for a pair in contact (kinematics.overlap >= 0).
-     * For overlap < 0 the interaction does not exist: callers reset the
-     * history (spec P4).
+     * For overlap < 0 the interaction does not exist: the result is zero
+     * (spec P4).
      */
     static ParticleContactResult
     compute(const ContactParameters      &parameters,
@@ -453,48 +467,30 @@ namespace femxdem::dem
             const ContactKinematics      &kinematics,
             const ParticleContactHistory &old_history) noexcept
     {
+      using namespace scalar;
+      const lanes::ParticleOutcome<1> out =
+        lanes::particle_interaction<1, Features::rolling, Features::adhesion>(
+          parameters,
+          lane(stiffness),
+          lane(kinematics),
+          {lane(old_history.shear_force),
+           lane(old_history.rolling_moment),
+           old_history.twisting_moment});
       ParticleContactResult result;
-      // k_n delta_n = F_n^p + F_v is the base of every limit (spec V3).
-      const double limit_base = stiffness.normal * kinematics.overlap;
-      result.force.normal_force =
-        Features::adhesion ? limit_base - parameters.van_der_waals_force :
-                             limit_base;
-
-      // Eq. 2 with Coulomb limit.
-      Eigen::Vector3d shear =
-        rotate_tangential(old_history.shear_force, kinematics) -
-        stiffness.shear * kinematics.shear_increment;
-      cap_magnitude(shear, parameters.friction_coefficient * limit_base);
-      result.history.shear_force = shear;
-      result.force.shear_force   = shear;
-
-      if constexpr (Features::rolling)
-        {
-          // Eq. 3, limit 0.25 zeta_c R_c (F_n^p + F_v).
-          Eigen::Vector3d rolling =
-            rotate_tangential(old_history.rolling_moment, kinematics) -
-            stiffness.rolling * kinematics.rolling_increment;
-          cap_magnitude(rolling,
-                        0.25 * parameters.crushing_parameter *
-                          stiffness.contact_radius * limit_base);
-          // Eq. 4, limit 0.65 mu R_c (F_n^p + F_v).
-          double twisting = old_history.twisting_moment -
-                            stiffness.twisting * kinematics.twisting_increment;
-          const double twisting_limit = 0.65 * parameters.friction_coefficient *
-                                        stiffness.contact_radius * limit_base;
-          if (std::abs(twisting) > twisting_limit)
-            twisting = std::copysign(twisting_limit, twisting);
-          result.history.rolling_moment  = rolling;
-          result.history.twisting_moment = twisting;
-          result.force.moment = rolling + twisting * kinematics.normal;
-        }
+      result.force.normal_force      = out.normal_force;
+      result.force.shear_force       = eigen(out.history.shear_force);
+      result.force.moment            = eigen(out.moment);
+      result.history.shear_force     = eigen(out.history.shear_force);
+      result.history.rolling_moment  = eigen(out.history.rolling_moment);
+      result.history.twisting_moment = out.history.twisting_moment;
       return result;
     }
   };
 
   /**
    * The cementation bond of He et al. (2024) eqs. 7-16: elastic until the
-   * Shen et al. (2016) envelope is reached, then removed (spec C3).
+   * Shen et al. (2016) envelope is reached, then removed (spec C3;
+   * lanes::cementation_bond()).
    */
   struct CementationBondLaw
   {
@@ -509,58 +505,33 @@ namespace femxdem::dem
             const ContactKinematics &kinematics,
             const BondHistory       &old_history) noexcept
     {
-      BondResult   result;
-      BondHistory &h = result.history;
-      h.normal_force = old_history.normal_force -
-                       bond.normal_stiffness * kinematics.normal_increment;
-      h.shear_force = rotate_tangential(old_history.shear_force, kinematics) -
-                      bond.shear_stiffness * kinematics.shear_increment;
-      h.rolling_moment =
-        rotate_tangential(old_history.rolling_moment, kinematics) -
-        bond.rolling_stiffness * kinematics.rolling_increment;
-      h.twisting_moment =
-        old_history.twisting_moment -
-        bond.twisting_stiffness * kinematics.twisting_increment;
-
-      if (fails(parameters, bond, h))
-        {
-          result.broken  = true;
-          result.history = BondHistory();
-          return result;
-        }
-      result.force.normal_force = h.normal_force;
-      result.force.shear_force  = h.shear_force;
-      result.force.moment =
-        h.rolling_moment + h.twisting_moment * kinematics.normal;
+      (void)parameters; // the envelope constants are folded into @p bond
+      using namespace scalar;
+      const lanes::BondOutcome<1> out =
+        lanes::cementation_bond<1>(lane(bond),
+                                   lane(kinematics),
+                                   lane(old_history),
+                                   true);
+      BondResult result;
+      result.broken             = out.broken;
+      result.history            = eigen(out.history);
+      result.force.normal_force = out.history.normal_force;
+      result.force.shear_force  = eigen(out.history.shear_force);
+      result.force.moment       = eigen(
+        O::add(out.history.rolling_moment,
+               O::scale(out.history.twisting_moment, lane(kinematics.normal))));
       return result;
     }
 
-    /**
-     * Failure test of spec F6: crushing (f_n >= 1), tension (f_n <= 0), or the
-     * eq. 16 surface reached. The transcendental shape function is evaluated
-     * only when the cheap lower bound f (1 - f) <= f (ln 1/f)^{3/5} cannot
-     * exclude failure.
-     */
+    /** Failure test of spec F6 (lanes::bond_fails()). */
     static bool
     fails(const ContactParameters &parameters,
           const BondProperties    &bond,
           const BondHistory       &h) noexcept
     {
       (void)parameters; // the envelope constants are folded into @p bond
-      const double f_n =
-        (h.normal_force + bond.tensile_capacity) * bond.inverse_capacity_range;
-      if (!(f_n > 0. && f_n < 1.))
-        return true;
-      // Eq. 16 written as Q >= g(f_n)^2 with g = f (ln 1/f)^{3/5}.
-      const double load =
-        h.shear_force.squaredNorm() * bond.shear_factor +
-        h.rolling_moment.squaredNorm() * bond.rolling_factor +
-        h.twisting_moment * h.twisting_moment * bond.twisting_factor;
-      const double lower_bound = f_n * (1. - f_n);
-      if (load < lower_bound * lower_bound)
-        return false;
-      const double g = bond_envelope_shape(f_n);
-      return load >= g * g;
+      using namespace scalar;
+      return lanes::bond_fails<1>(lane(bond), lane(h), true);
     }
   };
 
@@ -568,7 +539,8 @@ namespace femxdem::dem
    * The whole contact of spec 1.7: particle interaction while the spheres
    * touch (spec P4: switched off with its history reset when they do not) in
    * parallel with an intact bond (spec C1). @p bond is nullptr for a pair
-   * without an intact bond.
+   * without an intact bond. The engine runs the same kernel
+   * (lanes::compute_group()).
    */
   template <class Features>
   struct BondedRollingTwistingLaw
@@ -590,18 +562,15 @@ namespace femxdem::dem
             const BondProperties         *bond,
             const BondHistory            &old_bond_history) noexcept
     {
+      const ParticleContactResult particle =
+        ParticleInteractionLaw<Features>::compute(parameters,
+                                                  stiffness,
+                                                  kinematics,
+                                                  old_particle_history);
       Result result;
-      if (kinematics.overlap >= 0.)
-        {
-          const ParticleContactResult particle =
-            ParticleInteractionLaw<Features>::compute(parameters,
-                                                      stiffness,
-                                                      kinematics,
-                                                      old_particle_history);
-          result.force            = particle.force;
-          result.particle_history = particle.history;
-          result.touching         = true;
-        }
+      result.force            = particle.force;
+      result.particle_history = particle.history;
+      result.touching         = kinematics.overlap >= 0.;
       if constexpr (Features::bonds)
         if (bond != nullptr)
           {

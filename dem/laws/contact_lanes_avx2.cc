@@ -1,9 +1,9 @@
 // The four-lane (AVX2) instantiations of lanes::compute_group. This file is
 // compiled with -mavx2 (and without -mfma, so that nothing is contracted);
-// it includes only the plain-data lanes header, so it emits no inline
+// it includes only the plain-data kernel header, so it emits no inline
 // function that baseline translation units also emit. PeriodicRve calls it
 // only when lanes::avx2_available().
-#include "dem/laws/bonded_rolling_twisting_lanes.h"
+#include "dem/laws/bonded_rolling_twisting_kernel.h"
 
 namespace femxdem::dem::lanes
 {

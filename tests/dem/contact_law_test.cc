@@ -488,3 +488,29 @@ TEST(BondedContactLaw, RigidRotationIsObjective)
   expect_rotated(bond.rolling_moment, bond0.rolling_moment);
   EXPECT_NEAR(bond.normal_force, bond0.normal_force, 1e-12 * 2e-6);
 }
+
+TEST(BondedContactLaw, KernelLayoutsMatchTheStructs)
+{
+  // The kernel (bonded_rolling_twisting_kernel.h) reads and writes the
+  // engine's history arrays through named field positions; the structs hold
+  // Eigen vectors, so their positions are checked here rather than by
+  // offsetof.
+  const auto position = [](const void *base, const void *field) {
+    return std::size_t(static_cast<const char *>(field) -
+                       static_cast<const char *>(base)) /
+           sizeof(double);
+  };
+  using PH = lanes::ParticleHistoryLayout;
+  ParticleContactHistory p;
+  EXPECT_EQ(position(&p, p.shear_force.data()), std::size_t(PH::shear_force));
+  EXPECT_EQ(position(&p, p.rolling_moment.data()),
+            std::size_t(PH::rolling_moment));
+  EXPECT_EQ(position(&p, &p.twisting_moment), std::size_t(PH::twisting_moment));
+  using BH = lanes::BondHistoryLayout;
+  BondHistory b;
+  EXPECT_EQ(position(&b, &b.normal_force), std::size_t(BH::normal_force));
+  EXPECT_EQ(position(&b, b.shear_force.data()), std::size_t(BH::shear_force));
+  EXPECT_EQ(position(&b, b.rolling_moment.data()),
+            std::size_t(BH::rolling_moment));
+  EXPECT_EQ(position(&b, &b.twisting_moment), std::size_t(BH::twisting_moment));
+}

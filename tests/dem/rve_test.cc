@@ -635,12 +635,12 @@ TEST(PeriodicRve, ElasticProbeMatchesSimpleCubicModuli)
 
 TEST(PeriodicRve, ContactLanesMatchScalarLawBitwise)
 {
-  // The SIMD contact kernels (bonded_rolling_twisting_lanes.h: 2 lanes, and
-  // 4 with AVX2 where the processor has it) must give exactly the scalar
-  // law's state: a bonded sample sheared until bonds break, compared every
-  // 250 steps, for every compiled kernel: bonds, rolling (beta > 0) and van
-  // der Waals attraction (F_v > 0) each on or off, and with bonds weak enough
-  // that all of them break.
+  // The contact-law kernel (bonded_rolling_twisting_kernel.h) in 2 lanes,
+  // and 4 with AVX2 where the processor has it, must give exactly the
+  // one-lane (scalar) state: a bonded sample sheared until bonds break,
+  // compared every 250 steps, for every compiled kernel: bonds, rolling (beta >
+  // 0) and van der Waals attraction (F_v > 0) each on or off, and with bonds
+  // weak enough that all of them break.
 #ifdef FEMXDEM_NATIVE_BUILD
   GTEST_SKIP() << "FEMXDEM_NATIVE=ON: Eigen's -march=native vector paths sum "
                   "in other orders than the lanes, so the two agree to "

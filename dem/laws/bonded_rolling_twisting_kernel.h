@@ -1,0 +1,612 @@
+#ifndef femxdem_dem_laws_bonded_rolling_twisting_kernel_h
+#define femxdem_dem_laws_bonded_rolling_twisting_kernel_h
+
+/**
+ * @file
+ * The one source of the bonded contact law of He, Li & Rui (2024), Fractal
+ * Fract. 8(2):119, eqs. 1-16 (docs/model.md section 1: kinematics K1-K7,
+ * particle interaction P1-P9 and V1-V4, bond B10, failure F6, contact
+ * states C1-C5), written once on W contacts at a time (lanes.h) and
+ * instantiated for W = 1 (the scalar law that bonded_rolling_twisting.h
+ * offers with Eigen types, and the engine's remainder contacts), 2 (SSE2)
+ * and 4 (AVX2, contact_lanes_avx2.cc). Since every width runs this code,
+ * the widths agree bitwise by construction; the test
+ * PeriodicRve.ContactLanesMatchScalarLawBitwise checks it on whole RVE
+ * states for every compiled feature set.
+ *
+ * Units SI; F_n > 0 repulsive, overlap > 0; vectors (forces, moments) act on
+ * particle 2, particle 1 receives the opposite (plus lever-arm torques).
+ *
+ * The per-contact data the engine keeps in arrays (pair stiffnesses, pair
+ * and bond histories, bond properties) are read and written through the
+ * named field layouts below; bonded_rolling_twisting.h checks that they
+ * match the structs (static_asserts).
+ *
+ * Plain data only (no Eigen): see lanes.h for why.
+ */
+
+#include "dem/contact_parameters.h"
+#include "dem/laws/lanes.h"
+
+#include <cstddef>
+#include <cstdint>
+
+/** The kernel's parts are inlined into compute_group(): as out-of-line
+ *  templates they would cost a call per group, and the AVX2 unit would
+ *  define code other than its kernel (meta.avx_confined). */
+#if defined(__GNUC__)
+#  define FEMXDEM_KERNEL_INLINE inline __attribute__((always_inline))
+#else
+#  define FEMXDEM_KERNEL_INLINE inline
+#endif
+
+namespace femxdem::dem::lanes
+{
+  /** Field positions (in doubles) of the engine's per-pair and per-bond
+   *  arrays: PairStiffness, ParticleContactHistory, BondProperties,
+   *  BondHistory of bonded_rolling_twisting.h. */
+  struct PairStiffnessLayout
+  {
+    enum : std::size_t
+    {
+      normal,
+      shear,
+      rolling,
+      twisting,
+      contact_radius,
+      size
+    };
+  };
+  struct ParticleHistoryLayout
+  {
+    enum : std::size_t
+    {
+      shear_force     = 0, ///< 3 doubles
+      rolling_moment  = 3, ///< 3 doubles
+      twisting_moment = 6,
+      size            = 7
+    };
+  };
+  struct BondPropertiesLayout
+  {
+    enum : std::size_t
+    {
+      normal_stiffness,
+      shear_stiffness,
+      rolling_stiffness,
+      twisting_stiffness,
+      radius,
+      thickness,
+      compressive_capacity,
+      tensile_capacity,
+      inverse_capacity_range,
+      shear_factor,
+      rolling_factor,
+      twisting_factor,
+      size
+    };
+  };
+  struct BondHistoryLayout
+  {
+    enum : std::size_t
+    {
+      normal_force    = 0,
+      shear_force     = 1, ///< 3 doubles
+      rolling_moment  = 4, ///< 3 doubles
+      twisting_moment = 7,
+      size            = 8
+    };
+  };
+
+  /** f (ln 1/f)^{3/5} of the Shen envelope (bond_envelope_shape()), out of
+   *  line so that no SIMD translation unit compiles it. */
+  double
+  envelope_shape(double normalized_normal_force);
+
+  /** Kinematics of W contacts over one step (spec K1-K7). */
+  template <int W>
+  struct Kinematics
+  {
+    using O = Ops<W>;
+    typename O::Vec  normal;             ///< n from 1 to 2 (K1)
+    typename O::Real overlap;            ///< R1 + R2 - |x2 - x1| [m] (K2)
+    typename O::Vec  lever_1;            ///< x_c - x_1 [m] (K4)
+    typename O::Vec  lever_2;            ///< x_c - x_2 [m] (K4)
+    typename O::Real normal_increment;   ///< > 0 opening [m] (K5)
+    typename O::Vec  shear_increment;    ///< of 2 wrt 1 [m] (K5)
+    typename O::Real twisting_increment; ///< [rad] (K6)
+    typename O::Vec  rolling_increment;  ///< [rad] (K6)
+    /** Carries stored tangential vectors with the contact frame (K7, 2.6). */
+    typename O::Rotation frame;
+  };
+
+  /**
+   * Kinematics (spec K1-K7) of pairs with centre offset @p branch (x2 +
+   * periodic image shift - x1) at @p distance = |branch|, relative centre
+   * velocity @p relative_velocity (v2 - v1 + L branch, spec PC3), spins
+   * @p w1, @p w2, radii @p radius_1, @p radius_2, previous normal
+   * @p old_normal, over the step @p dt [s].
+   *
+   * Frame rotation (docs/model.md 2.6): rotation vector n_old x n + twist n,
+   * twist = 1/2 dt (w1 + w2) . n, in Cayley form with q = half of it and
+   * g = 2 / (1 + |q|^2): exactly orthogonal, O(|theta|^3) per step.
+   */
+  template <int W>
+  FEMXDEM_KERNEL_INLINE Kinematics<W>
+                        contact_kinematics(const typename Ops<W>::Vec &branch,
+                                           const typename Ops<W>::Real distance,
+                                           const typename Ops<W>::Vec &relative_velocity,
+                                           const typename Ops<W>::Vec &w1,
+                                           const typename Ops<W>::Vec &w2,
+                                           const typename Ops<W>::Real radius_1,
+                                           const typename Ops<W>::Real radius_2,
+                                           const typename Ops<W>::Vec &old_normal,
+                                           const double                dt)
+  {
+    using O = Ops<W>;
+    Kinematics<W> k;
+    const auto    dt_lanes = O::broadcast(dt);
+    k.normal  = {branch.x / distance, branch.y / distance, branch.z / distance};
+    k.overlap = radius_1 + radius_2 - distance;
+    k.lever_1 = O::scale(radius_1 - O::broadcast(0.5) * k.overlap, k.normal);
+    k.lever_2 = O::sub(k.lever_1, branch);
+    const typename O::Vec contact_velocity =
+      O::sub(O::add(relative_velocity, O::cross(w2, k.lever_2)),
+             O::cross(w1, k.lever_1));
+    const typename O::Vec increment = O::scale(dt_lanes, contact_velocity);
+    k.normal_increment              = O::dot(increment, k.normal);
+    k.shear_increment =
+      O::sub(increment, O::scale(k.normal_increment, k.normal));
+    const typename O::Vec rotation = O::scale(dt_lanes, O::sub(w2, w1));
+    k.twisting_increment           = O::dot(rotation, k.normal);
+    k.rolling_increment =
+      O::sub(rotation, O::scale(k.twisting_increment, k.normal));
+    const auto twist =
+      O::broadcast(0.5 * dt) * O::dot(O::add(w1, w2), k.normal);
+    const typename O::Vec q = O::scale(O::broadcast(0.5),
+                                       O::add(O::cross(old_normal, k.normal),
+                                              O::scale(twist, k.normal)));
+    k.frame =
+      O::cayley_rotation(q,
+                         O::broadcast(2.) / (O::broadcast(1.) + O::dot(q, q)));
+    return k;
+  }
+
+  /** Particle-interaction stiffnesses of W pairs (PairStiffness). */
+  template <int W>
+  struct PairConstants
+  {
+    typename Ops<W>::Real normal, shear, rolling, twisting, contact_radius;
+  };
+
+  /** History of W particle interactions (ParticleContactHistory). */
+  template <int W>
+  struct ParticleState
+  {
+    typename Ops<W>::Vec  shear_force;     ///< F_s^p on 2 [N]
+    typename Ops<W>::Vec  rolling_moment;  ///< M_r^p on 2 [N m]
+    typename Ops<W>::Real twisting_moment; ///< M_t^p on 2 about n [N m]
+  };
+
+  /** What the particle interaction of W contacts gives. */
+  template <int W>
+  struct ParticleOutcome
+  {
+    /** The new history; zero where the spheres do not touch (spec P4). */
+    ParticleState<W>      history;
+    typename Ops<W>::Real normal_force; ///< F_n^p [N], 0 where not touching
+    typename Ops<W>::Vec  moment;       ///< M_r + M_t n [N m]
+    typename Ops<W>::Mask touching;     ///< overlap >= 0
+  };
+
+  /**
+   * The particle (unbonded) interaction of He et al. (2024) eqs. 1-4: linear
+   * normal spring with constant van der Waals attraction F_v (eq. 1),
+   * incremental shear spring with Coulomb limit mu (F_n^p + F_v) (eq. 2),
+   * rolling (eq. 3, limit 0.25 zeta_c R_c (F_n^p + F_v)) and twisting (eq.
+   * 4, limit 0.65 mu R_c (F_n^p + F_v)) springs of Jiang et al. (2015), each
+   * an independent slider. Where the spheres do not touch the interaction
+   * does not exist: zero force and history (spec P4).
+   */
+  template <int W, bool Rolling, bool Adhesion>
+  FEMXDEM_KERNEL_INLINE ParticleOutcome<W>
+  particle_interaction(const ContactParameters &parameters,
+                       const PairConstants<W>  &stiffness,
+                       const Kinematics<W>     &kinematics,
+                       const ParticleState<W>  &old)
+  {
+    using O                  = Ops<W>;
+    using Real               = typename O::Real;
+    using Vec                = typename O::Vec;
+    const Real         zero  = O::broadcast(0.);
+    const Real         one   = O::broadcast(1.);
+    const Vec          vzero = {zero, zero, zero};
+    const Vec         &n     = kinematics.normal;
+    ParticleOutcome<W> out;
+    out.touching = kinematics.overlap >= zero;
+    // k_n delta_n = F_n^p + F_v is the base of every limit (spec V3).
+    const Real limit_base = stiffness.normal * kinematics.overlap;
+    const Real normal_force =
+      Adhesion ? limit_base - O::broadcast(parameters.van_der_waals_force) :
+                 limit_base;
+    // Eq. 2 with the Coulomb limit.
+    Vec shear = O::sub(kinematics.frame.rotate_tangential(old.shear_force, n),
+                       O::scale(stiffness.shear, kinematics.shear_increment));
+    {
+      const Real limit =
+        O::broadcast(parameters.friction_coefficient) * limit_base;
+      const Real m2 = O::dot(shear, shear);
+      shear = O::scale(m2 > limit * limit ? limit / O::sqrt(m2) : one, shear);
+    }
+    Vec  rolling  = vzero;
+    Real twisting = zero;
+    Vec  moment   = vzero;
+    if constexpr (Rolling)
+      {
+        rolling =
+          O::sub(kinematics.frame.rotate_tangential(old.rolling_moment, n),
+                 O::scale(stiffness.rolling, kinematics.rolling_increment));
+        const Real rolling_limit =
+          O::broadcast(0.25 * parameters.crushing_parameter) *
+          stiffness.contact_radius * limit_base;
+        const Real m2 = O::dot(rolling, rolling);
+        rolling       = O::scale(m2 > rolling_limit * rolling_limit ?
+                             rolling_limit / O::sqrt(m2) :
+                             one,
+                           rolling);
+        twisting = old.twisting_moment -
+                   stiffness.twisting * kinematics.twisting_increment;
+        const Real twisting_limit =
+          O::broadcast(0.65 * parameters.friction_coefficient) *
+          stiffness.contact_radius * limit_base;
+        twisting = O::abs(twisting) > twisting_limit ?
+                     O::copysign(twisting_limit, twisting) :
+                     twisting;
+        moment   = O::add(rolling, O::scale(twisting, n));
+      }
+    out.history.shear_force     = O::select(out.touching, shear, vzero);
+    out.history.rolling_moment  = O::select(out.touching, rolling, vzero);
+    out.history.twisting_moment = out.touching ? twisting : zero;
+    out.normal_force            = out.touching ? normal_force : zero;
+    out.moment                  = O::select(out.touching, moment, vzero);
+    return out;
+  }
+
+  /** Bond properties of W bonds that the update needs (BondProperties). */
+  template <int W>
+  struct BondConstants
+  {
+    typename Ops<W>::Real normal_stiffness, shear_stiffness, rolling_stiffness,
+      twisting_stiffness, tensile_capacity, inverse_capacity_range,
+      shear_factor, rolling_factor, twisting_factor;
+  };
+
+  /** History of W bonds (BondHistory). */
+  template <int W>
+  struct BondState
+  {
+    typename Ops<W>::Real normal_force;    ///< F_n^b, compression > 0 [N]
+    typename Ops<W>::Vec  shear_force;     ///< F_s^b on 2 [N]
+    typename Ops<W>::Vec  rolling_moment;  ///< M_r^b on 2 [N m]
+    typename Ops<W>::Real twisting_moment; ///< M_t^b on 2 about n [N m]
+  };
+
+  /**
+   * Failure test of spec F6 for W bond states @p h: crushing (f_n >= 1),
+   * tension (f_n <= 0), or the eq. 16 surface Q >= g(f_n)^2 with
+   * g = f (ln 1/f)^{3/5} reached. The transcendental g is evaluated, per
+   * lane and out of line, only for the lanes of @p candidates where the
+   * cheap bound f (1 - f) <= g cannot exclude failure.
+   */
+  template <int W>
+  FEMXDEM_KERNEL_INLINE typename Ops<W>::Mask
+  bond_fails(const BondConstants<W>     &bond,
+             const BondState<W>         &h,
+             const typename Ops<W>::Mask candidates)
+  {
+    using O         = Ops<W>;
+    using Real      = typename O::Real;
+    using Mask      = typename O::Mask;
+    const Real zero = O::broadcast(0.);
+    const Real one  = O::broadcast(1.);
+    const Real f_n =
+      (h.normal_force + bond.tensile_capacity) * bond.inverse_capacity_range;
+    const Mask in_range = O::mask_and(f_n > zero, f_n < one);
+    const Real load =
+      O::dot(h.shear_force, h.shear_force) * bond.shear_factor +
+      O::dot(h.rolling_moment, h.rolling_moment) * bond.rolling_factor +
+      h.twisting_moment * h.twisting_moment * bond.twisting_factor;
+    const Real lower = f_n * (one - f_n);
+    Mask       fails = O::mask_not(in_range);
+    const Mask doubt =
+      O::mask_and(O::mask_and(in_range, load >= lower * lower), candidates);
+    if (O::any(doubt))
+      for (int s = 0; s < W; ++s)
+        if (O::get(doubt, s))
+          {
+            const double g = envelope_shape(O::get(f_n, s));
+            O::set(fails, s, O::get(load, s) >= g * g);
+          }
+    return fails;
+  }
+
+  /** What the bond update of W contacts gives. */
+  template <int W>
+  struct BondOutcome
+  {
+    /** The new history; zero where broken or not bonded. */
+    BondState<W>          history;
+    typename Ops<W>::Mask broken; ///< bonded and failed in this step
+    typename Ops<W>::Mask intact; ///< bonded and not failed
+  };
+
+  /**
+   * The cementation bond of He et al. (2024) eqs. 7-16 on the lanes of
+   * @p bonded: incremental springs (eqs. 7-12) until the Shen et al. (2016)
+   * envelope (eqs. 15-16) is reached, then removed with its forces in the
+   * same step (spec C3, F6).
+   */
+  template <int W>
+  FEMXDEM_KERNEL_INLINE BondOutcome<W>
+                        cementation_bond(const BondConstants<W>     &bond,
+                                         const Kinematics<W>        &kinematics,
+                                         const BondState<W>         &old,
+                                         const typename Ops<W>::Mask bonded)
+  {
+    using O            = Ops<W>;
+    using Real         = typename O::Real;
+    using Vec          = typename O::Vec;
+    const Real   zero  = O::broadcast(0.);
+    const Vec    vzero = {zero, zero, zero};
+    const Vec   &n     = kinematics.normal;
+    BondState<W> h;
+    h.normal_force =
+      old.normal_force - bond.normal_stiffness * kinematics.normal_increment;
+    h.shear_force =
+      O::sub(kinematics.frame.rotate_tangential(old.shear_force, n),
+             O::scale(bond.shear_stiffness, kinematics.shear_increment));
+    h.rolling_moment =
+      O::sub(kinematics.frame.rotate_tangential(old.rolling_moment, n),
+             O::scale(bond.rolling_stiffness, kinematics.rolling_increment));
+    h.twisting_moment = old.twisting_moment -
+                        bond.twisting_stiffness * kinematics.twisting_increment;
+    const typename O::Mask fails = bond_fails<W>(bond, h, bonded);
+    BondOutcome<W>         out;
+    out.broken                 = O::mask_and(fails, bonded);
+    out.intact                 = O::mask_and(O::mask_not(fails), bonded);
+    out.history.normal_force   = out.intact ? h.normal_force : zero;
+    out.history.shear_force    = O::select(out.intact, h.shear_force, vzero);
+    out.history.rolling_moment = O::select(out.intact, h.rolling_moment, vzero);
+    out.history.twisting_moment = out.intact ? h.twisting_moment : zero;
+    return out;
+  }
+
+  /**
+   * One block of the engine's pairs (PeriodicRve::compute_forces) as plain
+   * arrays: the block scratch (indexed by block position l), the pairs and
+   * bonds, the particles.
+   */
+  struct BlockView
+  {
+    // Block scratch, indexed by the block position l.
+    const double *bx, *by, *bz;     ///< branch [m]
+    const double *squared_distance; ///< |branch|^2 [m^2]
+    /** Normal [-]: written by the kernel (the caller reads it back). */
+    double              *nx, *ny, *nz;
+    const std::uint32_t *near;       ///< block positions of the near pairs
+    std::size_t          first_pair; ///< pair index of block position 0
+    // Pairs (indexed by pair k) and bonds (by bond b).
+    const std::uint64_t *keys;            ///< pair_key(i, j)
+    const std::int32_t  *bond;            ///< bond of the pair or -1
+    const double        *stiffness;       ///< PairStiffnessLayout per pair
+    double              *history;         ///< ParticleHistoryLayout per pair
+    const double        *bond_properties; ///< BondPropertiesLayout per bond
+    double              *bond_history;    ///< BondHistoryLayout per bond
+    const double *old_normal; ///< 3 per pair: the previous step's normal [-]
+    // Particles.
+    const double *velocity;         ///< 3 per particle [m/s]
+    const double *angular_velocity; ///< 3 per particle [rad/s]
+    const double *radius;           ///< [m]
+    // Cell and step.
+    const double *velocity_gradient; ///< L, 9, column-major [1/s]
+    double        dt;                ///< [s]
+  };
+
+  /** What finishing a contact needs, per contact of a group. */
+  struct ContactResults
+  {
+    double       force[3][max_width];    ///< total force on particle 2 [N]
+    double       torque_2[3][max_width]; ///< lever_2 x force + moment [N m]
+    double       torque_1[3][max_width]; ///< lever_1 x force + moment [N m]
+    double       force_norm[max_width];  ///< |force| [N]
+    std::int64_t touching[max_width];    ///< overlap >= 0
+    std::int64_t broken[max_width];      ///< bonded and failed this step
+  };
+
+  /**
+   * Contacts near[t], ..., near[t + W - 1] of block @p v: kinematics and the
+   * whole contact of spec 1.7 (particle interaction while the spheres touch,
+   * in parallel with an intact bond, spec C1), new particle and (intact) bond
+   * histories written to the pair and bond arrays, force and torque
+   * contributions to @p results. The caller finishes each contact in order
+   * (bond removal, particle sums).
+   */
+  template <int W, bool Bonds, bool Rolling, bool Adhesion>
+  void
+  compute_group(const ContactParameters &parameters,
+                const BlockView         &v,
+                const std::size_t        t,
+                ContactResults          &results) noexcept
+  {
+    using O    = Ops<W>;
+    using Real = typename O::Real;
+    using Mask = typename O::Mask;
+    using Vec  = typename O::Vec;
+    using PS   = PairStiffnessLayout;
+    using PH   = ParticleHistoryLayout;
+    using BP   = BondPropertiesLayout;
+    using BH   = BondHistoryLayout;
+    std::size_t l[W], k[W], i[W], j[W], b[W];
+    Mask        bonded = O::broadcast_mask(false);
+    for (int s = 0; s < W; ++s)
+      {
+        l[s]                    = v.near[t + s];
+        k[s]                    = v.first_pair + l[s];
+        const std::uint64_t key = v.keys[k[s]];
+        i[s]                    = std::size_t(key >> 32);
+        j[s]                    = std::size_t(key & 0xffffffffu);
+        const std::int32_t bs   = Bonds ? v.bond[k[s]] : -1;
+        O::set(bonded, s, bs >= 0);
+        b[s] = bs >= 0 ? std::size_t(bs) : 0;
+      }
+    const Vec branch{O::gather(v.bx, l, 1, 0),
+                     O::gather(v.by, l, 1, 0),
+                     O::gather(v.bz, l, 1, 0)};
+    // Distance (spec K1-K2): |b| = sqrt(|b|^2).
+    const Real distance = O::sqrt(O::gather(v.squared_distance, l, 1, 0));
+    // v2 - v1 + L branch (rows as in lanes.h).
+    const double *L  = v.velocity_gradient; // column-major
+    const Vec     dv = O::sub(O::gather_vec(v.velocity, j, 3, 0),
+                          O::gather_vec(v.velocity, i, 3, 0));
+    const Vec     relative_velocity{
+      dv.x + (L[0] * branch.x + L[3] * branch.y + L[6] * branch.z),
+      dv.y + (L[1] * branch.x + L[4] * branch.y + L[7] * branch.z),
+      dv.z + (L[2] * branch.x + (L[5] * branch.y + L[8] * branch.z))};
+    const Kinematics<W> kin =
+      contact_kinematics<W>(branch,
+                            distance,
+                            relative_velocity,
+                            O::gather_vec(v.angular_velocity, i, 3, 0),
+                            O::gather_vec(v.angular_velocity, j, 3, 0),
+                            O::gather(v.radius, i, 1, 0),
+                            O::gather(v.radius, j, 1, 0),
+                            O::gather_vec(v.old_normal, k, 3, 0),
+                            v.dt);
+    const Vec &n = kin.normal;
+    for (int s = 0; s < W; ++s)
+      {
+        v.nx[l[s]] = O::get(n.x, s);
+        v.ny[l[s]] = O::get(n.y, s);
+        v.nz[l[s]] = O::get(n.z, s);
+      }
+
+    // Particle interaction (eqs. 1-4).
+    const double          *ks = v.stiffness;
+    const PairConstants<W> stiffness{
+      O::gather(ks, k, PS::size, PS::normal),
+      O::gather(ks, k, PS::size, PS::shear),
+      Rolling ? O::gather(ks, k, PS::size, PS::rolling) : O::broadcast(0.),
+      Rolling ? O::gather(ks, k, PS::size, PS::twisting) : O::broadcast(0.),
+      Rolling ? O::gather(ks, k, PS::size, PS::contact_radius) :
+                O::broadcast(0.)};
+    const Real       zero = O::broadcast(0.);
+    ParticleState<W> old{O::gather_vec(v.history, k, PH::size, PH::shear_force),
+                         Vec{zero, zero, zero},
+                         zero};
+    if constexpr (Rolling)
+      {
+        old.rolling_moment =
+          O::gather_vec(v.history, k, PH::size, PH::rolling_moment);
+        old.twisting_moment =
+          O::gather(v.history, k, PH::size, PH::twisting_moment);
+      }
+    const ParticleOutcome<W> particle =
+      particle_interaction<W, Rolling, Adhesion>(parameters,
+                                                 stiffness,
+                                                 kin,
+                                                 old);
+    O::scatter_vec(v.history,
+                   k,
+                   PH::size,
+                   PH::shear_force,
+                   particle.history.shear_force);
+    O::scatter_vec(v.history,
+                   k,
+                   PH::size,
+                   PH::rolling_moment,
+                   particle.history.rolling_moment);
+    O::scatter(v.history,
+               k,
+               PH::size,
+               PH::twisting_moment,
+               particle.history.twisting_moment);
+    Real total_normal = particle.normal_force;
+    Vec  total_shear  = particle.history.shear_force;
+    Vec  total_moment = particle.moment;
+
+    // Bond in parallel (eqs. 7-16), where there is one.
+    Mask broken = O::broadcast_mask(false);
+    if constexpr (Bonds)
+      if (O::any(bonded))
+        {
+          const double          *bp = v.bond_properties;
+          const double          *bh = v.bond_history;
+          const BondConstants<W> bond{
+            O::gather(bp, b, BP::size, BP::normal_stiffness),
+            O::gather(bp, b, BP::size, BP::shear_stiffness),
+            O::gather(bp, b, BP::size, BP::rolling_stiffness),
+            O::gather(bp, b, BP::size, BP::twisting_stiffness),
+            O::gather(bp, b, BP::size, BP::tensile_capacity),
+            O::gather(bp, b, BP::size, BP::inverse_capacity_range),
+            O::gather(bp, b, BP::size, BP::shear_factor),
+            O::gather(bp, b, BP::size, BP::rolling_factor),
+            O::gather(bp, b, BP::size, BP::twisting_factor)};
+          const BondState<W> old_bond{
+            O::gather(bh, b, BH::size, BH::normal_force),
+            O::gather_vec(bh, b, BH::size, BH::shear_force),
+            O::gather_vec(bh, b, BH::size, BH::rolling_moment),
+            O::gather(bh, b, BH::size, BH::twisting_moment)};
+          const BondOutcome<W> bond_outcome =
+            cementation_bond<W>(bond, kin, old_bond, bonded);
+          const BondState<W> &h = bond_outcome.history;
+          broken                = bond_outcome.broken;
+          for (int s = 0; s < W; ++s)
+            if (O::get(bond_outcome.intact, s))
+              {
+                double *out                 = v.bond_history + BH::size * b[s];
+                out[BH::normal_force]       = O::get(h.normal_force, s);
+                out[BH::shear_force]        = O::get(h.shear_force.x, s);
+                out[BH::shear_force + 1]    = O::get(h.shear_force.y, s);
+                out[BH::shear_force + 2]    = O::get(h.shear_force.z, s);
+                out[BH::rolling_moment]     = O::get(h.rolling_moment.x, s);
+                out[BH::rolling_moment + 1] = O::get(h.rolling_moment.y, s);
+                out[BH::rolling_moment + 2] = O::get(h.rolling_moment.z, s);
+                out[BH::twisting_moment]    = O::get(h.twisting_moment, s);
+              }
+          total_normal += h.normal_force;
+          total_shear = O::add(total_shear, h.shear_force);
+          total_moment =
+            O::add(total_moment,
+                   O::add(h.rolling_moment, O::scale(h.twisting_moment, n)));
+        }
+
+    const Vec force = O::add(O::scale(total_normal, n), total_shear);
+    O::store(results.force, force);
+    const Real force_norm = O::sqrt(O::dot(force, force));
+    O::store(results.torque_2,
+             O::add(O::cross(kin.lever_2, force), total_moment));
+    O::store(results.torque_1,
+             O::add(O::cross(kin.lever_1, force), total_moment));
+    for (int s = 0; s < W; ++s)
+      {
+        results.force_norm[s] = O::get(force_norm, s);
+        results.touching[s]   = O::get(particle.touching, s);
+        results.broken[s]     = O::get(broken, s);
+      }
+  }
+
+  /** compute_group<4, ...> compiled for AVX2 (contact_lanes_avx2.cc);
+   *  call only where avx2_available(). */
+  template <bool Bonds, bool Rolling, bool Adhesion>
+  void
+  compute_group_avx2(const ContactParameters &parameters,
+                     const BlockView         &v,
+                     std::size_t              t,
+                     ContactResults          &results) noexcept;
+
+  /** Whether this build has the AVX2 kernel and the processor runs it. */
+  bool
+  avx2_available();
+} // namespace femxdem::dem::lanes
+
+#endif
