@@ -372,3 +372,7 @@ femxdem_hostile(rve.save_sample_unwritable "Sample/Save sample \\(the folder of 
 femxdem_hostile(bvp.duplicate_upper_case "line 10: 'Material 0/Model' is already set on line 6" ${bvp} ${hostile_dir}/duplicate_upper_case.prm)
 femxdem_hostile(bvp.not_a_regular_file "'/dev/zero' is not a regular file" ${bvp} /dev/zero)
 femxdem_hostile(bvp.option_twice "option --threads given twice" ${bvp} --threads 1 --threads 2 ${hostile_dir}/valid.prm)
+
+# Reliability tests of issue 13 (refusals of bad inputs and faults), kept in
+# their own file.
+include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
