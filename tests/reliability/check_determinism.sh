@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# check_determinism.sh <femxdem-bvp> <case.prm> <sample.h5> <compare_gauss_points.py> <python>:
+# identical inputs give bitwise identical outputs (issue 13, determinism):
+# the FEM x DEM problem run on 2 threads into a fresh output directory, again
+# into the same (used) directory, and into another fresh one. The load,
+# summary and step tables (wall-time columns left out) and every Gauss-point
+# dataset of every step must be identical (compare_gauss_points.py --rtol 0).
+set -euo pipefail
+bvp=$1 prm=$2 sample=$3 compare=$4 python=$5
+work=$(mktemp -d determinism.XXXX)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+sed -e "s|@DIR@|out|" -e "s|@SAMPLE@|$sample|" \
+    -e 's|  set Checkpoint every = 2|  set Checkpoint every = 2\n  set Gauss point data = true\n  set Summary variables = B_sigma_error, B_sigma|' \
+    "$prm" > case.prm
+sed -e "s|^  set Directory = out|  set Directory = other|" case.prm > other.prm
+grep -q "set Directory = other" other.prm
+"$bvp" --threads 2 case.prm > first.log
+mkdir first && cp out/*.tsv out/gauss_points_*.h5 first/
+"$bvp" --threads 2 case.prm > second.log
+"$bvp" --threads 2 other.prm > other.log
+# steps.tsv without its wall-time columns.
+physics() {
+  "$python" - "$1" << 'PY'
+import sys
+rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1])]
+keep = [i for i, h in enumerate(rows[0]) if "[s]" not in h and "wall" not in h]
+for r in rows:
+    print("\t".join(r[i] for i in keep))
+PY
+}
+status=0
+for d in out other; do
+  for t in load_displacement.tsv summary.tsv; do
+    cmp -s "first/$t" "$d/$t" || { echo "$d/$t differs from the first run's" >&2; status=1; }
+  done
+  cmp -s <(physics first/steps.tsv) <(physics "$d/steps.tsv") ||
+    { echo "$d/steps.tsv differs from the first run's" >&2; status=1; }
+  "$python" "$compare" first "$d" --rtol 0 || status=1
+done
+grep "^done:" first.log second.log other.log
+[ $status -eq 0 ] && echo "IDENTICAL_INPUTS_IDENTICAL_OUTPUTS"
+exit $status
