@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy python3-matplotlib python3-h5py
   clang-format
+  strace        # tests: app.bvp.outputs_renamed (skipped without it)
 )
 if [[ "${1:-}" == "--with-references" ]]; then
   packages+=(lammps yade)

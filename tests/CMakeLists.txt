@@ -91,7 +91,7 @@ add_test(NAME app.rve.bad_value
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_value.prm)
 set_tests_properties(app.rve.bad_value PROPERTIES
                      PASS_REGULAR_EXPRESSION "femxdem-rve: error: Line <2> of file.*Intermediate coefficient"
-                     FAIL_REGULAR_EXPRESSION "EXIT_ZERO;An error occurred in line")
+                     FAIL_REGULAR_EXPRESSION "${refused_badly};An error occurred in line")
 add_test(NAME app.rve.missing_file
          COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> no_such_file.prm)
 set_tests_properties(app.rve.missing_file PROPERTIES
@@ -132,6 +132,14 @@ add_test(NAME app.check_paper_claims.empty
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # (The script's own exit code counts: it is no longer lost in a pipe.)
 set_tests_properties(app.check_paper_claims.empty PROPERTIES PASS_REGULAR_EXPRESSION "ALL_NOT_RUN" LABELS app)
+# Its holds/fails logic, on two tiny synthetic campaigns (1D series and
+# analysis.txt of samples I and II): six claims hold in one and fail in the
+# other, nine are not run; its exit code is checked directly (no pipe).
+add_test(NAME app.check_paper_claims.synthetic
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_paper_claims_synthetic.py
+                 ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py ${CMAKE_CURRENT_BINARY_DIR}/synthetic_campaign)
+set_tests_properties(app.check_paper_claims.synthetic PROPERTIES
+                     PASS_REGULAR_EXPRESSION "PAPER_CLAIMS_SYNTHETIC_OK" LABELS app)
 
 # FEM core (label fem): deal.II tests with an MPI-aware GoogleTest main, run
 # on 1 and on 2 ranks.
@@ -341,6 +349,13 @@ add_test(NAME hostile.bvp.fresh_run_outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_fresh_run_outputs.sh ${bvp} ${hostile_dir}/valid.prm)
 set_tests_properties(hostile.bvp.fresh_run_outputs PROPERTIES LABELS "hostile;app"
                      PASS_REGULAR_EXPRESSION FRESH_RUN_OUTPUTS_OK)
+# Which outputs go through a temporary name and a rename, and which (VTU,
+# PVTU, HDF5/XDMF fields) are written directly (README.md, Conventions):
+# the system calls of a 1-step run (strace; skipped without it).
+add_test(NAME app.bvp.outputs_renamed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_outputs_renamed.sh ${bvp} ${hostile_dir}/valid.prm)
+set_tests_properties(app.bvp.outputs_renamed PROPERTIES LABELS app SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION OUTPUTS_RENAMED_OK)
 add_test(NAME hostile.bvp.max_steps_checkpoint
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_max_steps_checkpoint.sh ${bvp} ${hostile_dir}/valid.prm)
 set_tests_properties(hostile.bvp.max_steps_checkpoint PROPERTIES LABELS "hostile;app"
@@ -365,6 +380,13 @@ add_test(NAME meta.compare_tsv
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_tsv.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_tsv.py)
 set_tests_properties(meta.compare_tsv PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION COMPARE_TSV_OK)
+# compare_vtu.py (the VTU part of the rank and thread comparisons) decodes a
+# real femxdem-bvp VTU right and fails on a changed value, a NaN, a missing
+# or moved cell, a missing array, piece or step (label meta).
+add_test(NAME meta.compare_vtu
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_vtu.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_vtu.py $<TARGET_FILE:femxdem-bvp>)
+set_tests_properties(meta.compare_vtu PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION COMPARE_VTU_OK)
 # Output places that take no files, found before any work is done.
 femxdem_hostile(bvp.output_unwritable "Output/Directory = '/proc': cannot write files there" ${bvp} ${hostile_dir}/output_unwritable.prm)
 femxdem_hostile(rve.output_unwritable "Output/Directory = '/proc': cannot write files there" ${rve} ${hostile_dir}/rve_output_unwritable.prm)

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # check_bvp_ranks.sh <femxdem-bvp> <case.prm> <compare_tsv.py> <python>:
 # the same problem on 1 rank x 1 thread, 2 ranks x 1 thread and 1 rank x 2
-# threads gives the same load-displacement series (to the linear solver's
-# round-off: the AMG-preconditioned CG differs in the last bits between
-# thread counts, ~1e-12 of the column scale) and the same number of steps;
-# a run stopped after step 3 and resumed is bit-identical to the
-# uninterrupted one on 1 and on 2 ranks.
+# threads gives the same outputs to the linear solver's round-off (the
+# AMG-preconditioned CG differs in the last bits between partitions and
+# thread counts): the load-displacement and summary tables, the physics
+# columns of steps.tsv, every dataset of every Gauss-point file (points
+# matched by position, compare_gauss_points.py) and every array of every
+# VTU file (cells matched by position, compare_vtu.py); a run stopped after
+# step 3 and resumed is bit-identical to the uninterrupted one on 1 and on
+# 2 ranks.
 set -euo pipefail
 bvp=$1 prm=$2 compare=$3 python=$4
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -21,30 +24,40 @@ run() { # name ranks threads
 run np1 1 1
 run np2 2 1
 run th2 1 2
-"$python" "$compare" np1/load_displacement.tsv np2/load_displacement.tsv --rtol 1e-8 --atol 1e-10
-"$python" "$compare" np1/load_displacement.tsv th2/load_displacement.tsv --rtol 1e-8 --atol 1e-10
-cut -f1-4 np1/steps.tsv > a; cut -f1-4 np2/steps.tsv > b
-diff a b
+here=$(cd "$(dirname "$0")" && pwd)
+# The physics columns of steps.tsv, picked by name (the linear-solver
+# iterations, the residual after convergence and the timings depend on the
+# partition, the thread count and the machine).
+physics() { # steps.tsv
+  awk -F'\t' -v want="step time dt newton_iterations line_search_steps" '
+    NR == 1 { n = split(want, w, " ")
+              for (i = 1; i <= n; i++) { for (j = 1; j <= NF; j++) if ($j == w[i]) c[i] = j
+                                         if (!c[i]) { print "no column " w[i] > "/dev/stderr"; exit 1 } } }
+    { line = $c[1]; for (i = 2; i <= n; i++) line = line "\t" $c[i]; print line }' "$1"
+}
+# Tolerances, each about 100x the largest difference observed (2 ranks,
+# 2 threads; deterministic from run to run): load table 3.9e-12 / 4.6e-12
+# of a column's scale; Gauss-point datasets 3.9e-15 / 3.1e-15 of a
+# dataset's scale; summary.tsv 0. The VTU files store Float32 and were
+# observed identical; differences of ~1e-14 can still round to a Float32
+# one unit apart (2^-23 = 1.2e-7 of the value at most), so they are
+# compared within 2.5e-7 of an array's scale, 'subdomain' (the rank, by
+# design) left out.
+for other in np2 th2; do
+  echo "np1 against $other:"
+  "$python" "$compare" np1/load_displacement.tsv "$other/load_displacement.tsv" --rtol 0 --atol 5e-10
+  "$python" "$compare" np1/summary.tsv "$other/summary.tsv" --rtol 0 --atol 5e-13
+  physics np1/steps.tsv > a; physics "$other/steps.tsv" > b
+  [ "$(wc -l < a)" -gt 1 ] || { echo "np1/steps.tsv has no steps"; exit 1; }
+  diff a b
+  "$python" "$here/compare_gauss_points.py" np1 "$other" --rtol 5e-13
+  "$python" "$here/compare_vtu.py" np1 "$other" --rtol 2.5e-7 --ignore subdomain
+done
 ls np2/solution_0005.0.vtu np2/solution_0005.1.vtu np2/solution_0005.pvtu np2/solution.pvd > /dev/null
-# Per-step summary (RMS, max, location) and per-Gauss-point HDF5 agree too.
-"$python" "$compare" np1/summary.tsv np2/summary.tsv --rtol 1e-7 --atol 1e-9
-"$python" - <<'PY'
-import h5py
-a, b = h5py.File("np1/gauss_points_0005.h5", "r"), h5py.File("np2/gauss_points_0005.h5", "r")
-assert a["x"].shape == (192,), a["x"].shape
-assert "equivalent_plastic_strain" in a and "stress_zz" in a
-# same set of points (order may differ between partitions)
-key = lambda f: sorted(zip(f["x"][:].round(12), f["y"][:].round(12), f["z"][:].round(12),
-                           f["equivalent_plastic_strain"][:]))
-for (x1, y1, z1, e1), (x2, y2, z2, e2) in zip(key(a), key(b)):
-    assert (x1, y1, z1) == (x2, y2, z2) and abs(e1 - e2) <= 1e-9 + 1e-7 * abs(e1), (e1, e2)
-print("gauss point data agree")
-PY
 # Stop and resume of the pure FEM problem (no DEM), on 1 and on 2 ranks:
 # stopped after step 3 (--max-steps checkpoints there) and resumed, every
-# table and Gauss-point file is bit-identical to the uninterrupted run of
+# table, Gauss-point file and VTU file is bit-identical to the uninterrupted run of
 # the same rank count (steps.tsv without its timing columns).
-here=$(cd "$(dirname "$0")" && pwd)
 resume() { # name ranks reference
   sed "s|@DIR@|$1|" case.prm > "$1.prm"
   mpirun --oversubscribe -np "$2" "$bvp" --threads 1 --max-steps 3 "$1.prm" > "$1.first.log"
@@ -53,6 +66,7 @@ resume() { # name ranks reference
   for t in load_displacement.tsv summary.tsv; do cmp "$3/$t" "$1/$t"; done
   cut -f1-5,7 "$3/steps.tsv" > a; cut -f1-5,7 "$1/steps.tsv" > b; cmp a b
   "$python" "$here/compare_gauss_points.py" "$3" "$1" --rtol 0
+  "$python" "$here/compare_vtu.py" "$3" "$1" --rtol 0
 }
 resume resumed1 1 np1
 resume resumed2 2 np2

@@ -3,9 +3,13 @@
 # the FEM x DEM problem on 1 rank x 1 thread, 2 ranks x 1 thread and
 # 1 rank x 2 threads, and runs stopped after step 3 on 1 (2) ranks and
 # resumed on 2 (1), give the same load-displacement, step and summary
-# tables and the same Gauss-point fields (every dataset of every step,
-# points matched by position) to round-off; a 2-rank run stopped and
-# resumed on 2 ranks is bit-identical to the uninterrupted 2-rank run.
+# tables, the same Gauss-point fields (every dataset of every step, points
+# matched by position) and the same VTU files (every array but 'subdomain'
+# of every step, cells matched by position) to round-off; a 2-rank run
+# stopped and resumed on 2 ranks is bit-identical to the uninterrupted
+# 2-rank run. The VTU files store Float32: observed identical, compared
+# within 2.5e-7 of an array's scale (two Float32 units, as differences of
+# ~1e-10 in double can round one unit apart).
 set -euo pipefail
 bvp=$1 prm=$2 sample=$3 compare=$4 python=$5
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -48,10 +52,12 @@ for other in np2 th2 r1to2 r2to1; do
     "$python" "$compare" "np1/$t" "$other/$t" --rtol "${RTOL:-1e-8}" --atol "${ATOL:-1e-12}"
   done
   "$python" "$here/../apps/compare_gauss_points.py" np1 "$other" --rtol "${GP_RTOL:-1e-8}"
+  "$python" "$here/../apps/compare_vtu.py" np1 "$other" --rtol "${VTU_RTOL:-2.5e-7}" --ignore subdomain
 done
 for t in load_displacement.tsv summary.tsv; do cmp "np2/$t" "r2to2/$t"; done
 cut -f1-5,7 r2to2/steps.tsv > r2to2/steps_physics.tsv
 cmp np2/steps_physics.tsv r2to2/steps_physics.tsv
 "$python" "$here/../apps/compare_gauss_points.py" np2 r2to2 --rtol 0
+"$python" "$here/../apps/compare_vtu.py" np2 r2to2 --rtol 0
 echo "2-rank stop/resume: bit-identical"
 echo RANKS_AND_THREADS_AGREE

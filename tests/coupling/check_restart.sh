@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # check_restart.sh <femxdem-bvp> <case.prm> <sample.h5>:
 #  1. a run stopped after step 3 (--max-steps) and resumed from its last
-#     checkpoint ends bit-identical to an uninterrupted run, the RVE history
-#     files of its history points included (no row lost or repeated);
-#  2. the same after a kill -9 once the first checkpoint exists;
+#     checkpoint ends bit-identical to an uninterrupted run: load and
+#     summary tables, steps.tsv (but its timings), every Gauss-point
+#     dataset, every VTU array and the RVE history files of its history
+#     points (no row lost or repeated);
+#  2. the same after a kill -9 once the first checkpoint exists, the kill
+#     seen to land mid-run (resumed from a step after 0, before the last);
 #  3. a corrupted checkpoint and a checkpoint of another mesh are refused
 #     with a message naming the file / the mismatch;
 #  4. a flipped byte in one RVE record and a NaN in a stored response are
@@ -15,10 +18,35 @@ work=$(mktemp -d restart.XXXX)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 # History points: the Gauss points of the upper cell write rve_history/*.tsv.
+# Gauss-point files and a summary table as well, to compare every output.
 make_prm() {
   sed -e "s|@DIR@|$1|" -e "s|@SAMPLE@|$sample|" \
       -e "s|^\( *\)set Tangent = \(.*\)$|\1set Tangent = \2\n\1set History points = 0.5, 0.5, 1.5\n\1set History radius = 0.6\n\1set Snapshot every = 0|" \
+      -e 's|^\( *\)set Checkpoint every = 2$|\1set Checkpoint every = 2\n\1set Gauss point data = true\n\1set Summary variables = B_sigma_error, B_sigma, void_ratio|' \
       "$prm" > "$1.prm"
+  grep -q "set Gauss point data = true" "$1.prm"
+}
+here=$(cd "$(dirname "$0")" && pwd)
+# steps.tsv without its timing columns (picked by name).
+physics() { # steps.tsv
+  awk -F'\t' -v want="step time dt newton_iterations line_search_steps linear_iterations residual" '
+    NR == 1 { n = split(want, w, " ")
+              for (i = 1; i <= n; i++) { for (j = 1; j <= NF; j++) if ($j == w[i]) c[i] = j
+                                         if (!c[i]) { print "no column " w[i] > "/dev/stderr"; exit 1 } } }
+    { line = $c[1]; for (i = 2; i <= n; i++) line = line "\t" $c[i]; print line }' "$1"
+}
+# Every output of a resumed run is bit-identical to the uninterrupted one:
+# the load and summary tables, steps.tsv but its timings, every dataset of
+# every Gauss-point file, every array of every VTU file and the RVE
+# history files.
+same_outputs() { # ref dir, other dir
+  for t in load_displacement.tsv summary.tsv; do cmp "$1/$t" "$2/$t"; done
+  physics "$1/steps.tsv" > "$1.steps"; physics "$2/steps.tsv" > "$2.steps"
+  [ "$(wc -l < "$1.steps")" -gt 1 ] || { echo "$1/steps.tsv has no steps"; exit 1; }
+  cmp "$1.steps" "$2.steps"
+  /usr/bin/python3 "$here/../apps/compare_gauss_points.py" "$1" "$2" --rtol 0
+  /usr/bin/python3 "$here/../apps/compare_vtu.py" "$1" "$2" --rtol 0
+  same_histories "$1" "$2"
 }
 same_histories() { # ref dir, other dir
   local n=0
@@ -35,8 +63,7 @@ grep -q "stopped after step 3" stopped1.log
 "$bvp" --threads 1 --resume stopped.prm > stopped2.log
 # A --max-steps stop checkpoints at its own step (Checkpoint every = 2).
 grep -q "resumed from .* at step 3" stopped2.log
-cmp ref/load_displacement.tsv stopped/load_displacement.tsv
-same_histories ref stopped
+same_outputs ref stopped
 echo "stop/resume: identical"
 
 "$bvp" --threads 1 killed.prm > killed1.log &
@@ -44,9 +71,15 @@ pid=$!
 for i in $(seq 1 600); do [[ -f killed/checkpoint/manifest.h5 ]] && break; sleep 0.05; done
 kill -9 $pid 2>/dev/null || true
 wait $pid 2>/dev/null || true
+# The kill landed mid-run: the first run did not finish, and the resume
+# started from a checkpoint after step 0 and before the last step.
+! grep -q "^done:" killed1.log || { echo "the run to kill finished first"; exit 1; }
 "$bvp" --threads 1 --resume killed.prm > killed2.log
-cmp ref/load_displacement.tsv killed/load_displacement.tsv
-same_histories ref killed
+last=$(tail -n 1 ref/steps.tsv | cut -f1)
+from=$(sed -n "s/^resumed from .* at step \([0-9]*\).*/\1/p" killed2.log)
+echo "killed run resumed from step ${from:-?} of $last"
+[[ -n $from && $from -gt 0 && $from -lt $last ]] || { cat killed2.log; exit 1; }
+same_outputs ref killed
 echo "kill -9/resume: identical"
 
 cp -r ref corrupt
