@@ -1002,7 +1002,10 @@ namespace femxdem::dem
     DEM_REQUIRE(width > 2. * interaction_range,
                 "periodic cell too small: perpendicular width "
                   << width << " m must exceed twice the interaction range "
-                  << interaction_range << " m (largest diameter + skin)");
+                  << interaction_range << " m (largest diameter + skin) of "
+                  << current.particles.size()
+                  << " particles: the cell holds too few particles for "
+                     "this deformation (use more)");
   }
 
   int

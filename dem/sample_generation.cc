@@ -126,12 +126,45 @@ namespace femxdem::dem
 
 namespace femxdem::dem
 {
+  void
+  require_enough_particles(const RveState &gas, const RveParameters &parameters)
+  {
+    const std::vector<double> &radius = gas.particles.radius;
+    DEM_REQUIRE(!radius.empty(), "the sample has no particles");
+    double solid = 0., r_min = radius[0], r_max = radius[0];
+    for (const double r : radius)
+      {
+        solid += 4. / 3. * M_PI * r * r * r;
+        r_min = std::min(r_min, r);
+        r_max = std::max(r_max, r);
+      }
+    // As PeriodicRve: interaction range = largest diameter + skin.
+    const double range   = 2. * r_max + parameters.skin_factor * r_min;
+    const double densest = 0.7405; // pi / sqrt(18), face-centred cubic
+    const double side    = std::cbrt(solid / densest);
+    const double needed  = 2. * range;
+    const auto   minimum = static_cast<std::size_t>(
+      std::ceil(radius.size() * std::pow(needed / side, 3.)));
+    DEM_REQUIRE(side > needed,
+                radius.size()
+                  << " particles are too few for a periodic RVE: even "
+                     "compacted to the densest packing of spheres (solid "
+                     "fraction 0.74) their cell would be "
+                  << side << " m wide, and the engine needs more than "
+                  << needed
+                  << " m (twice the largest diameter + skin); use more than "
+                  << minimum
+                  << " particles of these sizes (a few hundred for a "
+                     "representative sample)");
+  }
+
   PreparationResult
   prepare_sample(const RveState            &gas,
                  const RveParameters       &parameters,
                  const PreparationSettings &settings,
                  const double               preparation_friction)
   {
+    require_enough_particles(gas, parameters);
     DEM_REQUIRE(preparation_friction >= 0.,
                 "preparation friction " << preparation_friction
                                         << " must be >= 0");
@@ -254,6 +287,7 @@ namespace femxdem::dem
     DEM_REQUIRE(target_void_ratio > 0. && tolerance > 0.,
                 "target void ratio " << target_void_ratio << " +- " << tolerance
                                      << " is invalid");
+    require_enough_particles(gas, parameters);
     DEM_REQUIRE(friction_low >= 0. && friction_high > friction_low,
                 "preparation friction range ["
                   << friction_low << ", " << friction_high << "] is invalid");

@@ -152,6 +152,20 @@ namespace femxdem::dem
   };
 
   /**
+   * Refuses (dem::Error naming the particle count and the smallest count
+   * that could work) a gas too small to become a periodic RVE: compacted even
+   * to the densest packing of spheres (solid fraction 0.7405), its cell would
+   * be narrower than twice the interaction range (largest diameter + skin)
+   * that the engine needs. Called by the preparations below before any step,
+   * so that a too small sample fails at once rather than after its
+   * compaction. (A real packing is looser and a sheared cell narrower still:
+   * passing this is necessary, not sufficient.)
+   */
+  void
+  require_enough_particles(const RveState      &gas,
+                           const RveParameters &parameters);
+
+  /**
    * Compact @p gas isotropically with friction @p preparation_friction,
    * reset the friction to that of @p parameters, re-equilibrate, then
    * K0-preconsolidate (spec 4.3). No bonds are installed.

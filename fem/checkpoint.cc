@@ -171,53 +171,87 @@ namespace femxdem::fem
                       response_doubles * sizeof(double))));
             }
         }
-    {
-      const File f(tmp + "/rank_" + std::to_string(rank) + ".h5", true);
-      write(f, "cell_keys", cell_keys);
-      write(f, "cell_dofs", cell_dofs);
-      write(f, "point_cell_keys", point_keys);
-      write(f, "point_q", point_q);
-      write(f, "point_response", responses);
-      write(f, "point_offsets", offsets);
-      write(f, "point_bytes", blob);
-      write(f, "point_checksums", checksums);
-      write(f,
-            "cell_checksum",
-            std::vector<std::uint64_t>{
-              fnv1a(cell_dofs.data(),
-                    cell_dofs.size() * sizeof(double),
-                    fnv1a(cell_keys.data(),
-                          cell_keys.size() * sizeof(std::uint64_t)))});
-    }
-    if (rank == 0)
+    // A write that fails on any rank (a full disk) fails the checkpoint on
+    // all of them, after its temporary directory is removed: the previous
+    // checkpoint stays, and no rank waits at a barrier for a failed one.
+    std::string failure;
+    try
       {
-        const File f(tmp + "/manifest.h5", true);
-        write(f, "format", to_chars(checkpoint_format));
-        write(f,
-              "scalars",
-              std::vector<double>{
-                double(checkpoint_version),
-                current_time,
-                double(step_number),
-                next_dt,
-                double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
-                double(dof_handler.n_dofs()),
-                double(fe.degree),
-                double(quadrature.size()),
-                double(triangulation.n_global_active_cells())});
-        write(f, "problem_definition", to_chars(problem_definition));
-        write(f, "series_rows", to_chars(join(series_rows)));
-        write(f, "step_rows", to_chars(join(step_rows)));
-        write(f, "summary_rows", to_chars(join(summary_rows)));
-        std::vector<double>      pvd_times;
-        std::vector<std::string> pvd_names;
-        for (const auto &r : pvd_records)
+        {
+          File f(tmp + "/rank_" + std::to_string(rank) + ".h5", true);
+          write(f, "cell_keys", cell_keys);
+          write(f, "cell_dofs", cell_dofs);
+          write(f, "point_cell_keys", point_keys);
+          write(f, "point_q", point_q);
+          write(f, "point_response", responses);
+          write(f, "point_offsets", offsets);
+          write(f, "point_bytes", blob);
+          write(f, "point_checksums", checksums);
+          write(f,
+                "cell_checksum",
+                std::vector<std::uint64_t>{
+                  fnv1a(cell_dofs.data(),
+                        cell_dofs.size() * sizeof(double),
+                        fnv1a(cell_keys.data(),
+                              cell_keys.size() * sizeof(std::uint64_t)))});
+          f.close();
+        }
+        if (rank == 0)
           {
-            pvd_times.push_back(r.first);
-            pvd_names.push_back(r.second);
+            File f(tmp + "/manifest.h5", true);
+            write(f, "format", to_chars(checkpoint_format));
+            write(f,
+                  "scalars",
+                  std::vector<double>{
+                    double(checkpoint_version),
+                    current_time,
+                    double(step_number),
+                    next_dt,
+                    double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
+                    double(dof_handler.n_dofs()),
+                    double(fe.degree),
+                    double(quadrature.size()),
+                    double(triangulation.n_global_active_cells())});
+            write(f, "problem_definition", to_chars(problem_definition));
+            write(f, "series_rows", to_chars(join(series_rows)));
+            write(f, "step_rows", to_chars(join(step_rows)));
+            write(f, "summary_rows", to_chars(join(summary_rows)));
+            std::vector<double>      pvd_times;
+            std::vector<std::string> pvd_names;
+            for (const auto &r : pvd_records)
+              {
+                pvd_times.push_back(r.first);
+                pvd_names.push_back(r.second);
+              }
+            write(f, "pvd_times", pvd_times);
+            write(f, "pvd_names", to_chars(join(pvd_names)));
+            f.close();
           }
-        write(f, "pvd_times", pvd_times);
-        write(f, "pvd_names", to_chars(join(pvd_names)));
+      }
+    catch (const std::exception &e)
+      {
+        failure = e.what();
+      }
+    const bool failed =
+      Utilities::MPI::max(failure.empty() ? 0 : 1, mpi_communicator) > 0;
+    if (failed)
+      {
+        MPI_Barrier(mpi_communicator);
+        if (rank == 0)
+          {
+            std::error_code ignored;
+            std::filesystem::remove_all(tmp, ignored);
+          }
+        AssertThrow(false,
+                    ExcMessage("checkpoint '" + directory +
+                               "' could not be written" +
+                               (failure.empty() ?
+                                  std::string(" (the write failed on another "
+                                              "rank)") :
+                                  ": " + failure) +
+                               "; '" + tmp +
+                               "' was removed and the previous checkpoint, "
+                               "if any, kept"));
       }
     MPI_Barrier(mpi_communicator);
     if (rank == 0)

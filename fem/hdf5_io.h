@@ -10,7 +10,11 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -18,24 +22,92 @@ namespace femxdem::fem::hdf5_io
 {
   using namespace dealii;
 
+  /** " (system: <strerror(errno)>)" when errno is set, for messages of
+   *  failed writes (a full disk, a file-size limit). */
+  inline std::string
+  system_error_text()
+  {
+    return errno != 0 ? " (system: " + std::string(std::strerror(errno)) + ")" :
+                        std::string();
+  }
+
+  /**
+   * An HDF5 file. Created files are built in memory (HDF5's core driver)
+   * and written to disk by close() with ordinary I/O: HDF5 1.10 cannot
+   * recover from a write that fails on disk (a full disk leaves its file
+   * half-closed, and the library then crashes at exit), so here a failed
+   * write throws naming the file and the reason, removes the partial file,
+   * and leaves HDF5 clean. Opened files are read from disk.
+   */
   struct File
   {
-    hid_t id = -1;
-    File(const std::string &name, const bool create)
+    hid_t       id = -1;
+    std::string name;
+    bool        created = false;
+    File(const std::string &file_name, const bool create)
+      : name(file_name)
+      , created(create)
     {
-      id = create ?
-             H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT) :
-             H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      errno = 0;
+      if (create)
+        {
+          const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+          H5Pset_fapl_core(access, 1 << 20, false);
+          id = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+          H5Pclose(access);
+        }
+      else
+        id = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
       AssertThrow(id >= 0,
-                  ExcMessage("checkpoint: cannot " +
+                  ExcMessage("cannot " +
                              std::string(create ? "create" : "open") + " '" +
-                             name + "'"));
+                             name + "'" + system_error_text()));
     }
+    /** Writes a created file to disk (see the class comment); throws
+     *  naming it if that fails. */
+    void
+    close()
+    {
+      std::vector<char> image;
+      if (created)
+        {
+          H5Fflush(id, H5F_SCOPE_LOCAL);
+          const ssize_t size = H5Fget_file_image(id, nullptr, 0);
+          if (size > 0)
+            {
+              image.resize(size);
+              H5Fget_file_image(id, image.data(), image.size());
+            }
+          AssertThrow(size > 0,
+                      ExcMessage("cannot make the HDF5 image of '" + name +
+                                 "'"));
+        }
+      H5Fclose(id);
+      id = -1;
+      if (!created)
+        return;
+      errno = 0;
+      std::ofstream out(name, std::ios::binary | std::ios::trunc);
+      out.write(image.data(), std::streamsize(image.size()));
+      out.close();
+      if (!out)
+        {
+          const std::string reason = system_error_text();
+          std::remove(name.c_str());
+          AssertThrow(false,
+                      ExcMessage("cannot write '" + name + "'" + reason +
+                                 "; the partial file was removed"));
+        }
+    }
+    /** Without close() (an error on the way), nothing reaches the disk. */
     ~File()
     {
       if (id >= 0)
         H5Fclose(id);
     }
+    File(const File &) = delete;
+    File &
+    operator=(const File &) = delete;
   };
 
   template <class T>
@@ -70,6 +142,7 @@ namespace femxdem::fem::hdf5_io
   void
   write(const File &f, const std::string &name, const std::vector<T> &v)
   {
+    errno               = 0;
     const hsize_t n     = v.size();
     const hid_t   space = H5Screate_simple(1, &n, nullptr);
     const hid_t   set   = H5Dcreate2(f.id,
@@ -85,7 +158,8 @@ namespace femxdem::fem::hdf5_io
     H5Dclose(set);
     H5Sclose(space);
     AssertThrow(set >= 0 && e >= 0,
-                ExcMessage("checkpoint: cannot write dataset '" + name + "'"));
+                ExcMessage("cannot write dataset '" + name + "' to '" + f.name +
+                           "'" + system_error_text()));
   }
 
   template <class T>

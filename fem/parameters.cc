@@ -560,6 +560,48 @@ namespace femxdem::fem
     return ids;
   }
 
+  std::string
+  BoundaryParameters::describe() const
+  {
+    std::string out;
+    const auto  add = [&out](const std::string &key, const std::string &text) {
+      out += (out.empty() ? "" : "; ") + key + " '" + text + "'";
+    };
+    for (const auto &c : dirichlet)
+      add("Dirichlet boundaries", c.text);
+    for (const auto &c : neumann)
+      add(c.is_pressure ? "Pressures" : "Tractions", c.text);
+    return out;
+  }
+
+  std::vector<std::string>
+  BoundaryParameters::time_independent_loads(const double t1,
+                                             const double t2) const
+  {
+    const auto constant = [t1, t2](Function<3> &f) {
+      const Point<3> origin;
+      bool           nonzero = false, same = true;
+      for (unsigned int c = 0; c < f.n_components; ++c)
+        {
+          f.set_time(t1);
+          const double a = f.value(origin, c);
+          f.set_time(t2);
+          const double b = f.value(origin, c);
+          same           = same && a == b;
+          nonzero        = nonzero || a != 0.;
+        }
+      return same && nonzero;
+    };
+    std::vector<std::string> loads;
+    for (const auto &c : neumann)
+      if (constant(*c.value))
+        loads.push_back(std::string(c.is_pressure ? "Pressures" : "Tractions") +
+                        " '" + c.text + "'");
+    if (body_force && constant(*body_force))
+      loads.emplace_back("Body force");
+    return loads;
+  }
+
   std::vector<PrmStatement>
   prm_statements(const std::string &text)
   {

@@ -169,6 +169,21 @@ namespace femxdem::fem
     std::vector<types::boundary_id>
     loaded_boundaries() const;
 
+    /** The conditions as written, for messages: "Dirichlet boundaries
+     *  '5: xyz: 0, 0, -1e-3*t'; Pressures '0: 1e12'". */
+    std::string
+    describe() const;
+
+    /**
+     * The tractions and pressures (and a body force) whose values at the
+     * origin are the same at times @p t1 and @p t2 and not zero, as written:
+     * loads applied in full whatever the step size, which cutting a load
+     * step cannot reduce. Sets the functions' time (callers set it again
+     * before they use them).
+     */
+    std::vector<std::string>
+    time_independent_loads(const double t1, const double t2) const;
+
     /**
      * Checks the conditions against the boundary ids @p mesh_ids of the mesh
      * (before the first step), throwing a message that names the entry and

@@ -1100,30 +1100,39 @@ namespace femxdem::fem
         const std::string name = dir + "/gauss_points_" +
                                  Utilities::int_to_string(step_number, 4) +
                                  ".h5";
-        {
-          const hdf5_io::File f(name + ".tmp", true);
-          auto                column = [&](const std::size_t c) {
-            std::vector<double> v(n);
-            for (std::size_t i = 0; i < n; ++i)
-              v[i] = table[i * width + c];
-            return v;
-          };
-          const char *labels[9] = {"x",
-                                   "y",
-                                   "z",
-                                   "stress_xx",
-                                   "stress_xy",
-                                   "stress_xz",
-                                   "stress_yy",
-                                   "stress_yz",
-                                   "stress_zz"};
-          for (unsigned int c = 0; c < 9; ++c)
-            hdf5_io::write(f, labels[c], column(c));
-          for (unsigned int k = 0; k < state_names.size(); ++k)
-            hdf5_io::write(f, state_names[k], column(9 + k));
-          hdf5_io::write(f, "time", std::vector<double>{current_time});
-        }
-        std::filesystem::rename(name + ".tmp", name);
+        // A failed write (a full disk) removes its temporary file.
+        try
+          {
+            hdf5_io::File f(name + ".tmp", true);
+            auto          column = [&](const std::size_t c) {
+              std::vector<double> v(n);
+              for (std::size_t i = 0; i < n; ++i)
+                v[i] = table[i * width + c];
+              return v;
+            };
+            const char *labels[9] = {"x",
+                                     "y",
+                                     "z",
+                                     "stress_xx",
+                                     "stress_xy",
+                                     "stress_xz",
+                                     "stress_yy",
+                                     "stress_yz",
+                                     "stress_zz"};
+            for (unsigned int c = 0; c < 9; ++c)
+              hdf5_io::write(f, labels[c], column(c));
+            for (unsigned int k = 0; k < state_names.size(); ++k)
+              hdf5_io::write(f, state_names[k], column(9 + k));
+            hdf5_io::write(f, "time", std::vector<double>{current_time});
+            f.close();
+            std::filesystem::rename(name + ".tmp", name);
+          }
+        catch (...)
+          {
+            std::error_code ignored;
+            std::filesystem::remove(name + ".tmp", ignored);
+            throw;
+          }
       }
   }
 
@@ -1215,6 +1224,39 @@ namespace femxdem::fem
             // the run can resume with other step controls.
             if (dt < tp.minimum_step && step_number > 0)
               write_checkpoint(parameters.output.directory + "/checkpoint");
+            // The first step failed at two step sizes. Loads that do not
+            // depend on time are applied in full at any step size, so
+            // gradual cuts cannot help when they are what fails: one try at
+            // the Minimum step, then stop (naming them).
+            std::string fixed_loads;
+            if (step_number == 0 && accumulated.cuts >= 2)
+              for (const auto &load :
+                   parameters.boundary.time_independent_loads(
+                     current_time + dt_try,
+                     current_time + dt_try / tp.cut_factor))
+                fixed_loads += (fixed_loads.empty() ? "" : ", ") + load;
+            if (!fixed_loads.empty() && dt_try > tp.minimum_step &&
+                dt >= tp.minimum_step)
+              {
+                dt = tp.minimum_step;
+                pcout << "  the first step failed twice and the loads "
+                      << fixed_loads
+                      << " do not depend on time (applied in full at any "
+                         "step size): one try at the Minimum step "
+                      << dt << std::endl;
+                continue;
+              }
+            AssertThrow(dt >= tp.minimum_step || fixed_loads.empty(),
+                        ExcMessage(
+                          "the first load step failed down to the Minimum "
+                          "step = " +
+                          std::to_string(tp.minimum_step) + " (" +
+                          stats.failure + "). The loads " + fixed_loads +
+                          " do not depend on time, so they are applied in "
+                          "full whatever the step size: ramp them in time "
+                          "(e.g. 'p*t'), lower them, or check their units "
+                          "(applied: " +
+                          parameters.boundary.describe() + ")"));
             AssertThrow(dt >= tp.minimum_step,
                         ExcMessage(
                           "load step cut below Minimum step = " +
@@ -1223,7 +1265,9 @@ namespace femxdem::fem
                           " (the load may exceed what the material "
                           "can carry, or the step is one Newton "
                           "cannot take: see the step-cut lines "
-                          "above; outputs up to t = " +
+                          "above; applied: " +
+                          parameters.boundary.describe() +
+                          "; outputs up to t = " +
                           std::to_string(current_time) + " are kept" +
                           (step_number > 0 ?
                              std::string(", and a checkpoint of that state "

@@ -11,3 +11,14 @@ add_test(NAME coupling.determinism
 set_tests_properties(coupling.determinism PROPERTIES FIXTURES_REQUIRED dem_sample
                      LABELS "coupling;hostile" PROCESSORS 2
                      PASS_REGULAR_EXPRESSION IDENTICAL_INPUTS_IDENTICAL_OUTPUTS)
+
+# Too few particles for a periodic RVE: refused at once, the count named.
+set(reliability_dir ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
+femxdem_hostile(rve.too_few_particles "30 particles are too few for a periodic RVE.*use more than 3[0-9] particles"
+                ${rve} ${reliability_dir}/rve_too_few_particles.prm)
+
+# A time-independent load that fails the first step: no cut can help, so the
+# run stops after one try at the Minimum step, naming the load.
+femxdem_hostile(bvp.constant_load_fails_first_step
+                "one try at the Minimum step.*first load step failed down to the Minimum step.*The loads Pressures '1: 1e12' do not depend on time"
+                ${bvp} ${reliability_dir}/constant_load.prm)

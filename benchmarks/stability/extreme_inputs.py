@@ -66,7 +66,10 @@ CASES = {
              "0: x; 1: x; 2: y; 3: y; 4: xyz",
          "Boundary conditions/Pressures": "6: 1e8",
          "Output/VTU": "false", "Output/Checkpoint every": "1"},
-        r"cut below Minimum step"),
+        # A pressure constant in time fails the first step at any size: one
+        # try at the Minimum step, then the load is named (issue 13).
+        r"cut below Minimum step|The loads Pressures '6: 1e8' do not "
+        r"depend on time"),
     "ramp that inverts an element": (
         "bvp", "apps/bvp/cases/cube_element/ctt.prm",
         {"Boundary conditions/Dirichlet boundaries":

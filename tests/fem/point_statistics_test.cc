@@ -1,11 +1,15 @@
 // Statistics of point values that may be undefined (NaN) at some points:
 // cell averages and the per-step summary leave those points out.
+#include "fem/hdf5_io.h"
 #include "fem/point_statistics.h"
 #include "fem/write_atomically.h"
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -74,5 +78,61 @@ TEST(WriteAtomically, ReplacesWholeOrNotAtAll)
         << e.what();
     }
   EXPECT_EQ(read(), "a\t2\n");
+  fs::remove_all(d);
+}
+
+// A full disk (here a file-size limit, with SIGXFSZ ignored so that the write
+// fails instead of killing the process): write_atomically and the HDF5
+// writer of the Gauss-point and checkpoint files throw naming the file and
+// the system's reason, the table keeps its earlier text and no temporary
+// file is left (issue 13).
+TEST(WriteAtomically, FullDiskNamesTheFileAndLeavesNoTemporary)
+{
+  namespace fs     = std::filesystem;
+  const fs::path d = fs::temp_directory_path() /
+                     ("femxdem_full_disk_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string path = (d / "table.tsv").string();
+  femxdem::fem::write_atomically(path, "a\t1\n");
+
+  rlimit old_limit;
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit     small       = old_limit;
+  small.rlim_cur         = 4096;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string table_error, hdf5_error;
+  try
+    {
+      femxdem::fem::write_atomically(path, std::string(100000, 'x'));
+    }
+  catch (const std::exception &e)
+    {
+      table_error = e.what();
+    }
+  const std::string h5 = (d / "points.h5.tmp").string();
+  try
+    {
+      femxdem::fem::hdf5_io::File f(h5, true);
+      femxdem::fem::hdf5_io::write(f, "x", std::vector<double>(100000, 1.));
+      f.close();
+    }
+  catch (const std::exception &e)
+    {
+      hdf5_error = e.what();
+    }
+  setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, old_handler);
+
+  EXPECT_NE(table_error.find("table.tsv.tmp"), std::string::npos)
+    << table_error;
+  EXPECT_NE(table_error.find("File too large"), std::string::npos)
+    << table_error;
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  std::ifstream     in(path);
+  const std::string kept((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(kept, "a\t1\n");
+  EXPECT_NE(hdf5_error.find("points.h5.tmp"), std::string::npos) << hdf5_error;
   fs::remove_all(d);
 }
