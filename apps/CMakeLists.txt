@@ -23,7 +23,7 @@ add_custom_target(femxdem_version
           -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/femxdem_version.h
   COMMENT "femxdem revision for --version")
-foreach(app femxdem-rve femxdem-bvp)
+foreach(app femxdem-rve femxdem-bvp femxdem-rve-analyze)
   add_dependencies(${app} femxdem_version)
   target_include_directories(${app} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()

@@ -14,6 +14,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <array>
 #include <atomic>
 #include <cctype>
 #include <cmath>
@@ -21,8 +22,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace femxdem::coupling
 {
@@ -41,6 +44,23 @@ namespace femxdem::coupling
     static RveCounters counters;
     return counters;
   }
+
+  namespace
+  {
+    /** The declared defaults of the eq-27 envelope and eq-28/29 law entries:
+     *  placeholders (RveModelParameters::placeholder_degradation_law). */
+    std::array<std::pair<const char *, const char *>, 7>
+    placeholder_law_defaults()
+    {
+      return {{{"Envelope M", "1.2"},
+               {"Envelope p_t", "1e5"},
+               {"Envelope p_c", "1e7"},
+               {"Envelope n", "2"},
+               {"Evolution law", "exponential"},
+               {"Law parameter a", "30"},
+               {"Law parameter b", "1"}}};
+    }
+  } // namespace
 
   void
   RveModelParameters::declare_parameters(ParameterHandler &prm)
@@ -204,27 +224,35 @@ namespace femxdem::coupling
       "5",
       Patterns::Integer(0),
       "Particle VTU of a history point every N steps; 0: never");
-    prm.declare_entry("Envelope M", "1.2", Patterns::Double(0), "Eq. 27 [-]");
+    const auto d = placeholder_law_defaults();
+    prm.declare_entry("Envelope M",
+                      d[0].second,
+                      Patterns::Double(0),
+                      "Eq. 27 [-] (the default is a placeholder: fit it to "
+                      "the samples, apps/bvp/samples/fit_library.sh)");
     prm.declare_entry("Envelope p_t",
-                      "1e5",
+                      d[1].second,
                       Patterns::Double(0),
                       "Eq. 27 [Pa]");
     prm.declare_entry("Envelope p_c",
-                      "1e7",
+                      d[2].second,
                       Patterns::Double(0),
                       "Eq. 27 [Pa]");
-    prm.declare_entry("Envelope n", "2", Patterns::Double(0), "Eq. 27 [-]");
+    prm.declare_entry("Envelope n",
+                      d[3].second,
+                      Patterns::Double(0),
+                      "Eq. 27 [-]");
     prm.declare_entry(
       "Evolution law",
-      "exponential",
+      d[4].second,
       Patterns::Selection("exponential|hyperbolic"),
       "Fitted law of B_sigma(eps_d^p) from RVE mode: eq. 28 or eq. 29");
     prm.declare_entry("Law parameter a",
-                      "30",
+                      d[5].second,
                       Patterns::Double(0),
                       "c_a (eq. 28) or h_a (eq. 29)");
     prm.declare_entry("Law parameter b",
-                      "1",
+                      d[6].second,
                       Patterns::Double(0),
                       "c_b (eq. 28) or h_b (eq. 29)");
     declare_rve_numerics(prm);
@@ -313,6 +341,10 @@ namespace femxdem::coupling
     law              = prm.get("Evolution law");
     law_a            = prm.get_double("Law parameter a");
     law_b            = prm.get_double("Law parameter b");
+    placeholder_degradation_law = true;
+    for (const auto &[key, value] : placeholder_law_defaults())
+      placeholder_degradation_law =
+        placeholder_degradation_law && prm.get(key) == value;
     parse_rve_numerics(prm, numerics);
   }
 
@@ -1161,6 +1193,15 @@ namespace femxdem::coupling
         p.parse_parameters(prm,
                            context.input_directory,
                            context.output_directory);
+        if (p.placeholder_degradation_law &&
+            Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0)
+          std::cout
+            << "warning: a 'dem rve' material uses the default Envelope "
+               "(eq. 27) and Evolution law (eq. 28) entries, placeholders "
+               "that are not fitted to its samples: its B_sigma_law and "
+               "B_sigma_error compare the DEM with them (fit them with "
+               "apps/bvp/samples/fit_library.sh and set them in the .prm)"
+            << std::endl;
         return std::make_unique<RveModel>(p);
       });
   }

@@ -22,3 +22,20 @@ femxdem_hostile(rve.too_few_particles "30 particles are too few for a periodic R
 femxdem_hostile(bvp.constant_load_fails_first_step
                 "one try at the Minimum step.*first load step failed down to the Minimum step.*The loads Pressures '1: 1e12' do not depend on time"
                 ${bvp} ${reliability_dir}/constant_load.prm)
+
+# The placeholder eq-27/28 defaults are named in a warning; fitted ones not.
+add_test(NAME app.bvp.placeholder_law_warning
+         COMMAND bash ${reliability_dir}/check_placeholder_warning.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(app.bvp.placeholder_law_warning PROPERTIES
+                     FIXTURES_REQUIRED dem_sample LABELS "app;coupling"
+                     PASS_REGULAR_EXPRESSION PLACEHOLDER_WARNING_OK)
+
+# An unknown option anywhere is named; femxdem-rve-analyze has --version.
+femxdem_hostile(rve.unknown_option_after_file "unknown option '--bogus'"
+                ${rve} ${reliability_dir}/rve_too_few_particles.prm --bogus)
+add_test(NAME app.rve_analyze.version
+         COMMAND bash -c "$0 --version && echo VERSION_EXIT_0" $<TARGET_FILE:femxdem-rve-analyze>)
+set_tests_properties(app.rve_analyze.version PROPERTIES LABELS app
+                     PASS_REGULAR_EXPRESSION "femxdem-rve-analyze \\(femxdem\\) revision .*build type.*VERSION_EXIT_0")

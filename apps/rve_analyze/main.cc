@@ -10,6 +10,7 @@
 // 3. eq. 28 and eq. 29 fitted to (eps_d^p, B_sigma) of all series together;
 // 4. the spread across series of B_0 and of B_sigma at equal eps_d^p.
 // DIR/analysis.txt holds one 'key = value' line per result.
+#include "apps/command_line.h"
 #include "dem/degradation_fits.h"
 
 #include <algorithm>
@@ -159,7 +160,14 @@ main(int argc, char **argv)
             {
               std::cout
                 << "usage: femxdem-rve-analyze --output DIR --ctt a.tsv b.tsv c.tsv d.tsv "
-                   "[--paths e.tsv ...]\n";
+                   "[--paths e.tsv ...]\n"
+                   "       femxdem-rve-analyze --help | --version\n";
+              return 0;
+            }
+          if (arg == "--version")
+            {
+              std::cout << femxdem::apps::version_text("femxdem-rve-analyze")
+                        << "\n";
               return 0;
             }
           if (arg == "--ctt")

@@ -665,16 +665,22 @@ main(int argc, char **argv)
           femxdem::apps::write_parameter_listing(prm, argv[2]);
           return 0;
         }
-      const bool option = first.size() > 1 && first[0] == '-';
-      if (argc != 2 || option)
+      // The first argument that looks like an option, wherever it is.
+      std::string option;
+      for (int a = 1; a < argc && option.empty(); ++a)
+        if (argv[a][0] == '-' && argv[a][1] != '\0')
+          option = argv[a];
+      if (argc != 2 || !option.empty())
         {
           if (argc == 1)
             std::cerr << "femxdem-rve: no .prm file given\n";
           else if (first == "--print-parameters")
             std::cerr
               << "femxdem-rve: --print-parameters needs one file name\n";
-          else if (option)
-            std::cerr << "femxdem-rve: unknown option '" << first << "'\n";
+          else if (!option.empty())
+            std::cerr << "femxdem-rve: unknown option '" << option
+                      << "' (options come alone: --help, --version, "
+                         "--print-parameters FILE)\n";
           else
             std::cerr << "femxdem-rve: expected one .prm file, got " << argc - 1
                       << " arguments\n";

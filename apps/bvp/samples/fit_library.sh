@@ -62,13 +62,21 @@ printf '%s\n' "${cases[@]}" | xargs -P "$jobs" -I{} sh -c \
   --ctt "$out"/s*_ctt_*/series.tsv > "$out/analysis.log"
 cat "$out/analysis.log"
 get() { sed -n "s/^$1 *= *//p" "$out/analysis/analysis.txt" | head -1; }
+# The evolution law with the better fit (R^2): eq. 28 or eq. 29.
+if /usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) >= float(sys.argv[2]) else 1)" \
+     "$(get eq28_r_squared)" "$(get eq29_r_squared)"; then
+  law=exponential a=$(get eq28_c_a) b=$(get eq28_c_b) r2=$(get eq28_r_squared)
+else
+  law=hyperbolic a=$(get eq29_h_a) b=$(get eq29_h_b) r2=$(get eq29_r_squared)
+fi
 cat <<EOF
-# fitted on ${#cases[@]} CTT runs in $(( $(date +%s) - start )) s; paste into 'Material N/dem rve':
+# fitted on ${#cases[@]} CTT runs in $(( $(date +%s) - start )) s (envelope R^2 = $(get envelope_r_squared),
+# $law law R^2 = $r2; eq 28 $(get eq28_r_squared), eq 29 $(get eq29_r_squared)); paste into 'Material N/dem rve':
     set Envelope M       = $(get envelope_M)
     set Envelope p_t     = $(get envelope_p_t)
     set Envelope p_c     = $(get envelope_p_c)
     set Envelope n       = $(get envelope_n)
-    set Evolution law    = exponential
-    set Law parameter a  = $(get eq28_c_a)
-    set Law parameter b  = $(get eq28_c_b)
+    set Evolution law    = $law
+    set Law parameter a  = $a
+    set Law parameter b  = $b
 EOF
