@@ -5,21 +5,38 @@
  * @file
  * Always-on and debug-only checks of the DEM library (which does not use
  * deal.II). The library never prints and never calls exit(): every failure is
- * a dem::Error carrying the file, line and a message that names the offending
- * value.
+ * a dem::Error carrying a message that names the offending value (and, for
+ * developers, the file and line: Error::location()).
  */
 
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace femxdem::dem
 {
-  /** Error thrown by DEM_REQUIRE: input errors and numerical failures. */
+  /**
+   * Error thrown by DEM_REQUIRE: input errors and numerical failures. what()
+   * is the message for users (it names the offending value); location() the
+   * source file and line for developers ("" when not thrown by
+   * DEM_REQUIRE).
+   */
   class Error : public std::runtime_error
   {
   public:
-    using std::runtime_error::runtime_error;
+    explicit Error(const std::string &message, std::string where = "")
+      : std::runtime_error(message)
+      , where(std::move(where))
+    {}
+    const std::string &
+    location() const
+    {
+      return where;
+    }
+
+  private:
+    std::string where;
   };
 
   namespace internal
@@ -27,9 +44,7 @@ namespace femxdem::dem
     [[noreturn]] inline void
     throw_error(const char *file, const int line, const std::string &message)
     {
-      std::ostringstream out;
-      out << message << " [" << file << ":" << line << "]";
-      throw Error(out.str());
+      throw Error(message, std::string(file) + ":" + std::to_string(line));
     }
   } // namespace internal
 } // namespace femxdem::dem

@@ -39,3 +39,34 @@ add_test(NAME app.rve_analyze.version
          COMMAND bash -c "$0 --version && echo VERSION_EXIT_0" $<TARGET_FILE:femxdem-rve-analyze>)
 set_tests_properties(app.rve_analyze.version PROPERTIES LABELS app
                      PASS_REGULAR_EXPRESSION "femxdem-rve-analyze \\(femxdem\\) revision .*build type.*VERSION_EXIT_0")
+
+# A DEM time step above the critical one inside femxdem-bvp: refused at model
+# creation, naming both time steps, with no developer location.
+add_test(NAME hostile.bvp.dem_time_step_large
+         COMMAND bash ${reliability_dir}/bvp_dem_refusal.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 "s|    set Tangent = sample moduli|    set Tangent = sample moduli\\n    subsection Numerics\\n      set Time step = 1e-3\\n    end|"
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(hostile.bvp.dem_time_step_large PROPERTIES
+                     FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION "Time step = 0.001 s is above the critical time step.*REFUSED_CLEANLY"
+                     FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;DEVELOPER_LOCATION")
+
+# Refusal tests defined elsewhere that belong to the hostile set too.
+set_property(TEST coupling.restart app.bvp.minimum_step_checkpoint
+             APPEND PROPERTY LABELS hostile)
+
+# A UTF-8 byte-order mark is accepted by femxdem-rve too: the .prm is parsed
+# (its first entry read) and the run reaches its own refusal of 30 particles.
+add_test(NAME hostile.rve.byte_order_mark
+         COMMAND bash -c "printf '\\xEF\\xBB\\xBF' > bom_rve.prm && cat $1 >> bom_rve.prm && $0 bom_rve.prm; echo EXIT_CODE_$?" ${rve} ${reliability_dir}/rve_too_few_particles.prm
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
+set_tests_properties(hostile.rve.byte_order_mark PROPERTIES LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION "30 particles are too few.*EXIT_CODE_1")
+
+# femxdem-rve's output policy: an earlier series.tsv is moved aside.
+add_test(NAME hostile.rve.old_series_moved_aside
+         COMMAND bash ${reliability_dir}/check_rve_old_series.sh ${rve} ${reliability_dir}/rve_too_few_particles.prm
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
+set_tests_properties(hostile.rve.old_series_moved_aside PROPERTIES LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION OLD_SERIES_MOVED_ASIDE)

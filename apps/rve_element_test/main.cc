@@ -22,6 +22,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -588,6 +589,18 @@ namespace
       dem::make_element_test(settings);
 
     const std::optional<dem::StrengthEnvelope> envelope = parse_envelope(prm);
+    // The input is accepted: an earlier run's series in the folder must not
+    // pass for this run's result if this one fails. It is kept aside.
+    {
+      namespace fs         = std::filesystem;
+      const fs::path older = fs::path(directory) / "series.tsv";
+      if (fs::exists(older))
+        {
+          fs::rename(older, fs::path(directory) / "series.previous.tsv");
+          std::cout << "moved the earlier " << older.string()
+                    << " to series.previous.tsv\n";
+        }
+    }
     const auto       start = std::chrono::steady_clock::now();
     dem::PeriodicRve rve =
       prepare_sample(prm, parameters, std::cout, !test_mode);
