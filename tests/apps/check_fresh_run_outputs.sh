@@ -24,10 +24,12 @@ fail() { echo "FAIL: $*"; ls "$work/out"; exit 1; }
   [ -f "$work/out/checkpoint/manifest.h5" ] || fail "the long run wrote no step-4 outputs"
 echo "notes" > "$work/out/notes.txt"
 echo "data" > "$work/out/solution_2024.csv"
-# A refused input changes nothing.
-before=$(cd "$work/out" && ls -R | md5sum)
+# A refused input changes nothing: neither the file names nor any file's
+# contents (parameters.prm of the earlier run included).
+snapshot() { (cd "$work/out" && find . -type f -print0 | sort -z | xargs -0 md5sum); }
+before=$(snapshot)
 if "$bvp" "$work/bad.prm" > "$work/bad.log" 2>&1; then fail "bad input accepted"; fi
-[ "$(cd "$work/out" && ls -R | md5sum)" = "$before" ] || fail "a refused input changed the directory"
+[ "$(snapshot)" = "$before" ] || fail "a refused input changed the directory: $(diff <(echo "$before") <(snapshot) | head -3)"
 "$bvp" "$work/short.prm" > "$work/short.log" 2>&1 || { cat "$work/short.log"; fail "short run"; }
 grep -q "removed [0-9]* outputs of an earlier run" "$work/short.log" || fail "no removal message"
 for f in solution_0003.pvtu solution_0003.0.vtu solution_0004.pvtu gauss_points_0003.h5 gauss_points_0004.h5 checkpoint; do
