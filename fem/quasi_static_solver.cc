@@ -23,6 +23,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <filesystem>
@@ -115,6 +116,55 @@ namespace femxdem::fem
       ids = Utilities::MPI::compute_set_union(ids, mpi_communicator);
       parameters.boundary.check_against_mesh(ids);
     }
+    // A pressure acts along the face normal: on a face whose displacement
+    // along that normal is prescribed it does no work and would be lost
+    // without a word (a box face of a box mesh; curved faces are kept).
+    for (const auto &n : parameters.boundary.neumann)
+      if (n.is_pressure)
+        {
+          std::array<bool, 3> fixed = {{false, false, false}};
+          for (const auto &c : parameters.boundary.dirichlet)
+            if (c.boundary_id == n.boundary_id)
+              for (unsigned int d = 0; d < 3; ++d)
+                fixed[d] = fixed[d] || c.components[d];
+          if (!(fixed[0] || fixed[1] || fixed[2]))
+            continue;
+          int faces = 0, along_fixed = 0, component = -1;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (cell->is_locally_owned())
+              for (const unsigned int f : cell->face_indices())
+                if (cell->face(f)->at_boundary() &&
+                    cell->face(f)->boundary_id() == n.boundary_id)
+                  {
+                    const auto   face = cell->face(f);
+                    Tensor<1, 3> normal =
+                      cross_product_3d(face->vertex(1) - face->vertex(0),
+                                       face->vertex(2) - face->vertex(0));
+                    normal /= normal.norm();
+                    ++faces;
+                    for (unsigned int d = 0; d < 3; ++d)
+                      if (fixed[d] && std::abs(normal[d]) > 0.999)
+                        {
+                          ++along_fixed;
+                          component = int(d);
+                          break;
+                        }
+                  }
+          faces       = Utilities::MPI::sum(faces, mpi_communicator);
+          along_fixed = Utilities::MPI::sum(along_fixed, mpi_communicator);
+          component   = Utilities::MPI::max(component, mpi_communicator);
+          AssertThrow(faces == 0 || along_fixed < faces,
+                      ExcMessage(
+                        "Boundary conditions/Pressures: '" + n.text +
+                        "': boundary id " + std::to_string(n.boundary_id) +
+                        " is normal to " +
+                        std::string(1, char('x' + component)) +
+                        ", and Dirichlet boundaries prescribe its displacement "
+                        "along " +
+                        std::string(1, char('x' + component)) +
+                        ", so this pressure would do no work; remove one of "
+                        "the two"));
+        }
 
     // Every material id in the mesh needs a model.
     for (const auto &cell : triangulation.active_cell_iterators())

@@ -70,3 +70,8 @@ add_test(NAME hostile.rve.old_series_moved_aside
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
 set_tests_properties(hostile.rve.old_series_moved_aside PROPERTIES LABELS "hostile;app"
                      PASS_REGULAR_EXPRESSION OLD_SERIES_MOVED_ASIDE)
+
+# A pressure on a face whose normal displacement is prescribed.
+femxdem_hostile(bvp.pressure_on_normal_fixed_face
+                "Pressures: '5: 2e4': boundary id 5 is normal to z, and Dirichlet boundaries prescribe its displacement along z"
+                ${bvp} ${reliability_dir}/pressure_on_normal_fixed_face.prm)
