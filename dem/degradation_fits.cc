@@ -223,7 +223,46 @@ namespace femxdem::dem
       const StrengthEnvelope e{a[0], a[1], a[2], a[3]};
       return e.failure_stress_ratio(pk) * pk;
     };
-    return fit(p, q, model, {initial.M, initial.p_t, initial.p_c, initial.n});
+    // Eq. 27 has four parameters and a campaign four or five peaks: the
+    // least-squares surface has many local minima, and one start often ends
+    // in a useless one (p_t above p_c, or M near 0). Several starts around
+    // the given one; the best admissible result (M > 0, 0 <= p_t < p_c,
+    // n > 0) is kept, else the best of all.
+    double p_max = 0.;
+    for (const double pk : p)
+      p_max = std::max(p_max, pk);
+    std::vector<std::vector<double>> starts{
+      {initial.M, initial.p_t, initial.p_c, initial.n}};
+    for (const double t : {0.01, 0.1, 0.5})
+      for (const double c : {1.5, 3., 10.})
+        for (const double n : {1., 2., 4.})
+          starts.push_back({initial.M, t * p_max, c * p_max, n});
+    FitResult best, best_admissible;
+    bool      have_best = false, have_admissible = false;
+    for (const auto &start : starts)
+      {
+        FitResult r;
+        try
+          {
+            r = fit(p, q, model, start);
+          }
+        catch (const Error &)
+          {
+            continue; // a start the model cannot evaluate
+          }
+        if (!std::isfinite(r.r_squared))
+          continue;
+        const std::vector<double> &a = r.parameters;
+        const bool                 admissible =
+          r.converged && a[0] > 0. && a[1] >= 0. && a[2] > a[1] && a[3] > 0.;
+        if (!have_best || r.r_squared > best.r_squared)
+          best = r, have_best = true;
+        if (admissible &&
+            (!have_admissible || r.r_squared > best_admissible.r_squared))
+          best_admissible = r, have_admissible = true;
+      }
+    DEM_REQUIRE(have_best, "eq. 27 could not be fitted from any start");
+    return have_admissible ? best_admissible : best;
   }
 
   FitResult

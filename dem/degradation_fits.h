@@ -67,7 +67,10 @@ namespace femxdem::dem
 
   /**
    * Fit eq. 27 to peak states (p_k, q_k) of conventional triaxial tests:
-   * q_k = eta_f(p_k) p_k. parameters = {M, p_t, p_c, n}; @p initial guess.
+   * q_k = eta_f(p_k) p_k. parameters = {M, p_t, p_c, n}; @p initial guess,
+   * and 27 more starts around it (p_t = 0.01 / 0.1 / 0.5, p_c = 1.5 / 3 / 10
+   * times the largest p_k, n = 1 / 2 / 4): the best admissible fit
+   * (M > 0, 0 <= p_t < p_c, n > 0) by R^2 is returned, else the best.
    */
   FitResult
   fit_strength_envelope(const std::vector<double> &p,

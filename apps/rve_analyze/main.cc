@@ -152,7 +152,8 @@ main(int argc, char **argv)
     {
       std::vector<std::string>  ctt, paths;
       std::string               output;
-      std::vector<std::string> *target = nullptr;
+      std::vector<std::string> *target      = nullptr;
+      bool                      peak_at_end = false;
       for (int a = 1; a < argc; ++a)
         {
           const std::string arg = argv[a];
@@ -160,8 +161,10 @@ main(int argc, char **argv)
             {
               std::cout
                 << "usage: femxdem-rve-analyze --output DIR --ctt a.tsv b.tsv c.tsv d.tsv "
-                   "[--paths e.tsv ...]\n"
-                   "       femxdem-rve-analyze --help | --version\n";
+                   "[--paths e.tsv ...] [--peak-at-end]\n"
+                   "       femxdem-rve-analyze --help | --version\n"
+                   "  --peak-at-end: take a CTT's last q as its peak when q is "
+                   "still rising there (else refused)\n";
               return 0;
             }
           if (arg == "--version")
@@ -170,7 +173,12 @@ main(int argc, char **argv)
                         << "\n";
               return 0;
             }
-          if (arg == "--ctt")
+          if (arg == "--peak-at-end")
+            {
+              peak_at_end = true;
+              target      = nullptr;
+            }
+          else if (arg == "--ctt")
             target = &ctt;
           else if (arg == "--paths")
             target = &paths;
@@ -207,6 +215,25 @@ main(int argc, char **argv)
           for (std::size_t k = 0; k < s.rows; ++k)
             if (s.column("q")[k] > s.column("q")[best])
               best = k;
+          // Eq. 27 is fitted to peak strengths: a series whose q is still
+          // rising at its end (its largest q within 1 % of the last row's,
+          // and the last tenth of its rows still gaining more than 1 %) has
+          // not shown its strength (run it further), unless the user takes
+          // the end as the peak. A plateau (a critical state) is a strength.
+          const std::vector<double> &q_of   = s.column("q");
+          const double               q_end  = q_of[s.rows - 1];
+          const double               q_tail = q_of[(s.rows - 1) * 9 / 10];
+          const bool                 rising =
+            !(q_end < 0.99 * q_of[best]) && q_tail < 0.99 * q_end;
+          if (!peak_at_end && rising)
+            throw std::runtime_error(
+              "series '" + f +
+              "' shows no peak: q is still rising at its end (" +
+              std::to_string(q_tail) + " Pa at 90 % of its rows, " +
+              std::to_string(q_end) +
+              " Pa at the last), so eq. 27 would be fitted to a strength that "
+              "was not reached; run the CTT further (Element test/Final axial "
+              "strain), or pass --peak-at-end to take the end as the peak");
           peak_p.push_back(s.column("p")[best]);
           peak_q.push_back(s.column("q")[best]);
         }

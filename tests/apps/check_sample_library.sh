@@ -2,8 +2,9 @@
 # app.sample_library: make_library.sh prepares a library of two seeds from a
 # copy of apps/bvp/samples/dense_II_150.prm, the samples differ, a second
 # call keeps them, a template without 'set Seed = 1' is refused, relative
-# paths work, and fit_library.sh fits the eq-27 envelope and the eq-28 law
-# of the library (short CTT runs) and prints the .prm lines.
+# paths work, and fit_library.sh fits the eq-27 envelope and the eq-28/29
+# law of the library (CTT runs past their peaks) to a checked quality and
+# prints the .prm lines.
 #   check_sample_library.sh <femxdem-rve> <make_library.sh> <template.prm>
 set -euo pipefail
 rve=$1
@@ -33,15 +34,39 @@ mkdir "$work/rel"
 cp "$work/lib.prm" "$work/rel/lib.prm"
 (cd "$work" && bash "$script" "$(realpath --relative-to=. "$rve")" rel/lib.prm 1 > /dev/null)
 test -f "$work/rel/lib_s1.h5"
-# The fit of the two-seed library: 8 CTT runs to 1 %.
+# The fit of seed 1: 4 CTT runs to 5 % (past their peaks: the analysis
+# refuses a CTT that shows none), and its quality: the envelope fits the
+# four peaks (R^2 >= 0.99) with admissible parameters (0.3 <= M <= 3,
+# 0 <= p_t < p_c), the law's R^2 >= 0.5. (To 1 %, as this test ran before,
+# the "peaks" were not peaks and the fit was degenerate: M = 0.052,
+# p_c = 9.9e11 Pa.)
 fit=$(dirname "$script")/fit_library.sh
-FINAL_STRAIN=0.01 bash "$fit" "$(dirname "$(dirname "$rve")")" "$work/lib" 2 "$work/fit" > "$work/fit.txt"
+FINAL_STRAIN=0.05 bash "$fit" "$(dirname "$(dirname "$rve")")" "$work/lib" 1 "$work/fit" > "$work/fit.txt"
 cat "$work/fit.txt"
-grep -Eq "fitted on 8 CTT runs" "$work/fit.txt"
+grep -Eq "fitted on 4 CTT runs" "$work/fit.txt"
 for key in "Envelope M" "Envelope p_t" "Law parameter a" "Law parameter b"; do
   grep -Eq "set $key *= *[0-9][0-9.e+-]*$" "$work/fit.txt" ||
     { echo "fit_library.sh printed no number for '$key'"; exit 1; }
 done
+/usr/bin/python3 - "$work/fit/analysis/analysis.txt" << 'PY' || exit 1
+import sys
+v = {}
+for line in open(sys.argv[1]):
+    if "=" in line and not line.startswith("#"):
+        k, _, x = line.partition("=")
+        try:
+            v[k.strip()] = float(x.split()[0])
+        except ValueError:
+            pass
+M, pt, pc, r2 = v["envelope_M"], v["envelope_p_t"], v["envelope_p_c"], v["envelope_r_squared"]
+law = max(v["eq28_r_squared"], v["eq29_r_squared"])
+bad = [w for w, ok in [("envelope R^2 %g < 0.99" % r2, r2 >= 0.99),
+                        ("M = %g outside [0.3, 3]" % M, 0.3 <= M <= 3),
+                        ("p_t = %g, p_c = %g: not 0 <= p_t < p_c" % (pt, pc), 0 <= pt < pc),
+                        ("law R^2 %g < 0.5" % law, law >= 0.5)] if not ok]
+print("fit quality:", "; ".join(bad) if bad else "M %g, p_t %g, p_c %g, R^2 %g, law R^2 %g" % (M, pt, pc, r2, law))
+sys.exit(1 if bad else 0)
+PY
 if bash "$fit" "$(dirname "$(dirname "$rve")")" "$work/lib" 3 2> "$work/err.txt"; then
   echo "a library with a missing seed was accepted"; exit 1
 fi
