@@ -6,11 +6,13 @@
 // The sample file comes from FEMXDEM_SAMPLE (made by a ctest fixture).
 #include "coupling/rve_material_point.h"
 #include "coupling/tensor_conversion.h"
+#include "dem/degradation_fits.h"
 #include "dem/loading.h"
 #include "fem/quasi_static_solver.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -84,7 +86,16 @@ TEST(OneElement, EqualsRveModeOnAStrainControlledPath)
   // RVE mode: the same sample, one loading stage per load step.
   dem::PeriodicRve rve(sample.parameters, sample.state);
   const double     dt_fem = 0.05, dt_dem = sample.parameters.time_step;
-  double           worst = 0;
+  double           worst = 0, worst_state = 0;
+  std::uint64_t    dem_steps = 0;
+  // The homogenised state variables of every point against the RVE-mode
+  // engine's own measurements (by name, not position).
+  const std::vector<std::string> names = model.state_variable_names();
+  const auto                     at    = [&](const std::string &name) {
+    const auto i = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(i, names.end()) << name;
+    return std::size_t(i - names.begin());
+  };
   for (int step = 0; step < 8; ++step)
     {
       const auto stats = solver.advance(dt_fem);
@@ -102,6 +113,8 @@ TEST(OneElement, EqualsRveModeOnAStrainControlledPath)
       const auto result = dem::run_stage(rve, stage);
       ASSERT_EQ(result.steps, n);
       const Eigen::Matrix3d &expected = rve.measurements().stress;
+      dem_steps += n;
+      const dem::Measurements &m = rve.measurements();
       solver.for_each_point([&](const fem::QuadraturePointData &p) {
         for (unsigned int i = 0; i < 3; ++i)
           for (unsigned int j = 0; j < 3; ++j)
@@ -109,8 +122,33 @@ TEST(OneElement, EqualsRveModeOnAStrainControlledPath)
               std::max(worst,
                        std::abs(p.response.stress[i][j] - expected(i, j)) /
                          expected.norm());
+        std::vector<double> v;
+        p.material->get_state_variables(v);
+        ASSERT_EQ(v.size(), names.size());
+        const double intact =
+          double(rve.state().bonds.n_intact) / double(sample.n_bonds0);
+        for (const double d :
+             {std::abs(v[at("B_N")] - m.bond_degradation_number),
+              std::abs(v[at("B_0")] - m.bond_degradation_stress),
+              std::abs(v[at("void_ratio")] - m.void_ratio) / m.void_ratio,
+              std::abs(v[at("coordination_number")] - m.coordination_number) /
+                m.coordination_number,
+              std::abs(v[at("intact_bond_fraction")] - intact),
+              std::abs(v[at("dem_steps")] - double(dem_steps)),
+              std::abs(v[at("B_sigma_law")] -
+                       dem::exponential_degradation(v[at("eps_d_p")],
+                                                    model.parameters().law_a,
+                                                    model.parameters().law_b)),
+              std::abs(v[at("B_sigma_error")] -
+                       (v[at("B_sigma_law")] - v[at("B_sigma")]))})
+          worst_state = std::max(worst_state, std::isnan(d) ? 1e300 : d);
       });
     }
+  std::cout << "largest state-variable difference FEM x DEM vs RVE mode: "
+            << worst_state << " (B_N "
+            << rve.measurements().bond_degradation_number << ", e "
+            << rve.measurements().void_ratio << ")" << std::endl;
+  EXPECT_LT(worst_state, 1e-9);
   std::cout << "largest relative stress difference FEM x DEM vs RVE mode: "
             << worst << std::endl;
   // Observed 8.3e-13 (docs/verification.md); asserted with a margin of 12x.
