@@ -438,6 +438,35 @@ namespace femxdem::dem
         rve_parameters.time_step_safety * critical_time_step();
   }
 
+  namespace
+  {
+    /**
+     * One contact's part of the servo stiffness (spec MC1): the diagonal, in
+     * Voigt order, of the affine stiffness l^2 (k_n n n n n + k_t (n n I -
+     * n n n n)) of a contact with branch length^2 @p l2, normal @p normal and
+     * normal / tangential stiffnesses @p k_n, @p k_t [N/m] (the sum over the
+     * contacts, divided by the volume, is C_c of the servo).
+     */
+    inline void
+    add_servo_stiffness(Eigen::Matrix<double, 6, 1> &servo,
+                        const double                 l2,
+                        const Eigen::Vector3d       &normal,
+                        const double                 k_n,
+                        const double                 k_t)
+    {
+      const Eigen::Vector3d n2 = normal.cwiseProduct(normal);
+      for (int a = 0; a < 3; ++a)
+        servo[a] += l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
+      for (int v = 3; v < 6; ++v)
+        {
+          const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
+          const double cross = n2[a] * n2[d];
+          servo[v] += l2 * (2. * k_n * cross +
+                            k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
+        }
+    }
+  } // namespace
+
   template <class Features>
   void
   PeriodicRve::compute_forces(const double dt)
@@ -607,20 +636,11 @@ namespace femxdem::dem
                   k_n += bonds.properties[b].normal_stiffness;
                   k_t += bonds.properties[b].shear_stiffness;
                 }
-              const double          l2 = branch.squaredNorm();
-              const Eigen::Vector3d normal(nx[l], ny[l], nz[l]);
-              const Eigen::Vector3d n2 = normal.cwiseProduct(normal);
-              for (int a = 0; a < 3; ++a)
-                servo_stiffness[a] +=
-                  l2 * (k_n * n2[a] * n2[a] + k_t * n2[a] * (1. - n2[a]));
-              for (int v = 3; v < 6; ++v)
-                {
-                  const int    a = voigt_pairs[v][0], d = voigt_pairs[v][1];
-                  const double cross = n2[a] * n2[d];
-                  servo_stiffness[v] +=
-                    l2 * (2. * k_n * cross +
-                          k_t * (0.5 * (n2[a] + n2[d]) - 2. * cross));
-                }
+              add_servo_stiffness(servo_stiffness,
+                                  branch.squaredNorm(),
+                                  Eigen::Vector3d(nx[l], ny[l], nz[l]),
+                                  k_n,
+                                  k_t);
             }
         };
 
@@ -681,8 +701,26 @@ namespace femxdem::dem
           }
       }
 
-    const double  volume = current.cell.volume();
-    Measurements &m      = current.measurements;
+    store_measurements(sum_bonded,
+                       sum_unbonded,
+                       sum_force,
+                       n_active,
+                       n_bonded,
+                       n_touching);
+  }
+
+  void
+  PeriodicRve::store_measurements(const Eigen::Matrix3d &sum_bonded,
+                                  const Eigen::Matrix3d &sum_unbonded,
+                                  const double           sum_force,
+                                  const std::uint64_t    n_active,
+                                  const std::uint64_t    n_bonded,
+                                  const std::uint64_t    n_touching)
+  {
+    const std::size_t n      = current.particles.size();
+    const BondList   &bonds  = current.bonds;
+    const double      volume = current.cell.volume();
+    Measurements     &m      = current.measurements;
     m.stress_bonded = -0.5 / volume * (sum_bonded + sum_bonded.transpose());
     m.stress_unbonded =
       -0.5 / volume * (sum_unbonded + sum_unbonded.transpose());

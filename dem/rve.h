@@ -203,6 +203,16 @@ namespace femxdem::dem
     template <class Features>
     void
     compute_forces(const double dt);
+    /** The measurements of the state from compute_forces' sums (Love-Weber
+     *  stress, bonded and unbonded, counts, e, B_N, B_0) and the servo
+     *  stiffness divided by the volume. */
+    void
+    store_measurements(const Eigen::Matrix3d &sum_bonded,
+                       const Eigen::Matrix3d &sum_unbonded,
+                       double                 sum_force,
+                       std::uint64_t          n_active,
+                       std::uint64_t          n_bonded,
+                       std::uint64_t          n_touching);
 
     /** Throw dem::Error unless every perpendicular width of the cell
      *  exceeds twice the interaction range (largest diameter + skin). */
