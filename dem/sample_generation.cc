@@ -140,16 +140,19 @@ namespace femxdem::dem
       }
     // As PeriodicRve: interaction range = largest diameter + skin.
     const double range   = 2. * r_max + parameters.skin_factor * r_min;
-    const double densest = 0.7405; // pi / sqrt(18), face-centred cubic
-    const double side    = std::cbrt(solid / densest);
+    // A loose packing (solid fraction 0.5, e = 1): compaction makes a sample
+    // denser than this, and so its cell narrower, so a cell too narrow even
+    // here cannot work (a denser fraction would refuse samples that can).
+    const double loose   = 0.5;
+    const double side    = std::cbrt(solid / loose);
     const double needed  = 2. * range;
     const auto   minimum = static_cast<std::size_t>(
       std::ceil(radius.size() * std::pow(needed / side, 3.)));
     DEM_REQUIRE(side > needed,
                 radius.size()
-                  << " particles are too few for a periodic RVE: even "
-                     "compacted to the densest packing of spheres (solid "
-                     "fraction 0.74) their cell would be "
+                  << " particles are too few for a periodic RVE: even in "
+                     "a loose packing (solid fraction 0.5, denser after "
+                     "compaction) their cell would be only "
                   << side << " m wide, and the engine needs more than "
                   << needed
                   << " m (twice the largest diameter + skin); use more than "

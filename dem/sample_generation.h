@@ -153,13 +153,14 @@ namespace femxdem::dem
 
   /**
    * Refuses (dem::Error naming the particle count and the smallest count
-   * that could work) a gas too small to become a periodic RVE: compacted even
-   * to the densest packing of spheres (solid fraction 0.7405), its cell would
-   * be narrower than twice the interaction range (largest diameter + skin)
-   * that the engine needs. Called by the preparations below before any step,
-   * so that a too small sample fails at once rather than after its
-   * compaction. (A real packing is looser and a sheared cell narrower still:
-   * passing this is necessary, not sufficient.)
+   * that could work) a gas too small to become a periodic RVE: even in a
+   * loose packing (solid fraction 0.5; compaction makes it denser and its
+   * cell narrower) its cell would be narrower than twice the interaction
+   * range (largest diameter + skin) that the engine needs. Called by the
+   * preparations below before any step, so that a too small sample fails at
+   * once rather than after its compaction. Passing it is necessary, not
+   * sufficient: a denser or sheared cell is narrower still, and the engine
+   * checks the cell at every step.
    */
   void
   require_enough_particles(const RveState      &gas,

@@ -1256,6 +1256,9 @@ namespace femxdem::fem
     const auto &tp    = parameters.time;
     const auto  start = Clock::now();
     double      dt    = next_dt > 0 ? next_dt : tp.initial_step;
+    // After a converged Minimum-step try of the first step: the step size
+    // to go on with (see below); 0 otherwise.
+    double probe_resume_dt = 0.;
     if (step_number == 0)
       write_output(true);
     while (current_time < tp.end_time * (1 - 1e-12))
@@ -1288,7 +1291,8 @@ namespace femxdem::fem
             if (!fixed_loads.empty() && dt_try > tp.minimum_step &&
                 dt >= tp.minimum_step)
               {
-                dt = tp.minimum_step;
+                probe_resume_dt = dt;
+                dt              = tp.minimum_step;
                 pcout << "  the first step failed twice and the loads "
                       << fixed_loads
                       << " do not depend on time (applied in full at any "
@@ -1352,6 +1356,15 @@ namespace femxdem::fem
           dt = std::min(dt_try * tp.growth_factor, tp.maximum_step);
         else
           dt = dt_try;
+        // The Minimum-step try of a first step that failed twice converged:
+        // the constant loads were not what failed, so the cuts go on from
+        // where they were (not from the Minimum step, from which the step
+        // would grow back slowly or, with many Newton iterations, never).
+        if (probe_resume_dt > 0.)
+          {
+            dt              = std::max(dt, probe_resume_dt);
+            probe_resume_dt = 0.;
+          }
         next_dt                  = dt;
         const unsigned int every = parameters.output.checkpoint_every;
         // A --max-steps stop always checkpoints, whatever Checkpoint every

@@ -14,7 +14,7 @@ set_tests_properties(coupling.determinism PROPERTIES FIXTURES_REQUIRED dem_sampl
 
 # Too few particles for a periodic RVE: refused at once, the count named.
 set(reliability_dir ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
-femxdem_hostile(rve.too_few_particles "30 particles are too few for a periodic RVE.*use more than 3[0-9] particles"
+femxdem_hostile(rve.too_few_particles "15 particles are too few for a periodic RVE.*use more than [12][0-9] particles"
                 ${rve} ${reliability_dir}/rve_too_few_particles.prm)
 
 # A time-independent load that fails the first step: no cut can help, so the
@@ -57,12 +57,12 @@ set_property(TEST coupling.restart app.bvp.minimum_step_checkpoint
              APPEND PROPERTY LABELS hostile)
 
 # A UTF-8 byte-order mark is accepted by femxdem-rve too: the .prm is parsed
-# (its first entry read) and the run reaches its own refusal of 30 particles.
+# (its first entry read) and the run reaches its own refusal of 15 particles.
 add_test(NAME hostile.rve.byte_order_mark
          COMMAND bash -c "printf '\\xEF\\xBB\\xBF' > bom_rve.prm && cat $1 >> bom_rve.prm && $0 bom_rve.prm; echo EXIT_CODE_$?" ${rve} ${reliability_dir}/rve_too_few_particles.prm
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
 set_tests_properties(hostile.rve.byte_order_mark PROPERTIES LABELS "hostile;app"
-                     PASS_REGULAR_EXPRESSION "30 particles are too few.*EXIT_CODE_1")
+                     PASS_REGULAR_EXPRESSION "15 particles are too few.*EXIT_CODE_1")
 
 # femxdem-rve's output policy: an earlier series.tsv is moved aside.
 add_test(NAME hostile.rve.old_series_moved_aside
