@@ -28,13 +28,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 # The physics columns of steps.tsv, picked by name (the linear-solver
 # iterations, the residual after convergence and the timings depend on the
 # partition, the thread count and the machine).
-physics() { # steps.tsv
-  awk -F'\t' -v want="step time dt newton_iterations line_search_steps" '
-    NR == 1 { n = split(want, w, " ")
-              for (i = 1; i <= n; i++) { for (j = 1; j <= NF; j++) if ($j == w[i]) c[i] = j
-                                         if (!c[i]) { print "no column " w[i] > "/dev/stderr"; exit 1 } } }
-    { line = $c[1]; for (i = 2; i <= n; i++) line = line "\t" $c[i]; print line }' "$1"
-}
+source "$here/steps_columns.sh"
+physics() { steps_columns "$1" step time dt newton_iterations line_search_steps; } # steps.tsv
 # Tolerances, each about 100x the largest difference observed (2 ranks,
 # 2 threads; deterministic from run to run): load table 3.9e-12 / 4.6e-12
 # of a column's scale; Gauss-point datasets 3.9e-15 / 3.1e-15 of a

@@ -28,13 +28,8 @@ make_prm() {
 }
 here=$(cd "$(dirname "$0")" && pwd)
 # steps.tsv without its timing columns (picked by name).
-physics() { # steps.tsv
-  awk -F'\t' -v want="step time dt newton_iterations line_search_steps linear_iterations residual" '
-    NR == 1 { n = split(want, w, " ")
-              for (i = 1; i <= n; i++) { for (j = 1; j <= NF; j++) if ($j == w[i]) c[i] = j
-                                         if (!c[i]) { print "no column " w[i] > "/dev/stderr"; exit 1 } } }
-    { line = $c[1]; for (i = 2; i <= n; i++) line = line "\t" $c[i]; print line }' "$1"
-}
+source "$here/../apps/steps_columns.sh"
+physics() { steps_columns "$1" step time dt newton_iterations line_search_steps linear_iterations residual; } # steps.tsv
 # Every output of a resumed run is bit-identical to the uninterrupted one:
 # the load and summary tables, steps.tsv but its timings, every dataset of
 # every Gauss-point file, every array of every VTU file and the RVE

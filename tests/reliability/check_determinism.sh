@@ -19,16 +19,10 @@ grep -q "set Directory = other" other.prm
 mkdir first && cp out/*.tsv out/gauss_points_*.h5 first/
 "$bvp" --threads 2 case.prm > second.log
 "$bvp" --threads 2 other.prm > other.log
-# steps.tsv without its wall-time columns.
-physics() {
-  "$python" - "$1" << 'PY'
-import sys
-rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1])]
-keep = [i for i, h in enumerate(rows[0]) if "[s]" not in h and "wall" not in h]
-for r in rows:
-    print("\t".join(r[i] for i in keep))
-PY
-}
+# steps.tsv without its timing columns (the same run twice: every other
+# column must be equal).
+source "$(cd "$(dirname "$0")" && pwd)/../apps/steps_columns.sh"
+physics() { steps_columns "$1" step time dt newton_iterations line_search_steps linear_iterations residual; }
 status=0
 for d in out other; do
   for t in load_displacement.tsv summary.tsv; do
