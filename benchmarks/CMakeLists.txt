@@ -16,3 +16,5 @@ target_link_libraries(femxdem-relaxation-study PRIVATE femxdem_dem femxdem_dem_i
 
 add_executable(femxdem-long-hold stability/long_hold.cc)
 target_link_libraries(femxdem-long-hold PRIVATE femxdem_dem femxdem_dem_io)
+add_executable(femxdem-energy-conservation stability/energy_conservation.cc)
+target_link_libraries(femxdem-energy-conservation PRIVATE femxdem_dem)

@@ -491,6 +491,10 @@ namespace femxdem::dem
     double          sum_force    = 0.;
     std::uint64_t   n_active = 0, n_bonded = 0, n_touching = 0;
     servo_stiffness.setZero();
+    // Energy terms of this evaluation (track_energy only) [J].
+    const bool energy    = rve_parameters.track_energy;
+    double     e_elastic = 0., e_sliding = 0., e_rolling = 0., e_twisting = 0.,
+           e_breakage = 0.;
 
     // Blocks of pair_block pairs (their scratch stays in L1), each in two
     // passes. Pass 1: branch vector of every pair of the block and the list of
@@ -564,6 +568,21 @@ namespace femxdem::dem
               near[m_near++] = std::uint32_t(l);
             else if (current.pair_active[k])
               {
+                if (energy)
+                  {
+                    // The springs' energy goes with the history.
+                    const ParticleContactHistory &o = pairs.history[k];
+                    const PairStiffness          &s = pair_stiffnesses[k];
+                    e_sliding +=
+                      lanes::spring_energy<1>(o.shear_force.squaredNorm(),
+                                              s.shear);
+                    e_rolling +=
+                      lanes::spring_energy<1>(o.rolling_moment.squaredNorm(),
+                                              s.rolling);
+                    e_twisting += lanes::spring_energy<1>(o.twisting_moment *
+                                                            o.twisting_moment,
+                                                          s.twisting);
+                  }
                 pairs.history[k]       = ParticleContactHistory();
                 pairs.force[k]         = Eigen::Vector3d::Zero();
                 current.pair_active[k] = 0;
@@ -572,7 +591,9 @@ namespace femxdem::dem
         // Contacts [0, lanes_end) go to the kernel in groups of four (AVX2)
         // then one of two, the rest one at a time.
         std::size_t lanes_end = 0;
-        if (contact_lanes == 4)
+        if (energy)
+          lanes_end = 0; // one at a time, with the energy terms
+        else if (contact_lanes == 4)
           lanes_end = m_near / 4 * 4 + (m_near % 4) / 2 * 2;
         else if (contact_lanes == 2)
           lanes_end = m_near / 2 * 2;
@@ -691,6 +712,21 @@ namespace femxdem::dem
                                  Features::adhesion>(c, view, t, lane_results);
             finish_group(2);
           }
+        if (energy)
+          for (; t < m_near; ++t)
+            {
+              lanes::compute_group<1,
+                                   Features::bonds,
+                                   Features::rolling,
+                                   Features::adhesion,
+                                   true>(c, view, t, lane_results);
+              finish_group(1);
+              e_elastic += lane_results.elastic[0];
+              e_sliding += lane_results.sliding[0];
+              e_rolling += lane_results.rolling[0];
+              e_twisting += lane_results.twisting[0];
+              e_breakage += lane_results.breakage[0];
+            }
         for (; t < m_near; ++t)
           {
             lanes::compute_group<1,
@@ -707,6 +743,33 @@ namespace femxdem::dem
                        n_active,
                        n_bonded,
                        n_touching);
+    if (energy)
+      {
+        EnergyAccounts &e = current.energy;
+        e.elastic         = e_elastic;
+        e.sliding += e_sliding;
+        e.rolling += e_rolling;
+        e.twisting += e_twisting;
+        e.breakage += e_breakage;
+        // Work of the cell over the motion these increments followed (L
+        // over dt), trapezoidal in V sigma: sum 1/2 dt (V sigma + V' sigma')
+        // : D with D the symmetric part of L.
+        const Eigen::Matrix3d vs =
+          current.cell.volume() * current.measurements.stress;
+        const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
+        if (e.has_volume_stress)
+          e.boundary_work +=
+            0.5 * dt * (e.volume_stress + vs).cwiseProduct(D).sum();
+        e.volume_stress     = vs;
+        e.has_volume_stress = true;
+      }
+  }
+
+  void
+  PeriodicRve::set_energy_tracking(const bool on)
+  {
+    rve_parameters.track_energy = on;
+    current.energy              = EnergyAccounts();
   }
 
   void
@@ -833,6 +896,17 @@ namespace femxdem::dem
       }
   }
 
+  double
+  PeriodicRve::kinetic_energy_of_fluctuations() const
+  {
+    const ParticleArrays &p = current.particles;
+    double                k = 0.;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      k += 0.5 * p.mass[i] * p.velocity[i].squaredNorm() +
+           0.5 * p.inertia[i] * p.angular_velocity[i].squaredNorm();
+    return k;
+  }
+
   void
   PeriodicRve::integrate(const double dt)
   {
@@ -840,8 +914,18 @@ namespace femxdem::dem
     const double    alpha = fire_active && !fire.local_damping ?
                               0. :
                               rve_parameters.contact.local_damping;
+    // Energy balance (track_energy only): kinetic energy before the step,
+    // and the losses of damping and of FIRE in it [J].
+    const bool energy         = rve_parameters.track_energy;
+    double     kinetic_before = 0., damping_loss = 0., fire_loss = 0.;
+    if (energy)
+      kinetic_before = kinetic_energy_of_fluctuations();
     if (fire_active)
-      fire_power_check();
+      {
+        fire_power_check();
+        if (energy)
+          fire_loss = kinetic_before - kinetic_energy_of_fluctuations();
+      }
     fire_moved_dt = fire_active ? dt : 0.;
     current.cell.advance(next_velocity_gradient, dt);
     const Eigen::Matrix3d &h     = current.cell.h;
@@ -866,14 +950,32 @@ namespace femxdem::dem
         Eigen::Vector3d w = p.torque[i] / p.inertia[i];
         if (alpha > 0.)
           {
-            damp(a, p.velocity[i]);
-            damp(w, p.angular_velocity[i]);
+            if (energy)
+              {
+                // The damping force m (a - a_damped) against the mean of
+                // the old and new velocities, over dt (what it took from the
+                // kinetic energy).
+                const Eigen::Vector3d a0 = a, w0 = w;
+                damp(a, p.velocity[i]);
+                damp(w, p.angular_velocity[i]);
+                damping_loss +=
+                  dt * (p.mass[i] * (a0 - a).dot(p.velocity[i] + 0.5 * dt * a) +
+                        p.inertia[i] *
+                          (w0 - w).dot(p.angular_velocity[i] + 0.5 * dt * w));
+              }
+            else
+              {
+                damp(a, p.velocity[i]);
+                damp(w, p.angular_velocity[i]);
+              }
           }
         p.velocity[i] += dt * a;
         p.angular_velocity[i] += dt * w;
       }
     if (fire_active)
       {
+        if (energy)
+          fire_loss += kinetic_energy_of_fluctuations();
         // v <- (1 - a) v + a |v| F / |F|, rotations likewise (whole-system
         // norms).
         double v2 = 0., f2 = 0., w2 = 0., t2 = 0.;
@@ -893,6 +995,8 @@ namespace femxdem::dem
             p.angular_velocity[i] =
               (1. - a) * p.angular_velocity[i] + cw * p.torque[i];
           }
+        if (energy)
+          fire_loss -= kinetic_energy_of_fluctuations();
       }
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -915,6 +1019,34 @@ namespace femxdem::dem
     max_displacement_squared = max_disp;
     Measurements &m          = current.measurements;
     m.kinetic_energy         = kinetic;
+    if (energy)
+      {
+        // At the force time of this step: the mean of the half steps'
+        // kinetic energies, and each step's loss half here, half at the
+        // next force time (so that the balance is second order in dt).
+        EnergyAccounts &e = current.energy;
+        e.kinetic         = 0.5 * (kinetic_before + kinetic);
+        if (!e.started)
+          {
+            // The first tracked step is the origin of the balance.
+            const Eigen::Matrix3d vs = e.volume_stress;
+            const bool            h  = e.has_volume_stress;
+            const double          u  = e.elastic;
+            e                        = EnergyAccounts();
+            e.started                = true;
+            e.elastic = e.initial_elastic = u;
+            e.kinetic = e.initial_kinetic = 0.5 * (kinetic_before + kinetic);
+            e.volume_stress               = vs;
+            e.has_volume_stress           = h;
+          }
+        else
+          {
+            e.damping += 0.5 * (e.last_damping + damping_loss);
+            e.fire += 0.5 * (e.last_fire + fire_loss);
+          }
+        e.last_damping = damping_loss;
+        e.last_fire    = fire_loss;
+      }
     m.unbalanced_force_ratio =
       m.mean_contact_force > 0. ? sum_net_force / n / m.mean_contact_force : 0.;
     const Eigen::Matrix3d D =

@@ -46,6 +46,11 @@ namespace femxdem::dem
     /** A step moving a particle more than this fraction of its radius is a
      * blow-up [-]. */
     double max_step_displacement = 0.1;
+    /** Keep the energy balance (RveState::energy, docs/energy_balance.md):
+     *  contacts then go through the kernel one at a time with its energy
+     *  terms (the same forces, bitwise), and the integrator counts damping
+     *  and FIRE losses. Off: none of that work is done. */
+    bool track_energy = false;
 
     void
     validate() const;
@@ -157,6 +162,11 @@ namespace femxdem::dem
       return rve_parameters;
     }
 
+    /** Start (or stop) keeping the energy balance from the next step on
+     *  (RveParameters::track_energy; a restart begins a new balance). */
+    void
+    set_energy_tracking(bool on);
+
     /** Change the contact parameters (e.g. preparation friction). */
     void
     set_contact_parameters(const ContactParameters &contact);
@@ -228,6 +238,9 @@ namespace femxdem::dem
     update_velocity_gradient(const double dt);
     void
     integrate(const double dt);
+    /** Sum of 1/2 m v^2 + 1/2 I w^2 over the particles [J]. */
+    double
+    kinetic_energy_of_fluctuations() const;
     bool
     rebuild_needed() const;
     void

@@ -76,6 +76,68 @@ namespace femxdem::dem
     }
   };
 
+  /**
+   * The energy balance of a run (docs/energy_balance.md), kept while
+   * RveParameters::track_energy is on [J]. Values at the time of the last
+   * force evaluation (step n): the work done on the sample by the cell, the
+   * energy stored in the springs of contacts and bonds, the kinetic energy
+   * of the fluctuations (mean of the half steps around n), and what each
+   * mechanism dissipated, all from the start of tracking (the first tracked
+   * step; the stored and kinetic energies then are kept as the origin).
+   */
+  struct EnergyAccounts
+  {
+    bool   started         = false;
+    double boundary_work   = 0.; ///< sum of 1/2 dt (V sigma + V' sigma') : D
+    double elastic         = 0.; ///< in contact and bond springs, now
+    double kinetic         = 0.; ///< translational + rotational, now
+    double sliding         = 0.; ///< shear sliders (friction)
+    double rolling         = 0.; ///< rolling sliders
+    double twisting        = 0.; ///< twisting sliders
+    double damping         = 0.; ///< Cundall local damping
+    double breakage        = 0.; ///< bonds' energy when they broke
+    double fire            = 0.; ///< taken by FIRE's velocity mixing and stops
+    double initial_elastic = 0.;
+    double initial_kinetic = 0.;
+    /** V sigma at the last force evaluation [J] (trapezoidal work). */
+    Eigen::Matrix3d volume_stress     = Eigen::Matrix3d::Zero();
+    bool            has_volume_stress = false;
+    /** The last step's damping and FIRE losses (each step's loss counts
+     *  half at its force time and half at the next, as the kinetic energy). */
+    double last_damping = 0.;
+    double last_fire    = 0.;
+
+    /** Everything dissipated [J]. */
+    double
+    dissipated() const
+    {
+      return sliding + rolling + twisting + damping + breakage + fire;
+    }
+
+    /** Boundary work - (change of stored + kinetic energy) - dissipated [J]. */
+    double
+    imbalance() const
+    {
+      return boundary_work - (elastic - initial_elastic) -
+             (kinetic - initial_kinetic) - dissipated();
+    }
+
+    bool
+    operator==(const EnergyAccounts &o) const
+    {
+      return started == o.started && boundary_work == o.boundary_work &&
+             elastic == o.elastic && kinetic == o.kinetic &&
+             sliding == o.sliding && rolling == o.rolling &&
+             twisting == o.twisting && damping == o.damping &&
+             breakage == o.breakage && fire == o.fire &&
+             initial_elastic == o.initial_elastic &&
+             initial_kinetic == o.initial_kinetic &&
+             volume_stress == o.volume_stress &&
+             has_volume_stress == o.has_volume_stress &&
+             last_damping == o.last_damping && last_fire == o.last_fire;
+    }
+  };
+
   /** Everything that defines the continuation of an RVE run. */
   struct RveState
   {
@@ -97,6 +159,8 @@ namespace femxdem::dem
     double        time_step  = 0.; ///< [s], 0 until the first step
     std::uint64_t n_rebuilds = 0;
     Measurements  measurements;
+    /** Kept only while RveParameters::track_energy is on. */
+    EnergyAccounts energy;
 
     bool
     operator==(const RveState &o) const
@@ -107,7 +171,8 @@ namespace femxdem::dem
              h_at_rebuild == o.h_at_rebuild &&
              needs_rebuild == o.needs_rebuild && step == o.step &&
              time == o.time && time_step == o.time_step &&
-             n_rebuilds == o.n_rebuilds && measurements == o.measurements;
+             n_rebuilds == o.n_rebuilds && measurements == o.measurements &&
+             energy == o.energy;
     }
   };
 } // namespace femxdem::dem

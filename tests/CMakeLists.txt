@@ -18,6 +18,8 @@ femxdem_add_gtest(rve_state_hdf5_test rve dem/rve_state_hdf5_test.cc)
 femxdem_add_gtest(loading_test rve dem/loading_test.cc)
 femxdem_add_gtest(degradation_fits_test dem dem/degradation_fits_test.cc)
 femxdem_add_gtest(contact_network_test dem dem/contact_network_test.cc)
+femxdem_add_gtest(energy_balance_test stability dem/energy_balance_test.cc)
+target_link_libraries(energy_balance_test PRIVATE femxdem_dem_io)
 target_link_libraries(rve_state_hdf5_test PRIVATE femxdem_dem_io)
 
 # Layering: dem/ must not include deal.II, fem/ or coupling/ headers;
@@ -107,6 +109,12 @@ add_test(NAME app.rve.target_void_ratio
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.rve.target_void_ratio PROPERTIES PASS_REGULAR_EXPRESSION "TARGET_REACHED"
                      LABELS app)
+# The energy balance of an RVE-mode CTT (docs/energy_balance.md).
+add_test(NAME app.rve.energy_balance
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_energy.sh $<TARGET_FILE:femxdem-rve>
+                 ${PROJECT_SOURCE_DIR}/apps/bvp/samples/sample_150.h5)
+set_tests_properties(app.rve.energy_balance PROPERTIES LABELS "app;stability"
+                     PASS_REGULAR_EXPRESSION ENERGY_BALANCED)
 set_tests_properties(app.rve.ctt_regression app.rve.print_parameters app.rve.unknown_entry
                      app.rve.bad_value app.rve.missing_file PROPERTIES LABELS app)
 

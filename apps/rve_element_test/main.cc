@@ -214,6 +214,16 @@ namespace
                       "false",
                       Patterns::Bool(),
                       "No timings in the screen output");
+    prm.declare_entry(
+      "Energy balance",
+      "false",
+      Patterns::Bool(),
+      "Keep the energy balance of the element test (from its first step, "
+      "after the preparation and the elastic probes) and write its terms to "
+      "every series row [J]: boundary work, stored (contact and bond "
+      "springs), kinetic, dissipated by sliding, rolling, twisting, local "
+      "damping, bond breakage and FIRE, and the imbalance "
+      "(docs/energy_balance.md). Off: the engine does none of that work");
     prm.leave_subsection();
   }
 
@@ -442,10 +452,20 @@ namespace
       for (const char *c : columns)
         out << "# " << k++ << ": " << c << "\n";
       if (envelope)
-        out << "# " << k << ": eta_f (-)\n# " << k + 1
-            << ": B_sigma (-)\n# eq. 27 envelope M = " << envelope->M
-            << ", p_t = " << envelope->p_t << " Pa, p_c = " << envelope->p_c
-            << " Pa, n = " << envelope->n << "\n";
+        {
+          out << "# " << k << ": eta_f (-)\n# " << k + 1
+              << ": B_sigma (-)\n# eq. 27 envelope M = " << envelope->M
+              << ", p_t = " << envelope->p_t << " Pa, p_c = " << envelope->p_c
+              << " Pa, n = " << envelope->n << "\n";
+          k += 2;
+        }
+      if (start.parameters().track_energy)
+        {
+          for (const char *c : energy_columns)
+            out << "# " << k++ << ": " << c << "\n";
+          out << "# energies from the first step of the test (the stored "
+                 "and kinetic ones as they are; the others from 0)\n";
+        }
       out << std::setprecision(8);
     }
 
@@ -482,6 +502,21 @@ namespace
                    s.q,
                    *envelope);
         }
+      if (rve.parameters().track_energy)
+        {
+          const dem::EnergyAccounts &e = rve.state().energy;
+          for (const double v : {e.boundary_work,
+                                 e.elastic,
+                                 e.kinetic,
+                                 e.sliding,
+                                 e.rolling,
+                                 e.twisting,
+                                 e.damping,
+                                 e.breakage,
+                                 e.fire,
+                                 e.imbalance()})
+            out << '\t' << v;
+        }
       out << '\n';
     }
 
@@ -496,6 +531,17 @@ namespace
     }
 
   private:
+    static constexpr const char *energy_columns[] = {
+      "boundary_work (J)",
+      "stored_energy (J)",
+      "kinetic_energy (J)",
+      "dissipated_sliding (J)",
+      "dissipated_rolling (J)",
+      "dissipated_twisting (J)",
+      "dissipated_damping (J)",
+      "dissipated_bond_breakage (J)",
+      "dissipated_fire (J)",
+      "energy_imbalance (J)"};
     std::string                          file;
     std::ofstream                        out;
     Eigen::Matrix3d                      strain0;
@@ -552,8 +598,9 @@ namespace
     femxdem::coupling::parse_rve_numerics(prm, parameters);
 
     prm.enter_subsection("Output");
-    const std::string directory = prm.get("Directory");
-    const bool        test_mode = prm.get_bool("Test mode");
+    const std::string directory      = prm.get("Directory");
+    const bool        test_mode      = prm.get_bool("Test mode");
+    const bool        energy_balance = prm.get_bool("Energy balance");
     prm.leave_subsection();
     // The output folder, and the folders of the samples to save, must take
     // files before the (possibly long) preparation starts.
@@ -613,6 +660,8 @@ namespace
     std::cout << "elastic moduli (unload-reload probes of " << probe_strain
               << "): K = " << moduli.bulk << " Pa, G = " << moduli.shear
               << " Pa\n";
+    if (energy_balance)
+      rve.set_energy_tracking(true);
     Series series(directory + "/series.tsv", rve, moduli, envelope);
     series.write(0, rve);
     Eigen::Matrix3d strain_origin = rve.state().cell.strain;

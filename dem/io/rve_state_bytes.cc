@@ -9,7 +9,10 @@ namespace femxdem::dem
 {
   namespace
   {
-    constexpr char magic[8] = {'F', 'X', 'D', 'R', 'V', 'E', '0', '1'};
+    /** Version 02 adds the energy accounts; 01 images (without them) are
+     *  still read, with empty accounts. */
+    constexpr char magic[8]    = {'F', 'X', 'D', 'R', 'V', 'E', '0', '2'};
+    constexpr char magic_01[8] = {'F', 'X', 'D', 'R', 'V', 'E', '0', '1'};
 
     template <class T>
     void
@@ -73,7 +76,7 @@ namespace femxdem::dem
     /** The one list of fields, used for writing and for reading. */
     template <class Visitor, class State>
     void
-    visit(Visitor &&f, State &s)
+    visit(Visitor &&f, State &s, const bool with_energy = true)
     {
       auto &p = s.particles;
       f(p.reduced_position);
@@ -106,6 +109,8 @@ namespace femxdem::dem
       f(s.time_step);
       f(s.n_rebuilds);
       f(s.measurements);
+      if (with_energy)
+        f(s.energy);
     }
   } // namespace
 
@@ -119,14 +124,19 @@ namespace femxdem::dem
   RveState
   read_rve_state_bytes(const std::vector<char> &bytes, std::size_t &position)
   {
-    DEM_REQUIRE(position + 8 <= bytes.size() &&
-                  std::memcmp(bytes.data() + position, magic, 8) == 0,
-                "not an RVE state image (magic 'FXDRVE01' missing at offset "
+    const bool current_version =
+      position + 8 <= bytes.size() &&
+      std::memcmp(bytes.data() + position, magic, 8) == 0;
+    DEM_REQUIRE(current_version ||
+                  (position + 8 <= bytes.size() &&
+                   std::memcmp(bytes.data() + position, magic_01, 8) == 0),
+                "not an RVE state image (magic 'FXDRVE02' or 'FXDRVE01' "
+                "missing at offset "
                   << position << ")");
     position += 8;
     RveState state;
     Reader   r{bytes, position};
-    visit([&](auto &field) { r.get(field); }, state);
+    visit([&](auto &field) { r.get(field); }, state, current_version);
     DEM_REQUIRE(state.particles.position.size() ==
                     state.particles.radius.size() &&
                   state.pairs.normal.size() == state.pairs.keys.size() &&

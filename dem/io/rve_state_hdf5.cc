@@ -282,6 +282,27 @@ namespace femxdem::dem
       f("inertial_number", m.inertial_number);
     }
 
+    /** The scalars of EnergyAccounts (group "energy", written once
+     *  tracking has started). */
+    template <class E, class Function>
+    void
+    for_each_energy_scalar(E &e, const Function &f)
+    {
+      f("boundary_work", e.boundary_work);
+      f("elastic", e.elastic);
+      f("kinetic", e.kinetic);
+      f("sliding", e.sliding);
+      f("rolling", e.rolling);
+      f("twisting", e.twisting);
+      f("damping", e.damping);
+      f("breakage", e.breakage);
+      f("fire", e.fire);
+      f("initial_elastic", e.initial_elastic);
+      f("initial_kinetic", e.initial_kinetic);
+      f("last_damping", e.last_damping);
+      f("last_fire", e.last_fire);
+    }
+
     template <class M, class Function>
     void
     for_each_measurement_count(M &m, const Function &f)
@@ -460,6 +481,17 @@ namespace femxdem::dem
             w.attribute(g, name, H5T_NATIVE_UINT64, &v);
           });
       }
+      if (s.energy.started)
+        {
+          Handle                g(group("energy"), H5Gclose);
+          const EnergyAccounts &e = s.energy;
+          w.matrix(g, "volume_stress", e.volume_stress);
+          for_each_energy_scalar(e, [&](const char *name, const double &v) {
+            w.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
+          });
+          const std::uint8_t has = e.has_volume_stress;
+          w.attribute(g, "has_volume_stress", H5T_NATIVE_UINT8, &has);
+        }
       {
         Handle g(group("parameters"), H5Gclose);
         for_each_parameter(parameters, [&](const char *name, const double &v) {
@@ -643,6 +675,19 @@ namespace femxdem::dem
         r.attribute(g, name, H5T_NATIVE_UINT64, &v);
       });
     }
+    if (H5Lexists(file, "energy", H5P_DEFAULT) > 0)
+      {
+        Handle          g(group("energy"), H5Gclose);
+        EnergyAccounts &e = s.energy;
+        e.started         = true;
+        e.volume_stress   = r.matrix(g, "volume_stress");
+        for_each_energy_scalar(e, [&](const char *name, double &v) {
+          r.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
+        });
+        std::uint8_t has = 0;
+        r.attribute(g, "has_volume_stress", H5T_NATIVE_UINT8, &has);
+        e.has_volume_stress = has != 0;
+      }
     {
       Handle g(group("parameters"), H5Gclose);
       for_each_parameter(contents.parameters, [&](const char *name, double &v) {

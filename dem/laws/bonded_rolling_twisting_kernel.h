@@ -197,7 +197,24 @@ namespace femxdem::dem::lanes
     typename Ops<W>::Real normal_force; ///< F_n^p [N], 0 where not touching
     typename Ops<W>::Vec  moment;       ///< M_r + M_t n [N m]
     typename Ops<W>::Mask touching;     ///< overlap >= 0
+    /** Energies (docs/energy_balance.md), computed only by the Energy
+     *  instantiation, else zero [J]: stored in the springs after the step
+     *  (normal 1/2 k_n delta^2 - F_v delta, shear, rolling, twisting), and
+     *  dissipated in the step by each slider, (|F_trial|^2 - |F|^2) / (2 k),
+     *  or released where the spheres stopped touching, |F_old|^2 / (2 k). */
+    typename Ops<W>::Real elastic, sliding, rolling, twisting;
   };
+
+  /** |f|^2 / (2 k) on W lanes, 0 where k = 0 [J]: the energy of a linear
+   *  incremental spring of stiffness k that carries f. */
+  template <int W>
+  FEMXDEM_KERNEL_INLINE typename Ops<W>::Real
+  spring_energy(const typename Ops<W>::Real f2, const typename Ops<W>::Real k)
+  {
+    using O         = Ops<W>;
+    const auto zero = O::broadcast(0.);
+    return k > zero ? f2 / (O::broadcast(2.) * k) : zero;
+  }
 
   /**
    * The particle (unbonded) interaction of He et al. (2024) eqs. 1-4: linear
@@ -208,7 +225,7 @@ namespace femxdem::dem::lanes
    * an independent slider. Where the spheres do not touch the interaction
    * does not exist: zero force and history (spec P4).
    */
-  template <int W, bool Rolling, bool Adhesion>
+  template <int W, bool Rolling, bool Adhesion, bool Energy = false>
   FEMXDEM_KERNEL_INLINE ParticleOutcome<W>
   particle_interaction(const ContactParameters &parameters,
                        const PairConstants<W>  &stiffness,
@@ -232,10 +249,15 @@ namespace femxdem::dem::lanes
     // Eq. 2 with the Coulomb limit.
     Vec shear = O::sub(kinematics.frame.rotate_tangential(old.shear_force, n),
                        O::scale(stiffness.shear, kinematics.shear_increment));
+    // Trials before the sliders (Energy only).
+    Vec  shear_trial = vzero, rolling_trial = vzero;
+    Real twisting_trial = zero;
     {
       const Real limit =
         O::broadcast(parameters.friction_coefficient) * limit_base;
       const Real m2 = O::dot(shear, shear);
+      if constexpr (Energy)
+        shear_trial = shear;
       shear = O::scale(m2 > limit * limit ? limit / O::sqrt(m2) : one, shear);
     }
     Vec  rolling  = vzero;
@@ -250,6 +272,8 @@ namespace femxdem::dem::lanes
           O::broadcast(0.25 * parameters.crushing_parameter) *
           stiffness.contact_radius * limit_base;
         const Real m2 = O::dot(rolling, rolling);
+        if constexpr (Energy)
+          rolling_trial = rolling;
         rolling       = O::scale(m2 > rolling_limit * rolling_limit ?
                              rolling_limit / O::sqrt(m2) :
                              one,
@@ -259,6 +283,8 @@ namespace femxdem::dem::lanes
         const Real twisting_limit =
           O::broadcast(0.65 * parameters.friction_coefficient) *
           stiffness.contact_radius * limit_base;
+        if constexpr (Energy)
+          twisting_trial = twisting;
         twisting = O::abs(twisting) > twisting_limit ?
                      O::copysign(twisting_limit, twisting) :
                      twisting;
@@ -269,6 +295,61 @@ namespace femxdem::dem::lanes
     out.history.twisting_moment = out.touching ? twisting : zero;
     out.normal_force            = out.touching ? normal_force : zero;
     out.moment                  = O::select(out.touching, moment, vzero);
+    out.elastic = out.sliding = out.rolling = out.twisting = zero;
+    if constexpr (Energy)
+      {
+        const auto &h         = out.history;
+        const Real  shear2    = O::dot(h.shear_force, h.shear_force);
+        const Real  rolling2  = O::dot(h.rolling_moment, h.rolling_moment);
+        const Real  twisting2 = h.twisting_moment * h.twisting_moment;
+        const Real  delta     = kinematics.overlap;
+        Real normal = O::broadcast(0.5) * stiffness.normal * delta * delta;
+        if constexpr (Adhesion)
+          normal =
+            normal - O::broadcast(parameters.van_der_waals_force) * delta;
+        out.elastic = out.touching ?
+                        normal + spring_energy<W>(shear2, stiffness.shear) +
+                          spring_energy<W>(rolling2, stiffness.rolling) +
+                          spring_energy<W>(twisting2, stiffness.twisting) :
+                        zero;
+        // Touching: each slider's loss |F| (|F_trial| - |F|) / k (YADE's
+        // (F_trial - F) . F / k); not touching: the springs' energy goes
+        // with the history, R F_old . F_trial / (2 k). These are the forms
+        // that balance the work of the final forces over the step exactly
+        // (docs/energy_balance.md); |F_trial|^2 - |F|^2 over 2 k would
+        // count a first-order excess.
+        const auto slider =
+          [&](const Real final2, const Real trial2, const Real k) {
+            const Real f = O::sqrt(final2);
+            return k > zero ? f * (O::sqrt(trial2) - f) / k : zero;
+          };
+        const auto released = [&](const Real old_dot_trial, const Real k) {
+          return k > zero ? old_dot_trial / (O::broadcast(2.) * k) : zero;
+        };
+        const Vec old_shear =
+          kinematics.frame.rotate_tangential(old.shear_force, n);
+        out.sliding =
+          out.touching ?
+            slider(shear2, O::dot(shear_trial, shear_trial), stiffness.shear) :
+            released(O::dot(old_shear, shear_trial), stiffness.shear);
+        if constexpr (Rolling)
+          {
+            const Vec old_rolling =
+              kinematics.frame.rotate_tangential(old.rolling_moment, n);
+            out.rolling =
+              out.touching ?
+                slider(rolling2,
+                       O::dot(rolling_trial, rolling_trial),
+                       stiffness.rolling) :
+                released(O::dot(old_rolling, rolling_trial), stiffness.rolling);
+            out.twisting = out.touching ?
+                             slider(twisting2,
+                                    twisting_trial * twisting_trial,
+                                    stiffness.twisting) :
+                             released(old.twisting_moment * twisting_trial,
+                                      stiffness.twisting);
+          }
+      }
     return out;
   }
 
@@ -338,7 +419,27 @@ namespace femxdem::dem::lanes
     BondState<W>          history;
     typename Ops<W>::Mask broken; ///< bonded and failed in this step
     typename Ops<W>::Mask intact; ///< bonded and not failed
+    /** Energy instantiation only, else zero [J]: stored in the intact
+     *  bonds' springs after the step; released by the bonds that broke
+     *  (their springs' energy at failure). */
+    typename Ops<W>::Real elastic, breakage;
   };
+
+  /** Energy of W bond states' four springs [J]. */
+  template <int W>
+  FEMXDEM_KERNEL_INLINE typename Ops<W>::Real
+  bond_energy(const BondConstants<W> &bond, const BondState<W> &h)
+  {
+    using O = Ops<W>;
+    return spring_energy<W>(h.normal_force * h.normal_force,
+                            bond.normal_stiffness) +
+           spring_energy<W>(O::dot(h.shear_force, h.shear_force),
+                            bond.shear_stiffness) +
+           spring_energy<W>(O::dot(h.rolling_moment, h.rolling_moment),
+                            bond.rolling_stiffness) +
+           spring_energy<W>(h.twisting_moment * h.twisting_moment,
+                            bond.twisting_stiffness);
+  }
 
   /**
    * The cementation bond of He et al. (2024) eqs. 7-16 on the lanes of
@@ -346,7 +447,7 @@ namespace femxdem::dem::lanes
    * envelope (eqs. 15-16) is reached, then removed with its forces in the
    * same step (spec C3, F6).
    */
-  template <int W>
+  template <int W, bool Energy = false>
   FEMXDEM_KERNEL_INLINE BondOutcome<W>
                         cementation_bond(const BondConstants<W>     &bond,
                                          const Kinematics<W>        &kinematics,
@@ -378,6 +479,28 @@ namespace femxdem::dem::lanes
     out.history.shear_force    = O::select(out.intact, h.shear_force, vzero);
     out.history.rolling_moment = O::select(out.intact, h.rolling_moment, vzero);
     out.history.twisting_moment = out.intact ? h.twisting_moment : zero;
+    out.elastic = out.breakage = zero;
+    if constexpr (Energy)
+      {
+        // A bond that breaks takes R h_old . h_trial / (2 k) per spring
+        // (the energy it stored, plus the work of the final forces, without
+        // it, over the step: docs/energy_balance.md).
+        const auto half = [&](const Real x, const Real k) {
+          return k > zero ? x / (O::broadcast(2.) * k) : zero;
+        };
+        const Real released =
+          half(old.normal_force * h.normal_force, bond.normal_stiffness) +
+          half(O::dot(kinematics.frame.rotate_tangential(old.shear_force, n),
+                      h.shear_force),
+               bond.shear_stiffness) +
+          half(O::dot(kinematics.frame.rotate_tangential(old.rolling_moment, n),
+                      h.rolling_moment),
+               bond.rolling_stiffness) +
+          half(old.twisting_moment * h.twisting_moment,
+               bond.twisting_stiffness);
+        out.elastic  = out.intact ? bond_energy<W>(bond, out.history) : zero;
+        out.breakage = out.broken ? released : zero;
+      }
     return out;
   }
 
@@ -421,6 +544,11 @@ namespace femxdem::dem::lanes
     double       force_norm[max_width];  ///< |force| [N]
     std::int64_t touching[max_width];    ///< overlap >= 0
     std::int64_t broken[max_width];      ///< bonded and failed this step
+    /** Written by the Energy instantiation only [J]: stored in the contact
+     *  (particle springs and bond), dissipated by the sliders (shear,
+     *  rolling, twisting) and released by a bond that broke, in the step. */
+    double elastic[max_width], sliding[max_width], rolling[max_width],
+      twisting[max_width], breakage[max_width];
   };
 
   /**
@@ -431,7 +559,7 @@ namespace femxdem::dem::lanes
    * contributions to @p results. The caller finishes each contact in order
    * (bond removal, particle sums).
    */
-  template <int W, bool Bonds, bool Rolling, bool Adhesion>
+  template <int W, bool Bonds, bool Rolling, bool Adhesion, bool Energy = false>
   void
   compute_group(const ContactParameters &parameters,
                 const BlockView         &v,
@@ -511,10 +639,10 @@ namespace femxdem::dem::lanes
           O::gather(v.history, k, PH::size, PH::twisting_moment);
       }
     const ParticleOutcome<W> particle =
-      particle_interaction<W, Rolling, Adhesion>(parameters,
-                                                 stiffness,
-                                                 kin,
-                                                 old);
+      particle_interaction<W, Rolling, Adhesion, Energy>(parameters,
+                                                         stiffness,
+                                                         kin,
+                                                         old);
     O::scatter_vec(v.history,
                    k,
                    PH::size,
@@ -535,7 +663,9 @@ namespace femxdem::dem::lanes
     Vec  total_moment = particle.moment;
 
     // Bond in parallel (eqs. 7-16), where there is one.
-    Mask broken = O::broadcast_mask(false);
+    Mask broken        = O::broadcast_mask(false);
+    Real bond_elastic  = zero;
+    Real bond_breakage = zero;
     if constexpr (Bonds)
       if (O::any(bonded))
         {
@@ -557,9 +687,11 @@ namespace femxdem::dem::lanes
             O::gather_vec(bh, b, BH::size, BH::rolling_moment),
             O::gather(bh, b, BH::size, BH::twisting_moment)};
           const BondOutcome<W> bond_outcome =
-            cementation_bond<W>(bond, kin, old_bond, bonded);
+            cementation_bond<W, Energy>(bond, kin, old_bond, bonded);
           const BondState<W> &h = bond_outcome.history;
           broken                = bond_outcome.broken;
+          bond_elastic          = bond_outcome.elastic;
+          bond_breakage         = bond_outcome.breakage;
           for (int s = 0; s < W; ++s)
             if (O::get(bond_outcome.intact, s))
               {
@@ -593,6 +725,15 @@ namespace femxdem::dem::lanes
         results.touching[s]   = O::get(particle.touching, s);
         results.broken[s]     = O::get(broken, s);
       }
+    if constexpr (Energy)
+      for (int s = 0; s < W; ++s)
+        {
+          results.elastic[s]  = O::get(particle.elastic + bond_elastic, s);
+          results.sliding[s]  = O::get(particle.sliding, s);
+          results.rolling[s]  = O::get(particle.rolling, s);
+          results.twisting[s] = O::get(particle.twisting, s);
+          results.breakage[s] = O::get(bond_breakage, s);
+        }
   }
 
   /** compute_group<4, ...> compiled for AVX2 (contact_lanes_avx2.cc);

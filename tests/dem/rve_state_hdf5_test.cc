@@ -70,6 +70,31 @@ TEST(RveStateHdf5, RoundTripIsBitExactAndContinuesIdentically)
   EXPECT_TRUE(reloaded.state() == rve.state());
 }
 
+// The energy accounts (docs/energy_balance.md) are saved in a group
+// "energy" once tracking has started, and a loaded state continues its
+// balance exactly.
+TEST(RveStateHdf5, EnergyAccountsRoundTrip)
+{
+  RveParameters parameters;
+  parameters.contact.bond_compressive_strength = 25e6;
+  PeriodicRve rve = sheared_bonded_sample(parameters);
+  rve.set_energy_tracking(true);
+  rve.run(500);
+  ASSERT_TRUE(rve.state().energy.started);
+  ASSERT_GT(rve.state().energy.boundary_work, 0.);
+  const std::string path = ::testing::TempDir() + "energy.h5";
+  write_rve_state_hdf5(path, rve.state(), parameters.contact);
+  const RveStateFileContents in = read_rve_state_hdf5(path);
+  EXPECT_TRUE(in.state == rve.state());
+  RveParameters tracked = parameters;
+  tracked.track_energy  = true;
+  PeriodicRve reloaded(tracked, in.state);
+  reloaded.set_control(rve.control());
+  rve.run(500);
+  reloaded.run(500);
+  EXPECT_TRUE(reloaded.state() == rve.state());
+}
+
 TEST(RveStateHdf5, BadFilesAreRefused)
 {
   RveParameters parameters;

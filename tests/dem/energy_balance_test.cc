@@ -1,0 +1,236 @@
+// The energy balance of the engine (RveParameters::track_energy,
+// docs/energy_balance.md): conserved without damping and friction; balanced
+// to 1 % of the boundary work in a bonded shear that breaks bonds, slides,
+// rolls and twists, with and without local damping; FIRE's losses counted;
+// tracking changes no trajectory; the accounts survive a save and load.
+#include "dem/io/rve_state_bytes.h"
+#include "dem/rve.h"
+#include "dem/sample_generation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <utility>
+
+using namespace femxdem::dem;
+
+namespace
+{
+  /** n spheres of a seeded gas compacted isotropically to 50 kPa (to an
+   *  unbalanced-force ratio of 1e-2), optionally bonded. */
+  RveState
+  packing(const RveParameters &parameters,
+          const unsigned int   n,
+          const bool           bonded)
+  {
+    GasParameters gas;
+    gas.n_particles = n;
+    gas.seed        = 3;
+    PeriodicRve rve(parameters, generate_periodic_gas(gas, parameters));
+    EXPECT_TRUE(
+      compact_isotropically(rve, 50e3, 1000., 0.02, 1e-2, 300000).converged);
+    if (bonded)
+      rve.install_bonds();
+    return rve.state();
+  }
+
+  /** Compression along z at ~1e-5 per step with the lateral stresses held
+   *  at 50 kPa by the servo (a drained triaxial). */
+  CellControl
+  triaxial(const double dt)
+  {
+    CellControl c;
+    c.mode.fill(ComponentControl::strain_rate);
+    c.target.fill(0.);
+    c.mode[0]   = ComponentControl::stress;
+    c.mode[1]   = ComponentControl::stress;
+    c.target[0] = -50e3;
+    c.target[1] = -50e3;
+    c.target[2]       = -1e-5 / dt;
+    c.max_strain_rate = 1e-5 / dt;
+    return c;
+  }
+
+  /** Every part of the particle state and contact network, not the energy
+   *  accounts. */
+  bool
+  same_trajectory(const RveState &a, const RveState &b)
+  {
+    RveState c = b;
+    c.energy   = a.energy;
+    return a == c;
+  }
+} // namespace
+
+// An undamped, frictionless, unbonded packing given random velocities at a
+// fixed cell: no boundary work and no dissipation, so stored + kinetic
+// energy must stay constant up to the integrator's error. Measured
+// (2026-12-17, 10^5 steps): at most 1.0e-3 of it at the default time-step
+// safety 0.5 and 7e-5 at 0.125 (second order in dt: contacts that appear
+// or vanish within a step carry an O(dt^2) error each). The bounds are 2x.
+TEST(EnergyBalance, ConservedWithoutDampingAndFriction)
+{
+  RveParameters  prepare;
+  const RveState packed = packing(prepare, 200, false);
+  for (const auto &[safety, bound] :
+       {std::pair{0.5, 2e-3}, std::pair{0.125, 1.5e-4}})
+    {
+      RveParameters parameters                = prepare;
+      parameters.contact.friction_coefficient = 0.;
+      parameters.contact.van_der_waals_force  = 0.;
+      parameters.contact.shape_factor         = 0.;
+      parameters.contact.local_damping        = 0.;
+      parameters.time_step_safety             = safety;
+      parameters.track_energy                 = true;
+      RveState                               start = packed;
+      std::mt19937                           rng(7);
+      std::uniform_real_distribution<double> u(-1., 1.);
+      for (auto &v : start.particles.velocity)
+        v = 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      PeriodicRve rve(parameters, start);
+      rve.set_control(
+        CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+      rve.run(1);
+      const EnergyAccounts e0 = rve.state().energy;
+      ASSERT_TRUE(e0.started);
+      const double total = e0.elastic + e0.kinetic;
+      ASSERT_GT(e0.elastic, 0.);
+      ASSERT_GT(e0.kinetic, 0.1 * e0.elastic) << "the gas must move";
+      double worst = 0.;
+      for (int block = 0; block < 100; ++block)
+        {
+          rve.run(1000);
+          const EnergyAccounts &e = rve.state().energy;
+          EXPECT_EQ(e.boundary_work, 0.);
+          EXPECT_EQ(e.dissipated(), 0.);
+          worst = std::max(worst, std::abs(e.imbalance()) / total);
+        }
+      std::cout << "safety " << safety << ", 10^5 steps: |imbalance| / "
+                << "(stored + kinetic) at most " << worst << "\n";
+      EXPECT_LT(worst, bound) << "energy not conserved at safety " << safety;
+    }
+}
+
+// A bonded packing compressed along z to 1 % at constant lateral stress:
+// bonds break, contacts slide, roll and twist. The boundary work equals the
+// change of stored and kinetic energy plus every dissipation to 1 % (the
+// measured imbalance is 0.02-0.2 %, first order in the time step), with and
+// without local damping; every term is active.
+TEST(EnergyBalance, BondedTriaxialBalancesToOnePercent)
+{
+  RveParameters   parameters;
+  const RveState  start = packing(parameters, 200, true);
+  for (const double damping : {0.7, 0.})
+    {
+      RveParameters p         = parameters;
+      p.contact.local_damping = damping;
+      p.track_energy          = true;
+      PeriodicRve rve(p, start);
+      rve.set_control(triaxial(rve.state().time_step));
+      const std::size_t bonds = rve.state().bonds.n_intact;
+      rve.run(1000); // 1000 steps of 1e-5: to 1 %
+      const EnergyAccounts &e = rve.state().energy;
+      ASSERT_LT(rve.state().bonds.n_intact, bonds) << "no bond broke";
+      EXPECT_GT(e.boundary_work, 0.);
+      EXPECT_GT(e.sliding, 0.);
+      EXPECT_GT(e.rolling, 0.);
+      EXPECT_GT(e.twisting, 0.);
+      EXPECT_GT(e.breakage, 0.);
+      if (damping > 0.)
+        EXPECT_GT(e.damping, 0.01 * e.boundary_work);
+      else
+        EXPECT_EQ(e.damping, 0.);
+      EXPECT_EQ(e.fire, 0.);
+      std::cout << "damping " << damping << ": imbalance / work = "
+                << e.imbalance() / e.boundary_work << "\n";
+      EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.boundary_work)
+        << "damping " << damping << ": work " << e.boundary_work
+        << " J, stored " << e.elastic - e.initial_elastic << " J, kinetic "
+        << e.kinetic - e.initial_kinetic << " J, dissipated " << e.dissipated()
+        << " J (sliding " << e.sliding << ", rolling " << e.rolling
+        << ", twisting " << e.twisting << ", damping " << e.damping
+        << ", breakage " << e.breakage << ")";
+    }
+}
+
+// FIRE at a fixed cell after a load step: no boundary work; what the stored
+// and kinetic energies lose goes to FIRE's velocity mixing and stops, and
+// to the sliders, to 2 %.
+TEST(EnergyBalance, FireLossesAreCounted)
+{
+  RveParameters  parameters;
+  const RveState start = packing(parameters, 200, true);
+  parameters.track_energy = true;
+  PeriodicRve rve(parameters, start);
+  rve.set_control(triaxial(rve.state().time_step));
+  rve.run(300);
+  rve.set_control(
+    CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  rve.set_energy_tracking(true); // a new balance from here
+  rve.start_fire(FireRelaxation());
+  rve.run(2000);
+  const EnergyAccounts &e = rve.state().energy;
+  const double          released =
+    (e.initial_elastic + e.initial_kinetic) - (e.elastic + e.kinetic);
+  EXPECT_EQ(e.boundary_work, 0.);
+  EXPECT_EQ(e.damping, 0.) << "FIRE runs undamped by default";
+  EXPECT_GT(e.fire, 0.);
+  ASSERT_GT(released, 0.);
+  std::cout << "FIRE hold: imbalance / released = " << e.imbalance() / released
+            << ", FIRE share " << e.fire / released << "\n";
+  // Measured 0.7 %: FIRE changes the step every step, and the half-step
+  // bookkeeping of the kinetic energy is exact only for a constant one.
+  EXPECT_LT(std::abs(e.imbalance()), 0.02 * released)
+    << "released " << released << " J, FIRE " << e.fire << " J, sliders "
+    << e.sliding + e.rolling + e.twisting << " J, bonds " << e.breakage;
+}
+
+// Tracking must not change the physics: the same run with and without it
+// gives bitwise the same particles, contacts and bonds (the engine then
+// runs every contact through the one-lane kernel, which agrees bitwise with
+// the wider ones). A state saved with its accounts and loaded again
+// continues exactly, accounts included; an image without accounts (version
+// 01) is still read.
+TEST(EnergyBalance, TrackingChangesNoTrajectoryAndIsSaved)
+{
+  RveParameters  parameters;
+  const RveState start = packing(parameters, 150, true);
+  RveParameters  tracked = parameters;
+  tracked.track_energy   = true;
+  PeriodicRve on(tracked, start), off(parameters, start);
+  const CellControl control = triaxial(start.time_step);
+  on.set_control(control);
+  off.set_control(control);
+  for (int block = 0; block < 5; ++block)
+    {
+      on.run(500);
+      off.run(500);
+      ASSERT_TRUE(same_trajectory(on.state(), off.state()))
+        << "tracking changed the run by step " << on.state().step;
+    }
+  EXPECT_FALSE(off.state().energy.started);
+  ASSERT_TRUE(on.state().energy.started);
+
+  std::vector<char> bytes;
+  append_rve_state_bytes(on.state(), bytes);
+  const RveState saved = on.state();
+  std::size_t position = 0;
+  PeriodicRve copy(tracked, read_rve_state_bytes(bytes, position));
+  copy.set_control(control);
+  ASSERT_TRUE(copy.state() == on.state());
+  on.run(500);
+  copy.run(500);
+  EXPECT_TRUE(copy.state() == on.state());
+
+  // Version 01: the same image without the accounts and with the old magic.
+  std::vector<char> old(bytes.begin(),
+                        bytes.end() - sizeof(EnergyAccounts));
+  old[7]   = '1';
+  position = 0;
+  const RveState read = read_rve_state_bytes(old, position);
+  EXPECT_EQ(position, old.size());
+  EXPECT_FALSE(read.energy.started);
+  EXPECT_TRUE(same_trajectory(read, saved));
+}
