@@ -242,6 +242,7 @@ namespace femxdem::fem
               info.position    = fe_values.quadrature_point(q);
               info.material_id = cell->material_id();
               data[q]->info    = info;
+              data[q]->cell_id = cell->id().to_string();
               data[q]->material =
                 models[cell->material_id()]->create_material_point(info);
               points.push_back(data[q]);
@@ -384,10 +385,19 @@ namespace femxdem::fem
               p.response.converged = false;
               p.response.message   = e.what();
             }
-          if (p.response.converged && !std::isfinite(p.response.stress.norm()))
+          // Every response is checked: a NaN or inf must stop the step at
+          // the point that made it, not surface later in the residual.
+          if (p.response.converged)
             {
-              p.response.converged = false;
-              p.response.message   = "non-finite stress";
+              const bool stress_ok  = std::isfinite(p.response.stress.norm());
+              const bool tangent_ok = std::isfinite(p.response.tangent.norm());
+              if (!stress_ok || !tangent_ok)
+                {
+                  p.response.converged = false;
+                  p.response.message   = std::string("non-finite ") +
+                                       (stress_ok ? "tangent" : "stress") +
+                                       " returned by the material";
+                }
             }
         }
     };
@@ -406,6 +416,41 @@ namespace femxdem::fem
     accumulated.evaluate += s;
   }
 
+  std::string
+  QuasiStaticSolver::locate_non_finite_residual() const
+  {
+    // The responses are finite (evaluate_points checks them), so a NaN or
+    // inf here comes from the loads or the assembly. Counted over the dofs
+    // each rank owns; the first one is named by a cell that holds it.
+    double n_bad = 0;
+    for (const auto dof : locally_owned)
+      n_bad += !std::isfinite(system_rhs[dof]);
+    std::string                          first;
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() && first.empty() && n_bad > 0)
+        {
+          cell->get_dof_indices(dofs);
+          for (const auto dof : dofs)
+            if (locally_owned.is_element(dof) &&
+                !std::isfinite(system_rhs[dof]))
+              {
+                std::ostringstream s;
+                s << ", the first at dof " << dof << " of cell "
+                  << cell->id().to_string() << " (centre " << cell->center()
+                  << ", material id " << cell->material_id() << ")";
+                first = s.str();
+                break;
+              }
+        }
+    const double       total = Utilities::MPI::sum(n_bad, mpi_communicator);
+    std::ostringstream s;
+    s << "non-finite residual in " << total << " dof(s)" << first
+      << ": every material response was finite, so check the loads "
+         "(tractions, pressures, body force) and their functions of t";
+    return s.str();
+  }
+
   bool
   QuasiStaticSolver::any_point_failed(std::string &message) const
   {
@@ -414,16 +459,27 @@ namespace femxdem::fem
       if (!p->response.converged)
         {
           std::ostringstream s;
-          s << "material point at (" << p->info.position << ") [material id "
-            << p->info.material_id << "]: " << p->response.message;
+          s << "material point at (" << p->info.position << ") [cell "
+            << p->cell_id << ", Gauss point " << p->info.q_point << " of "
+            << p->info.n_q_points << ", material id " << p->info.material_id
+            << "]: " << p->response.message;
           message = s.str();
           break;
         }
-    const bool failed =
-      Utilities::MPI::max(message.empty() ? 0 : 1, mpi_communicator) == 1;
-    if (failed && message.empty())
-      message = "a material point on another rank failed";
-    return failed;
+    // Every rank reports the same point: the first failing one of the
+    // lowest rank that has one (its message travels to the others).
+    const unsigned int n_ranks =
+      Utilities::MPI::n_mpi_processes(mpi_communicator);
+    const unsigned int first =
+      Utilities::MPI::min(message.empty() ?
+                            n_ranks :
+                            Utilities::MPI::this_mpi_process(mpi_communicator),
+                          mpi_communicator);
+    if (first == n_ranks)
+      return false;
+    if (n_ranks > 1)
+      message = Utilities::MPI::broadcast(mpi_communicator, message, first);
+    return true;
   }
 
   void
@@ -679,7 +735,7 @@ namespace femxdem::fem
                 << "  |f_int| = " << stats.force_scale << std::defaultfloat
                 << std::endl;
         if (!std::isfinite(r))
-          return fail("non-finite residual");
+          return fail(locate_non_finite_residual());
         const bool by_displacement = (np.criterion == "displacement");
         double     u_norm          = 0;
         if (by_displacement)

@@ -50,6 +50,8 @@ namespace femxdem::fem
   {
     std::unique_ptr<MaterialPoint> material;
     PointInfo                      info;
+    /** deal.II CellId of its cell as text (messages that name the point). */
+    std::string                    cell_id;
     Tensor<2, 3>                   grad_u;   ///< of the last evaluation
     MaterialResponse               response; ///< of the last evaluation
   };
@@ -247,6 +249,10 @@ namespace femxdem::fem
     write_point_data(const bool fields);
     bool
     any_point_failed(std::string &message) const;
+    /** Why the residual is not finite: the first cell (of the dofs a rank
+     *  owns) with a non-finite entry (collective). */
+    std::string
+    locate_non_finite_residual() const;
 
     MPI_Comm                                              mpi_communicator;
     std::string problem_definition; ///< set_problem_definition()

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 using namespace femxdem::fem;
 using namespace femxdem::fem::testing;
 
@@ -420,4 +422,129 @@ TEST(Newton, DisplacementCriterionStopsOnTheCorrection)
   auto         r         = solve(reference);
   const double fr = record_of(*r, 5).force[2], fb = record_of(*b, 5).force[2];
   EXPECT_NEAR(fb, fr, 1e-4 * std::abs(fr));
+}
+
+namespace
+{
+  /** Linear elastic (lambda, mu of this file), except that Gauss point 3 of
+   *  the cells whose centre has x, y, z > 0.5 returns a NaN stress (or, with
+   *  @p bad_tangent, a NaN tangent) once its strain exceeds 1e-4. */
+  class PoisonedElastic : public ConstitutiveModel
+  {
+  public:
+    explicit PoisonedElastic(const bool bad_tangent)
+      : bad_tangent(bad_tangent)
+    {}
+
+    class Point : public MaterialPoint
+    {
+    public:
+      Point(const bool poisoned, const bool bad_tangent)
+        : poisoned(poisoned)
+        , bad_tangent(bad_tangent)
+      {}
+      MaterialResponse
+      evaluate(const Tensor<2, 3> &grad_u, const double) override
+      {
+        MaterialResponse            r;
+        const SymmetricTensor<2, 3> eps = symmetrize(grad_u);
+        r.tangent = lambda * outer_product(unit_symmetric_tensor<3>(),
+                                           unit_symmetric_tensor<3>()) +
+                    2. * mu * identity_tensor<3>();
+        r.stress = r.tangent * eps;
+        if (poisoned && eps.norm() > 1e-4)
+          {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            if (bad_tangent)
+              r.tangent[0][0][0][0] = nan;
+            else
+              r.stress[1][1] = nan;
+          }
+        return r;
+      }
+      void
+      commit() override
+      {}
+      void
+      get_state_variables(std::vector<double> &values) const override
+      {
+        values.clear();
+      }
+
+    private:
+      bool poisoned, bad_tangent;
+    };
+
+    std::unique_ptr<MaterialPoint>
+    create_material_point(const PointInfo &info) const override
+    {
+      const bool far = info.position[0] > 0.5 && info.position[1] > 0.5 &&
+                       info.position[2] > 0.5;
+      return std::make_unique<Point>(far && info.q_point == 3, bad_tangent);
+    }
+    std::vector<std::string>
+    state_variable_names() const override
+    {
+      return {};
+    }
+
+  private:
+    bool bad_tangent;
+  };
+} // namespace
+
+// A NaN or inf anywhere stops the step at its origin, named (issue 14,
+// section 3): a material response that is not finite names its cell (CellId)
+// and Gauss point; a residual that is not finite while every response is
+// counts the bad dofs, names a cell of the first and points to the loads. The
+// run then stops at the Minimum step with that reason, never writing a NaN.
+TEST(NonFinite, ResponsesAndResidualsNameWhereTheyCameFrom)
+{
+  const std::string mesh_and_steps =
+    "subsection Mesh\n set Subdivisions = 2, 2, 2\nend\n"
+    "subsection Time stepping\n set Initial step = 0.5\n set Maximum step = "
+    "0.5\n set Minimum step = 0.1\nend\n";
+  const std::string compressed =
+    "subsection Boundary conditions\n set Dirichlet boundaries = 0: x; 2: y; "
+    "4: z; 5: z: -1e-3*t\nend\n";
+  for (const bool bad_tangent : {false, true})
+    {
+      auto problem =
+        make_problem(elastic_material + mesh_and_steps + compressed);
+      problem.models[0] = std::make_shared<PoisonedElastic>(bad_tangent);
+      try
+        {
+          solve(problem);
+          FAIL() << "no error";
+        }
+      catch (const std::exception &e)
+        {
+          const std::string what = e.what();
+          for (const std::string &needle :
+               {std::string("non-finite ") +
+                  (bad_tangent ? "tangent" : "stress") +
+                  " returned by the material",
+                std::string("Gauss point 3 of 8"),
+                std::string("[cell ")})
+            EXPECT_NE(what.find(needle), std::string::npos)
+              << "'" << needle << "' not in: " << what;
+        }
+    }
+  // A traction that is NaN after t = 0.4 (all responses finite).
+  auto problem = make_problem(
+    elastic_material + mesh_and_steps +
+    "subsection Boundary conditions\n set Dirichlet boundaries = 0: x; 2: y; "
+    "4: z\n set Tractions = 5: 0, 0, -1e3*sqrt(0.4-t)\nend\n");
+  try
+    {
+      solve(problem);
+      FAIL() << "no error";
+    }
+  catch (const std::exception &e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("non-finite residual in"), std::string::npos) << what;
+      EXPECT_NE(what.find("the first at dof"), std::string::npos) << what;
+      EXPECT_NE(what.find("check the loads"), std::string::npos) << what;
+    }
 }
