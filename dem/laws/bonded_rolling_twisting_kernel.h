@@ -200,8 +200,8 @@ namespace femxdem::dem::lanes
     /** Energies (docs/energy_balance.md), computed only by the Energy
      *  instantiation, else zero [J]: stored in the springs after the step
      *  (normal 1/2 k_n delta^2 - F_v delta, shear, rolling, twisting), and
-     *  dissipated in the step by each slider, (|F_trial|^2 - |F|^2) / (2 k),
-     *  or released where the spheres stopped touching, |F_old|^2 / (2 k). */
+     *  dissipated in the step by each slider, (F_trial - F) . (F + R F_old)
+     *  / (2 k) (with F = 0 where the spheres stopped touching). */
     typename Ops<W>::Real elastic, sliding, rolling, twisting;
   };
 
@@ -312,42 +312,31 @@ namespace femxdem::dem::lanes
                           spring_energy<W>(rolling2, stiffness.rolling) +
                           spring_energy<W>(twisting2, stiffness.twisting) :
                         zero;
-        // Touching: each slider's loss |F| (|F_trial| - |F|) / k (YADE's
-        // (F_trial - F) . F / k); not touching: the springs' energy goes
-        // with the history, R F_old . F_trial / (2 k). These are the forms
-        // that balance the work of the final forces over the step exactly
-        // (docs/energy_balance.md); |F_trial|^2 - |F|^2 over 2 k would
-        // count a first-order excess.
-        const auto slider =
-          [&](const Real final2, const Real trial2, const Real k) {
-            const Real f = O::sqrt(final2);
-            return k > zero ? f * (O::sqrt(trial2) - f) / k : zero;
-          };
-        const auto released = [&](const Real old_dot_trial, const Real k) {
-          return k > zero ? old_dot_trial / (O::broadcast(2.) * k) : zero;
+        // Each slider's loss over the step, (F_trial - F) . (F + R F_old)
+        // / (2 k): the work of the final forces (trapezoidal, as the
+        // integrator does it) less the change of stored energy. Where the
+        // spheres stopped touching F = 0, and the springs' energy goes with
+        // the history (docs/energy_balance.md).
+        const auto loss = [&](const Real trial_minus_final_dot_sum,
+                              const Real k) {
+          return k > zero ? trial_minus_final_dot_sum / (O::broadcast(2.) * k) :
+                            zero;
         };
         const Vec old_shear =
           kinematics.frame.rotate_tangential(old.shear_force, n);
-        out.sliding =
-          out.touching ?
-            slider(shear2, O::dot(shear_trial, shear_trial), stiffness.shear) :
-            released(O::dot(old_shear, shear_trial), stiffness.shear);
+        out.sliding = loss(O::dot(O::sub(shear_trial, h.shear_force),
+                                  O::add(h.shear_force, old_shear)),
+                           stiffness.shear);
         if constexpr (Rolling)
           {
             const Vec old_rolling =
               kinematics.frame.rotate_tangential(old.rolling_moment, n);
-            out.rolling =
-              out.touching ?
-                slider(rolling2,
-                       O::dot(rolling_trial, rolling_trial),
-                       stiffness.rolling) :
-                released(O::dot(old_rolling, rolling_trial), stiffness.rolling);
-            out.twisting = out.touching ?
-                             slider(twisting2,
-                                    twisting_trial * twisting_trial,
-                                    stiffness.twisting) :
-                             released(old.twisting_moment * twisting_trial,
-                                      stiffness.twisting);
+            out.rolling  = loss(O::dot(O::sub(rolling_trial, h.rolling_moment),
+                                      O::add(h.rolling_moment, old_rolling)),
+                               stiffness.rolling);
+            out.twisting = loss((twisting_trial - h.twisting_moment) *
+                                  (h.twisting_moment + old.twisting_moment),
+                                stiffness.twisting);
           }
       }
     return out;
@@ -420,8 +409,8 @@ namespace femxdem::dem::lanes
     typename Ops<W>::Mask broken; ///< bonded and failed in this step
     typename Ops<W>::Mask intact; ///< bonded and not failed
     /** Energy instantiation only, else zero [J]: stored in the intact
-     *  bonds' springs after the step; released by the bonds that broke
-     *  (their springs' energy at failure). */
+     *  bonds' springs after the step; released by the bonds that broke,
+     *  R h_old . h_trial / (2 k) per spring. */
     typename Ops<W>::Real elastic, breakage;
   };
 

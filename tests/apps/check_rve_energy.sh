@@ -3,7 +3,7 @@
 # CTT to 1 % on the shipped 150-sphere bonded sample. Every row carries the
 # ten energy columns, finite; at the end the boundary work is positive,
 # every dissipation term but FIRE's is positive, and the imbalance is at most
-# 1 % of the work (measured 2026-12-17: about 1e-4 of it).
+# 1 % of the work (measured 2026-12-17: about 1e-6 of it).
 #   check_rve_energy.sh femxdem-rve sample.h5
 set -euo pipefail
 rve=$1
