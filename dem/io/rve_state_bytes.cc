@@ -73,6 +73,30 @@ namespace femxdem::dem
       }
     };
 
+    /** The energy accounts field by field (a raw copy of the struct would
+     *  carry its padding, indeterminate bytes, into every image). */
+    template <class Visitor, class Accounts>
+    void
+    visit_energy(Visitor &&f, Accounts &e)
+    {
+      f(e.started);
+      f(e.boundary_work);
+      f(e.elastic);
+      f(e.kinetic);
+      f(e.sliding);
+      f(e.rolling);
+      f(e.twisting);
+      f(e.damping);
+      f(e.breakage);
+      f(e.fire);
+      f(e.initial_elastic);
+      f(e.initial_kinetic);
+      f(e.volume_stress);
+      f(e.has_volume_stress);
+      f(e.last_damping);
+      f(e.last_fire);
+    }
+
     /** The one list of fields, used for writing and for reading. */
     template <class Visitor, class State>
     void
@@ -110,9 +134,18 @@ namespace femxdem::dem
       f(s.n_rebuilds);
       f(s.measurements);
       if (with_energy)
-        f(s.energy);
+        visit_energy(f, s.energy);
     }
   } // namespace
+
+  std::size_t
+  energy_accounts_image_size()
+  {
+    std::vector<char> b;
+    EnergyAccounts    e;
+    visit_energy([&](const auto &field) { put(b, field); }, e);
+    return b.size();
+  }
 
   void
   append_rve_state_bytes(const RveState &state, std::vector<char> &bytes)

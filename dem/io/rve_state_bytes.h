@@ -23,6 +23,11 @@ namespace femxdem::dem
   void
   append_rve_state_bytes(const RveState &state, std::vector<char> &bytes);
 
+  /** Bytes the energy accounts take at the end of an image (what a
+   *  version-01 image lacks). */
+  std::size_t
+  energy_accounts_image_size();
+
   /** Read an image starting at @p position (advanced past it). Throws
    *  dem::Error if the buffer is too short or the magic is wrong. */
   RveState

@@ -230,7 +230,7 @@ TEST(EnergyBalance, TrackingChangesNoTrajectoryAndIsSaved)
 
   // Version 01: the same image without the accounts and with the old magic.
   std::vector<char> old(bytes.begin(),
-                        bytes.end() - sizeof(EnergyAccounts));
+                        bytes.end() - energy_accounts_image_size());
   old[7]   = '1';
   position = 0;
   const RveState read = read_rve_state_bytes(old, position);
