@@ -127,6 +127,22 @@ def grid(case, name):
     # The shipped default's own chaotic floor (no BASE under 'default,...').
     for f in (0.96, 0.98, 1.02, 1.04):
         runs.append((f"default,floor_{f}", step(f)))
+    if name == "convergence":
+        # Each knob refined from the shipped default (issue 14, section 2);
+        # every row is compared with the reference and with the row before
+        # it in its sequence (CONVERGENCE_PREVIOUS).
+        coarse = [(f"default,tol={tol}", {"Newton/Residual tolerance": tol})
+                  for tol in ("1e-1", "3e-2")]
+        seq = []
+        for f in (0.5, 0.25, 0.125):
+            seq.append((f"default,step x{f}", step(f)))
+        for tol in ("3e-3", "1e-3"):
+            seq.append((f"default,tol={tol}",
+                        {"Newton/Residual tolerance": tol}))
+        for e in ("2e-5", "5e-6", "2.5e-6"):
+            seq.append((f"default,strain/step={e}",
+                        {DEM + "Maximum strain per step": e}))
+        return coarse + [runs[0]] + runs[3:] + seq
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -275,6 +291,24 @@ def grid(case, name):
     if name == "key":
         return [r for r in runs if r[0] in KEY_LABELS]
     return runs
+
+
+# The convergence grid: the row each refinement is compared with (the same
+# knob one refinement coarser, or for strain/step=2e-5 the default one finer;
+# the shipped default is in each sequence: load step 0.05, Newton tolerance
+# 1e-2, strain per DEM step 1e-5).
+CONVERGENCE_PREVIOUS = {
+    "default,step x0.5": "default",
+    "default,step x0.25": "default,step x0.5",
+    "default,step x0.125": "default,step x0.25",
+    "default,tol=3e-2": "default,tol=1e-1",
+    "default": "default,tol=3e-2",
+    "default,tol=3e-3": "default",
+    "default,tol=1e-3": "default,tol=3e-3",
+    "default,strain/step=2e-5": "default",
+    "default,strain/step=5e-6": "default",
+    "default,strain/step=2.5e-6": "default,strain/step=5e-6",
+}
 
 
 # The runs of the full grid that decide the front on the cube case (README):
@@ -451,7 +485,7 @@ def end_time_of(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check"), default="full")
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence"), default="full")
     parser.add_argument("--cases", default="cube")
     parser.add_argument("--work")
     parser.add_argument("--out")
@@ -529,13 +563,20 @@ def main():
                     row["floor_peak"] = f["peak_error"]
                     row["floor_curve"] = f["curve_error"]
                     row["floor_B_sigma_rms"] = f["B_sigma_rms"]
+                previous = (CONVERGENCE_PREVIOUS.get(label)
+                            if args.grid == "convergence" else None)
+                if previous in directories:
+                    f = errors(d, directories[previous], case, end_time)
+                    row["previous_peak"] = f["peak_error"]
+                    row["previous_curve"] = f["curve_error"]
             except (OSError, ValueError, IndexError) as e:
                 print(f"  {label}: no error measures ({e})")
                 row.update({c: math.nan for c in ERROR_COLUMNS})
                 row["completed"] = 0
             rows.append(row)
     columns = ("case", "label") + STAT_COLUMNS + ERROR_COLUMNS + (
-        "floor_peak", "floor_curve", "floor_B_sigma_rms", "settings")
+        "floor_peak", "floor_curve", "floor_B_sigma_rms", "previous_peak",
+        "previous_curve", "settings")
     with open(out + ".tmp", "w") as f:
         f.write("\t".join(columns) + "\n")
         for r in rows:
