@@ -4,7 +4,7 @@ parameter varied at a time on the same sample and element test, one TSV and
 one PNG per sweep.
 
     benchmarks/stability/run_sweeps.py --build build [--sweeps rate,...]
-        [--tests ctt,csr] [--work DIR] [--jobs 2] [--smoke]
+        [--tests ctt,csr] [--work DIR] [--jobs 2] [--smoke] [--sample I|II]
 
 Sweeps (the others at their defaults; femxdem-rve from a saved sample):
   rate      inertial number I = eps_dot d_mean sqrt(rho / p) from 1e-5 to
@@ -38,7 +38,17 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-SAMPLE_PRM = os.path.join(ROOT, "apps", "bvp", "samples", "sample_150.prm")
+# --sample I: the bonded 150-sphere sample of the FEM x DEM cases (bond
+# strength 5 MPa, e = 1.035 at 50 kPa); II: the dense sample-II library's
+# seed 1 (bond strength 25 MPa, e = 0.72, apps/bvp/samples/dense_II_150.prm).
+SAMPLES = {
+    "I": dict(prm=os.path.join(ROOT, "apps", "bvp", "samples",
+                               "sample_150.prm"),
+              file="sample_150.h5", bond_strength=5e6),
+    "II": dict(prm=os.path.join(ROOT, "apps", "bvp", "samples",
+                                "dense_II_150.prm"),
+               file="dense_II_150_s1.h5", bond_strength=25e6),
+}
 CONFINING = 50e3
 DENSITY = 2710.
 # Mean diameter of the sample (15-25 um uniform): 20 um.
@@ -76,7 +86,8 @@ def strain_rate(inertial_number):
     return inertial_number / (D_MEAN * math.sqrt(DENSITY / CONFINING))
 
 
-def prm_text(sample, test, sweep, value, final_strain, directory):
+def prm_text(sample, test, sweep, value, final_strain, directory,
+             bond_strength=5e6):
     numerics, contact = [], []
     inertial = value if sweep == "rate" else BASE_INERTIAL
     rate = strain_rate(inertial)
@@ -90,8 +101,8 @@ def prm_text(sample, test, sweep, value, final_strain, directory):
         numerics.append(f"  set Density scaling = {value!r}")
     if sweep == "damping":
         contact.append(f"  set Local damping = {value!r}")
-    # sample_150.prm's contact model (bond strength 5 MPa, the default).
-    contact.append("  set Bond compressive strength = 5e6")
+    # The sample's contact model (its bond strength).
+    contact.append(f"  set Bond compressive strength = {bond_strength!r}")
     test_lines = [f"  set Type = {test}",
                   f"  set Axial strain rate = {rate!r}",
                   f"  set Final axial strain = {final_strain!r}",
@@ -130,10 +141,12 @@ def read_series(path):
     return np.array([[float(x) for x in r] for r in rows])
 
 
-def run_one(build, work, sample, test, sweep, value, final_strain):
+def run_one(build, work, sample, test, sweep, value, final_strain,
+            bond_strength):
     directory = os.path.join(work, test, sweep, f"{value:g}")
     os.makedirs(directory, exist_ok=True)
-    text = prm_text(sample, test, sweep, value, final_strain, directory)
+    text = prm_text(sample, test, sweep, value, final_strain, directory,
+                    bond_strength)
     prm = os.path.join(directory, "case.prm")
     series = os.path.join(directory, "series.tsv")
     if (os.path.exists(series) and os.path.exists(prm)
@@ -241,9 +254,15 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--final-strain", type=float, default=0.03)
     parser.add_argument("--smoke", action="store_true")
+    parser.add_argument("--sample", choices=tuple(SAMPLES), default="I",
+                        help="I: sample_150 (default); II: dense sample II "
+                             "(its runs in <work>/sample_II)")
     args = parser.parse_args()
     build = os.path.abspath(args.build)
     work = os.path.abspath(args.work or os.path.join(build, "stability"))
+    if args.sample != "I":
+        work = os.path.join(work, "sample_" + args.sample)
+    chosen = SAMPLES[args.sample]
     os.makedirs(work, exist_ok=True)
     final = 0.005 if args.smoke else args.final_strain
     sweeps = args.sweeps.split(",")
@@ -255,13 +274,13 @@ def main():
     for t in tests:
         if t not in ("ctt", "csr"):
             sys.exit(f"run_sweeps.py: unknown test '{t}' (ctt, csr)")
-    # The sample: apps/bvp/samples/sample_150.prm prepared in the work folder.
-    sample = os.path.join(work, "sample_150.h5")
+    # The sample: its apps/bvp/samples/*.prm prepared in the work folder.
+    sample = os.path.join(work, chosen["file"])
     if not os.path.exists(sample):
-        with open(SAMPLE_PRM) as f:
+        with open(chosen["prm"]) as f:
             text = f.read().replace("set Directory = .",
                                     f"set Directory = {work}")
-        prm = os.path.join(work, "sample_150.prm")
+        prm = os.path.join(work, os.path.basename(chosen["prm"]))
         with open(prm, "w") as f:
             f.write(text)
         subprocess.check_call([os.path.join(build, "apps", "femxdem-rve"),
@@ -275,7 +294,8 @@ def main():
                 jobs.append((test, sweep, v))
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         directories = list(pool.map(
-            lambda j: run_one(build, work, sample, j[0], j[1], j[2], final),
+            lambda j: run_one(build, work, sample, j[0], j[1], j[2], final,
+                              chosen["bond_strength"]),
             jobs))
     done = dict(zip(jobs, directories))
     status = 0
