@@ -464,7 +464,8 @@ namespace
           for (const char *c : energy_columns)
             out << "# " << k++ << ": " << c << "\n";
           out << "# energies from the first step of the test (the stored "
-                 "and kinetic ones as they are; the others from 0)\n";
+                 "and kinetic ones as they are; the others from 0); nan "
+                 "before it\n";
         }
       out << std::setprecision(8);
     }
@@ -504,18 +505,25 @@ namespace
         }
       if (rve.parameters().track_energy)
         {
+          // Before the first tracked step (row 0) the balance has no
+          // origin yet: nan, not zeros that would read as energies.
           const dem::EnergyAccounts &e = rve.state().energy;
-          for (const double v : {e.boundary_work,
-                                 e.elastic,
-                                 e.kinetic,
-                                 e.sliding,
-                                 e.rolling,
-                                 e.twisting,
-                                 e.damping,
-                                 e.breakage,
-                                 e.fire,
-                                 e.imbalance()})
-            out << '\t' << v;
+          const double nan = std::numeric_limits<double>::quiet_NaN();
+          if (!e.started)
+            for (int c = 0; c < 10; ++c)
+              out << '\t' << nan;
+          else
+            for (const double v : {e.boundary_work,
+                                   e.elastic,
+                                   e.kinetic,
+                                   e.sliding,
+                                   e.rolling,
+                                   e.twisting,
+                                   e.damping,
+                                   e.breakage,
+                                   e.fire,
+                                   e.imbalance()})
+              out << '\t' << v;
         }
       out << '\n';
     }

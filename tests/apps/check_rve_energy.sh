@@ -3,6 +3,7 @@
 # CTT to 1 % on the shipped 150-sphere bonded sample. Every row carries the
 # ten energy columns, finite; at the end the boundary work is positive,
 # every dissipation term but FIRE's is positive, and the imbalance is at most
+# (row 0, before the first step, holds nan in them)
 # 1 % of the work (measured 2026-12-17: about 1e-6 of it).
 #   check_rve_energy.sh femxdem-rve sample.h5
 set -euo pipefail
@@ -32,6 +33,11 @@ PRM
 awk '
   /^# [0-9]+: / { name = $3; col[name] = $2 + 0; next }
   /^#/ { next }
+  $1 == 0 {
+    # Row 0, before the first step: the energy columns are nan.
+    if ($(col["energy_imbalance"]) != "nan") { print "row 0: energy_imbalance = " $(col["energy_imbalance"]) ", not nan"; exit 1 }
+    next
+  }
   {
     rows++
     for (i = 1; i <= NF; i++)
