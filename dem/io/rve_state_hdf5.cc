@@ -481,10 +481,14 @@ namespace femxdem::dem
             w.attribute(g, name, H5T_NATIVE_UINT64, &v);
           });
       }
-      if (s.energy.started)
+      // Only states that keep (or kept) an energy balance have the group,
+      // so that sample files stay as they were.
+      if (!(s.energy == EnergyAccounts()))
         {
           Handle                g(group("energy"), H5Gclose);
           const EnergyAccounts &e = s.energy;
+          const std::uint8_t    started = e.started;
+          w.attribute(g, "started", H5T_NATIVE_UINT8, &started);
           w.matrix(g, "volume_stress", e.volume_stress);
           for_each_energy_scalar(e, [&](const char *name, const double &v) {
             w.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
@@ -678,8 +682,10 @@ namespace femxdem::dem
     if (H5Lexists(file, "energy", H5P_DEFAULT) > 0)
       {
         Handle          g(group("energy"), H5Gclose);
-        EnergyAccounts &e = s.energy;
-        e.started         = true;
+        EnergyAccounts &e       = s.energy;
+        std::uint8_t    started = 0;
+        r.attribute(g, "started", H5T_NATIVE_UINT8, &started);
+        e.started         = started != 0;
         e.volume_stress   = r.matrix(g, "volume_stress");
         for_each_energy_scalar(e, [&](const char *name, double &v) {
           r.attribute(g, name, H5T_NATIVE_DOUBLE, &v);

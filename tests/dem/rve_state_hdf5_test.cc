@@ -79,6 +79,14 @@ TEST(RveStateHdf5, EnergyAccountsRoundTrip)
   parameters.contact.bond_compressive_strength = 25e6;
   PeriodicRve rve = sheared_bonded_sample(parameters);
   rve.set_energy_tracking(true);
+  // Tracking on but not started (a refresh fills the stored energy before
+  // the first step): saved and read back as it is.
+  rve.refresh_measurements();
+  ASSERT_FALSE(rve.state().energy.started);
+  ASSERT_GT(rve.state().energy.elastic, 0.);
+  const std::string early = ::testing::TempDir() + "energy_early.h5";
+  write_rve_state_hdf5(early, rve.state(), parameters.contact);
+  EXPECT_TRUE(read_rve_state_hdf5(early).state == rve.state());
   rve.run(500);
   ASSERT_TRUE(rve.state().energy.started);
   ASSERT_GT(rve.state().energy.boundary_work, 0.);
