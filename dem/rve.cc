@@ -752,14 +752,14 @@ namespace femxdem::dem
         e.twisting += e_twisting;
         e.breakage += e_breakage;
         // Work of the cell over the motion these increments followed (L
-        // over dt), trapezoidal in V sigma: sum 1/2 dt (V sigma + V' sigma')
-        // : D with D the symmetric part of L.
-        const Eigen::Matrix3d vs =
-          current.cell.volume() * current.measurements.stress;
-        const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
+        // over dt), trapezoidal: sum 1/2 dt (S + S') : L with S = -sum f2
+        // branch^T, whose symmetric part is V sigma. The whole L, spin
+        // included (a FEM x DEM point's L need not be symmetric): the
+        // affine increment of every contact is L branch dt.
+        const Eigen::Matrix3d vs = -(sum_bonded + sum_unbonded);
         if (e.has_volume_stress)
           e.boundary_work +=
-            0.5 * dt * (e.volume_stress + vs).cwiseProduct(D).sum();
+            0.5 * dt * (e.volume_stress + vs).cwiseProduct(L).sum();
         e.volume_stress     = vs;
         e.has_volume_stress = true;
       }

@@ -99,7 +99,8 @@ namespace femxdem::dem
     double fire            = 0.; ///< taken by FIRE's velocity mixing and stops
     double initial_elastic = 0.;
     double initial_kinetic = 0.;
-    /** V sigma at the last force evaluation [J] (trapezoidal work). */
+    /** -sum f2 branch^T at the last force evaluation [J] (its symmetric
+     *  part is V sigma; trapezoidal work with the whole L). */
     Eigen::Matrix3d volume_stress     = Eigen::Matrix3d::Zero();
     bool            has_volume_stress = false;
     /** The last step's damping and FIRE losses (each step's loss counts

@@ -155,6 +155,27 @@ TEST(EnergyBalance, BondedTriaxialBalancesToOnePercent)
     }
 }
 
+// Simple shear (a velocity gradient with spin, as a FEM x DEM point may
+// have): the boundary work takes the whole L, so the balance holds as in
+// the triaxial.
+TEST(EnergyBalance, SimpleShearWithSpinBalances)
+{
+  RveParameters  parameters;
+  const RveState start    = packing(parameters, 200, true);
+  parameters.track_energy = true;
+  PeriodicRve     rve(parameters, start);
+  Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+  L(0, 2)           = 2e-5 / start.time_step; // 2e-5 shear per step
+  rve.set_control(CellControl::velocity_gradient_control(L));
+  rve.run(1000);
+  const EnergyAccounts &e = rve.state().energy;
+  ASSERT_GT(e.boundary_work, 0.);
+  std::cout << "simple shear: imbalance / work = "
+            << e.imbalance() / e.boundary_work << "\n";
+  EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.boundary_work)
+    << "work " << e.boundary_work << " J, dissipated " << e.dissipated();
+}
+
 // FIRE at a fixed cell after a load step: no boundary work; what the stored
 // and kinetic energies lose goes to FIRE's velocity mixing and stops, and
 // to the sliders, to 2 %.
