@@ -426,33 +426,33 @@ TEST(Newton, DisplacementCriterionStopsOnTheCorrection)
 
 namespace
 {
-  /** Linear elastic (lambda, mu of this file), except that Gauss point 3 of
-   *  the cells whose centre has x, y, z > 0.5 returns a NaN stress (or, with
+  /** The model @p inner, except that Gauss point 3 of the cells whose
+   *  centre has x, y, z > 0.5 returns a NaN stress (or, with
    *  @p bad_tangent, a NaN tangent) once its strain exceeds 1e-4. */
-  class PoisonedElastic : public ConstitutiveModel
+  class PoisonedModel : public ConstitutiveModel
   {
   public:
-    explicit PoisonedElastic(const bool bad_tangent)
-      : bad_tangent(bad_tangent)
+    PoisonedModel(std::shared_ptr<const ConstitutiveModel> inner,
+                  const bool                               bad_tangent)
+      : inner(std::move(inner))
+      , bad_tangent(bad_tangent)
     {}
 
     class Point : public MaterialPoint
     {
     public:
-      Point(const bool poisoned, const bool bad_tangent)
-        : poisoned(poisoned)
+      Point(std::unique_ptr<MaterialPoint> inner,
+            const bool                     poisoned,
+            const bool                     bad_tangent)
+        : inner(std::move(inner))
+        , poisoned(poisoned)
         , bad_tangent(bad_tangent)
       {}
       MaterialResponse
-      evaluate(const Tensor<2, 3> &grad_u, const double) override
+      evaluate(const Tensor<2, 3> &grad_u, const double dt) override
       {
-        MaterialResponse            r;
-        const SymmetricTensor<2, 3> eps = symmetrize(grad_u);
-        r.tangent = lambda * outer_product(unit_symmetric_tensor<3>(),
-                                           unit_symmetric_tensor<3>()) +
-                    2. * mu * identity_tensor<3>();
-        r.stress = r.tangent * eps;
-        if (poisoned && eps.norm() > 1e-4)
+        MaterialResponse r = inner->evaluate(grad_u, dt);
+        if (poisoned && symmetrize(grad_u).norm() > 1e-4)
           {
             const double nan = std::numeric_limits<double>::quiet_NaN();
             if (bad_tangent)
@@ -464,15 +464,18 @@ namespace
       }
       void
       commit() override
-      {}
+      {
+        inner->commit();
+      }
       void
       get_state_variables(std::vector<double> &values) const override
       {
-        values.clear();
+        inner->get_state_variables(values);
       }
 
     private:
-      bool poisoned, bad_tangent;
+      std::unique_ptr<MaterialPoint> inner;
+      bool                           poisoned, bad_tangent;
     };
 
     std::unique_ptr<MaterialPoint>
@@ -480,16 +483,19 @@ namespace
     {
       const bool far = info.position[0] > 0.5 && info.position[1] > 0.5 &&
                        info.position[2] > 0.5;
-      return std::make_unique<Point>(far && info.q_point == 3, bad_tangent);
+      return std::make_unique<Point>(inner->create_material_point(info),
+                                     far && info.q_point == 3,
+                                     bad_tangent);
     }
     std::vector<std::string>
     state_variable_names() const override
     {
-      return {};
+      return inner->state_variable_names();
     }
 
   private:
-    bool bad_tangent;
+    std::shared_ptr<const ConstitutiveModel> inner;
+    bool                                     bad_tangent;
   };
 } // namespace
 
@@ -511,7 +517,8 @@ TEST(NonFinite, ResponsesAndResidualsNameWhereTheyCameFrom)
     {
       auto problem =
         make_problem(elastic_material + mesh_and_steps + compressed);
-      problem.models[0] = std::make_shared<PoisonedElastic>(bad_tangent);
+      problem.models[0] =
+        std::make_shared<PoisonedModel>(problem.models[0], bad_tangent);
       try
         {
           solve(problem);
