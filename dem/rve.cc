@@ -868,10 +868,7 @@ namespace femxdem::dem
   PeriodicRve::fire_power_check()
   {
     const ParticleArrays &p     = current.particles;
-    double                power = 0.;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      power +=
-        p.force[i].dot(p.velocity[i]) + p.torque[i].dot(p.angular_velocity[i]);
+    const double          power = contact_power();
     if (power > 0.)
       {
         if (++fire_positive > fire.delay)
@@ -907,6 +904,17 @@ namespace femxdem::dem
     return k;
   }
 
+  double
+  PeriodicRve::contact_power() const
+  {
+    const ParticleArrays &p = current.particles;
+    double                w = 0.;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      w +=
+        p.force[i].dot(p.velocity[i]) + p.torque[i].dot(p.angular_velocity[i]);
+    return w;
+  }
+
   void
   PeriodicRve::integrate(const double dt)
   {
@@ -918,14 +926,18 @@ namespace femxdem::dem
     // and the losses of damping and of FIRE in it [J].
     const bool energy         = rve_parameters.track_energy;
     double     kinetic_before = 0., damping_loss = 0., fire_loss = 0.;
+    // FIRE's loss is what the step's contact work (trapezoidal in the
+    // velocities that moved the particles: before its stop and after its
+    // mixing) did not add to the kinetic energy, less damping.
+    double power_before = 0.;
     if (energy)
-      kinetic_before = kinetic_energy_of_fluctuations();
-    if (fire_active)
       {
-        fire_power_check();
-        if (energy)
-          fire_loss = kinetic_before - kinetic_energy_of_fluctuations();
+        kinetic_before = kinetic_energy_of_fluctuations();
+        if (fire_active)
+          power_before = contact_power();
       }
+    if (fire_active)
+      fire_power_check();
     fire_moved_dt = fire_active ? dt : 0.;
     current.cell.advance(next_velocity_gradient, dt);
     const Eigen::Matrix3d &h     = current.cell.h;
@@ -974,8 +986,6 @@ namespace femxdem::dem
       }
     if (fire_active)
       {
-        if (energy)
-          fire_loss += kinetic_energy_of_fluctuations();
         // v <- (1 - a) v + a |v| F / |F|, rotations likewise (whole-system
         // norms).
         double v2 = 0., f2 = 0., w2 = 0., t2 = 0.;
@@ -996,7 +1006,9 @@ namespace femxdem::dem
               (1. - a) * p.angular_velocity[i] + cw * p.torque[i];
           }
         if (energy)
-          fire_loss -= kinetic_energy_of_fluctuations();
+          fire_loss = 0.5 * dt * (power_before + contact_power()) -
+                      (kinetic_energy_of_fluctuations() - kinetic_before) -
+                      damping_loss;
       }
     for (std::size_t i = 0; i < n; ++i)
       {

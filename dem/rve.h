@@ -241,6 +241,10 @@ namespace femxdem::dem
     /** Sum of 1/2 m v^2 + 1/2 I w^2 over the particles [J]. */
     double
     kinetic_energy_of_fluctuations() const;
+    /** Sum of F . v + T . w over the particles, for the current forces and
+     *  velocities [W]. */
+    double
+    contact_power() const;
     bool
     rebuild_needed() const;
     void

@@ -178,7 +178,7 @@ TEST(EnergyBalance, SimpleShearWithSpinBalances)
 
 // FIRE at a fixed cell after a load step: no boundary work; what the stored
 // and kinetic energies lose goes to FIRE's velocity mixing and stops, and
-// to the sliders, to 2 %.
+// to the sliders, to 0.5 %.
 TEST(EnergyBalance, FireLossesAreCounted)
 {
   RveParameters  parameters;
@@ -201,9 +201,9 @@ TEST(EnergyBalance, FireLossesAreCounted)
   ASSERT_GT(released, 0.);
   std::cout << "FIRE hold: imbalance / released = " << e.imbalance() / released
             << ", FIRE share " << e.fire / released << "\n";
-  // Measured 0.43 %: FIRE changes the step every step, and the half-step
+  // Measured 1e-3: FIRE changes the step every step, and the half-step
   // bookkeeping of the kinetic energy is exact only for a constant one.
-  EXPECT_LT(std::abs(e.imbalance()), 0.02 * released)
+  EXPECT_LT(std::abs(e.imbalance()), 0.005 * released)
     << "released " << released << " J, FIRE " << e.fire << " J, sliders "
     << e.sliding + e.rolling + e.twisting << " J, bonds " << e.breakage;
 }
