@@ -574,14 +574,15 @@ namespace femxdem::dem
                     const ParticleContactHistory &o = pairs.history[k];
                     const PairStiffness          &s = pair_stiffnesses[k];
                     e_sliding +=
-                      lanes::spring_energy<1>(o.shear_force.squaredNorm(),
-                                              s.shear);
-                    e_rolling +=
-                      lanes::spring_energy<1>(o.rolling_moment.squaredNorm(),
-                                              s.rolling);
-                    e_twisting += lanes::spring_energy<1>(o.twisting_moment *
-                                                            o.twisting_moment,
-                                                          s.twisting);
+                      lanes::half_over_stiffness<1>(o.shear_force.squaredNorm(),
+                                                    s.shear);
+                    e_rolling += lanes::half_over_stiffness<1>(
+                      o.rolling_moment.squaredNorm(),
+                      s.rolling);
+                    e_twisting +=
+                      lanes::half_over_stiffness<1>(o.twisting_moment *
+                                                      o.twisting_moment,
+                                                    s.twisting);
                   }
                 pairs.history[k]       = ParticleContactHistory();
                 pairs.force[k]         = Eigen::Vector3d::Zero();
@@ -865,10 +866,9 @@ namespace femxdem::dem
   }
 
   void
-  PeriodicRve::fire_power_check()
+  PeriodicRve::fire_power_check(const double power)
   {
-    const ParticleArrays &p     = current.particles;
-    const double          power = contact_power();
+    const ParticleArrays &p = current.particles;
     if (power > 0.)
       {
         if (++fire_positive > fire.delay)
@@ -929,15 +929,11 @@ namespace femxdem::dem
     // FIRE's loss is what the step's contact work (trapezoidal in the
     // velocities that moved the particles: before its stop and after its
     // mixing) did not add to the kinetic energy, less damping.
-    double power_before = 0.;
+    const double power_before = fire_active ? contact_power() : 0.;
     if (energy)
-      {
-        kinetic_before = kinetic_energy_of_fluctuations();
-        if (fire_active)
-          power_before = contact_power();
-      }
+      kinetic_before = kinetic_energy_of_fluctuations();
     if (fire_active)
-      fire_power_check();
+      fire_power_check(power_before);
     fire_moved_dt = fire_active ? dt : 0.;
     current.cell.advance(next_velocity_gradient, dt);
     const Eigen::Matrix3d &h     = current.cell.h;
@@ -1005,10 +1001,6 @@ namespace femxdem::dem
             p.angular_velocity[i] =
               (1. - a) * p.angular_velocity[i] + cw * p.torque[i];
           }
-        if (energy)
-          fire_loss = 0.5 * dt * (power_before + contact_power()) -
-                      (kinetic_energy_of_fluctuations() - kinetic_before) -
-                      damping_loss;
       }
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -1033,6 +1025,9 @@ namespace femxdem::dem
     m.kinetic_energy         = kinetic;
     if (energy)
       {
+        if (fire_active)
+          fire_loss = 0.5 * dt * (power_before + contact_power()) -
+                      (kinetic - kinetic_before) - damping_loss;
         // At the force time of this step: the mean of the half steps'
         // kinetic energies, and each step's loss half here, half at the
         // next force time (so that the balance is second order in dt).

@@ -326,9 +326,10 @@ namespace femxdem::dem
      *  contact-history increments of the next force evaluation use it), 0
      *  otherwise. */
     double fire_moved_dt = 0.;
-    /** FIRE's update of the step (before the velocities move). */
+    /** FIRE's update of the step (before the velocities move), from the
+     *  power @p power = contact_power() of the step's forces. */
     void
-    fire_power_check();
+    fire_power_check(double power);
   };
 } // namespace femxdem::dem
 

@@ -205,15 +205,17 @@ namespace femxdem::dem::lanes
     typename Ops<W>::Real elastic, sliding, rolling, twisting;
   };
 
-  /** |f|^2 / (2 k) on W lanes, 0 where k = 0 [J]: the energy of a linear
-   *  incremental spring of stiffness k that carries f. */
+  /** x / (2 k) on W lanes, 0 where k = 0 [J]: with x = |f|^2 the energy of
+   *  a linear incremental spring of stiffness k that carries f; with x a
+   *  product of two of its forces, a slider's or a release's loss. */
   template <int W>
   FEMXDEM_KERNEL_INLINE typename Ops<W>::Real
-  spring_energy(const typename Ops<W>::Real f2, const typename Ops<W>::Real k)
+  half_over_stiffness(const typename Ops<W>::Real x,
+                      const typename Ops<W>::Real k)
   {
     using O         = Ops<W>;
     const auto zero = O::broadcast(0.);
-    return k > zero ? f2 / (O::broadcast(2.) * k) : zero;
+    return k > zero ? x / (O::broadcast(2.) * k) : zero;
   }
 
   /**
@@ -307,36 +309,36 @@ namespace femxdem::dem::lanes
         if constexpr (Adhesion)
           normal =
             normal - O::broadcast(parameters.van_der_waals_force) * delta;
-        out.elastic = out.touching ?
-                        normal + spring_energy<W>(shear2, stiffness.shear) +
-                          spring_energy<W>(rolling2, stiffness.rolling) +
-                          spring_energy<W>(twisting2, stiffness.twisting) :
-                        zero;
+        out.elastic =
+          out.touching ?
+            normal + half_over_stiffness<W>(shear2, stiffness.shear) +
+              half_over_stiffness<W>(rolling2, stiffness.rolling) +
+              half_over_stiffness<W>(twisting2, stiffness.twisting) :
+            zero;
         // Each slider's loss over the step, (F_trial - F) . (F + R F_old)
         // / (2 k): the work of the final forces (trapezoidal, as the
         // integrator does it) less the change of stored energy. Where the
         // spheres stopped touching F = 0, and the springs' energy goes with
         // the history (docs/energy_balance.md).
-        const auto loss = [&](const Real trial_minus_final_dot_sum,
-                              const Real k) {
-          return k > zero ? trial_minus_final_dot_sum / (O::broadcast(2.) * k) :
-                            zero;
-        };
         const Vec old_shear =
           kinematics.frame.rotate_tangential(old.shear_force, n);
-        out.sliding = loss(O::dot(O::sub(shear_trial, h.shear_force),
-                                  O::add(h.shear_force, old_shear)),
-                           stiffness.shear);
+        out.sliding =
+          half_over_stiffness<W>(O::dot(O::sub(shear_trial, h.shear_force),
+                                        O::add(h.shear_force, old_shear)),
+                                 stiffness.shear);
         if constexpr (Rolling)
           {
             const Vec old_rolling =
               kinematics.frame.rotate_tangential(old.rolling_moment, n);
-            out.rolling  = loss(O::dot(O::sub(rolling_trial, h.rolling_moment),
-                                      O::add(h.rolling_moment, old_rolling)),
-                               stiffness.rolling);
-            out.twisting = loss((twisting_trial - h.twisting_moment) *
-                                  (h.twisting_moment + old.twisting_moment),
-                                stiffness.twisting);
+            out.rolling = half_over_stiffness<W>(
+              O::dot(O::sub(rolling_trial, h.rolling_moment),
+                     O::add(h.rolling_moment, old_rolling)),
+              stiffness.rolling);
+            out.twisting =
+              half_over_stiffness<W>((twisting_trial - h.twisting_moment) *
+                                       (h.twisting_moment +
+                                        old.twisting_moment),
+                                     stiffness.twisting);
           }
       }
     return out;
@@ -420,14 +422,14 @@ namespace femxdem::dem::lanes
   bond_energy(const BondConstants<W> &bond, const BondState<W> &h)
   {
     using O = Ops<W>;
-    return spring_energy<W>(h.normal_force * h.normal_force,
-                            bond.normal_stiffness) +
-           spring_energy<W>(O::dot(h.shear_force, h.shear_force),
-                            bond.shear_stiffness) +
-           spring_energy<W>(O::dot(h.rolling_moment, h.rolling_moment),
-                            bond.rolling_stiffness) +
-           spring_energy<W>(h.twisting_moment * h.twisting_moment,
-                            bond.twisting_stiffness);
+    return half_over_stiffness<W>(h.normal_force * h.normal_force,
+                                  bond.normal_stiffness) +
+           half_over_stiffness<W>(O::dot(h.shear_force, h.shear_force),
+                                  bond.shear_stiffness) +
+           half_over_stiffness<W>(O::dot(h.rolling_moment, h.rolling_moment),
+                                  bond.rolling_stiffness) +
+           half_over_stiffness<W>(h.twisting_moment * h.twisting_moment,
+                                  bond.twisting_stiffness);
   }
 
   /**
@@ -474,19 +476,19 @@ namespace femxdem::dem::lanes
         // A bond that breaks takes R h_old . h_trial / (2 k) per spring
         // (the energy it stored, plus the work of the final forces, without
         // it, over the step: docs/energy_balance.md).
-        const auto half = [&](const Real x, const Real k) {
-          return k > zero ? x / (O::broadcast(2.) * k) : zero;
-        };
         const Real released =
-          half(old.normal_force * h.normal_force, bond.normal_stiffness) +
-          half(O::dot(kinematics.frame.rotate_tangential(old.shear_force, n),
-                      h.shear_force),
-               bond.shear_stiffness) +
-          half(O::dot(kinematics.frame.rotate_tangential(old.rolling_moment, n),
-                      h.rolling_moment),
-               bond.rolling_stiffness) +
-          half(old.twisting_moment * h.twisting_moment,
-               bond.twisting_stiffness);
+          half_over_stiffness<W>(old.normal_force * h.normal_force,
+                                 bond.normal_stiffness) +
+          half_over_stiffness<W>(
+            O::dot(kinematics.frame.rotate_tangential(old.shear_force, n),
+                   h.shear_force),
+            bond.shear_stiffness) +
+          half_over_stiffness<W>(
+            O::dot(kinematics.frame.rotate_tangential(old.rolling_moment, n),
+                   h.rolling_moment),
+            bond.rolling_stiffness) +
+          half_over_stiffness<W>(old.twisting_moment * h.twisting_moment,
+                                 bond.twisting_stiffness);
         out.elastic  = out.intact ? bond_energy<W>(bond, out.history) : zero;
         out.breakage = out.broken ? released : zero;
       }
