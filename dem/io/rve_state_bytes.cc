@@ -9,9 +9,11 @@ namespace femxdem::dem
 {
   namespace
   {
-    /** Version 02 adds the energy accounts; 01 images (without them) are
-     *  still read, with empty accounts. */
-    constexpr char magic[8]    = {'F', 'X', 'D', 'R', 'V', 'E', '0', '2'};
+    /** Version 03 adds the energy accounts, field by field; 01 images
+     *  (without them) are still read, with empty accounts. (02, the
+     *  accounts as a raw struct with its padding, existed for one day of
+     *  development and is refused.) */
+    constexpr char magic[8]    = {'F', 'X', 'D', 'R', 'V', 'E', '0', '3'};
     constexpr char magic_01[8] = {'F', 'X', 'D', 'R', 'V', 'E', '0', '1'};
 
     template <class T>
@@ -163,7 +165,7 @@ namespace femxdem::dem
     DEM_REQUIRE(current_version ||
                   (position + 8 <= bytes.size() &&
                    std::memcmp(bytes.data() + position, magic_01, 8) == 0),
-                "not an RVE state image (magic 'FXDRVE02' or 'FXDRVE01' "
+                "not an RVE state image (magic 'FXDRVE03' or 'FXDRVE01' "
                 "missing at offset "
                   << position << ")");
     position += 8;

@@ -6,7 +6,7 @@
  * FEM x DEM coupling: thousands of RVEs per file, so one blob each rather
  * than an HDF5 group each). Every field is copied bit for bit; a state read
  * back compares equal and continues identically. Layout: magic
- * "FXDRVE02", then each array as (uint64 count, raw elements) in a fixed
+ * "FXDRVE03", then each array as (uint64 count, raw elements) in a fixed
  * order, then the scalars, the measurements and the energy accounts
  * ("FXDRVE01" images, without the accounts, are still read). Machine-endian
  * (checkpoints are for restarts on the same kind of machine). No HDF5, no
