@@ -109,12 +109,6 @@ add_test(NAME app.rve.target_void_ratio
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.rve.target_void_ratio PROPERTIES PASS_REGULAR_EXPRESSION "TARGET_REACHED"
                      LABELS app)
-# The energy balance of an RVE-mode CTT (docs/energy_balance.md).
-add_test(NAME app.rve.energy_balance
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_energy.sh $<TARGET_FILE:femxdem-rve>
-                 ${PROJECT_SOURCE_DIR}/apps/bvp/samples/sample_150.h5)
-set_tests_properties(app.rve.energy_balance PROPERTIES LABELS "app;stability"
-                     PASS_REGULAR_EXPRESSION ENERGY_BALANCED)
 set_tests_properties(app.rve.ctt_regression app.rve.print_parameters app.rve.unknown_entry
                      app.rve.bad_value app.rve.missing_file PROPERTIES LABELS app)
 
@@ -232,6 +226,14 @@ add_test(NAME coupling.make_sample
          WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
 set_tests_properties(coupling.make_sample PROPERTIES FIXTURES_SETUP dem_sample LABELS coupling
                      PASS_REGULAR_EXPRESSION SAMPLE_READY)
+# The energy balance of an RVE-mode CTT (docs/energy_balance.md), on the
+# sample the coupling.make_sample fixture prepares (a clean clone has none in
+# apps/bvp/samples).
+add_test(NAME app.rve.energy_balance
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_energy.sh $<TARGET_FILE:femxdem-rve>
+                 ${FEMXDEM_COUPLING_DIR}/sample_150.h5)
+set_tests_properties(app.rve.energy_balance PROPERTIES LABELS "app;stability"
+                     FIXTURES_REQUIRED dem_sample PASS_REGULAR_EXPRESSION ENERGY_BALANCED)
 add_executable(coupling_one_element_test coupling/one_element_test.cc fem/fem_test_main.cc)
 target_link_libraries(coupling_one_element_test femxdem_coupling GTest::gtest)
 deal_ii_setup_target(coupling_one_element_test)
