@@ -344,6 +344,20 @@ namespace femxdem::fem
                       "1e-2",
                       Patterns::Double(0),
                       "For Convergence criterion = displacement [-]");
+    prm.declare_entry(
+      "Stagnation iterations",
+      "0",
+      Patterns::Integer(0),
+      "Acceptance at the noise floor of a material with a noisy response "
+      "(DEM RVEs; docs/newton.md), residual criterion only: m > 0 accepts a "
+      "step whose smallest |R| over its last m iterations is above 0.9 "
+      "times the smallest before them (the iterations no longer reduce the "
+      "residual), if |R| <= Stagnation tolerance * |f|. 0 = off");
+    prm.declare_entry("Stagnation tolerance",
+                      "0.1",
+                      Patterns::Double(0),
+                      "Largest |R| / |f| a stagnated step is accepted at "
+                      "(Stagnation iterations > 0) [-]");
     prm.leave_subsection();
   }
 
@@ -359,6 +373,14 @@ namespace femxdem::fem
     variant            = prm.get("Variant");
     criterion              = prm.get("Convergence criterion");
     displacement_tolerance = prm.get_double("Displacement tolerance");
+    stagnation_iterations  = prm.get_integer("Stagnation iterations");
+    stagnation_tolerance   = prm.get_double("Stagnation tolerance");
+    AssertThrow(stagnation_iterations == 0 || criterion == "residual",
+                ExcMessage("Newton: 'Stagnation iterations' = " +
+                           std::to_string(stagnation_iterations) +
+                           " needs 'Convergence criterion = residual' (it "
+                           "watches the residual), not '" +
+                           criterion + "'"));
     prm.leave_subsection();
   }
 

@@ -661,6 +661,32 @@ namespace femxdem::fem
     return iterations;
   }
 
+  /**
+   * Acceptance at the noise floor (docs/newton.md): the residual norms
+   * R_0..R_{n-1} of this step; with m = Stagnation iterations, stagnated when
+   * n > m, min(R_{n-m}..R_{n-1}) > 0.9 min(R_0..R_{n-m-1}) (the last m
+   * iterations took off less than 10 % of the best residual) and R_{n-1} <=
+   * Stagnation tolerance * |f|. A material whose response carries noise (a
+   * relaxed DEM RVE answers a strain with its stress plus a chaotic part)
+   * has a floor below which no iteration reduces |R|; this ends the step
+   * there instead of cutting it.
+   */
+  namespace
+  {
+    bool
+    stagnated(const StepStatistics &stats, const NewtonParameters &np)
+    {
+      const std::vector<double> &R = stats.residual_norms;
+      const std::size_t          m = np.stagnation_iterations;
+      if (m == 0 || R.size() <= m)
+        return false;
+      const double before = *std::min_element(R.begin(), R.end() - m);
+      const double recent = *std::min_element(R.end() - m, R.end());
+      return recent > 0.9 * before &&
+             R.back() <= np.stagnation_tolerance * stats.force_scale;
+    }
+  } // namespace
+
   StepStatistics
   QuasiStaticSolver::advance(const double dt)
   {
@@ -753,6 +779,11 @@ namespace femxdem::fem
               (r <= std::max(np.residual_tolerance * stats.force_scale,
                              np.absolute_tolerance)))
           break;
+        if (stagnated(stats, np))
+          {
+            stats.stagnated = true;
+            break;
+          }
         if (stats.newton_iterations >= np.max_iterations)
           {
             std::ostringstream s;
@@ -871,6 +902,7 @@ namespace femxdem::fem
     stats.converged = true;
     accumulated.newton_iterations += stats.newton_iterations;
     accumulated.line_search_steps += stats.line_search_steps;
+    accumulated.stagnated_steps += stats.stagnated;
     ++accumulated.steps;
     last_step = stats;
     return stats;
@@ -1402,6 +1434,11 @@ namespace femxdem::fem
                 << std::setprecision(6) << "  " << std::fixed
                 << std::setprecision(3) << seconds_since(t0) << " s"
                 << std::defaultfloat << std::setprecision(6);
+        if (parameters.output.verbosity >= 1 && stats.stagnated)
+          pcout << "  at the noise floor (|R|/|f| = " << std::scientific
+                << std::setprecision(2)
+                << stats.residual_norms.back() / stats.force_scale << ")"
+                << std::defaultfloat << std::setprecision(6);
         if (parameters.output.verbosity >= 1 && stats.predicted_fraction > 0)
           pcout << "  predicted " << std::fixed << std::setprecision(1)
                 << 100 * stats.predicted_fraction << " %" << std::defaultfloat
@@ -1441,10 +1478,13 @@ namespace femxdem::fem
     const double       total = seconds_since(start);
     const unsigned int n_it  = std::max(1u, accumulated.newton_iterations);
     pcout << "done: " << accumulated.steps << " steps, " << accumulated.cuts
-          << " cuts, " << accumulated.newton_iterations
-          << " Newton iterations in " << std::setprecision(4) << total
-          << " s (material " << accumulated.evaluate << " s, assembly "
-          << accumulated.assemble << " s, linear solves " << accumulated.solve
+          << " cuts, " << accumulated.newton_iterations << " Newton iterations";
+    if (parameters.newton.stagnation_iterations > 0)
+      pcout << " (" << accumulated.stagnated_steps
+            << " steps accepted at the noise floor)";
+    pcout << " in " << std::setprecision(4) << total << " s (material "
+          << accumulated.evaluate << " s, assembly " << accumulated.assemble
+          << " s, linear solves " << accumulated.solve
           << " s); per Newton iteration: assembly "
           << accumulated.assemble / n_it << " s, solve "
           << accumulated.solve / n_it << " s" << std::defaultfloat << std::endl;

@@ -67,6 +67,9 @@ namespace femxdem::fem
     std::vector<double> residual_norms;  ///< |R_free| after each update
     std::vector<double> increment_norms; ///< |du| of each solve
     double              force_scale = 0;
+    /** Accepted at the noise floor (Stagnation iterations), not by the
+     *  tolerance. */
+    bool stagnated = false;
     /** Points whose accepted response was predicted, over all points. */
     double      predicted_fraction = 0;
     double      evaluate_seconds = 0, assemble_seconds = 0, solve_seconds = 0;
@@ -220,6 +223,8 @@ namespace femxdem::fem
       /** Line-search steps of the converged steps; Newton iterations spent
        *  in steps that failed (and were cut). */
       unsigned int line_search_steps = 0, failed_iterations = 0;
+      /** Steps accepted at the noise floor (Stagnation iterations). */
+      unsigned int stagnated_steps = 0;
     };
     const Totals &
     totals() const

@@ -174,14 +174,14 @@ namespace
                "failed_iterations\tline_search_steps\tevaluations\t"
                "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
                "evaluate(s)\tassemble(s)\tsolve(s)\trve_relaxation_steps\t"
-               "rve_relaxation_capped\trve_predicted\n"
+               "rve_relaxation_capped\trve_predicted\tstagnated_steps\n"
             << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
             << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
             << t.failed_iterations << '\t' << t.line_search_steps << '\t'
             << t.evaluations << '\t' << steps << '\t' << full << '\t'
             << continued << '\t' << cached << '\t' << t.evaluate << '\t'
             << t.assemble << '\t' << t.solve << '\t' << relaxation << '\t'
-            << capped << '\t' << predicted << '\n';
+            << capped << '\t' << predicted << '\t' << t.stagnated_steps << '\n';
         fem::write_atomically(parameters.output.directory +
                                 "/run_statistics.tsv",
                               row.str());

@@ -143,6 +143,19 @@ def grid(case, name):
             seq.append((f"default,strain/step={e}",
                         {DEM + "Maximum strain per step": e}))
         return coarse + [runs[0]] + runs[3:] + seq
+    if name == "stagnation":
+        # Acceptance at the noise floor (Newton/Stagnation iterations,
+        # docs/newton.md) from the shipped default: at its tolerance (so
+        # only stalled steps change), and at a ten times tighter tolerance
+        # with the stalled steps accepted at or below the default's.
+        stag = lambda tol, cap: {"Newton/Residual tolerance": tol,
+                                 "Newton/Stagnation iterations": "2",
+                                 "Newton/Stagnation tolerance": cap}
+        return [runs[0]] + runs[3:] + [
+            ("default,stagnation cap=0.1", stag("1e-2", "0.1")),
+            ("default,tol=1e-3,stagnation cap=1e-2", stag("1e-3", "1e-2")),
+            ("default,tol=1e-3,stagnation cap=0.1", stag("1e-3", "0.1")),
+            ("default,tol=1e-3", {"Newton/Residual tolerance": "1e-3"})]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -462,7 +475,8 @@ def errors(directory, reference, case, end_time):
 STAT_COLUMNS = ("wall_time(s)", "cpu_time(s)", "steps", "cuts",
                 "newton_iterations", "failed_iterations", "line_search_steps",
                 "evaluations", "dem_particle_steps", "rve_full",
-                "rve_continued", "rve_cached", "rve_predicted")
+                "rve_continued", "rve_cached", "rve_predicted",
+                "stagnated_steps")
 ERROR_COLUMNS = ("completed", "peak", "peak_error", "curve_error", "B_sigma_rms",
                  "B_sigma_max", "eps_d_p_rms", "eps_d_p_max", "stress_rms",
                  "stress_max")
@@ -473,7 +487,10 @@ def statistics(directory):
     if not os.path.exists(path):
         return {c: math.nan for c in STAT_COLUMNS}
     header, rows = read_tsv(path)
-    return dict(zip(header, rows[0]))
+    # Columns a run of an older femxdem-bvp did not write stay nan.
+    stats = {c: math.nan for c in STAT_COLUMNS}
+    stats.update(zip(header, rows[0]))
+    return stats
 
 
 def end_time_of(directory):
@@ -485,7 +502,7 @@ def end_time_of(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence"), default="full")
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation"), default="full")
     parser.add_argument("--cases", default="cube")
     parser.add_argument("--work")
     parser.add_argument("--out")

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 using namespace femxdem::fem;
@@ -554,4 +556,159 @@ TEST(NonFinite, ResponsesAndResidualsNameWhereTheyCameFrom)
       EXPECT_NE(what.find("the first at dof"), std::string::npos) << what;
       EXPECT_NE(what.find("check the loads"), std::string::npos) << what;
     }
+}
+
+namespace
+{
+  /** The model @p inner with a deterministic "chaotic" part added to its
+   *  stress, as a relaxed DEM RVE has: every component gets
+   *  amplitude * |sigma| * h, h in [-1, 1) a hash of the trial grad_u (every
+   *  new trial a new draw, the same trial the same answer). */
+  class NoisyModel : public ConstitutiveModel
+  {
+  public:
+    NoisyModel(std::shared_ptr<const ConstitutiveModel> inner,
+               const double                             amplitude)
+      : inner(std::move(inner))
+      , amplitude(amplitude)
+    {}
+
+    class Point : public MaterialPoint
+    {
+    public:
+      Point(std::unique_ptr<MaterialPoint> inner,
+            const double                   amplitude,
+            const std::uint64_t            salt)
+        : inner(std::move(inner))
+        , amplitude(amplitude)
+        , salt(salt)
+      {}
+      MaterialResponse
+      evaluate(const Tensor<2, 3> &grad_u, const double dt) override
+      {
+        MaterialResponse r     = inner->evaluate(grad_u, dt);
+        std::uint64_t    h     = salt;
+        const auto       mix64 = [](std::uint64_t z) { // splitmix64
+          z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+          z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+          return z ^ (z >> 31);
+        };
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            {
+              std::uint64_t bits;
+              std::memcpy(&bits, &grad_u[i][j], sizeof bits);
+              h = mix64(h ^ bits);
+            }
+        const double size = r.stress.norm();
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = i; j < 3; ++j)
+            {
+              h = mix64(h + 0x9e3779b97f4a7c15ULL);
+              r.stress[i][j] +=
+                amplitude * size * (double(h >> 11) * 0x1.0p-52 - 1.0);
+            }
+        return r;
+      }
+      void
+      commit() override
+      {
+        inner->commit();
+      }
+      void
+      get_state_variables(std::vector<double> &values) const override
+      {
+        inner->get_state_variables(values);
+      }
+
+    private:
+      std::unique_ptr<MaterialPoint> inner;
+      double                         amplitude;
+      std::uint64_t                  salt;
+    };
+
+    std::unique_ptr<MaterialPoint>
+    create_material_point(const PointInfo &info) const override
+    {
+      std::uint64_t salt = info.q_point;
+      for (unsigned int d = 0; d < 3; ++d)
+        salt = salt * 1000003 + std::uint64_t(1e6 * info.position[d]);
+      return std::make_unique<Point>(inner->create_material_point(info),
+                                     amplitude,
+                                     salt);
+    }
+    std::vector<std::string>
+    state_variable_names() const override
+    {
+      return inner->state_variable_names();
+    }
+
+  private:
+    std::shared_ptr<const ConstitutiveModel> inner;
+    double                                   amplitude;
+  };
+} // namespace
+
+// Acceptance at the noise floor (Newton/Stagnation iterations,
+// docs/newton.md): with a stress noise of 1e-3 of |sigma| the residual cannot
+// fall below about 1e-3 |f|, so a tolerance of 1e-8 fails every step (the run
+// stops at the Minimum step). With Stagnation iterations = 2 each step ends
+// once the iterations stop reducing |R|, and the stresses are those of the
+// noiseless run to within the noise; a Stagnation tolerance below the floor
+// accepts nothing.
+TEST(Stagnation, NoisyMaterialIsAcceptedAtItsFloorAndOnlyThere)
+{
+  const std::string prm =
+    elastic_material +
+    "subsection Mesh\n set Subdivisions = 2, 2, 2\nend\n"
+    "subsection Time stepping\n set Initial step = 0.25\n set Maximum step = "
+    "0.25\n set Minimum step = 0.125\nend\n"
+    "subsection Boundary conditions\n set Dirichlet boundaries = 0: x; 2: y; "
+    "4: z\n set Tractions = 5: 0, 0, -1e5*t\nend\n";
+  const auto newton = [](const std::string &m, const std::string &tol) {
+    return "subsection Newton\n set Residual tolerance = 1e-8\n set "
+           "Absolute tolerance = 0\n set Stagnation iterations = " +
+           m + "\n set Stagnation tolerance = " + tol + "\nend\n";
+  };
+  auto clean = make_problem(prm + newton("0", "0.1"));
+  auto exact = solve(clean);
+  EXPECT_EQ(exact->totals().stagnated_steps, 0u);
+  std::vector<SymmetricTensor<2, 3>> reference;
+  exact->for_each_point([&](const QuadraturePointData &p) {
+    reference.push_back(p.response.stress);
+  });
+
+  const auto noisy = [&](const std::string &m, const std::string &tol) {
+    auto p      = make_problem(prm + newton(m, tol));
+    p.models[0] = std::make_shared<NoisyModel>(p.models[0], 1e-3);
+    return p;
+  };
+  for (const auto &[m, tol] :
+       {std::pair<std::string, std::string>{"0", "0.1"}, {"2", "1e-5"}})
+    {
+      auto p = noisy(m, tol);
+      EXPECT_THROW(solve(p), std::exception)
+        << "Stagnation iterations = " << m << ", tolerance " << tol;
+    }
+
+  auto p      = noisy("2", "1e-2");
+  auto solver = solve(p);
+  EXPECT_EQ(solver->totals().steps, 4u);
+  EXPECT_EQ(solver->totals().cuts, 0u);
+  EXPECT_EQ(solver->totals().stagnated_steps, 4u);
+  EXPECT_LE(solver->totals().newton_iterations, 4u * 8u);
+  std::size_t i     = 0;
+  double      worst = 0;
+  solver->for_each_point([&](const QuadraturePointData &q) {
+    worst =
+      std::max(worst,
+               (q.response.stress - reference[i]).norm() / reference[i].norm());
+    ++i;
+  });
+  EXPECT_EQ(i, reference.size());
+  std::cout << "noise floor: " << solver->totals().newton_iterations
+            << " Newton iterations in 4 steps, largest stress difference "
+            << worst << " of |sigma|" << std::endl;
+  EXPECT_LT(worst, 1e-2);
+  EXPECT_GT(worst, 1e-5); // the noise is there
 }
