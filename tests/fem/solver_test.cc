@@ -8,9 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 using namespace femxdem::fem;
 using namespace femxdem::fem::testing;
@@ -711,4 +714,136 @@ TEST(Stagnation, NoisyMaterialIsAcceptedAtItsFloorAndOnlyThere)
             << worst << " of |sigma|" << std::endl;
   EXPECT_LT(worst, 1e-2);
   EXPECT_GT(worst, 1e-5); // the noise is there
+}
+
+namespace
+{
+  /** The model @p inner with one more state variable, "marker": NaN (no
+   *  defined value, as B_sigma at a point whose mean stress is not
+   *  compressive) at the points with x > 0.5, 1 + x + 2 y + 3 z elsewhere. */
+  class MarkedModel : public ConstitutiveModel
+  {
+  public:
+    explicit MarkedModel(std::shared_ptr<const ConstitutiveModel> inner)
+      : inner(std::move(inner))
+    {}
+
+    class Point : public MaterialPoint
+    {
+    public:
+      Point(std::unique_ptr<MaterialPoint> inner, const double marker)
+        : inner(std::move(inner))
+        , marker(marker)
+      {}
+      MaterialResponse
+      evaluate(const Tensor<2, 3> &grad_u, const double dt) override
+      {
+        return inner->evaluate(grad_u, dt);
+      }
+      void
+      commit() override
+      {
+        inner->commit();
+      }
+      void
+      get_state_variables(std::vector<double> &values) const override
+      {
+        inner->get_state_variables(values);
+        values.push_back(marker);
+      }
+
+    private:
+      std::unique_ptr<MaterialPoint> inner;
+      double                         marker;
+    };
+
+    static double
+    marker_at(const dealii::Point<3> &x)
+    {
+      return x[0] > 0.5 ? std::numeric_limits<double>::quiet_NaN() :
+                          1 + x[0] + 2 * x[1] + 3 * x[2];
+    }
+    std::unique_ptr<MaterialPoint>
+    create_material_point(const PointInfo &info) const override
+    {
+      return std::make_unique<Point>(inner->create_material_point(info),
+                                     marker_at(info.position));
+    }
+    std::vector<std::string>
+    state_variable_names() const override
+    {
+      auto names = inner->state_variable_names();
+      names.push_back("marker");
+      return names;
+    }
+
+  private:
+    std::shared_ptr<const ConstitutiveModel> inner;
+  };
+} // namespace
+
+// summary.tsv leaves the points where a variable is undefined (NaN) out of
+// its RMS and largest value, on any number of ranks (docs/output.md): half
+// the points carry NaN; the row must hold the RMS, the largest value and its
+// position over the other half. Seen failing with every point added (the
+// NaN made the RMS NaN).
+TEST(Summary, UndefinedValuesAreLeftOut)
+{
+  auto problem = make_problem(
+    elastic_material +
+    "subsection Mesh\n set Subdivisions = 2, 2, 2\nend\n"
+    "subsection Time stepping\n set Initial step = 1\nend\n"
+    "subsection Boundary conditions\n set Dirichlet boundaries = 0: x; 2: y; "
+    "4: z; 5: z: -1e-3*t\nend\n"
+    "subsection Output\n set Summary variables = marker\nend\n");
+  problem.models[0]       = std::make_shared<MarkedModel>(problem.models[0]);
+  auto             solver = solve(problem);
+  double           sum = 0, largest = 0;
+  unsigned int     n_defined = 0, n_all = 0;
+  dealii::Point<3> where;
+  solver->for_each_point([&](const QuadraturePointData &p) {
+    ++n_all;
+    const double v = MarkedModel::marker_at(p.info.position);
+    if (std::isnan(v))
+      return;
+    ++n_defined;
+    sum += v * v;
+    if (v > largest)
+      {
+        largest = v;
+        where   = p.info.position;
+      }
+  });
+  n_all            = Utilities::MPI::sum(n_all, MPI_COMM_WORLD);
+  n_defined        = Utilities::MPI::sum(n_defined, MPI_COMM_WORLD);
+  sum              = Utilities::MPI::sum(sum, MPI_COMM_WORLD);
+  const double top = Utilities::MPI::max(largest, MPI_COMM_WORLD);
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+    return;
+  EXPECT_EQ(n_all, 64u);
+  EXPECT_EQ(n_defined, 32u);
+  std::ifstream file("fem_test_output/summary.tsv");
+  std::string   header, line, last;
+  ASSERT_TRUE(std::getline(file, header));
+  EXPECT_EQ(header,
+            "step\ttime\tmarker_rms\tmarker_max_abs\tmarker_max_x\t"
+            "marker_max_y\tmarker_max_z");
+  while (std::getline(file, line))
+    last = line;
+  std::istringstream  row(last);
+  std::vector<double> v;
+  for (std::string cell; std::getline(row, cell, '\t');)
+    v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 7u) << last;
+  EXPECT_EQ(v[0], 1);
+  EXPECT_NEAR(v[2], std::sqrt(sum / n_defined), 1e-9);
+  EXPECT_NEAR(v[3], top, 1e-9);
+  // The largest value's point: only one has it (x, y, z all largest among
+  // the defined points); on 2 ranks it may live on the other one.
+  if (largest == top)
+    {
+      for (unsigned int d = 0; d < 3; ++d)
+        EXPECT_NEAR(v[4 + d], where[d], 1e-9);
+    }
+  EXPECT_LT(v[4], 0.5);
 }
