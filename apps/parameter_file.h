@@ -84,6 +84,51 @@ namespace femxdem::apps
     std::istringstream in(checked_parameter_text(file));
     prm.parse_input(in, file);
   }
+
+  /** The folder of @p file, absolute (relative paths in it start there). */
+  inline std::string
+  folder_of(const std::string &file)
+  {
+    return std::filesystem::absolute(file).parent_path().lexically_normal();
+  }
+
+  /** Every path a .prm names, input or output, is relative to the .prm's
+   *  folder, whatever the working directory (README, "Paths"): the entries
+   *  @p entries ("Subsection/Key"; a single path each) of @p prm, read from
+   *  @p file, that hold a relative path are made absolute against that
+   *  folder. Empty values stay empty. */
+  inline void
+  resolve_relative_paths(dealii::ParameterHandler       &prm,
+                         const std::string              &file,
+                         const std::vector<std::string> &entries)
+  {
+    const std::filesystem::path base = folder_of(file);
+    for (const std::string &entry : entries)
+      {
+        const std::vector<std::string> parts =
+          dealii::Utilities::split_string_list(entry, '/');
+        for (std::size_t i = 0; i + 1 < parts.size(); ++i)
+          prm.enter_subsection(parts[i]);
+        const std::string value = prm.get(parts.back());
+        if (!value.empty() && std::filesystem::path(value).is_relative())
+          prm.set(parts.back(), (base / value).lexically_normal().string());
+        for (std::size_t i = 0; i + 1 < parts.size(); ++i)
+          prm.leave_subsection();
+      }
+  }
+
+  /** Sets Output/Directory of @p prm to @p directory (a command-line
+   *  --output, relative to the working directory as command-line paths
+   *  are), made absolute. */
+  inline void
+  set_output_directory(dealii::ParameterHandler &prm,
+                       const std::string        &directory)
+  {
+    prm.enter_subsection("Output");
+    prm.set("Directory",
+            std::filesystem::absolute(directory).lexically_normal().string());
+    prm.leave_subsection();
+  }
 } // namespace femxdem::apps
 
 #endif

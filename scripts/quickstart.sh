@@ -15,9 +15,12 @@ build=$(realpath -m "${1:-$root/build}") # absolute: the script changes director
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target femxdem-rve femxdem-bvp
 cd "$root"
-"$build/apps/femxdem-rve" apps/rve_element_test/triaxial_drained.prm
-(cd apps/bvp/samples && "$build/apps/femxdem-rve" sample_150.prm > sample_150.log)
-"$build/apps/femxdem-bvp" apps/bvp/cases/cube_element/ctt.prm
+# Paths in a .prm start at its folder; --output puts the results under
+# ./output here (the sample_I.h5 the CTT saves goes to
+# apps/rve_element_test/output/ctt/, where its .prm says).
+"$build/apps/femxdem-rve" --output output/ctt apps/rve_element_test/triaxial_drained.prm
+"$build/apps/femxdem-rve" apps/bvp/samples/sample_150.prm > apps/bvp/samples/sample_150.log
+"$build/apps/femxdem-bvp" --output output/cube_ctt apps/bvp/cases/cube_element/ctt.prm
 if /usr/bin/python3 -c "import matplotlib, h5py" 2>/dev/null; then
   /usr/bin/python3 scripts/plot_series.py output/ctt/series.tsv output/ctt/series.png
   /usr/bin/python3 scripts/plot_bvp.py output/cube_ctt

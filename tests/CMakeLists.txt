@@ -99,7 +99,8 @@ add_test(NAME app.rve.missing_file
 set_tests_properties(app.rve.missing_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "no_such_file.prm" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.rve.bad_envelope
-         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_envelope.prm)
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-rve> --output ${CMAKE_CURRENT_BINARY_DIR}/bad_envelope_output
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_envelope.prm)
 set_tests_properties(app.rve.bad_envelope PROPERTIES
                      PASS_REGULAR_EXPRESSION "'Strength envelope': 'abc' is not a number"
                      FAIL_REGULAR_EXPRESSION "${refused_badly}" LABELS app)
@@ -180,11 +181,13 @@ add_test(NAME app.bvp.print_parameters
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app.bvp.print_parameters PROPERTIES PASS_REGULAR_EXPRESSION "PRINTED")
 add_test(NAME app.bvp.bad_dirichlet
-         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_bad_dirichlet.prm)
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> --output ${CMAKE_CURRENT_BINARY_DIR}/bad_dirichlet_output
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_bad_dirichlet.prm)
 set_tests_properties(app.bvp.bad_dirichlet PROPERTIES
                      PASS_REGULAR_EXPRESSION "Dirichlet boundaries.*5: zq" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.bvp.bad_material
-         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_unknown_material.prm)
+         COMMAND ${expect_failure} $<TARGET_FILE:femxdem-bvp> --output ${CMAKE_CURRENT_BINARY_DIR}/bad_material_output
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/bvp_unknown_material.prm)
 set_tests_properties(app.bvp.bad_material PROPERTIES
                      PASS_REGULAR_EXPRESSION "Yield stress = -5" FAIL_REGULAR_EXPRESSION "${refused_badly}")
 add_test(NAME app.bvp.missing_file
@@ -316,8 +319,22 @@ set_tests_properties(bench_smoke.time_vs_error PROPERTIES FIXTURES_REQUIRED dem_
 # hostile, so that the count of clean refusals can only rise.
 set(hostile_dir ${CMAKE_CURRENT_SOURCE_DIR}/apps/hostile)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
+# femxdem_hostile(name regex [OWN_OUTPUT] command...): femxdem-bvp and
+# femxdem-rve get --output in the build tree (a .prm's relative
+# Output/Directory starts at its folder, here the source tree), unless
+# OWN_OUTPUT (the test is about the .prm's Output/Directory).
 function(femxdem_hostile name regex)
-  add_test(NAME hostile.${name} COMMAND ${expect_failure} ${ARGN}
+  set(command ${ARGN})
+  list(FIND command OWN_OUTPUT own)
+  if(own GREATER -1)
+    list(REMOVE_ITEM command OWN_OUTPUT)
+  else()
+    list(GET command 0 app)
+    if(app STREQUAL "$<TARGET_FILE:femxdem-bvp>" OR app STREQUAL "$<TARGET_FILE:femxdem-rve>")
+      list(INSERT command 1 --output ${CMAKE_CURRENT_BINARY_DIR}/hostile_work/${name})
+    endif()
+  endif()
+  add_test(NAME hostile.${name} COMMAND ${expect_failure} ${command}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
   set_tests_properties(hostile.${name} PROPERTIES LABELS "hostile;app"
                        PASS_REGULAR_EXPRESSION "${regex}"
@@ -398,8 +415,8 @@ add_test(NAME meta.compare_vtu
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_vtu.py $<TARGET_FILE:femxdem-bvp>)
 set_tests_properties(meta.compare_vtu PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION COMPARE_VTU_OK)
 # Output places that take no files, found before any work is done.
-femxdem_hostile(bvp.output_unwritable "Output/Directory = '/proc': cannot write files there" ${bvp} ${hostile_dir}/output_unwritable.prm)
-femxdem_hostile(rve.output_unwritable "Output/Directory = '/proc': cannot write files there" ${rve} ${hostile_dir}/rve_output_unwritable.prm)
+femxdem_hostile(bvp.output_unwritable "Output/Directory = '/proc': cannot write files there" OWN_OUTPUT ${bvp} ${hostile_dir}/output_unwritable.prm)
+femxdem_hostile(rve.output_unwritable "Output/Directory = '/proc': cannot write files there" OWN_OUTPUT ${rve} ${hostile_dir}/rve_output_unwritable.prm)
 femxdem_hostile(rve.save_sample_unwritable "Sample/Save sample \\(the folder of '/proc/sample.h5'\\) = '/proc': cannot write files there" ${rve} ${hostile_dir}/save_sample_unwritable.prm)
 femxdem_hostile(bvp.duplicate_upper_case "line 10: 'Material 0/Model' is already set on line 6" ${bvp} ${hostile_dir}/duplicate_upper_case.prm)
 femxdem_hostile(bvp.not_a_regular_file "'/dev/zero' is not a regular file" ${bvp} /dev/zero)

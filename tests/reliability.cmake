@@ -75,3 +75,11 @@ set_tests_properties(hostile.rve.old_series_moved_aside PROPERTIES LABELS "hosti
 femxdem_hostile(bvp.pressure_on_normal_fixed_face
                 "Pressures: '5: 2e4': boundary id 5 is normal to z, and Dirichlet boundaries prescribe its displacement along z"
                 ${bvp} ${reliability_dir}/pressure_on_normal_fixed_face.prm)
+
+# Paths in a .prm start at its folder; --output at the working directory.
+add_test(NAME hostile.paths.relative_to_prm
+         COMMAND bash ${reliability_dir}/check_relative_paths.sh $<TARGET_FILE:femxdem-rve>
+                 $<TARGET_FILE:femxdem-bvp> ${CMAKE_CURRENT_SOURCE_DIR}/apps/hostile/valid.prm
+                 ${FEMXDEM_COUPLING_DIR}/sample_150.h5 ${PROJECT_SOURCE_DIR}/apps/bvp/samples/sample_150.prm)
+set_tests_properties(hostile.paths.relative_to_prm PROPERTIES LABELS "hostile;app"
+                     FIXTURES_REQUIRED dem_sample PASS_REGULAR_EXPRESSION RELATIVE_PATHS_OK)

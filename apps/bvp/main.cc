@@ -45,7 +45,7 @@ namespace
   }
 
   const char *usage =
-    "usage: femxdem-bvp [--threads N] [--resume] [--max-steps N] <file.prm>\n"
+    "usage: femxdem-bvp [--threads N] [--resume] [--max-steps N] [--output DIR] <file.prm>\n"
     "       femxdem-bvp --print-parameters <new file>   (every entry with its documentation;\n"
     "                                                   an existing file is refused)\n"
     "       femxdem-bvp --help | --version\n"
@@ -53,7 +53,9 @@ namespace
     "several ranks. --threads N: threads per rank for the material points (default:\n"
     "all cores, or DEAL_II_NUM_THREADS). --resume: continue from <Output directory>/checkpoint\n"
     "(written every 'Checkpoint every' steps). --max-steps N: stop after step N (a job\n"
-    "limit; resume later).\n";
+    "limit; resume later). --output DIR: write the outputs to DIR (relative to the\n"
+    "working directory) instead of Output/Directory. Paths in <file.prm> (Mesh/File,\n"
+    "sample files, Output/Directory) are relative to the folder of <file.prm>.\n";
 
   fem::ModelRegistry
   make_registry()
@@ -72,21 +74,30 @@ namespace
   }
 
   int
-  run(const std::string &file, const bool resume, const unsigned int max_steps)
+  run(const std::string &file,
+      const bool         resume,
+      const unsigned int max_steps,
+      const std::string &output)
   {
     const MPI_Comm           comm     = MPI_COMM_WORLD;
     const fem::ModelRegistry registry = make_registry();
     ParameterHandler         prm;
     declare_all(prm, registry);
     femxdem::apps::read_parameter_file(prm, file);
+    // Paths in the .prm start at its folder; --output at the working
+    // directory (Mesh/File and the sample files are resolved by the mesh
+    // reader and the DEM model against the same folder).
+    if (!output.empty())
+      femxdem::apps::set_output_directory(prm, output);
+    else
+      femxdem::apps::resolve_relative_paths(prm, file, {"Output/Directory"});
 
     fem::ProblemParameters parameters;
     parameters.parse_parameters(prm);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       femxdem::apps::ensure_writable_directory(parameters.output.directory,
                                                "Output/Directory");
-    const std::string directory =
-      std::filesystem::absolute(file).parent_path().string();
+    const std::string directory = femxdem::apps::folder_of(file);
     fem::ModelContext context;
     context.input_directory  = directory;
     context.mpi_communicator = comm;
@@ -199,6 +210,7 @@ main(int argc, char **argv)
   unsigned int             threads   = numbers::invalid_unsigned_int;
   bool                     resume    = false;
   unsigned int             max_steps = 0;
+  std::string              output;
   try
     {
       const std::vector<std::string> all(argv + 1, argv + argc);
@@ -219,6 +231,13 @@ main(int argc, char **argv)
             max_steps = femxdem::apps::positive_integer_option(a, value());
           else if (a == "--resume")
             resume = true;
+          else if (a == "--output")
+            {
+              output = value();
+              if (output.empty() || output.rfind("-", 0) == 0)
+                throw std::invalid_argument(
+                  "--output needs a directory, got '" + output + "'");
+            }
           else if (a == "--print-parameters")
             {
               args.push_back(a);
@@ -279,7 +298,7 @@ main(int argc, char **argv)
             }
           return 0;
         }
-      return run(args[0], resume, max_steps);
+      return run(args[0], resume, max_steps, output);
     }
   catch (std::exception &exc)
     {

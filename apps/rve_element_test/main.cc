@@ -595,11 +595,21 @@ namespace
   }
 
   int
-  run(const std::string &parameter_file)
+  run(const std::string &parameter_file, const std::string &output)
   {
     ParameterHandler prm;
     declare_parameters(prm);
     femxdem::apps::read_parameter_file(prm, parameter_file);
+    // Every path of the .prm starts at its folder (not at the working
+    // directory); --output replaces Output/Directory.
+    femxdem::apps::resolve_relative_paths(prm,
+                                          parameter_file,
+                                          {"Sample/Input file",
+                                           "Sample/Save sample",
+                                           "Sample/Save unbonded sample",
+                                           "Output/Directory"});
+    if (!output.empty())
+      femxdem::apps::set_output_directory(prm, output);
 
     dem::RveParameters parameters;
     parameters.contact = femxdem::coupling::parse_contact_parameters(prm);
@@ -713,10 +723,15 @@ main(int argc, char **argv)
   try
     {
       const std::string usage =
-        "usage: femxdem-rve <file.prm>\n"
+        "usage: femxdem-rve [--output DIR] <file.prm>\n"
         "       femxdem-rve --print-parameters <new file>  (all entries with docs;\n"
         "                                                    an existing file is refused)\n"
-        "       femxdem-rve --help | --version\n";
+        "       femxdem-rve --help | --version\n"
+        "Paths in <file.prm> (Sample/Input file, Save sample, Save unbonded "
+        "sample,\n"
+        "Output/Directory) are relative to the folder of <file.prm>; --output "
+        "DIR (relative\n"
+        "to the working directory) replaces Output/Directory.\n";
       const std::string first = argc > 1 ? argv[1] : "";
       if (argc == 2 && (first == "--help" || first == "-h"))
         {
@@ -735,12 +750,34 @@ main(int argc, char **argv)
           femxdem::apps::write_parameter_listing(prm, argv[2]);
           return 0;
         }
-      // The first argument that looks like an option, wherever it is.
-      std::string option;
-      for (int a = 1; a < argc && option.empty(); ++a)
-        if (argv[a][0] == '-' && argv[a][1] != '\0')
-          option = argv[a];
-      if (argc != 2 || !option.empty())
+      // A run: [--output DIR] <file.prm>, in either order. The first other
+      // argument that looks like an option, wherever it is, is refused.
+      std::string              option, output, output_error;
+      std::vector<std::string> files;
+      bool                     output_seen = false;
+      for (int a = 1; a < argc; ++a)
+        {
+          const std::string arg = argv[a];
+          if (arg == "--output")
+            {
+              if (output_seen)
+                output_error = "option --output given twice";
+              else if (a + 1 >= argc || argv[a + 1][0] == '\0' ||
+                       argv[a + 1][0] == '-')
+                output_error = "--output needs a directory";
+              else
+                output = argv[++a];
+              output_seen = true;
+            }
+          else if (arg.size() > 1 && arg[0] == '-')
+            {
+              if (option.empty())
+                option = arg;
+            }
+          else
+            files.push_back(arg);
+        }
+      if (files.size() != 1 || !option.empty() || !output_error.empty())
         {
           if (argc == 1)
             std::cerr << "femxdem-rve: no .prm file given\n";
@@ -749,15 +786,19 @@ main(int argc, char **argv)
               << "femxdem-rve: --print-parameters needs one file name\n";
           else if (!option.empty())
             std::cerr << "femxdem-rve: unknown option '" << option
-                      << "' (options come alone: --help, --version, "
-                         "--print-parameters FILE)\n";
+                      << "' (a run takes --output DIR; --help, --version and "
+                         "--print-parameters FILE come alone)\n";
+          else if (!output_error.empty())
+            std::cerr << "femxdem-rve: " << output_error << "\n";
+          else if (files.empty())
+            std::cerr << "femxdem-rve: no .prm file given\n";
           else
-            std::cerr << "femxdem-rve: expected one .prm file, got " << argc - 1
-                      << " arguments\n";
+            std::cerr << "femxdem-rve: expected one .prm file, got "
+                      << files.size() << " arguments\n";
           std::cerr << usage;
           return 1;
         }
-      return run(argv[1]);
+      return run(files[0], output);
     }
   catch (std::exception &exc)
     {

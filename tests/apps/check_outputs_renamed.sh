@@ -29,10 +29,10 @@ grep -q "^done:" run.log
 import re, sys
 opened, renamed = [], {}
 for line in open(sys.argv[1]):
-    m = re.search(r'open(?:at)?\((?:AT_FDCWD, )?"(out/[^"]*)", ([A-Z_|]+)', line)
+    m = re.search(r'open(?:at)?\((?:AT_FDCWD, )?"(?:[^"]*/)?(out/[^"]*)", ([A-Z_|]+)', line)
     if m and re.search(r"O_WRONLY|O_RDWR|O_CREAT", m.group(2)) and "= -1" not in line:
         opened.append(m.group(1))
-    m = re.search(r'rename(?:at2?)?\((?:AT_FDCWD, )?"(out/[^"]*)", (?:AT_FDCWD, )?"(out/[^"]*)"', line)
+    m = re.search(r'rename(?:at2?)?\((?:AT_FDCWD, )?"(?:[^"]*/)?(out/[^"]*)", (?:AT_FDCWD, )?"(?:[^"]*/)?(out/[^"]*)"', line)
     if m and "= -1" not in line:
         renamed[m.group(1)] = m.group(2)
 atomic = ["parameters.prm", "load_displacement.tsv", "steps.tsv", "summary.tsv",

@@ -14,13 +14,15 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 here=$(cd "$(dirname "$0")" && pwd)
 cd "$work"
-"$app" "$prm" > log1
+# A copy here: the .prm's relative outputs start at its folder.
+cp "$prm" case.prm
+"$app" case.prm > log1
 [[ -f series.tsv && -f sample.h5 ]] || { echo "missing output"; cat log1; exit 1; }
 [[ ! -f series.tsv.part ]] || { echo "temporary file left behind"; exit 1; }
 grep -q '^# 13: q (Pa)' series.tsv || { echo "header missing q"; exit 1; }
 mv series.tsv series_generated.tsv
 sed -e 's/set Source *= generate/set Source = hdf5\n  set Input file = sample.h5/' \
-    -e 's/set Save sample *= sample.h5/set Save sample =/' "$prm" > from_sample.prm
+    -e 's/set Save sample *= sample.h5/set Save sample =/' case.prm > from_sample.prm
 "$app" from_sample.prm > log2
 # Row 0 is written before stage 1 in both runs; all rows must agree exactly.
 if ! cmp -s series_generated.tsv series.tsv; then

@@ -4,7 +4,8 @@
 # and that the search reported every preparation it made.
 # Usage: check_rve_target.sh <femxdem-rve> <prm>
 set -euo pipefail
-out=$("$1" "$2" 2>&1)
+# The outputs go to the working directory (the .prm is in the source tree).
+out=$("$1" --output rve_target_void_ratio "$2" 2>&1)
 echo "$out"
 line=$(echo "$out" | grep "prepared with friction")
 e=$(echo "$line" | sed -E 's/.*: e = ([0-9.eE+-]+),.*/\1/')

@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 mkdir too_few_particles
 echo "an earlier run's series" > too_few_particles/series.tsv
-"$rve" "$prm" > log.txt 2>&1
+"$rve" --output too_few_particles "$prm" > log.txt 2>&1
 rc=$?
 cat log.txt
 [ $rc -eq 1 ] || { echo "exit code $rc, expected the refusal (1)"; exit 1; }
