@@ -78,6 +78,10 @@ BASE = {DEM + "Relaxation method": "damped", DEM + "Relaxation steps": "0",
         "Newton/Residual tolerance": "1e-3"}
 
 
+REFERENCE_STAGNATION = {"Newton/Stagnation iterations": "2",
+                        "Newton/Stagnation tolerance": "1e-2"}
+
+
 def reference_settings(case):
     """Quasi-static reference: every RVE by DEM at every trial (no skip),
     each increment loaded at 5e-6 per DEM step and then relaxed at L = 0 to
@@ -89,7 +93,13 @@ def reference_settings(case):
     step, no relaxation) is the row 'rate reference' (rate_reference()).
     --quick-reference: the default load step."""
     h = CASES[case]["step"] / (1 if QUICK_REFERENCE else 2)
-    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-3",
+    # Cases other than the cube also accept a step at the relaxed RVEs'
+    # noise floor (at most 1e-2 |f|, docs/newton.md): at 1e-3 alone their
+    # Newton cut the steps for hours; the cube's reference, run without it,
+    # moves by the row 'refcheck stagnation' when it is added.
+    stagnation = (REFERENCE_STAGNATION if case != "cube" else {})
+    return {**stagnation,
+            "Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-3",
             "Newton/Maximum iterations": "60",
             DEM + "Tangent": "sample moduli",
             DEM + "Maximum strain per step": "5e-6",
@@ -169,7 +179,8 @@ def grid(case, name):
                  {**ref, "Time stepping/Initial step": repr(h2),
                   "Time stepping/Maximum step": repr(h2)}),
                 ("refcheck tol x10",
-                 {**ref, "Newton/Residual tolerance": "1e-2"})]
+                 {**ref, "Newton/Residual tolerance": "1e-2"}),
+                ("refcheck stagnation", {**ref, **REFERENCE_STAGNATION})]
     runs.append(("rate reference", rate_reference(case)))
     # The shipped cases' Newton before BFGS became their default.
     runs.append(("full newton", {"Newton/Variant": "full"}))
