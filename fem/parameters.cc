@@ -350,9 +350,10 @@ namespace femxdem::fem
       Patterns::Integer(0),
       "Acceptance at the noise floor of a material with a noisy response "
       "(DEM RVEs; docs/newton.md), residual criterion only: m > 0 accepts a "
-      "step whose smallest |R| over its last m iterations is above 0.9 "
-      "times the smallest before them (the iterations no longer reduce the "
-      "residual), if |R| <= Stagnation tolerance * |f|. 0 = off");
+      "step whose smallest |R| over its last m evaluations (corrections and "
+      "line-search tries) is above 0.9 times the smallest before them (they "
+      "no longer reduce the residual), if |R| <= Stagnation tolerance * |f|. "
+      "0 = off");
     prm.declare_entry("Stagnation tolerance",
                       "0.1",
                       Patterns::Double(0),

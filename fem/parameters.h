@@ -96,8 +96,9 @@ namespace femxdem::fem
     double      displacement_tolerance = 1e-2;
     /** Acceptance at the noise floor (residual criterion; docs/newton.md):
      *  with m = stagnation_iterations > 0, a step whose smallest |R| of its
-     *  last m iterations is above 0.9 times the smallest before them is
-     *  accepted if |R| <= stagnation_tolerance * |f|. 0 = off. */
+     *  last m evaluations (corrections and line-search tries) is above 0.9
+     *  times the smallest before them is accepted if |R| <=
+     *  stagnation_tolerance * |f|. 0 = off. */
     unsigned int stagnation_iterations = 0;
     double       stagnation_tolerance  = 0.1;
 

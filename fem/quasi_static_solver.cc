@@ -662,28 +662,32 @@ namespace femxdem::fem
   }
 
   /**
-   * Acceptance at the noise floor (docs/newton.md): the residual norms
-   * R_0..R_{n-1} of this step; with m = Stagnation iterations, stagnated when
-   * n > m, min(R_{n-m}..R_{n-1}) > 0.9 min(R_0..R_{n-m-1}) (the last m
-   * iterations took off less than 10 % of the best residual) and R_{n-1} <=
-   * Stagnation tolerance * |f|. A material whose response carries noise (a
-   * relaxed DEM RVE answers a strain with its stress plus a chaotic part)
-   * has a floor below which no iteration reduces |R|; this ends the step
-   * there instead of cutting it.
+   * Acceptance at the noise floor (docs/newton.md): @p R, the residual
+   * norms of this step's evaluations so far (after the predictor, after each
+   * correction and after each line-search try, in order); with m =
+   * Stagnation iterations, stagnated when there are more than m, the
+   * smallest of the last m is above 0.9 times the smallest before them (the
+   * last m evaluations took less than 10 % off the best residual) and the
+   * last is at most Stagnation tolerance * |f| (@p force_scale). A material
+   * whose response carries noise (a relaxed DEM RVE answers a strain with its
+   * stress plus a chaotic part) has a floor below which no iteration reduces
+   * |R|; this ends the step there instead of cutting it, and ends a line
+   * search that backtracks on the noise.
    */
   namespace
   {
     bool
-    stagnated(const StepStatistics &stats, const NewtonParameters &np)
+    stagnated(const std::vector<double> &R,
+              const double               force_scale,
+              const NewtonParameters    &np)
     {
-      const std::vector<double> &R = stats.residual_norms;
-      const std::size_t          m = np.stagnation_iterations;
+      const std::size_t m = np.stagnation_iterations;
       if (m == 0 || R.size() <= m)
         return false;
       const double before = *std::min_element(R.begin(), R.end() - m);
       const double recent = *std::min_element(R.end() - m, R.end());
       return recent > 0.9 * before &&
-             R.back() <= np.stagnation_tolerance * stats.force_scale;
+             R.back() <= np.stagnation_tolerance * force_scale;
     }
   } // namespace
 
@@ -737,6 +741,10 @@ namespace femxdem::fem
     bool                                    have_bfgs_step = false;
 
     bool evaluated = false;
+    // Every residual of the step, line-search tries included, for the
+    // acceptance at the noise floor; a line search that ended there.
+    std::vector<double> evaluation_residuals;
+    bool                line_search_stagnated = false;
     for (;;)
       {
         if (!evaluated)
@@ -754,6 +762,8 @@ namespace femxdem::fem
         stats.force_scale =
           std::max(internal_force.l2_norm(), external_force_norm);
         stats.residual_norms.push_back(r);
+        if (!evaluated)
+          evaluation_residuals.push_back(r); // (a line search pushed its own)
         if (parameters.output.verbosity >= 2)
           pcout << "    Newton " << std::setw(2) << stats.newton_iterations
                 << "  |R| = " << std::scientific << std::setprecision(3) << r
@@ -779,7 +789,8 @@ namespace femxdem::fem
               (r <= std::max(np.residual_tolerance * stats.force_scale,
                              np.absolute_tolerance)))
           break;
-        if (stagnated(stats, np))
+        if (line_search_stagnated ||
+            stagnated(evaluation_residuals, stats.force_scale, np))
           {
             stats.stagnated = true;
             break;
@@ -866,10 +877,23 @@ namespace femxdem::fem
                   {
                     assemble(homogeneous_constraints, false, t_new, stats);
                     const double r_try = system_rhs.l2_norm();
+                    evaluation_residuals.push_back(r_try);
                     if (std::isfinite(r_try) &&
                         (r_try < (1.0 - 1e-4 * alpha) * r ||
                          ls >= np.max_line_search))
                       break;
+                    // Backtracking on the noise floor: this try is the
+                    // accepted state (the forces of the assembly above are
+                    // internal_force's, as for a converged try).
+                    if (std::isfinite(r_try) &&
+                        stagnated(evaluation_residuals,
+                                  std::max(internal_force.l2_norm(),
+                                           external_force_norm),
+                                  np))
+                      {
+                        line_search_stagnated = true;
+                        break;
+                      }
                   }
                 else if (ls >= np.max_line_search)
                   return fail(message);
