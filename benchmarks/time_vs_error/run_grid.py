@@ -93,13 +93,11 @@ def reference_settings(case):
     step, no relaxation) is the row 'rate reference' (rate_reference()).
     --quick-reference: the default load step."""
     h = CASES[case]["step"] / (1 if QUICK_REFERENCE else 2)
-    # Cases other than the cube also accept a step at the relaxed RVEs'
-    # noise floor (at most 1e-2 |f|, docs/newton.md): at 1e-3 alone their
-    # Newton cut the steps for hours; the cube's reference, run without it,
-    # moves by the row 'refcheck stagnation' when it is added.
-    stagnation = (REFERENCE_STAGNATION if case != "cube" else {})
-    return {**stagnation,
-            "Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-3",
+    # No acceptance at a stalled residual (Newton/Stagnation iterations) in
+    # a reference: what it accepts is mostly a systematic imbalance
+    # (docs/newton.md); the row 'refcheck stagnation' measures what it would
+    # do to the cube's reference.
+    return {"Newton/Variant": "BFGS", "Newton/Residual tolerance": "1e-3",
             "Newton/Maximum iterations": "60",
             DEM + "Tangent": "sample moduli",
             DEM + "Maximum strain per step": "5e-6",
