@@ -1092,6 +1092,9 @@ namespace femxdem::coupling
             sample->state                      = std::move(contents.state);
             sample->parameters                 = p.numerics;
             sample->parameters.contact         = contents.parameters;
+            if (const auto d = contents.metadata.find("density_scaling");
+                d != contents.metadata.end())
+              sample->prepared_density_scaling = std::stod(d->second);
             dem::PeriodicRve rve(sample->parameters, sample->state);
             rve.refresh_measurements();
             // Fixed time step: the increment L dt n must add up exactly.
@@ -1202,7 +1205,23 @@ namespace femxdem::coupling
                "B_sigma_error compare the DEM with them (fit them with "
                "apps/bvp/samples/fit_library.sh and set them in the .prm)"
             << std::endl;
-        return std::make_unique<RveModel>(p);
+        auto model = std::make_unique<RveModel>(p);
+        // The masses follow this run's Density scaling, not the one a sample
+        // was prepared with: say so when they differ.
+        if (Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0)
+          for (const auto &sample : model->samples())
+            if (std::isfinite(sample->prepared_density_scaling) &&
+                sample->prepared_density_scaling !=
+                  sample->parameters.density_scaling)
+              std::cout << "note: sample '" << sample->file
+                        << "' was prepared with Density scaling = "
+                        << sample->prepared_density_scaling
+                        << "; this run uses "
+                        << sample->parameters.density_scaling
+                        << " (Numerics/Density scaling), which sets its "
+                           "masses and so its inertia"
+                        << std::endl;
+        return model;
       });
   }
 } // namespace femxdem::coupling

@@ -53,6 +53,7 @@
 #include "fem/model_factory.h"
 
 #include <atomic>
+#include <limits>
 #include <memory>
 
 namespace femxdem::coupling
@@ -159,6 +160,10 @@ namespace femxdem::coupling
     dem::ElasticModuli moduli;
     dem::SoilStress    stress0;
     std::size_t        n_bonds0 = 0;
+    /** Density scaling the sample was prepared with (its file's metadata;
+     *  NaN if the file does not record it). The run's own value sets the
+     *  masses (PeriodicRve). */
+    double prepared_density_scaling = std::numeric_limits<double>::quiet_NaN();
   };
 
   class RveModel : public fem::ConstitutiveModel

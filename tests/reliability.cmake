@@ -83,3 +83,11 @@ add_test(NAME hostile.paths.relative_to_prm
                  ${FEMXDEM_COUPLING_DIR}/sample_150.h5 ${PROJECT_SOURCE_DIR}/apps/bvp/samples/sample_150.prm)
 set_tests_properties(hostile.paths.relative_to_prm PROPERTIES LABELS "hostile;app"
                      FIXTURES_REQUIRED dem_sample PASS_REGULAR_EXPRESSION RELATIVE_PATHS_OK)
+
+# A sample records its Density scaling; a run with another one says so.
+add_test(NAME hostile.bvp.density_scaling_note
+         COMMAND bash ${reliability_dir}/check_density_scaling_note.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(hostile.bvp.density_scaling_note PROPERTIES LABELS "hostile;app"
+                     FIXTURES_REQUIRED dem_sample PASS_REGULAR_EXPRESSION DENSITY_SCALING_NOTE_OK)

@@ -361,6 +361,10 @@ namespace
         << prepared.iterations
         << " preparation(s)): e = " << prepared.void_ratio
         << ", K0 = sigma_xx/sigma_zz = " << k0 << "\n";
+    // Recorded so that a FEM x DEM run with another value can say so.
+    std::ostringstream scaling_text;
+    scaling_text << std::setprecision(17) << parameters.density_scaling;
+    const std::string scaling       = scaling_text.str();
     const std::string save_unbonded = prm.get("Save unbonded sample");
     if (!save_unbonded.empty())
       {
@@ -369,7 +373,8 @@ namespace
                                   parameters.contact,
                                   {{"source", source},
                                    {"seed", prm.get("Seed")},
-                                   {"K0", std::to_string(k0)}});
+                                   {"K0", std::to_string(k0)},
+                                   {"density_scaling", scaling}});
         log << "unbonded sample saved to " << save_unbonded << "\n";
       }
     std::size_t bonds = 0;
@@ -392,7 +397,8 @@ namespace
            {"seed", seed.str()},
            {"preparation_pressure", prm.get("Preparation pressure")},
            {"preparation_friction", prm.get("Preparation friction")},
-           {"K0", std::to_string(k0)}});
+           {"K0", std::to_string(k0)},
+           {"density_scaling", scaling}});
         log << "sample saved to " << save << "\n";
       }
     prm.leave_subsection();
