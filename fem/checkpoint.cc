@@ -61,9 +61,10 @@ namespace femxdem::fem
     {
       // Not Output/Summary variables: summary.tsv's header and earlier rows
       // come from the checkpoint. The step control and Newton's iteration
-      // cap may change: they change the path from the checkpoint on (a run
-      // stopped at the Minimum step resumes with a smaller one), not the
-      // problem.
+      // cap and its acceptance of stalled steps may change: they change the
+      // path from the checkpoint on (a run stopped at the Minimum step
+      // resumes with a smaller one), not the problem; a checkpoint written
+      // before the stagnation entries existed lacks them and resumes.
       return name == "Time stepping/End time" ||
              name == "Time stepping/Minimum step" ||
              name == "Time stepping/Maximum step" ||
@@ -71,6 +72,8 @@ namespace femxdem::fem
              name == "Time stepping/Growth factor" ||
              name == "Time stepping/Easy iterations" ||
              name == "Newton/Maximum iterations" ||
+             name == "Newton/Stagnation iterations" ||
+             name == "Newton/Stagnation tolerance" ||
              (name.rfind("Output/", 0) == 0 &&
               name != "Output/Summary variables");
     }
@@ -327,7 +330,8 @@ namespace femxdem::fem
                              "may change only End time, Minimum step, Maximum "
                              "step, Cut factor, Growth factor and Easy "
                              "iterations of Time stepping, Newton/Maximum "
-                             "iterations and the Output subsection but its "
+                             "iterations, Newton/Stagnation iterations and "
+                             "tolerance, and the Output subsection but its "
                              "Summary variables):" +
                              differ +
                              (newer_entries ?

@@ -877,20 +877,33 @@ namespace femxdem::fem
                   {
                     assemble(homogeneous_constraints, false, t_new, stats);
                     const double r_try = system_rhs.l2_norm();
-                    evaluation_residuals.push_back(r_try);
+                    if (std::isfinite(r_try))
+                      evaluation_residuals.push_back(r_try);
                     if (std::isfinite(r_try) &&
                         (r_try < (1.0 - 1e-4 * alpha) * r ||
                          ls >= np.max_line_search))
                       break;
-                    // Backtracking on the noise floor: this try is the
-                    // accepted state (the forces of the assembly above are
-                    // internal_force's, as for a converged try).
-                    if (std::isfinite(r_try) &&
+                    // Backtracking on a stalled residual: the last
+                    // correction had already taken less than 10 % off |R|
+                    // and the tries of this line search take nothing off:
+                    // go back to the state it started from (no try is
+                    // better) and accept that. Not on the first overshoot
+                    // of a converging iteration (its last correction took
+                    // more than 10 % off).
+                    const std::vector<double> &R = stats.residual_norms;
+                    const bool                 iterations_stalled =
+                      R.size() >= 2 && R.back() > 0.9 * R[R.size() - 2];
+                    if (std::isfinite(r_try) && iterations_stalled &&
                         stagnated(evaluation_residuals,
                                   std::max(internal_force.l2_norm(),
                                            external_force_norm),
                                   np))
                       {
+                        trial_solution = base;
+                        ghosted_trial  = trial_solution;
+                        evaluate_points(ghosted_trial, dt, stats);
+                        if (any_point_failed(message))
+                          return fail(message);
                         line_search_stagnated = true;
                         break;
                       }

@@ -8,8 +8,11 @@ An entry is named by its subsection path and key, '/'-separated. An entry
 the file already sets is replaced in place; one it does not set is added at
 the end of its subsection (subsections that are missing are opened at the
 end of the file). Paths that the original resolves against its own folder
-(Mesh/File, every 'Sample files' list) are made absolute, so the copy may
-live anywhere; 'Output/Directory' is left alone unless overridden.
+(Mesh/File, every 'Sample files' list, femxdem-rve's Input file, Save sample
+and Save unbonded sample) are made absolute, so the copy reads and writes
+them where the original did. 'Output/Directory' is left alone unless
+overridden: a relative one now starts at the copy's folder (override it, or
+pass --output).
 
 Used by benchmarks/time_vs_error/run_grid.py; importable (override(),
 value_of()).
@@ -17,7 +20,8 @@ value_of()).
 import os
 import sys
 
-PATH_ENTRIES = ("File", "Sample files")
+PATH_ENTRIES = ("File", "Sample files", "Input file", "Save sample",
+                "Save unbonded sample")
 
 
 def _absolute(value, base):

@@ -10,7 +10,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
-out=${2:-$root/output/campaign}
+# Absolute: the .prm files written under $out/prm name paths in $out, and a
+# .prm's relative paths start at its own folder.
+out=$(realpath -m "${2:-$root/output/campaign}")
 particles=${PARTICLES:-300}
 seed=${SEED:-1}
 final=${FINAL_STRAIN:-0.05}

@@ -7,7 +7,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
-out=${2:-$root/output/rve_size_study}
+# Absolute: the .prm files written under $out/prm name paths in $out, and a
+# .prm's relative paths start at its own folder.
+out=$(realpath -m "${2:-$root/output/rve_size_study}")
 sizes=${SIZES:-300 1000}
 seeds=${SEEDS:-1 2 3}
 mkdir -p "$out/prm"

@@ -1,6 +1,7 @@
 #!/bin/bash
 # femxdem-rve with Output/Energy balance = true (docs/energy_balance.md): a
-# CTT to 1 % on the shipped 150-sphere bonded sample. Every row carries the
+# CTT to 1 % on the 150-sphere bonded sample of the coupling.make_sample
+# fixture. Every row carries the
 # ten energy columns, finite; at the end the boundary work is positive,
 # every dissipation term but FIRE's is positive, and the imbalance is at most
 # (row 0, before the first step, holds nan in them)

@@ -690,8 +690,18 @@ TEST(Stagnation, NoisyMaterialIsAcceptedAtItsFloorAndOnlyThere)
        {std::pair<std::string, std::string>{"0", "0.1"}, {"2", "1e-5"}})
     {
       auto p = noisy(m, tol);
-      EXPECT_THROW(solve(p), std::exception)
-        << "Stagnation iterations = " << m << ", tolerance " << tol;
+      try
+        {
+          solve(p);
+          ADD_FAILURE() << "no error with Stagnation iterations = " << m
+                        << ", tolerance " << tol;
+        }
+      catch (const std::exception &e)
+        {
+          EXPECT_NE(std::string(e.what()).find("Minimum step"),
+                    std::string::npos)
+            << e.what();
+        }
     }
 
   auto p      = noisy("2", "1e-2");
@@ -699,7 +709,8 @@ TEST(Stagnation, NoisyMaterialIsAcceptedAtItsFloorAndOnlyThere)
   EXPECT_EQ(solver->totals().steps, 4u);
   EXPECT_EQ(solver->totals().cuts, 0u);
   EXPECT_EQ(solver->totals().stagnated_steps, 4u);
-  EXPECT_LE(solver->totals().newton_iterations, 4u * 8u);
+  // 10 measured; 15 when the line-search tries do not count.
+  EXPECT_LE(solver->totals().newton_iterations, 12u);
   std::size_t i     = 0;
   double      worst = 0;
   solver->for_each_point([&](const QuadraturePointData &q) {
@@ -714,6 +725,22 @@ TEST(Stagnation, NoisyMaterialIsAcceptedAtItsFloorAndOnlyThere)
             << worst << " of |sigma|" << std::endl;
   EXPECT_LT(worst, 1e-2);
   EXPECT_GT(worst, 1e-5); // the noise is there
+
+  // A smooth material (von Mises plasticity, BFGS with its line search) is
+  // not taken for a stalled one: the same force as full Newton, no step
+  // accepted by stagnation.
+  auto plastic = make_problem(
+    plastic_problem +
+    "subsection Time stepping\n set Initial step = 0.25\n set Maximum step "
+    "= 0.25\nend\nsubsection Newton\n set Maximum iterations = 200\n set "
+    "Variant = BFGS\n set Stagnation iterations = 2\nend\n");
+  auto full = make_problem(plastic_problem +
+                           "subsection Time stepping\n set Initial step = "
+                           "0.25\n set Maximum step = 0.25\nend\n");
+  auto a = solve(full), b = solve(plastic);
+  EXPECT_EQ(b->totals().stagnated_steps, 0u);
+  const double fa = record_of(*a, 5).force[2], fb = record_of(*b, 5).force[2];
+  EXPECT_NEAR(fa, fb, 1e-7 * std::abs(fa));
 }
 
 namespace
@@ -818,6 +845,12 @@ TEST(Summary, UndefinedValuesAreLeftOut)
   n_defined        = Utilities::MPI::sum(n_defined, MPI_COMM_WORLD);
   sum              = Utilities::MPI::sum(sum, MPI_COMM_WORLD);
   const double top = Utilities::MPI::max(largest, MPI_COMM_WORLD);
+  // The position of the largest value, from the rank that has it (one point
+  // has it: 1 + x + 2 y + 3 z differs between the points).
+  dealii::Point<3> top_at;
+  for (unsigned int d = 0; d < 3; ++d)
+    top_at[d] =
+      Utilities::MPI::max(largest == top ? where[d] : -1e300, MPI_COMM_WORLD);
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     return;
   EXPECT_EQ(n_all, 64u);
@@ -838,12 +871,7 @@ TEST(Summary, UndefinedValuesAreLeftOut)
   EXPECT_EQ(v[0], 1);
   EXPECT_NEAR(v[2], std::sqrt(sum / n_defined), 1e-9);
   EXPECT_NEAR(v[3], top, 1e-9);
-  // The largest value's point: only one has it (x, y, z all largest among
-  // the defined points); on 2 ranks it may live on the other one.
-  if (largest == top)
-    {
-      for (unsigned int d = 0; d < 3; ++d)
-        EXPECT_NEAR(v[4 + d], where[d], 1e-9);
-    }
+  for (unsigned int d = 0; d < 3; ++d)
+    EXPECT_NEAR(v[4 + d], top_at[d], 1e-9);
   EXPECT_LT(v[4], 0.5);
 }
