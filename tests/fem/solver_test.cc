@@ -431,25 +431,70 @@ TEST(Newton, DisplacementCriterionStopsOnTheCorrection)
 
 namespace
 {
+  /** A point that forwards to the point of another model; the test models
+   *  below override what they change. */
+  class ForwardingPoint : public MaterialPoint
+  {
+  public:
+    explicit ForwardingPoint(std::unique_ptr<MaterialPoint> inner)
+      : inner(std::move(inner))
+    {}
+    MaterialResponse
+    evaluate(const Tensor<2, 3> &grad_u, const double dt) override
+    {
+      return inner->evaluate(grad_u, dt);
+    }
+    void
+    commit() override
+    {
+      inner->commit();
+    }
+    void
+    get_state_variables(std::vector<double> &values) const override
+    {
+      inner->get_state_variables(values);
+    }
+
+  protected:
+    std::unique_ptr<MaterialPoint> inner;
+  };
+
+  /** A model around another (@p inner), with its state variables. */
+  class WrappingModel : public ConstitutiveModel
+  {
+  public:
+    explicit WrappingModel(std::shared_ptr<const ConstitutiveModel> inner)
+      : inner(std::move(inner))
+    {}
+    std::vector<std::string>
+    state_variable_names() const override
+    {
+      return inner->state_variable_names();
+    }
+
+  protected:
+    std::shared_ptr<const ConstitutiveModel> inner;
+  };
+
   /** The model @p inner, except that Gauss point 3 of the cells whose
    *  centre has x, y, z > 0.5 returns a NaN stress (or, with
    *  @p bad_tangent, a NaN tangent) once its strain exceeds 1e-4. */
-  class PoisonedModel : public ConstitutiveModel
+  class PoisonedModel : public WrappingModel
   {
   public:
     PoisonedModel(std::shared_ptr<const ConstitutiveModel> inner,
                   const bool                               bad_tangent)
-      : inner(std::move(inner))
+      : WrappingModel(std::move(inner))
       , bad_tangent(bad_tangent)
     {}
 
-    class Point : public MaterialPoint
+    class Point : public ForwardingPoint
     {
     public:
       Point(std::unique_ptr<MaterialPoint> inner,
             const bool                     poisoned,
             const bool                     bad_tangent)
-        : inner(std::move(inner))
+        : ForwardingPoint(std::move(inner))
         , poisoned(poisoned)
         , bad_tangent(bad_tangent)
       {}
@@ -467,20 +512,9 @@ namespace
           }
         return r;
       }
-      void
-      commit() override
-      {
-        inner->commit();
-      }
-      void
-      get_state_variables(std::vector<double> &values) const override
-      {
-        inner->get_state_variables(values);
-      }
 
     private:
-      std::unique_ptr<MaterialPoint> inner;
-      bool                           poisoned, bad_tangent;
+      bool poisoned, bad_tangent;
     };
 
     std::unique_ptr<MaterialPoint>
@@ -492,15 +526,9 @@ namespace
                                      far && info.q_point == 3,
                                      bad_tangent);
     }
-    std::vector<std::string>
-    state_variable_names() const override
-    {
-      return inner->state_variable_names();
-    }
 
   private:
-    std::shared_ptr<const ConstitutiveModel> inner;
-    bool                                     bad_tangent;
+    bool bad_tangent;
   };
 } // namespace
 
@@ -567,22 +595,22 @@ namespace
    *  stress, as a relaxed DEM RVE has: every component gets
    *  amplitude * |sigma| * h, h in [-1, 1) a hash of the trial grad_u (every
    *  new trial a new draw, the same trial the same answer). */
-  class NoisyModel : public ConstitutiveModel
+  class NoisyModel : public WrappingModel
   {
   public:
     NoisyModel(std::shared_ptr<const ConstitutiveModel> inner,
                const double                             amplitude)
-      : inner(std::move(inner))
+      : WrappingModel(std::move(inner))
       , amplitude(amplitude)
     {}
 
-    class Point : public MaterialPoint
+    class Point : public ForwardingPoint
     {
     public:
       Point(std::unique_ptr<MaterialPoint> inner,
             const double                   amplitude,
             const std::uint64_t            salt)
-        : inner(std::move(inner))
+        : ForwardingPoint(std::move(inner))
         , amplitude(amplitude)
         , salt(salt)
       {}
@@ -613,21 +641,10 @@ namespace
             }
         return r;
       }
-      void
-      commit() override
-      {
-        inner->commit();
-      }
-      void
-      get_state_variables(std::vector<double> &values) const override
-      {
-        inner->get_state_variables(values);
-      }
 
     private:
-      std::unique_ptr<MaterialPoint> inner;
-      double                         amplitude;
-      std::uint64_t                  salt;
+      double        amplitude;
+      std::uint64_t salt;
     };
 
     std::unique_ptr<MaterialPoint>
@@ -640,15 +657,9 @@ namespace
                                      amplitude,
                                      salt);
     }
-    std::vector<std::string>
-    state_variable_names() const override
-    {
-      return inner->state_variable_names();
-    }
 
   private:
-    std::shared_ptr<const ConstitutiveModel> inner;
-    double                                   amplitude;
+    double amplitude;
   };
 } // namespace
 
@@ -748,30 +759,18 @@ namespace
   /** The model @p inner with one more state variable, "marker": NaN (no
    *  defined value, as B_sigma at a point whose mean stress is not
    *  compressive) at the points with x > 0.5, 1 + x + 2 y + 3 z elsewhere. */
-  class MarkedModel : public ConstitutiveModel
+  class MarkedModel : public WrappingModel
   {
   public:
-    explicit MarkedModel(std::shared_ptr<const ConstitutiveModel> inner)
-      : inner(std::move(inner))
-    {}
+    using WrappingModel::WrappingModel;
 
-    class Point : public MaterialPoint
+    class Point : public ForwardingPoint
     {
     public:
       Point(std::unique_ptr<MaterialPoint> inner, const double marker)
-        : inner(std::move(inner))
+        : ForwardingPoint(std::move(inner))
         , marker(marker)
       {}
-      MaterialResponse
-      evaluate(const Tensor<2, 3> &grad_u, const double dt) override
-      {
-        return inner->evaluate(grad_u, dt);
-      }
-      void
-      commit() override
-      {
-        inner->commit();
-      }
       void
       get_state_variables(std::vector<double> &values) const override
       {
@@ -780,8 +779,7 @@ namespace
       }
 
     private:
-      std::unique_ptr<MaterialPoint> inner;
-      double                         marker;
+      double marker;
     };
 
     static double
@@ -803,9 +801,6 @@ namespace
       names.push_back("marker");
       return names;
     }
-
-  private:
-    std::shared_ptr<const ConstitutiveModel> inner;
   };
 } // namespace
 
