@@ -1472,7 +1472,7 @@ namespace femxdem::fem
                 << std::setprecision(3) << seconds_since(t0) << " s"
                 << std::defaultfloat << std::setprecision(6);
         if (parameters.output.verbosity >= 1 && stats.stagnated)
-          pcout << "  at the noise floor (|R|/|f| = " << std::scientific
+          pcout << "  accepted as stalled (|R|/|f| = " << std::scientific
                 << std::setprecision(2)
                 << stats.residual_norms.back() / stats.force_scale << ")"
                 << std::defaultfloat << std::setprecision(6);
@@ -1518,7 +1518,7 @@ namespace femxdem::fem
           << " cuts, " << accumulated.newton_iterations << " Newton iterations";
     if (parameters.newton.stagnation_iterations > 0)
       pcout << " (" << accumulated.stagnated_steps
-            << " steps accepted at the noise floor)";
+            << " steps accepted as stalled)";
     pcout << " in " << std::setprecision(4) << total << " s (material "
           << accumulated.evaluate << " s, assembly " << accumulated.assemble
           << " s, linear solves " << accumulated.solve
