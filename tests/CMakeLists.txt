@@ -392,6 +392,9 @@ set_tests_properties(hostile.bvp.max_steps_checkpoint PROPERTIES LABELS "hostile
 # not its developer banner and stack trace.
 femxdem_hostile(bvp.mesh_unreadable "broken.msh' is not a readable Gmsh mesh: The string <.Nodes> is not recognized" ${bvp} ${hostile_dir}/mesh_unreadable.prm)
 set_property(TEST hostile.bvp.mesh_unreadable APPEND PROPERTY FAIL_REGULAR_EXPRESSION "Stacktrace")
+# A Gmsh mesh without boundary tags (every face id 0): the conditions on the
+# ids it lacks are refused before the first step, naming the ids it has.
+femxdem_hostile(bvp.mesh_untagged "'4: xyz': the mesh has no boundary id 4 \\(its boundary ids: 0\\)" ${bvp} ${hostile_dir}/untagged_mesh.prm)
 # A DEM time step above the critical one, or a million times below it:
 # refused at the start, naming both (not NaN widths or a minute of steps).
 femxdem_hostile(rve.time_step_large "Time step = 0.001 s is above the critical time step [0-9.e-]+ s" ${rve} ${hostile_dir}/rve_time_step_large.prm)
