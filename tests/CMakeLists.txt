@@ -135,9 +135,10 @@ add_test(NAME app.check_paper_claims.empty
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # (The script's own exit code counts: it is no longer lost in a pipe.)
 set_tests_properties(app.check_paper_claims.empty PROPERTIES PASS_REGULAR_EXPRESSION "ALL_NOT_RUN" LABELS app)
-# Its holds/fails logic, on two tiny synthetic campaigns (1D series and
-# analysis.txt of samples I and II): six claims hold in one and fail in the
-# other, nine are not run; its exit code is checked directly (no pipe).
+# Its holds/fails logic, on three tiny synthetic campaigns (1D, CSR 0.4 and
+# CTT series and analysis.txt of samples I and II): each of the 15 claims
+# holds in one and fails in another, in cases that change verdict if the
+# claim's comparison is inverted; its exit code is checked directly (no pipe).
 add_test(NAME app.check_paper_claims.synthetic
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_paper_claims_synthetic.py
                  ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py ${CMAKE_CURRENT_BINARY_DIR}/synthetic_campaign)
@@ -162,6 +163,9 @@ function(femxdem_add_fem_test name)
 endfunction()
 femxdem_add_fem_test(fem_material_test fem/material_test.cc fem/point_statistics_test.cc)
 femxdem_add_fem_test(fem_solver_test fem/solver_test.cc)
+# CellAverages.UndefinedValuesAreLeftOut reads the VTU back (zlib blocks).
+find_package(ZLIB REQUIRED)
+target_link_libraries(fem_solver_test ZLIB::ZLIB)
 femxdem_add_fem_test(fem_mesh_test fem/mesh_test.cc)
 target_compile_definitions(fem_mesh_test PRIVATE FEMXDEM_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 

@@ -8,10 +8,12 @@
 #  2. the same after a kill -9 once the first checkpoint exists, the kill
 #     seen to land mid-run (resumed from a step after 0, before the last);
 #  3. a corrupted checkpoint and a checkpoint of another mesh are refused
-#     with a message naming the file / the mismatch;
+#     (exit code 1, never a signal) with a message naming the file / the
+#     mismatch; so are checkpoints of other parameters, of a finished run and
+#     of an older femxdem;
 #  4. a flipped byte in one RVE record and a NaN in a stored response are
-#     refused (checksum, finiteness) naming the file and the Gauss point,
-#     and no RVE history file is changed.
+#     refused (exit code 1; checksum, finiteness) naming the file and the
+#     Gauss point, and no RVE history file is changed.
 set -euo pipefail
 bvp=$1 prm=$2 sample=$3
 work=$(mktemp -d restart.XXXX)
@@ -27,6 +29,13 @@ make_prm() {
   grep -q "set Gauss point data = true" "$1.prm"
 }
 here=$(cd "$(dirname "$0")" && pwd)
+# A refusal is exit code 1 (tests/apps/expect_failure.sh): success, a crash
+# by a signal or any other code fails. refused <log> <args...> runs the app.
+refused() {
+  local log=$1; shift
+  bash "$here/../apps/expect_failure.sh" "$bvp" "$@" > "$log" ||
+    { cat "$log"; echo "$log: not refused with exit code 1"; exit 1; }
+}
 # steps.tsv without its timing columns (picked by name).
 source "$here/../apps/steps_columns.sh"
 physics() { steps_columns "$1" step time dt newton_iterations line_search_steps linear_iterations residual; } # steps.tsv
@@ -81,13 +90,13 @@ cp -r ref corrupt
 head -c 300 ref/checkpoint/rank_0.h5 > corrupt/checkpoint/rank_0.h5
 # (End time extended, an allowed change: ref's checkpoint is at its end.)
 sed -i 's/set End time = 0.1/set End time = 0.2/' corrupt.prm
-if "$bvp" --threads 1 --resume corrupt.prm > corrupt.log 2>&1; then echo "corrupt checkpoint accepted"; exit 1; fi
+refused corrupt.log --threads 1 --resume corrupt.prm
 grep -q "rank_0.h5" corrupt.log || { cat corrupt.log; exit 1; }
 echo "corrupt checkpoint refused"
 
 cp -r ref other
 sed -i 's/set Subdivisions = 1, 1, 2/set Subdivisions = 1, 1, 3/' other.prm
-if "$bvp" --threads 1 --resume other.prm > other.log 2>&1; then echo "mismatched checkpoint accepted"; exit 1; fi
+refused other.log --threads 1 --resume other.prm
 grep -q "does not match this problem" other.log || { cat other.log; exit 1; }
 echo "mismatched checkpoint refused"
 
@@ -96,7 +105,7 @@ cp -r ref material
 make_prm material
 sed -i -e 's/set End time = 0.1/set End time = 0.2/' \
        -e 's/^\( *\)set Tangent = \(.*\)$/\1set Tangent = contact stiffness/' material.prm
-if "$bvp" --threads 1 --resume material.prm > material.log 2>&1; then echo "checkpoint of other parameters accepted"; exit 1; fi
+refused material.log --threads 1 --resume material.prm
 grep -q "was written with other parameters" material.log &&
   grep -q "Material 0/dem rve/Tangent: 'sample moduli' there, 'contact stiffness' here" material.log ||
   { cat material.log; exit 1; }
@@ -104,7 +113,7 @@ echo "checkpoint of other parameters refused"
 # End time not beyond the checkpoint: nothing to run, refused.
 cp -r ref ended
 make_prm ended
-if "$bvp" --threads 1 --resume ended.prm > ended.log 2>&1; then echo "finished checkpoint resumed"; exit 1; fi
+refused ended.log --threads 1 --resume ended.prm
 grep -q "leaves nothing to run" ended.log || { cat ended.log; exit 1; }
 echo "resume of a finished run refused"
 
@@ -121,7 +130,7 @@ with h5py.File(sys.argv[1], "r+") as f:
     exec(sys.argv[2])
 PY
   cp -r "$1/rve_history" "$1.histories"
-  if "$bvp" --threads 1 --resume "$1.prm" > "$1.log" 2>&1; then echo "$1 checkpoint accepted"; exit 1; fi
+  refused "$1.log" --threads 1 --resume "$1.prm"
   for f in "$1.histories"/*.tsv; do cmp "$f" "$1/rve_history/$(basename "$f")"; done
 }
 damage flipped 'd = f["point_bytes"]; i = len(d) // 2; d[i] = np.int8(d[i] ^ 1)'
@@ -144,7 +153,7 @@ with h5py.File(sys.argv[1], "r+") as f:
     del f["problem_definition"]
     f["problem_definition"] = np.frombuffer(kept.encode(), dtype=np.int8)
 PY
-if "$bvp" --threads 1 --resume older.prm > older.log 2>&1; then echo "older checkpoint accepted"; exit 1; fi
+refused older.log --threads 1 --resume older.prm
 grep -q "Relaxation method: '(not set)' there, 'damped' here" older.log &&
   grep -q "written by an older femxdem" older.log || { cat older.log; exit 1; }
 echo "checkpoint of an older version refused"

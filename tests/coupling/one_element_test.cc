@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <tuple>
 
 using namespace femxdem;
@@ -115,13 +116,20 @@ TEST(OneElement, EqualsRveModeOnAStrainControlledPath)
       const Eigen::Matrix3d &expected = rve.measurements().stress;
       dem_steps += n;
       const dem::Measurements &m = rve.measurements();
+      unsigned int             n_points = 0;
       solver.for_each_point([&](const fem::QuadraturePointData &p) {
+        ++n_points;
         for (unsigned int i = 0; i < 3; ++i)
           for (unsigned int j = 0; j < 3; ++j)
-            worst =
-              std::max(worst,
-                       std::abs(p.response.stress[i][j] - expected(i, j)) /
-                         expected.norm());
+            {
+              const double diff =
+                std::abs(p.response.stress[i][j] - expected(i, j)) /
+                expected.norm();
+              // A NaN or Inf difference fails (std::max would drop a NaN).
+              worst = std::isfinite(diff) ?
+                        std::max(worst, diff) :
+                        std::numeric_limits<double>::infinity();
+            }
         std::vector<double> v;
         p.material->get_state_variables(v);
         ASSERT_EQ(v.size(), names.size());
@@ -141,8 +149,9 @@ TEST(OneElement, EqualsRveModeOnAStrainControlledPath)
                                                     model.parameters().law_b)),
               std::abs(v[at("B_sigma_error")] -
                        (v[at("B_sigma_law")] - v[at("B_sigma")]))})
-          worst_state = std::max(worst_state, std::isnan(d) ? 1e300 : d);
+          worst_state = std::max(worst_state, std::isfinite(d) ? d : 1e300);
       });
+      ASSERT_EQ(n_points, 1u) << "quadrature order 1: one Gauss point";
     }
   std::cout << "largest state-variable difference FEM x DEM vs RVE mode: "
             << worst_state << " (B_N "

@@ -8,10 +8,16 @@
 
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -758,7 +764,10 @@ namespace
 {
   /** The model @p inner with one more state variable, "marker": NaN (no
    *  defined value, as B_sigma at a point whose mean stress is not
-   *  compressive) at the points with x > 0.5, 1 + x + 2 y + 3 z elsewhere. */
+   *  compressive) at the points with x > 0.5 and at those with x < 0.25 and
+   *  z > 0.5, 1 + x + 2 y + 3 z elsewhere. On the 2 x 2 x 2 unit-cube mesh
+   *  of the tests below: 4 cells where no point is defined, 2 where half
+   *  the points are (those at x > 0.25), 2 where all are. */
   class MarkedModel : public WrappingModel
   {
   public:
@@ -785,8 +794,9 @@ namespace
     static double
     marker_at(const dealii::Point<3> &x)
     {
-      return x[0] > 0.5 ? std::numeric_limits<double>::quiet_NaN() :
-                          1 + x[0] + 2 * x[1] + 3 * x[2];
+      return x[0] > 0.5 || (x[0] < 0.25 && x[2] > 0.5) ?
+               std::numeric_limits<double>::quiet_NaN() :
+               1 + x[0] + 2 * x[1] + 3 * x[2];
     }
     std::unique_ptr<MaterialPoint>
     create_material_point(const PointInfo &info) const override
@@ -805,9 +815,9 @@ namespace
 } // namespace
 
 // summary.tsv leaves the points where a variable is undefined (NaN) out of
-// its RMS and largest value, on any number of ranks (docs/output.md): half
-// the points carry NaN; the row must hold the RMS, the largest value and its
-// position over the other half. Seen failing with every point added (the
+// its RMS and largest value, on any number of ranks (docs/output.md): 40 of
+// the 64 points carry NaN; the row must hold the RMS, the largest value and
+// its position over the other 24. Seen failing with every point added (the
 // NaN made the RMS NaN).
 TEST(Summary, UndefinedValuesAreLeftOut)
 {
@@ -849,7 +859,7 @@ TEST(Summary, UndefinedValuesAreLeftOut)
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     return;
   EXPECT_EQ(n_all, 64u);
-  EXPECT_EQ(n_defined, 32u);
+  EXPECT_EQ(n_defined, 24u);
   std::ifstream file("fem_test_output/summary.tsv");
   std::string   header, line, last;
   ASSERT_TRUE(std::getline(file, header));
@@ -869,4 +879,204 @@ TEST(Summary, UndefinedValuesAreLeftOut)
   for (unsigned int d = 0; d < 3; ++d)
     EXPECT_NEAR(v[4 + d], top_at[d], 1e-9);
   EXPECT_LT(v[4], 0.5);
+}
+
+namespace
+{
+  /** The bytes of one binary DataArray of a deal.II VTU file: a base64
+   *  UInt32 header (number of blocks, block size, last block size, the
+   *  compressed sizes), then the base64 zlib blocks, encoded separately. */
+  std::vector<unsigned char>
+  decode_vtu_array(std::string text)
+  {
+    text.erase(std::remove_if(text.begin(),
+                              text.end(),
+                              [](const char c) { return std::isspace(c); }),
+               text.end());
+    const auto base64 = [](const std::string &s) {
+      static const std::string alphabet =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+      std::vector<unsigned char> out;
+      unsigned int               buffer = 0, bits = 0;
+      for (const char c : s)
+        {
+          if (c == '=')
+            break;
+          const auto k = alphabet.find(c);
+          if (k == std::string::npos)
+            throw std::runtime_error("not base64: " + s);
+          buffer = (buffer << 6) | unsigned(k);
+          bits += 6;
+          if (bits >= 8)
+            {
+              bits -= 8;
+              out.push_back((buffer >> bits) & 0xFF);
+            }
+        }
+      return out;
+    };
+    const auto    first    = base64(text.substr(0, 8));
+    std::uint32_t n_blocks = 0;
+    std::memcpy(&n_blocks, first.data(), 4);
+    const std::size_t header_chars = 4 * (((3 + n_blocks) * 4 + 2) / 3);
+    const auto        header       = base64(text.substr(0, header_chars));
+    const auto        body         = base64(text.substr(header_chars));
+    std::vector<std::uint32_t> h(3 + n_blocks);
+    std::memcpy(h.data(), header.data(), h.size() * 4);
+    std::vector<unsigned char> out;
+    std::size_t                at = 0;
+    for (std::uint32_t b = 0; b < n_blocks; ++b)
+      {
+        uLongf size = (b + 1 == n_blocks && h[2]) ? h[2] : h[1];
+        std::vector<unsigned char> block(size);
+        if (at + h[3 + b] > body.size() ||
+            uncompress(block.data(), &size, body.data() + at, h[3 + b]) != Z_OK)
+          throw std::runtime_error("a zlib block that does not decode");
+        out.insert(out.end(), block.begin(), block.begin() + size);
+        at += h[3 + b];
+      }
+    if (at != body.size())
+      throw std::runtime_error("VTU array longer than its header says");
+    return out;
+  }
+
+  /** The DataArray of type @p type (Float32, Int32) named @p name in the VTU
+   *  text @p xml; the Points array if @p name is empty. */
+  template <typename T>
+  std::vector<T>
+  vtu_array(const std::string &xml,
+            const std::string &name,
+            const std::string &type)
+  {
+    const std::size_t key =
+      xml.find(name.empty() ? "<Points>" : "Name=\"" + name + "\"");
+    if (key == std::string::npos)
+      throw std::runtime_error("no VTU array '" + name + "'");
+    const std::size_t start =
+      name.empty() ? xml.find("<DataArray", key) : xml.rfind("<DataArray", key);
+    const std::size_t open = xml.find('>', start);
+    const std::string tag  = xml.substr(start, open - start);
+    if (tag.find("type=\"" + type + "\"") == std::string::npos)
+      throw std::runtime_error("VTU array '" + name + "' is not " + type);
+    const auto bytes = decode_vtu_array(
+      xml.substr(open + 1, xml.find("</DataArray>", open) - open - 1));
+    std::vector<T> v(bytes.size() / sizeof(T));
+    std::memcpy(v.data(), bytes.data(), v.size() * sizeof(T));
+    return v;
+  }
+} // namespace
+
+// The VTU cell averages leave the points where a variable is undefined (NaN)
+// out, and a cell with no defined point is NaN (apps/bvp/README.md), on any
+// number of ranks: on the 2 x 2 x 2 mesh of
+// MarkedModel, each cell's "marker" in the written VTU (deal.II writes a cell
+// value at each of the cell's vertices) is the mean over its defined Gauss
+// points; in the 4 cells where no point is defined it is NaN (what
+// DefinedStatistics::mean() gives, written as a Float32 NaN). The values are
+// read back from the VTU pieces of the last step (base64 + zlib).
+TEST(CellAverages, UndefinedValuesAreLeftOut)
+{
+  namespace fs = std::filesystem;
+  auto problem = make_problem(
+    elastic_material +
+    "subsection Mesh\n set Subdivisions = 2, 2, 2\nend\n"
+    "subsection Time stepping\n set Initial step = 1\nend\n"
+    "subsection Boundary conditions\n set Dirichlet boundaries = 0: x; 2: y; "
+    "4: z; 5: z: -1e-3*t\nend\n");
+  problem.models[0] = std::make_shared<MarkedModel>(problem.models[0]);
+  const bool  root  = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const char *dir   = "fem_test_cell_averages";
+  if (root)
+    fs::remove_all(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+  auto &out     = problem.parameters.output;
+  out.vtu       = true;
+  out.hdf5      = false;
+  out.verbosity = 0;
+  out.directory = dir;
+  QuasiStaticSolver solver(MPI_COMM_WORLD, problem.parameters, problem.models);
+  solver.setup();
+  solver.run();
+  // Every Gauss point's position, from all ranks.
+  std::vector<double> mine;
+  solver.for_each_point([&](const QuadraturePointData &p) {
+    for (unsigned int d = 0; d < 3; ++d)
+      mine.push_back(p.info.position[d]);
+  });
+  std::vector<dealii::Point<3>> gauss;
+  for (const auto &r : Utilities::MPI::all_gather(MPI_COMM_WORLD, mine))
+    for (std::size_t i = 0; i + 2 < r.size(); i += 3)
+      gauss.emplace_back(r[i], r[i + 1], r[i + 2]);
+  if (!root)
+    return;
+  ASSERT_EQ(gauss.size(), 64u);
+  // The pieces of the last step's PVTU.
+  std::string pvtu;
+  for (const auto &f : fs::directory_iterator(dir))
+    if (f.path().extension() == ".pvtu" && f.path().string() > pvtu)
+      pvtu = f.path().string();
+  ASSERT_FALSE(pvtu.empty()) << "no PVTU in " << dir;
+  const auto read = [](const std::string &path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string record  = read(pvtu);
+  unsigned int      n_cells = 0, n_undefined = 0, n_partial = 0, n_full = 0;
+  for (std::size_t at = 0;
+       (at = record.find("Source=\"", at)) != std::string::npos;)
+    {
+      at += 8;
+      const std::string xml = read(
+        std::string(dir) + "/" + record.substr(at, record.find('"', at) - at));
+      const auto points = vtu_array<float>(xml, "", "Float32");
+      const auto marker = vtu_array<float>(xml, "marker", "Float32");
+      const auto nodes  = vtu_array<std::int32_t>(xml, "connectivity", "Int32");
+      const auto offsets = vtu_array<std::int32_t>(xml, "offsets", "Int32");
+      ASSERT_EQ(marker.size() * 3, points.size()) << "one marker per point";
+      for (std::size_t c = 0; c < offsets.size(); ++c, ++n_cells)
+        {
+          const int begin = c ? offsets[c - 1] : 0, end = offsets[c];
+          ASSERT_EQ(end - begin, 8) << "a hexahedron per cell";
+          dealii::Point<3> lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+          for (int v = begin; v < end; ++v)
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                lo[d] = std::min<double>(lo[d], points[3 * nodes[v] + d]);
+                hi[d] = std::max<double>(hi[d], points[3 * nodes[v] + d]);
+              }
+          // The cell's Gauss points, and the mean of their defined values.
+          double       sum  = 0;
+          unsigned int n_in = 0, n_defined = 0;
+          for (const auto &x : gauss)
+            if (x[0] > lo[0] && x[0] < hi[0] && x[1] > lo[1] && x[1] < hi[1] &&
+                x[2] > lo[2] && x[2] < hi[2])
+              {
+                ++n_in;
+                const double m = MarkedModel::marker_at(x);
+                if (!std::isnan(m))
+                  {
+                    sum += m;
+                    ++n_defined;
+                  }
+              }
+          ASSERT_EQ(n_in, 8u) << "cell " << lo << " - " << hi;
+          (n_defined == 0 ? n_undefined : n_defined < 8 ? n_partial : n_full)++;
+          for (int v = begin; v < end; ++v)
+            {
+              const float value = marker[nodes[v]];
+              if (n_defined == 0)
+                EXPECT_TRUE(std::isnan(value))
+                  << "cell " << lo << " - " << hi << ": " << value
+                  << ", no point defined";
+              else
+                EXPECT_NEAR(value, sum / n_defined, 1e-6 * sum / n_defined)
+                  << "cell " << lo << " - " << hi << ", " << n_defined
+                  << " of 8 points defined";
+            }
+        }
+    }
+  EXPECT_EQ(n_cells, 8u);
+  EXPECT_EQ(n_undefined, 4u);
+  EXPECT_EQ(n_partial, 2u);
+  EXPECT_EQ(n_full, 2u);
 }
