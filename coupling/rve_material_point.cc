@@ -14,6 +14,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cctype>
@@ -136,14 +137,22 @@ namespace femxdem::coupling
       "Tangent",
       "relaxed network",
       Patterns::Selection(
-        "contact stiffness|relaxed network|sample moduli|probe"),
+        "contact stiffness|relaxed network|sample moduli|sample secant|probe"),
       "contact stiffness: Voigt bound of the current contact network; "
       "relaxed network: stiffness of the current network with the particles "
       "relaxed to equilibrium (dem/contact_network.h, one sparse LDL^T of "
       "6 N unknowns per evaluation); sample "
       "moduli: isotropic K, G of the sample (probed once, or Bulk/Shear "
-      "modulus); probe: six strain probes of the trial state (6 x 2 x Probe "
+      "modulus); sample secant: those moduli softened along the point's "
+      "increment from its committed state to its work secant (the last "
+      "step's at the commit), at least Secant minimum times the elastic "
+      "stiffness, elastic across it (docs/newton.md); probe: six strain probes of the trial state (6 x 2 x Probe "
       "steps more DEM steps)");
+    prm.declare_entry("Secant minimum",
+                      "0.05",
+                      Patterns::Double(1e-6, 1),
+                      "Tangent = sample secant: the least factor a on the "
+                      "sample moduli along the increment [-]");
     prm.declare_entry(
       "Tangent update",
       "evaluation",
@@ -267,10 +276,12 @@ namespace femxdem::coupling
       return Tangent::contact_stiffness;
     if (name == "sample moduli")
       return Tangent::sample_moduli;
+    if (name == "sample secant")
+      return Tangent::sample_secant;
     AssertThrow(name == "probe",
                 ExcMessage("dem rve: Tangent '" + name +
                            "' is not relaxed network, contact stiffness, "
-                           "sample moduli or probe"));
+                           "sample moduli, sample secant or probe"));
     return Tangent::probe;
   }
 
@@ -321,6 +332,7 @@ namespace femxdem::coupling
     max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
     max_inertial_number  = prm.get_double("Maximum inertial number");
     tangent                     = parse_tangent(prm.get("Tangent"));
+    secant_minimum              = prm.get_double("Secant minimum");
     tangent_per_step = prm.get("Tangent update") == "step";
     continue_below   = prm.get_double("Continue trials below");
     steps_per_step   = prm.get("DEM steps per trial") == "fixed per load step";
@@ -469,6 +481,9 @@ namespace femxdem::coupling
               trial_response.tangent = committed_response.tangent;
             if (parameters.tangent == RveModelParameters::Tangent::probe)
               trial_response.tangent = probe_tangent();
+            if (parameters.tangent ==
+                RveModelParameters::Tangent::sample_secant)
+              trial_response.tangent = secant_tangent(grad_u);
           }
         catch (const std::exception &e)
           {
@@ -790,7 +805,8 @@ namespace femxdem::coupling
         r.stress = to_symmetric_tensor(rve.measurements().stress);
         if (!with_tangent)
           return r;
-        if (parameters.tangent == RveModelParameters::Tangent::sample_moduli)
+        if (parameters.tangent == RveModelParameters::Tangent::sample_moduli ||
+            parameters.tangent == RveModelParameters::Tangent::sample_secant)
           r.tangent =
             fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);
         else if (parameters.tangent ==
@@ -800,6 +816,39 @@ namespace femxdem::coupling
         else
           r.tangent = to_symmetric_tensor(dem::contact_stiffness_tensor(rve));
         return r;
+      }
+
+      /**
+       * Tangent = sample secant for the trial at grad_u: the sample's
+       * isotropic C softened along the direction n of the increment from the
+       * committed state only, C_s = C - (1 - a) (C : n) (x) (C : n) / (n : C
+       * : n), a = (dsigma : deps) / (deps : C : deps) clamped to [Secant
+       * minimum, 1]. C_s : n = a C : n, so deps : C_s : deps is the
+       * increment's work; a strain orthogonal to n in C's metric keeps the
+       * elastic stiffness, as an elastic-plastic point unloads; C_s stays
+       * symmetric positive definite. An increment whose elastic stress
+       * |C : deps| is below 1e-3 |sigma_n| says more of the DEM's noise than
+       * of its stiffness: the committed tangent stays. At the commit the
+       * trial's tangent becomes the committed one (the last step's secant),
+       * used by the next step's predictor and K_0.
+       */
+      SymmetricTensor<4, 3>
+      secant_tangent(const Tensor<2, 3> &grad_u) const
+      {
+        const SymmetricTensor<4, 3> C =
+          fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);
+        const SymmetricTensor<2, 3> d_eps =
+          symmetrize(grad_u - committed_grad_u);
+        const SymmetricTensor<2, 3> d_sigma =
+          trial_response.stress - committed_response.stress;
+        const SymmetricTensor<2, 3> m    = C * d_eps;
+        const double                work = d_eps * m;
+        if (!(work > 0) ||
+            !(m.norm() > 1e-3 * committed_response.stress.norm()))
+          return committed_response.tangent;
+        const double a =
+          std::clamp((d_sigma * d_eps) / work, parameters.secant_minimum, 1.);
+        return C - ((1 - a) / work) * outer_product(m, m);
       }
 
       /** Six probes of the trial state in engine: C e_kl = d sigma / d eps_kl.

@@ -32,9 +32,10 @@
  * Tangent: "relaxed network" (default; elastic stiffness of the current
  * contact network with the particles relaxed to equilibrium,
  * dem/contact_network.h), "contact stiffness" (its affine/Voigt bound),
- * "sample moduli" (isotropic K, G of the sample) or "probe" (six strain
- * probes of the trial state, central differences of the stress,
- * symmetrised).
+ * "sample moduli" (isotropic K, G of the sample), "sample secant" (those
+ * moduli scaled by the work secant of the point's increment from its
+ * committed state, docs/newton.md) or "probe" (six strain probes of the
+ * trial state, central differences of the stress, symmetrised).
  *
  * State variables of a point (committed): B_N (eq. 24), B_0 (eq. 25),
  * B_sigma (eq. 26 with the envelope eq. 27 of the parameters), eps_d_p
@@ -91,6 +92,7 @@ namespace femxdem::coupling
       relaxed_network,
       contact_stiffness,
       sample_moduli,
+      sample_secant,
       probe
     };
     Tangent tangent = Tangent::relaxed_network;
@@ -98,6 +100,9 @@ namespace femxdem::coupling
      *  throws naming the value otherwise. */
     static Tangent
     parse_tangent(const std::string &name);
+    /** Tangent = sample secant: the least factor on the sample moduli
+     *  (softening and noise are clamped to it). */
+    double secant_minimum = 0.05;
     /** Tangent update = step: network tangents from the committed state,
      *  kept through a step (default: evaluation, recomputed per trial). */
     bool         tangent_per_step = false;

@@ -332,6 +332,15 @@ namespace femxdem::fem
       "BFGS: tangent once per step, its inverse improved by a BFGS update "
       "after every iteration (Matthies & Strang 1979, docs/newton.md)");
     prm.declare_entry(
+      "BFGS minimum curvature",
+      "1e-2",
+      Patterns::Double(0),
+      "BFGS keeps a pair (s, y) of its iterations only if y.s >= this * "
+      "s.K_0 s, i.e. the secant stiffness it learns along s is at least this "
+      "fraction of the step's matrix K_0; a pair below it says more of the "
+      "material's noise than of its stiffness and would blow the update up "
+      "(docs/newton.md) [-]");
+    prm.declare_entry(
       "Convergence criterion",
       "residual",
       Patterns::Selection("residual|displacement"),
@@ -372,6 +381,7 @@ namespace femxdem::fem
     line_search        = prm.get_bool("Line search");
     max_line_search    = prm.get_integer("Maximum line search steps");
     variant            = prm.get("Variant");
+    bfgs_minimum_curvature = prm.get_double("BFGS minimum curvature");
     criterion              = prm.get("Convergence criterion");
     displacement_tolerance = prm.get_double("Displacement tolerance");
     stagnation_iterations  = prm.get_integer("Stagnation iterations");

@@ -89,6 +89,9 @@ namespace femxdem::fem
     /** full (tangent every iteration) | modified (tangent once per step) |
      *  BFGS (tangent once per step, quasi-Newton updates of its inverse) */
     std::string variant = "full";
+    /** BFGS: a pair (s, y) is kept only if its secant stiffness relative to
+     *  K_0, y.s / (s.K_0 s), is at least this (docs/newton.md). */
+    double bfgs_minimum_curvature = 1e-2;
     /** residual: |R_free| <= max(rtol |f|, atol); displacement: the
      *  correction |du| <= Displacement tolerance * |u - u_n| (YADE's FEMxDEM
      *  criterion, u - u_n the step's increment) */

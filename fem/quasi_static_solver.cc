@@ -812,11 +812,22 @@ namespace femxdem::fem
         if (bfgs && have_bfgs_step)
           {
             // New pair from the last corrector step, kept if its curvature
-            // y.s is positive (else the update would lose definiteness).
+            // y.s is positive (else the update would lose definiteness) and
+            // at least BFGS minimum curvature times s.K_0 s: a pair whose
+            // secant is a thousandth of K_0's along s (seen with relaxed DEM
+            // RVEs, where y is mostly noise) makes rho = 1 / y.s, and the
+            // next correction, 1e7 times too large.
             PETScWrappers::MPI::Vector y = bfgs_residual;
             y -= system_rhs;
-            const double ys = y * bfgs_step;
-            if (ys > 1e-12 * y.l2_norm() * bfgs_step.l2_norm())
+            const double               ys = y * bfgs_step;
+            PETScWrappers::MPI::Vector k_s(bfgs_step);
+            system_matrix.vmult(k_s, bfgs_step);
+            const double sks = bfgs_step * k_s;
+            if (keep_bfgs_pair(ys,
+                               sks,
+                               y.l2_norm(),
+                               bfgs_step.l2_norm(),
+                               np.bfgs_minimum_curvature))
               {
                 bfgs_s.push_back(bfgs_step);
                 bfgs_y.push_back(y);

@@ -56,6 +56,24 @@ namespace femxdem::fem
     MaterialResponse               response; ///< of the last evaluation
   };
 
+  /**
+   * The BFGS pair rule (docs/newton.md): a pair (s, y) of a corrector step
+   * s and its change of residual y is kept only if its curvature is
+   * positive, y.s > 1e-12 |y| |s| (else the update loses definiteness), and
+   * at least @p minimum_curvature times s.K_0 s (= @p sks): a pair whose
+   * secant along s is a tiny fraction of K_0's is mostly the material's
+   * noise, and rho = 1 / y.s would blow the next correction up.
+   */
+  inline bool
+  keep_bfgs_pair(const double ys,
+                 const double sks,
+                 const double y_norm,
+                 const double s_norm,
+                 const double minimum_curvature)
+  {
+    return ys > 1e-12 * y_norm * s_norm && ys >= minimum_curvature * sks;
+  }
+
   /** Statistics of one attempted load step. */
   struct StepStatistics
   {

@@ -8,6 +8,7 @@
 #include "coupling/tensor_conversion.h"
 #include "dem/degradation_fits.h"
 #include "dem/loading.h"
+#include "fem/models/linear_elastic.h"
 #include "fem/quasi_static_solver.h"
 
 #include <gtest/gtest.h>
@@ -629,4 +630,64 @@ TEST(RvePoint, FireWithoutRelaxationIsRefused)
   const std::uint64_t n_p = m->samples()[0]->state.particles.size();
   EXPECT_EQ(coupling::dem_particle_steps_total() - before, (50 + 100) * n_p);
   EXPECT_TRUE(std::isfinite(r.stress.norm()));
+}
+
+// Tangent = sample secant: the sample's C softened along the increment from
+// the committed state to the increment's work secant (deps : C_s : deps =
+// dsigma : deps), elastic across it (C-orthogonal strains keep C), symmetric
+// positive definite; an increment below the noise keeps the committed
+// tangent, and the commit keeps the trial's (the last step's secant).
+TEST(RvePoint, SecantTangentIsTheWorkSecantAlongTheIncrement)
+{
+  const double                        K = 3e8, G = 1.5e8;
+  std::shared_ptr<coupling::RveModel> m;
+  auto                                point = make_point(
+    [&](auto &p) {
+      p.tangent = coupling::RveModelParameters::Tangent::sample_secant;
+      p.bulk_modulus  = K;
+      p.shear_modulus = G;
+    },
+    m);
+  const SymmetricTensor<4, 3> C  = fem::isotropic_stiffness(K, G);
+  const auto                  r0 = point->evaluate(Tensor<2, 3>(), 1.0);
+  EXPECT_EQ(r0.tangent, C); // nothing learnt yet
+  const Tensor<2, 3>          g  = axial(2e-3, 5e-4);
+  const auto                  r  = point->evaluate(g, 1.0);
+  const SymmetricTensor<2, 3> de = symmetrize(g), ds = r.stress - r0.stress;
+  const double                work = de * (C * de);
+  const double                a    = (ds * de) / work;
+  std::cout << "secant factor a = " << a << std::endl;
+  ASSERT_GT(a, 0.05); // inside the clamp, so the secant itself is tested
+  ASSERT_LT(a, 1.);
+  EXPECT_NEAR(de * (r.tangent * de), ds * de, 1e-12 * work);
+  EXPECT_LT((r.tangent * de - a * (C * de)).norm(), 1e-12 * (C * de).norm());
+  // Across the increment (C-orthogonal): the elastic stiffness.
+  SymmetricTensor<2, 3> d;
+  d[0][1] = 1e-3;
+  d[1][1] = 2e-4;
+  d -= ((d * (C * de)) / work) * de;
+  EXPECT_LT((r.tangent * d - C * d).norm(), 1e-12 * (C * d).norm());
+  // Major symmetry and positive definiteness on the Voigt basis.
+  std::array<SymmetricTensor<2, 3>, 6> e;
+  for (unsigned int k = 0; k < 6; ++k)
+    e[k][SymmetricTensor<2, 3>::unrolled_to_component_indices(k)] = 1;
+  for (unsigned int i = 0; i < 6; ++i)
+    for (unsigned int j = 0; j < 6; ++j)
+      EXPECT_NEAR(e[i] * (r.tangent * e[j]),
+                  e[j] * (r.tangent * e[i]),
+                  1e-12 * C.norm());
+  for (const auto &x : {de, d, de + d, de - 3 * d})
+    EXPECT_GT(x * (r.tangent * x), 0.);
+  // Below the noise (|C : deps| < 1e-3 |sigma_n|) the committed tangent
+  // stays; the commit makes the trial's secant the committed tangent.
+  point->commit();
+  const auto r1 = point->evaluate(g + axial(1e-12), 1.0);
+  EXPECT_EQ(r1.tangent, r.tangent);
+  // A softening or noisy increment is clamped to Secant minimum: a >= 0.05.
+  const auto                  r2 = point->evaluate(g + axial(2e-3, 5e-4), 1.0);
+  const SymmetricTensor<2, 3> d2 = symmetrize(axial(2e-3, 5e-4));
+  const double                w2 = d2 * (C * d2);
+  const double                t2 = d2 * (r2.tangent * d2);
+  EXPECT_GE(t2, 0.05 * w2 * (1 - 1e-12));
+  EXPECT_LE(t2, w2 * (1 + 1e-12));
 }

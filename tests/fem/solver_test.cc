@@ -1080,3 +1080,40 @@ TEST(CellAverages, UndefinedValuesAreLeftOut)
   EXPECT_EQ(n_partial, 2u);
   EXPECT_EQ(n_full, 2u);
 }
+
+// BFGS minimum curvature: the pair rule drops a pair whose secant along s is
+// below the floor times s.K_0 s (seen in FEM x DEM: a pair at 1.5e-4 made the
+// next correction 1e7 times the modified-Newton one, a trial strain of 275),
+// and every pair with y.s <= 0. In a run, a floor above every pair's
+// curvature drops them all, which must give exactly the modified-Newton
+// iterations; the default floor keeps the healthy pairs of a von Mises run
+// (the same iterations as no floor).
+TEST(Newton, BfgsCurvatureFloorDropsNoisyPairs)
+{
+  EXPECT_TRUE(keep_bfgs_pair(0.5, 1., 1., 1., 1e-2));
+  EXPECT_TRUE(keep_bfgs_pair(1e-2, 1., 1., 1., 1e-2));
+  EXPECT_FALSE(keep_bfgs_pair(1.5e-4, 1., 1., 1., 1e-2));
+  EXPECT_TRUE(keep_bfgs_pair(1.5e-4, 1., 1., 1., 0.));
+  EXPECT_FALSE(keep_bfgs_pair(-0.3, 1., 1., 1., 0.));
+  EXPECT_FALSE(keep_bfgs_pair(0., 1., 1., 1., 0.));
+
+  const auto run = [](const std::string &newton) {
+    auto problem = make_problem(
+      plastic_problem +
+      "subsection Time stepping\n set Initial step = 0.25\n set Maximum step "
+      "= 0.25\nend\nsubsection Newton\n set Maximum iterations = 200\n" +
+      newton + "end\n");
+    auto solver = solve(problem);
+    return std::make_pair(solver->totals().newton_iterations,
+                          record_of(*solver, 5).force[2]);
+  };
+  const auto modified = run(" set Variant = modified\n");
+  const auto all_dropped =
+    run(" set Variant = BFGS\n set BFGS minimum curvature = 1e10\n");
+  const auto none_dropped =
+    run(" set Variant = BFGS\n set BFGS minimum curvature = 0\n");
+  const auto floored = run(" set Variant = BFGS\n");
+  EXPECT_EQ(all_dropped, modified);
+  EXPECT_EQ(floored, none_dropped);
+  EXPECT_LT(floored.first, modified.first); // the pairs are used
+}
