@@ -164,6 +164,12 @@ def grid(case, name):
             ("default,tol=1e-3,stagnation cap=1e-2", stag("1e-3", "1e-2")),
             ("default,tol=1e-3,stagnation cap=0.1", stag("1e-3", "0.1")),
             ("default,tol=1e-3", {"Newton/Residual tolerance": "1e-3"})]
+    if name == "secant":
+        # The two sample tangents from the shipped default (docs/newton.md,
+        # "The sample secant tangent"), with the default's floor rows.
+        return [runs[0]] + runs[3:] + [
+            (f"default,tangent={t}", {DEM + "Tangent": t})
+            for t in ("sample moduli", "sample secant")]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -185,7 +191,8 @@ def grid(case, name):
     relaxed = {**bfgs, DEM + "Tangent": "relaxed network"}
     runs += [("floor_0.98", step(0.98)), ("floor_0.96", step(0.96)),
              ("floor_1.02", step(1.02))]
-    for t in ("contact stiffness", "relaxed network", "probe"):
+    for t in ("contact stiffness", "relaxed network", "probe",
+              "sample secant"):
         runs.append((f"tangent={t}", {DEM + "Tangent": t}))
         runs.append((f"tangent={t},bfgs", {DEM + "Tangent": t, **bfgs}))
     for tol in ("1e-2", "3e-3", "3e-4", "1e-4"):
@@ -511,7 +518,7 @@ def end_time_of(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation"), default="full")
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation", "secant"), default="full")
     parser.add_argument("--cases", default="cube")
     parser.add_argument("--work")
     parser.add_argument("--out")
