@@ -422,6 +422,12 @@ add_test(NAME meta.compare_vtu
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_vtu.py $<TARGET_FILE:femxdem-bvp>)
 set_tests_properties(meta.compare_vtu PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION COMPARE_VTU_OK)
 # Output places that take no files, found before any work is done.
+# An error of rank 1 alone is printed (naming the rank) before the abort.
+add_test(NAME hostile.bvp.rank_only_error
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rank_only_error.sh ${bvp} ${hostile_dir}/valid.prm ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_failure.sh
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile_work)
+set_tests_properties(hostile.bvp.rank_only_error PROPERTIES LABELS "hostile;app" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "RANK_ERROR_PRINTED")
 femxdem_hostile(bvp.output_unwritable "Output/Directory = '/proc': cannot write files there" OWN_OUTPUT ${bvp} ${hostile_dir}/output_unwritable.prm)
 femxdem_hostile(rve.output_unwritable "Output/Directory = '/proc': cannot write files there" OWN_OUTPUT ${rve} ${hostile_dir}/rve_output_unwritable.prm)
 femxdem_hostile(rve.save_sample_unwritable "Sample/Save sample \\(the folder of '/proc/sample.h5'\\) = '/proc': cannot write files there" ${rve} ${hostile_dir}/save_sample_unwritable.prm)

@@ -28,6 +28,8 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <thread>
 
 using namespace dealii;
 namespace fem = femxdem::fem;
@@ -302,10 +304,24 @@ main(int argc, char **argv)
     }
   catch (std::exception &exc)
     {
-      if (root)
-        std::cerr << "femxdem-bvp: error: " << femxdem::apps::error_message(exc)
-                  << std::endl;
-      if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+      // Rank 0 prints and aborts at once. An error that every rank throws
+      // (the usual, collective case) is then printed once: the abort ends
+      // the other ranks while they wait. An error of another rank alone (a
+      // file only it writes, say) would be lost with the abort, with rank 0
+      // waiting in a collective call: that rank waits 2 s, for rank 0 to
+      // print the collective error and abort first, and then prints its
+      // own, naming itself, before aborting.
+      const unsigned int n = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      if (!root)
+        std::this_thread::sleep_for(std::chrono::seconds(2));
+      std::cerr << "femxdem-bvp: error"
+                << (root ? std::string() :
+                           " on rank " +
+                             std::to_string(Utilities::MPI::this_mpi_process(
+                               MPI_COMM_WORLD)) +
+                             " of " + std::to_string(n))
+                << ": " << femxdem::apps::error_message(exc) << std::endl;
+      if (n > 1)
         MPI_Abort(MPI_COMM_WORLD, 1);
       return 1;
     }
