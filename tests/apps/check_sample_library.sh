@@ -63,7 +63,12 @@ law = max(v["eq28_r_squared"], v["eq29_r_squared"])
 bad = [w for w, ok in [("envelope R^2 %g < 0.99" % r2, r2 >= 0.99),
                         ("M = %g outside [0.3, 3]" % M, 0.3 <= M <= 3),
                         ("p_t = %g, p_c = %g: not 0 <= p_t < p_c" % (pt, pc), 0 <= pt < pc),
-                        ("law R^2 %g < 0.5" % law, law >= 0.5)] if not ok]
+                        # A cap above 100 MPa, 500x the largest confining
+                        # stress fitted (200 kPa), is not constrained by the
+                        # runs (the degenerate fit had 9.9e11 Pa).
+                        ("p_c = %g Pa above 1e8" % pc, pc <= 1e8),
+                        # Observed 0.87 (eq. 28) / 0.83 (eq. 29).
+                        ("law R^2 %g < 0.75" % law, law >= 0.75)] if not ok]
 print("fit quality:", "; ".join(bad) if bad else "M %g, p_t %g, p_c %g, R^2 %g, law R^2 %g" % (M, pt, pc, r2, law))
 sys.exit(1 if bad else 0)
 PY
