@@ -146,8 +146,8 @@ namespace femxdem::coupling
       "modulus); sample secant: those moduli softened along the point's "
       "increment from its committed state to its work secant (the last "
       "step's at the commit), at least Secant minimum times the elastic "
-      "stiffness, elastic across it (docs/newton.md); probe: six strain probes of the trial state (6 x 2 x Probe "
-      "steps more DEM steps)");
+      "stiffness, elastic across it (docs/newton.md); probe: six strain "
+      "probes of the trial state (6 x 2 x Probe steps more DEM steps)");
     prm.declare_entry("Secant minimum",
                       "0.05",
                       Patterns::Double(1e-6, 1),
@@ -807,8 +807,7 @@ namespace femxdem::coupling
           return r;
         if (parameters.tangent == RveModelParameters::Tangent::sample_moduli ||
             parameters.tangent == RveModelParameters::Tangent::sample_secant)
-          r.tangent =
-            fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);
+          r.tangent = sample_stiffness();
         else if (parameters.tangent ==
                  RveModelParameters::Tangent::relaxed_network)
           r.tangent =
@@ -816,6 +815,15 @@ namespace femxdem::coupling
         else
           r.tangent = to_symmetric_tensor(dem::contact_stiffness_tensor(rve));
         return r;
+      }
+
+      /** The sample's isotropic stiffness from its moduli (probed once, or
+       *  Bulk/Shear modulus). */
+      SymmetricTensor<4, 3>
+      sample_stiffness() const
+      {
+        return fem::isotropic_stiffness(sample->moduli.bulk,
+                                        sample->moduli.shear);
       }
 
       /**
@@ -835,8 +843,7 @@ namespace femxdem::coupling
       SymmetricTensor<4, 3>
       secant_tangent(const Tensor<2, 3> &grad_u) const
       {
-        const SymmetricTensor<4, 3> C =
-          fem::isotropic_stiffness(sample->moduli.bulk, sample->moduli.shear);
+        const SymmetricTensor<4, 3> C = sample_stiffness();
         const SymmetricTensor<2, 3> d_eps =
           symmetrize(grad_u - committed_grad_u);
         const SymmetricTensor<2, 3> d_sigma =

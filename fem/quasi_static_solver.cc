@@ -814,9 +814,9 @@ namespace femxdem::fem
             // New pair from the last corrector step, kept if its curvature
             // y.s is positive (else the update would lose definiteness) and
             // at least BFGS minimum curvature times s.K_0 s: a pair whose
-            // secant is a thousandth of K_0's along s (seen with relaxed DEM
-            // RVEs, where y is mostly noise) makes rho = 1 / y.s, and the
-            // next correction, 1e7 times too large.
+            // secant along s is far below K_0's (1.5e-4 of it, seen with
+            // relaxed DEM RVEs, where y is mostly noise) makes rho = 1 / y.s,
+            // and the next correction, 1e7 times too large.
             PETScWrappers::MPI::Vector y = bfgs_residual;
             y -= system_rhs;
             const double               ys = y * bfgs_step;
