@@ -1,17 +1,20 @@
 // Checkpoint and restart of QuasiStaticSolver (see quasi_static_solver.h).
 //
-// Layout of <directory>/ (format "femxdem-checkpoint", version 4: 2 added
+// Layout of <directory>/ (format "femxdem-checkpoint", version 5: 2 added
 // the problem definition, 3 the dem rve elastic-prediction fields, 4 the
-// checksums):
+// checksums, 5 the manifest's checksum and the point keys in theirs):
 //   manifest.h5   rank 0: time, step, next dt, ranks, dofs, degree, quadrature,
-//                 cells; the time series rows and PVD records so far
+//                 cells; the problem definition, the time series rows and
+//                 PVD records so far; manifest_checksum [1] (FNV-1a of all
+//                 of these, in that order)
 //   rank_<r>.h5   per rank: cell_keys [n_c], cell_dofs [n_c x dofs_per_cell]
 //                 (the FE solution by cell, so any partition can read it),
 //                 point_cell_keys / point_q [n_p], point_response
 //                 [n_p x 51] (grad_u, stress, tangent as stored by the
 //                 solver), point_offsets [n_p + 1] and point_bytes (the
 //                 MaterialPoint::save records), point_checksums [n_p]
-//                 (FNV-1a of each point's response and record) and
+//                 (FNV-1a of each point's cell key, q, response and record)
+//                 and
 //                 cell_checksum [1] (of cell_keys and cell_dofs); a resume
 //                 verifies them all, and that the values are finite, before
 //                 it changes anything.
@@ -34,7 +37,7 @@ namespace femxdem::fem
   namespace
   {
     using namespace hdf5_io;
-    constexpr int         checkpoint_version = 4;
+    constexpr int         checkpoint_version = 5;
     const char           *checkpoint_format  = "femxdem-checkpoint";
     constexpr std::size_t response_doubles   = 9 + 6 + 36;
 
@@ -89,6 +92,32 @@ namespace femxdem::fem
       const auto *b = static_cast<const unsigned char *>(data);
       for (std::size_t i = 0; i < n; ++i)
         h = (h ^ b[i]) * 0x100000001b3ull;
+      return h;
+    }
+
+    /** FNV-1a of a point: its cell key, its q, its response doubles, then
+     *  its record's bytes. */
+    std::uint64_t
+    point_checksum(const std::uint64_t key,
+                   const std::uint32_t q,
+                   const double       *response,
+                   const char         *record,
+                   const std::size_t   record_size)
+    {
+      std::uint64_t h = fnv1a(&key, sizeof(key));
+      h               = fnv1a(&q, sizeof(q), h);
+      h               = fnv1a(response, response_doubles * sizeof(double), h);
+      return fnv1a(record, record_size, h);
+    }
+
+    /** FNV-1a of the bytes of @p v..., one after the other: the manifest's
+     *  datasets in the order they are written. */
+    template <typename... Vectors>
+    std::uint64_t
+    checksum_of(const Vectors &...v)
+    {
+      std::uint64_t h = 0xcbf29ce484222325ull;
+      ((h = fnv1a(v.data(), v.size() * sizeof(*v.data()), h)), ...);
       return h;
     }
 
@@ -167,11 +196,13 @@ namespace femxdem::fem
               p->material->save(record);
               blob.insert(blob.end(), record.begin(), record.end());
               offsets.push_back(blob.size());
-              checksums.push_back(fnv1a(
-                record.data(),
-                record.size(),
-                fnv1a(responses.data() + responses.size() - response_doubles,
-                      response_doubles * sizeof(double))));
+              checksums.push_back(point_checksum(point_keys.back(),
+                                                 point_q.back(),
+                                                 responses.data() +
+                                                   responses.size() -
+                                                   response_doubles,
+                                                 record.data(),
+                                                 record.size()));
             }
         }
     // A write that fails on any rank (a full disk) fails the checkpoint on
@@ -197,28 +228,24 @@ namespace femxdem::fem
                         cell_dofs.size() * sizeof(double),
                         fnv1a(cell_keys.data(),
                               cell_keys.size() * sizeof(std::uint64_t)))});
+          // The file's in-memory image holds them now: free them before
+          // close() copies that image (peak memory 2x the file, not 3x).
+          std::vector<char>().swap(blob);
+          std::vector<double>().swap(responses);
           f.close();
         }
         if (rank == 0)
           {
-            File f(tmp + "/manifest.h5", true);
-            write(f, "format", to_chars(checkpoint_format));
-            write(f,
-                  "scalars",
-                  std::vector<double>{
-                    double(checkpoint_version),
-                    current_time,
-                    double(step_number),
-                    next_dt,
-                    double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
-                    double(dof_handler.n_dofs()),
-                    double(fe.degree),
-                    double(quadrature.size()),
-                    double(triangulation.n_global_active_cells())});
-            write(f, "problem_definition", to_chars(problem_definition));
-            write(f, "series_rows", to_chars(join(series_rows)));
-            write(f, "step_rows", to_chars(join(step_rows)));
-            write(f, "summary_rows", to_chars(join(summary_rows)));
+            const std::vector<double> scalars{
+              double(checkpoint_version),
+              current_time,
+              double(step_number),
+              next_dt,
+              double(Utilities::MPI::n_mpi_processes(mpi_communicator)),
+              double(dof_handler.n_dofs()),
+              double(fe.degree),
+              double(quadrature.size()),
+              double(triangulation.n_global_active_cells())};
             std::vector<double>      pvd_times;
             std::vector<std::string> pvd_names;
             for (const auto &r : pvd_records)
@@ -226,8 +253,29 @@ namespace femxdem::fem
                 pvd_times.push_back(r.first);
                 pvd_names.push_back(r.second);
               }
+            const auto definition = to_chars(problem_definition);
+            const auto series     = to_chars(join(series_rows));
+            const auto steps      = to_chars(join(step_rows));
+            const auto summary    = to_chars(join(summary_rows));
+            const auto names      = to_chars(join(pvd_names));
+            File       f(tmp + "/manifest.h5", true);
+            write(f, "format", to_chars(checkpoint_format));
+            write(f, "scalars", scalars);
+            write(f, "problem_definition", definition);
+            write(f, "series_rows", series);
+            write(f, "step_rows", steps);
+            write(f, "summary_rows", summary);
             write(f, "pvd_times", pvd_times);
-            write(f, "pvd_names", to_chars(join(pvd_names)));
+            write(f, "pvd_names", names);
+            write(f,
+                  "manifest_checksum",
+                  std::vector<std::uint64_t>{checksum_of(scalars,
+                                                         definition,
+                                                         series,
+                                                         steps,
+                                                         summary,
+                                                         pvd_times,
+                                                         names)});
             f.close();
           }
       }
@@ -291,6 +339,25 @@ namespace femxdem::fem
                 ExcMessage("checkpoint '" + manifest + "': version " +
                            std::to_string(s.size() ? int(s[0]) : -1) +
                            ", expected " + std::to_string(checkpoint_version)));
+    // The whole manifest is checked before any of it is used.
+    const auto saved_text = read<char>(f, manifest, "problem_definition");
+    const auto series     = read<char>(f, manifest, "series_rows");
+    const auto steps      = read<char>(f, manifest, "step_rows");
+    const auto summary    = read<char>(f, manifest, "summary_rows");
+    const auto pvd_times  = read<double>(f, manifest, "pvd_times");
+    const auto pvd_names  = read<char>(f, manifest, "pvd_names");
+    const auto manifest_sum =
+      read<std::uint64_t>(f, manifest, "manifest_checksum");
+    AssertThrow(manifest_sum.size() == 1 &&
+                  manifest_sum[0] == checksum_of(s,
+                                                 saved_text,
+                                                 series,
+                                                 steps,
+                                                 summary,
+                                                 pvd_times,
+                                                 pvd_names),
+                ExcMessage("checkpoint '" + manifest +
+                           "' fails its checksum (damaged file)"));
     auto mismatch =
       [&](const char *what, const double saved, const double here) {
         AssertThrow(saved == here,
@@ -304,8 +371,7 @@ namespace femxdem::fem
     mismatch("Gauss points per cell", s[7], quadrature.size());
     mismatch("number of cells", s[8], triangulation.n_global_active_cells());
     {
-      const auto saved_text = read<char>(f, manifest, "problem_definition");
-      const auto saved      = prm_entries(
+      const auto saved = prm_entries(
                    std::string(saved_text.begin(), saved_text.end())),
                  here = prm_entries(problem_definition);
       std::string differ;
@@ -412,10 +478,11 @@ namespace femxdem::fem
                           ExcMessage("checkpoint '" + name +
                                      "': point_response of " + point +
                                      " holds a non-finite value"));
-            AssertThrow(sums[p] ==
-                          fnv1a(blob.data() + offsets[p],
-                                offsets[p + 1] - offsets[p],
-                                fnv1a(r, response_doubles * sizeof(double))),
+            AssertThrow(sums[p] == point_checksum(pkeys[p],
+                                                  pq[p],
+                                                  r,
+                                                  blob.data() + offsets[p],
+                                                  offsets[p + 1] - offsets[p]),
                         ExcMessage("checkpoint '" + name + "': the record of " +
                                    point +
                                    " fails its checksum (damaged file)"));
@@ -491,14 +558,13 @@ namespace femxdem::fem
     step_number      = static_cast<unsigned int>(s[2]);
     next_dt          = s[3];
     // Time series and PVD records continue where they were.
-    series_rows      = split_rows(read<char>(f, manifest, "series_rows"));
-    step_rows        = split_rows(read<char>(f, manifest, "step_rows"));
-    summary_rows     = split_rows(read<char>(f, manifest, "summary_rows"));
-    const auto times = read<double>(f, manifest, "pvd_times");
-    const auto names = split_rows(read<char>(f, manifest, "pvd_names"));
+    series_rows      = split_rows(series);
+    step_rows        = split_rows(steps);
+    summary_rows     = split_rows(summary);
+    const auto names = split_rows(pvd_names);
     pvd_records.clear();
-    for (std::size_t i = 0; i < times.size() && i < names.size(); ++i)
-      pvd_records.emplace_back(times[i], names[i]);
+    for (std::size_t i = 0; i < pvd_times.size() && i < names.size(); ++i)
+      pvd_records.emplace_back(pvd_times[i], names[i]);
     pcout << "resumed from '" << directory << "' at step " << step_number
           << ", t = " << current_time << std::endl;
   }

@@ -11,9 +11,10 @@
 #     (exit code 1, never a signal) with a message naming the file / the
 #     mismatch; so are checkpoints of other parameters, of a finished run and
 #     of an older femxdem;
-#  4. a flipped byte in one RVE record and a NaN in a stored response are
-#     refused (exit code 1; checksum, finiteness) naming the file and the
-#     Gauss point, and no RVE history file is changed.
+#  4. a flipped byte in one RVE record, a NaN in a stored response and two
+#     points' q swapped are refused (exit code 1; checksum, finiteness)
+#     naming the file and the Gauss point, and no RVE history file is
+#     changed; so is a flipped byte of the manifest (its checksum).
 set -euo pipefail
 bvp=$1 prm=$2 sample=$3
 work=$(mktemp -d restart.XXXX)
@@ -137,7 +138,23 @@ damage flipped 'd = f["point_bytes"]; i = len(d) // 2; d[i] = np.int8(d[i] ^ 1)'
 grep -q "rank_0.h5': the record of Gauss point [0-9]* of cell key [0-9]* fails its checksum" flipped.log || { cat flipped.log; exit 1; }
 damage nan_response 'd = f["point_response"]; d[60] = np.nan'
 grep -q "rank_0.h5': point_response of Gauss point [0-9]* of cell key [0-9]* holds a non-finite value" nan_response.log || { cat nan_response.log; exit 1; }
+# Two points' q swapped: each record would go to the other's Gauss point.
+damage swapped_q 'd = f["point_q"]; a, b = int(d[0]), int(d[1]); assert a != b; d[0], d[1] = b, a'
+grep -q "rank_0.h5': the record of Gauss point [0-9]* of cell key [0-9]* fails its checksum" swapped_q.log || { cat swapped_q.log; exit 1; }
 echo "damaged records refused, RVE histories untouched"
+
+# One byte of the manifest's time series: refused by its checksum.
+cp -r ref damaged_manifest
+make_prm damaged_manifest
+sed -i 's/set End time = 0.1/set End time = 0.2/' damaged_manifest.prm
+/usr/bin/python3 - damaged_manifest/checkpoint/manifest.h5 <<'PY'
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    d = f["series_rows"]; i = len(d) // 2; d[i] = np.int8(d[i] ^ 1)
+PY
+refused damaged_manifest.log --threads 1 --resume damaged_manifest.prm
+grep -q "manifest.h5' fails its checksum (damaged file)" damaged_manifest.log || { cat damaged_manifest.log; exit 1; }
+echo "damaged manifest refused"
 
 # A checkpoint of an older femxdem (an entry of today's parameters missing
 # from its problem definition): refused, naming the entry and saying why.
@@ -152,6 +169,14 @@ with h5py.File(sys.argv[1], "r+") as f:
     assert kept != text, "no 'Relaxation method' entry to remove"
     del f["problem_definition"]
     f["problem_definition"] = np.frombuffer(kept.encode(), dtype=np.int8)
+    # An older femxdem would have written a consistent manifest: its
+    # checksum (FNV-1a of the datasets' bytes in this order) is renewed.
+    h = 0xcbf29ce484222325
+    for name in ["scalars", "problem_definition", "series_rows", "step_rows",
+                 "summary_rows", "pvd_times", "pvd_names"]:
+        for b in f[name][:].tobytes():
+            h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+    f["manifest_checksum"][0] = np.uint64(h)
 PY
 refused older.log --threads 1 --resume older.prm
 grep -q "Relaxation method: '(not set)' there, 'damped' here" older.log &&
