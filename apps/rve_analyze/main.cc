@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 #include <sys/stat.h>
+#include <utility>
 #include <vector>
 
 namespace dem = femxdem::dem;
@@ -93,6 +94,33 @@ namespace
     if (s.rows == 0)
       throw std::runtime_error("series '" + file + "' has no rows");
     return s;
+  }
+
+  /** The first row of @p s from which the last tenth of its strain runs:
+   *  of epsilon_1 (the axial strain) over the last stage when the series has
+   *  them, else of epsilon_d_p, else of the rows. Returns the row and the
+   *  name of what was divided. */
+  std::pair<std::size_t, std::string>
+  last_tenth_of_strain(const Series &s)
+  {
+    const char *name = s.columns.count("epsilon_1")   ? "epsilon_1" :
+                       s.columns.count("epsilon_d_p") ? "epsilon_d_p" :
+                                                        nullptr;
+    if (name == nullptr)
+      return {(s.rows - 1) * 9 / 10, "rows"};
+    std::size_t first = 0;
+    if (s.columns.count("stage"))
+      {
+        const std::vector<double> &stage = s.column("stage");
+        while (first + 1 < s.rows && stage[first] != stage[s.rows - 1])
+          ++first;
+      }
+    const std::vector<double> &x = s.column(name);
+    const double from            = x[first] + 0.9 * (x[s.rows - 1] - x[first]);
+    std::size_t  row             = first;
+    while (row + 1 < s.rows && x[row] < from)
+      ++row;
+    return {row, name};
   }
 
   /** Refuses a series passed as --ctt that is not a conventional triaxial
@@ -217,23 +245,27 @@ main(int argc, char **argv)
               best = k;
           // Eq. 27 is fitted to peak strengths: a series whose q is still
           // rising at its end (its largest q within 1 % of the last row's,
-          // and the last tenth of its rows still gaining more than 1 %) has
-          // not shown its strength (run it further), unless the user takes
-          // the end as the peak. A plateau (a critical state) is a strength.
-          const std::vector<double> &q_of   = s.column("q");
-          const double               q_end  = q_of[s.rows - 1];
-          const double               q_tail = q_of[(s.rows - 1) * 9 / 10];
-          const bool                 rising =
+          // and the last tenth of its strain still gaining more than 1 %)
+          // has not shown its strength (run it further), unless the user
+          // takes the end as the peak. A plateau (a critical state) is a
+          // strength. The tenth is of the strain, not of the rows, since
+          // rows need not be evenly spaced in strain.
+          const std::vector<double> &q_of  = s.column("q");
+          const double               q_end = q_of[s.rows - 1];
+          const auto [tail, strain_name]   = last_tenth_of_strain(s);
+          const double q_tail              = q_of[tail];
+          const bool   rising =
             !(q_end < 0.99 * q_of[best]) && q_tail < 0.99 * q_end;
           if (!peak_at_end && rising)
             throw std::runtime_error(
               "series '" + f +
               "' shows no peak: q is still rising at its end (" +
-              std::to_string(q_tail) + " Pa at 90 % of its rows, " +
-              std::to_string(q_end) +
-              " Pa at the last), so eq. 27 would be fitted to a strength that "
-              "was not reached; run the CTT further (Element test/Final axial "
-              "strain), or pass --peak-at-end to take the end as the peak");
+              std::to_string(q_tail) + " Pa at 90 % of its " + strain_name +
+              ", " + std::to_string(q_end) +
+              " Pa at the last row), so eq. 27 would be fitted to a strength "
+              "that was not reached; run the CTT further (Element test/Final "
+              "axial strain), or pass --peak-at-end to take the end as the "
+              "peak");
           peak_p.push_back(s.column("p")[best]);
           peak_q.push_back(s.column("q")[best]);
         }

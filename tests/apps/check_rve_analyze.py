@@ -74,6 +74,49 @@ for name, good in checks:
     print(f"{name}: {'ok' if good else 'FAIL'} ({result.get(name, '')})")
     ok &= good
 print("spread B_0", result["spread_B_0"], "B_sigma", result["spread_B_sigma"])
+
+
+# The "no peak" check judges the last tenth of the strain, not of the rows.
+def ctt_rows(strains, peak_strain, s3=100e3):
+    q = s3
+    for _ in range(200):
+        p = s3 + q / 3.0
+        q = eta_f(p) * p
+    rows = []
+    for eps in strains:
+        qk = q * min(1.0, eps / peak_strain)
+        pk = s3 + qk / 3.0
+        bs = 1.0 - math.exp(-ca * eps ** cb)
+        rows.append((pk, qk, bs * (1.0 + (qk / pk / eta_f(pk)) ** 2) / 2.0, eps))
+    return rows
+
+
+def analyse(name, replaced):
+    files = [replaced if "100000" in c else c for c in ctt]
+    return subprocess.run([app, "--output", os.path.join(work, name), "--ctt", *files],
+                          capture_output=True, text=True)
+
+
+# Peak at 5 % strain, then a plateau to 10 %, written with 95 rows before
+# the peak and 5 after: the last tenth of the rows is still rising, that of
+# the strain is flat. A strength: accepted.
+dense_early = write("ctt_dense_early.tsv", ctt_rows(
+    [0.05 * k / 95 for k in range(1, 96)] + [0.05 + 0.01 * k for k in range(1, 6)], 0.05))
+r = analyse("dense_early", dense_early)
+checks_peak = [("plateau written densely before its peak accepted", r.returncode == 0)]
+# Still rising at its end (peak strain 20 % beyond the 10 % reached), with
+# 50 of its 100 rows in the last 0.5 % of strain: the last tenth of the rows
+# gains under 1 %, that of the strain 10 %. No peak: refused.
+dense_late = write("ctt_dense_late.tsv", ctt_rows(
+    [0.0995 * k / 50 for k in range(1, 51)] + [0.0995 + 0.0005 * k / 50 for k in range(1, 51)], 0.2))
+r = analyse("dense_late", dense_late)
+checks_peak.append(("rising end written densely refused",
+                    r.returncode != 0 and "shows no peak" in r.stderr + r.stdout
+                    and "90 % of its epsilon_d_p" in r.stderr + r.stdout))
+for name, good in checks_peak:
+    print(f"{name}: {'ok' if good else 'FAIL'}")
+    ok &= good
+
 # The Figure 10-12 plot script reads the analysis directory.
 try:
     import matplotlib  # noqa: F401
