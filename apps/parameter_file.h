@@ -19,6 +19,7 @@
  */
 
 #include "fem/parameters.h"
+#include "fem/paths.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
@@ -102,7 +103,7 @@ namespace femxdem::apps
                          const std::string              &file,
                          const std::vector<std::string> &entries)
   {
-    const std::filesystem::path base = folder_of(file);
+    const std::string base = folder_of(file);
     for (const std::string &entry : entries)
       {
         const std::vector<std::string> parts =
@@ -110,8 +111,8 @@ namespace femxdem::apps
         for (std::size_t i = 0; i + 1 < parts.size(); ++i)
           prm.enter_subsection(parts[i]);
         const std::string value = prm.get(parts.back());
-        if (!value.empty() && std::filesystem::path(value).is_relative())
-          prm.set(parts.back(), (base / value).lexically_normal().string());
+        if (value != fem::resolve_path(base, value))
+          prm.set(parts.back(), fem::resolve_path(base, value));
         for (std::size_t i = 0; i + 1 < parts.size(); ++i)
           prm.leave_subsection();
       }

@@ -9,6 +9,7 @@
 #include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "fem/models/linear_elastic.h"
+#include "fem/paths.h"
 #include "fem/quasi_static_solver.h"
 #include "fem/write_atomically.h"
 
@@ -48,16 +49,15 @@ namespace femxdem::coupling
 
   namespace
   {
-    /** The declared defaults of the eq-27 envelope and eq-28/29 law entries:
-     *  placeholders (RveModelParameters::placeholder_degradation_law). */
-    std::array<std::pair<const char *, const char *>, 7>
+    /** The declared defaults of the eq-27 envelope and eq-28/29 law
+     *  parameters: placeholders (RveModelParameters::placeholder_entries). */
+    std::array<std::pair<const char *, const char *>, 6>
     placeholder_law_defaults()
     {
       return {{{"Envelope M", "1.2"},
                {"Envelope p_t", "1e5"},
                {"Envelope p_c", "1e7"},
                {"Envelope n", "2"},
-               {"Evolution law", "exponential"},
                {"Law parameter a", "30"},
                {"Law parameter b", "1"}}};
     }
@@ -253,15 +253,15 @@ namespace femxdem::coupling
                       "Eq. 27 [-]");
     prm.declare_entry(
       "Evolution law",
-      d[4].second,
+      "exponential",
       Patterns::Selection("exponential|hyperbolic"),
       "Fitted law of B_sigma(eps_d^p) from RVE mode: eq. 28 or eq. 29");
     prm.declare_entry("Law parameter a",
-                      d[5].second,
+                      d[4].second,
                       Patterns::Double(0),
                       "c_a (eq. 28) or h_a (eq. 29)");
     prm.declare_entry("Law parameter b",
-                      d[6].second,
+                      d[5].second,
                       Patterns::Double(0),
                       "c_b (eq. 28) or h_b (eq. 29)");
     declare_rve_numerics(prm);
@@ -307,7 +307,7 @@ namespace femxdem::coupling
     sample_files.clear();
     for (const auto &f :
          Utilities::split_string_list(prm.get("Sample files"), ','))
-      sample_files.push_back(f.front() == '/' ? f : input_directory + "/" + f);
+      sample_files.push_back(fem::resolve_path(input_directory, f));
     AssertThrow(
       !sample_files.empty(),
       ExcMessage(
@@ -353,10 +353,10 @@ namespace femxdem::coupling
     law              = prm.get("Evolution law");
     law_a            = prm.get_double("Law parameter a");
     law_b            = prm.get_double("Law parameter b");
-    placeholder_degradation_law = true;
+    placeholder_entries.clear();
     for (const auto &[key, value] : placeholder_law_defaults())
-      placeholder_degradation_law =
-        placeholder_degradation_law && prm.get(key) == value;
+      if (prm.get_double(key) == std::stod(value))
+        placeholder_entries.push_back(std::string(key) + " = " + value);
     parse_rve_numerics(prm, numerics);
   }
 
@@ -758,9 +758,10 @@ namespace femxdem::coupling
           }
         catch (const dem::Error &e)
           {
-            AssertThrow(false,
-                        ExcMessage(std::string("dem rve: checkpoint record: ") +
-                                   e.what()));
+            // Keeps the DEM's source location (printed with FEMXDEM_DEBUG).
+            throw dem::Error(std::string("dem rve: checkpoint record: ") +
+                               e.what(),
+                             e.location());
           }
         AssertThrow(
           committed_state.particles.size() == sample->state.particles.size(),
@@ -1171,9 +1172,8 @@ namespace femxdem::coupling
           }
         catch (const dem::Error &e)
           {
-            AssertThrow(false,
-                        ExcMessage("dem rve: sample file '" + file +
-                                   "': " + e.what()));
+            throw dem::Error("dem rve: sample file '" + file + "': " + e.what(),
+                             e.location());
           }
         loaded.push_back(sample);
       }
@@ -1252,15 +1252,21 @@ namespace femxdem::coupling
         p.parse_parameters(prm,
                            context.input_directory,
                            context.output_directory);
-        if (p.placeholder_degradation_law &&
+        if (!p.placeholder_entries.empty() &&
             Utilities::MPI::this_mpi_process(context.mpi_communicator) == 0)
-          std::cout
-            << "warning: a 'dem rve' material uses the default Envelope "
-               "(eq. 27) and Evolution law (eq. 28) entries, placeholders "
-               "that are not fitted to its samples: its B_sigma_law and "
-               "B_sigma_error compare the DEM with them (fit them with "
-               "apps/bvp/samples/fit_library.sh and set them in the .prm)"
-            << std::endl;
+          {
+            std::string entries;
+            for (const auto &e : p.placeholder_entries)
+              entries += (entries.empty() ? "" : ", ") + e;
+            std::cout
+              << "warning: a 'dem rve' material leaves " << entries
+              << " at the default, a placeholder that is not fitted to its "
+                 "samples: its B_sigma, B_sigma_law and B_sigma_error use "
+                 "them (fit the Envelope (eq. 27) and Evolution law (eq. "
+                 "28/29) with apps/bvp/samples/fit_library.sh and set them "
+                 "in the .prm)"
+              << std::endl;
+          }
         auto model = std::make_unique<RveModel>(p);
         // The masses follow this run's Density scaling, not the one a sample
         // was prepared with: say so when they differ.

@@ -134,9 +134,10 @@ namespace femxdem::coupling
     /** exponential (eq. 28: c_a, c_b) | hyperbolic (eq. 29: h_a, h_b) */
     std::string law   = "exponential";
     double      law_a = 1., law_b = 1.;
-    /** The Envelope and Law entries were all left at their defaults:
-     *  placeholders, not fitted to the samples (a warning is printed). */
-    bool placeholder_degradation_law = false;
+    /** The Envelope and Law parameter entries whose value equals (as a
+     *  number) its declared default, a placeholder not fitted to the
+     *  samples: "Envelope M = 1.2", ... (a warning names them). */
+    std::vector<std::string> placeholder_entries;
     /** Gauss points within history_radius of one of these locations [m]
      *  write their RVE history (series) and particle snapshots. */
     std::vector<dealii::Point<3>> history_points;

@@ -1,4 +1,5 @@
 #include "fem/mesh.h"
+#include "fem/paths.h"
 
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
@@ -85,8 +86,7 @@ namespace femxdem::fem
       }
     else
       {
-        const std::string path =
-          (p.file.front() == '/' ? p.file : input_directory + "/" + p.file);
+        const std::string path = resolve_path(input_directory, p.file);
         std::ifstream in(path);
         AssertThrow(in, ExcMessage("Mesh: cannot open File = '" + path + "'"));
         GridIn<3> grid_in;

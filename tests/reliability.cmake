@@ -23,7 +23,8 @@ femxdem_hostile(bvp.constant_load_fails_first_step
                 "one try at the Minimum step.*first load step failed down to the Minimum step.*The loads Pressures '1: 1e12' do not depend on time"
                 ${bvp} ${reliability_dir}/constant_load.prm)
 
-# The placeholder eq-27/28 defaults are named in a warning; fitted ones not.
+# Each eq-27/28 parameter at its placeholder default is named in a warning
+# (compared as a number); fitted ones not.
 add_test(NAME app.bvp.placeholder_law_warning
          COMMAND bash ${reliability_dir}/check_placeholder_warning.sh $<TARGET_FILE:femxdem-bvp>
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
@@ -51,6 +52,19 @@ set_tests_properties(hostile.bvp.dem_time_step_large PROPERTIES
                      FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
                      PASS_REGULAR_EXPRESSION "Time step = 0.001 s is above the critical time step.*REFUSED_CLEANLY"
                      FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;DEVELOPER_LOCATION")
+
+# The same with FEMXDEM_DEBUG=1: the message ends in the developers'
+# location of the dem::Error.
+add_test(NAME hostile.bvp.dem_error_location_in_debug
+         COMMAND bash ${reliability_dir}/bvp_dem_refusal.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 "s|    set Tangent = sample moduli|    set Tangent = sample moduli\\n    subsection Numerics\\n      set Time step = 1e-3\\n    end|"
+                 debug
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(hostile.bvp.dem_error_location_in_debug PROPERTIES
+                     FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION "Time step = 0.001 s is above the critical time step.*\\.cc:[0-9]+\\].*REFUSED_CLEANLY"
+                     FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;NO_DEVELOPER_LOCATION")
 
 # Refusal tests defined elsewhere that belong to the hostile set too.
 set_property(TEST coupling.restart app.bvp.minimum_step_checkpoint
