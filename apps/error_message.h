@@ -16,6 +16,7 @@
 #include <deal.II/base/utilities.h>
 
 #include "dem/assert.h"
+#include "fem/exception_text.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -43,7 +44,7 @@ namespace femxdem::apps
         if (debug)
           message << e->what();
         else
-          e->print_info(message);
+          message << fem::exception_text(exc);
       }
     else
       {

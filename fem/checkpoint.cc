@@ -23,6 +23,7 @@
 #include "fem/mesh.h"
 #include "fem/quasi_static_solver.h"
 
+#include "fem/exception_text.h"
 #include "fem/hdf5_io.h"
 
 #include <cmath>
@@ -281,7 +282,7 @@ namespace femxdem::fem
       }
     catch (const std::exception &e)
       {
-        failure = e.what();
+        failure = exception_text(e); // no deal.II banner or stack trace
       }
     const bool failed =
       Utilities::MPI::max(failure.empty() ? 0 : 1, mpi_communicator) > 0;
@@ -545,10 +546,11 @@ namespace femxdem::fem
               catch (const std::exception &e)
                 {
                   AssertThrow(false,
-                              ExcMessage(
-                                "checkpoint '" + directory + "': Gauss point " +
-                                std::to_string(p->info.q_point) + " of cell " +
-                                cell->id().to_string() + ": " + e.what()));
+                              ExcMessage("checkpoint '" + directory +
+                                         "': Gauss point " +
+                                         std::to_string(p->info.q_point) +
+                                         " of cell " + cell->id().to_string() +
+                                         ": " + exception_text(e)));
                 }
             }
         }

@@ -1,4 +1,5 @@
 #include "fem/mesh.h"
+#include "fem/exception_text.h"
 #include "fem/paths.h"
 
 #include <deal.II/grid/grid_generator.h>
@@ -99,13 +100,9 @@ namespace femxdem::fem
           {
             // deal.II's reason only (its "Additional information"), on one
             // line: not the developer banner and stack trace.
-            std::ostringstream info;
-            if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
-              d->print_info(info);
-            else
-              info << e.what();
             std::string reason;
-            for (const auto &w : Utilities::split_string_list(info.str(), '\n'))
+            for (const auto &w :
+                 Utilities::split_string_list(exception_text(e), '\n'))
               reason += (reason.empty() ? "" : " ") + Utilities::trim(w);
             AssertThrow(false,
                         ExcMessage("Mesh: File = '" + path +

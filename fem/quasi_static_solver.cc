@@ -1,5 +1,6 @@
 #include "fem/quasi_static_solver.h"
 
+#include "fem/exception_text.h"
 #include "fem/hdf5_io.h"
 #include "fem/mesh.h"
 #include "fem/point_statistics.h"
@@ -25,7 +26,9 @@
 
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -43,12 +46,7 @@ namespace femxdem::fem
     std::string
     short_message(const std::exception &e)
     {
-      std::ostringstream s;
-      if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
-        d->print_info(s);
-      else
-        s << e.what();
-      std::string m     = Utilities::trim(s.str());
+      std::string m     = exception_text(e);
       const auto  blank = m.find("\n\n");
       if (blank != std::string::npos)
         m = m.substr(0, blank);
@@ -1169,12 +1167,45 @@ namespace femxdem::fem
 
     if (parameters.output.vtu)
       {
-        const std::string pvtu =
-          data_out.write_vtu_with_pvtu_record(dir + "/",
-                                              "solution",
-                                              step_number,
-                                              mpi_communicator,
-                                              4);
+        // deal.II's writer reports a failed write (a full disk) as a bare
+        // I/O error: name the step's files and the reason, and remove what
+        // this rank left of them.
+        std::string pvtu;
+        errno = 0;
+        try
+          {
+            pvtu = data_out.write_vtu_with_pvtu_record(dir + "/",
+                                                       "solution",
+                                                       step_number,
+                                                       mpi_communicator,
+                                                       4);
+          }
+        catch (const std::exception &e)
+          {
+            const std::string reason =
+              errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : "";
+            const std::string stem =
+              dir + "/solution_" + Utilities::int_to_string(step_number, 4);
+            const std::string piece =
+              stem + "." +
+              std::to_string(
+                Utilities::MPI::this_mpi_process(mpi_communicator)) +
+              ".vtu";
+            // Only files this rank may have begun (never a directory that
+            // stands in their place).
+            std::error_code ignored;
+            for (const std::string &f :
+                 {piece, root ? stem + ".pvtu" : std::string()})
+              if (!f.empty() && std::filesystem::is_regular_file(f, ignored))
+                std::filesystem::remove(f, ignored);
+            AssertThrow(false,
+                        ExcMessage(
+                          "cannot write the VTU output of step " +
+                          std::to_string(step_number) + ": '" + piece +
+                          "' (this rank's piece) or '" + stem + ".pvtu'" +
+                          (reason.empty() ? ": " + short_message(e) : reason) +
+                          "; this step's files were removed"));
+          }
         pvd_records.emplace_back(current_time, pvtu);
         if (root)
           {

@@ -30,7 +30,7 @@ add_test(NAME app.bvp.placeholder_law_warning
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
          WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
 set_tests_properties(app.bvp.placeholder_law_warning PROPERTIES
-                     FIXTURES_REQUIRED dem_sample LABELS "app;coupling"
+                     FIXTURES_REQUIRED dem_sample LABELS "app;coupling;hostile"
                      PASS_REGULAR_EXPRESSION PLACEHOLDER_WARNING_OK)
 
 # An unknown option anywhere is named; femxdem-rve-analyze has --version.
@@ -105,3 +105,31 @@ add_test(NAME hostile.bvp.density_scaling_note
          WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
 set_tests_properties(hostile.bvp.density_scaling_note PROPERTIES LABELS "hostile;app"
                      FIXTURES_REQUIRED dem_sample PASS_REGULAR_EXPRESSION DENSITY_SCALING_NOTE_OK)
+
+# femxdem-rve on a full disk (Save sample, the series): refused naming the
+# file and the reason, nothing partial left behind.
+add_test(NAME hostile.rve.full_disk
+         COMMAND bash ${reliability_dir}/check_rve_full_disk.sh $<TARGET_FILE:femxdem-rve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_failure.sh
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(hostile.rve.full_disk PROPERTIES LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION FULL_DISK_REFUSED_CLEANLY)
+# femxdem-bvp on a full disk (a small tmpfs; skipped where mount is not
+# allowed): the VTU output and a checkpoint, named in one line, nothing
+# partial left behind.
+add_test(NAME hostile.bvp.full_disk
+         COMMAND bash ${reliability_dir}/check_bvp_full_disk.sh $<TARGET_FILE:femxdem-bvp>
+                 ${hostile_dir}/valid.prm ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_failure.sh
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(hostile.bvp.full_disk PROPERTIES LABELS "hostile;app" SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION BVP_FULL_DISK_REFUSED_CLEANLY)
+
+# A fresh run into a longer earlier run's directory leaves none of its RVE
+# snapshots behind.
+add_test(NAME hostile.bvp.fresh_run_rve_snapshots
+         COMMAND bash ${reliability_dir}/check_rve_snapshots_fresh_run.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(hostile.bvp.fresh_run_rve_snapshots PROPERTIES
+                     FIXTURES_REQUIRED dem_sample LABELS "hostile;app;coupling"
+                     PASS_REGULAR_EXPRESSION FRESH_RUN_SNAPSHOTS_OK)

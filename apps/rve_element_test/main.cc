@@ -20,8 +20,11 @@
 #include "dem/io/packing_text.h"
 #include "dem/io/rve_state_hdf5.h"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -479,6 +482,7 @@ namespace
     void
     write(const int stage, const dem::PeriodicRve &rve)
     {
+      errno                           = 0;
       const dem::Measurements &m      = rve.measurements();
       const Eigen::Matrix3d    eps    = rve.state().cell.strain - strain0;
       const dem::SoilStress    s      = dem::to_soil_stress(m.stress);
@@ -532,19 +536,40 @@ namespace
               out << '\t' << v;
         }
       out << '\n';
+      // A full disk shows when the stream's buffer is written: stop then,
+      // not after the whole test.
+      if (!out)
+        fail();
     }
 
     void
     close()
     {
+      errno = 0;
       out.close();
-      AssertThrow(out, ExcMessage("error while writing '" + file + ".part'"));
+      if (!out)
+        fail();
       AssertThrow(std::rename((file + ".part").c_str(), file.c_str()) == 0,
                   ExcMessage("cannot rename '" + file + ".part' to '" + file +
                              "'"));
     }
 
   private:
+    /** A write failed (a full disk, a file-size limit): the partial file
+     *  is removed and the error names it and the system's reason. */
+    [[noreturn]] void
+    fail()
+    {
+      const std::string reason =
+        errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : "";
+      out.close();
+      std::remove((file + ".part").c_str());
+      AssertThrow(false,
+                  ExcMessage("error while writing '" + file + ".part'" +
+                             reason + "; the partial file was removed"));
+      std::abort(); // not reached
+    }
+
     static constexpr const char *energy_columns[] = {
       "boundary_work (J)",
       "stored_energy (J)",

@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -176,6 +177,26 @@ namespace femxdem::dem
                       0,
                     "cannot read dataset '" << name << "' from '" << file
                                             << "'");
+        // Every stored double is finite (a NaN in a bond's stiffness ran
+        // on silently and changed the result), named with its row.
+        if (H5Tequal(type, H5T_NATIVE_DOUBLE) > 0)
+          {
+            const auto *v = static_cast<const double *>(data);
+            for (std::size_t k = 0; k < rows * columns; ++k)
+              if (!std::isfinite(v[k]))
+                {
+                  char path[256] = "";
+                  H5Iget_name(group, path, sizeof(path));
+                  const std::string where = path[0] == '/' ? path + 1 : path;
+                  DEM_REQUIRE(false,
+                              "'"
+                                << file << "': dataset '" << where << "/"
+                                << name << "', "
+                                << (where == "particles" ? "particle " : "row ")
+                                << k / columns << ", column " << k % columns
+                                << ": " << v[k] << " is not finite");
+                }
+          }
       }
 
       void
@@ -360,9 +381,18 @@ namespace femxdem::dem
   {
     silence_hdf5();
     const std::string temporary = file_name + ".part";
+    // The file is built in memory (HDF5's core driver) and written to disk
+    // with ordinary I/O: HDF5 1.10 cannot recover from a write that fails
+    // on disk (a full disk left a half-closed file and a crash at exit).
+    // A failed write removes the partial file and names the reason.
+    std::vector<char> image;
     {
+      const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+      DEM_REQUIRE(access.valid() && H5Pset_fapl_core(access, 1 << 20, 0) >= 0,
+                  "cannot set up the in-memory HDF5 file of '" << file_name
+                                                               << "'");
       Handle file(
-        H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+        H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access),
         H5Fclose);
       DEM_REQUIRE(file.valid(), "cannot create '" << temporary << "'");
       const Writer w{file_name};
@@ -507,11 +537,36 @@ namespace femxdem::dem
         for (const auto &[key, value] : metadata)
           w.string_attribute(g, key, value);
       }
-      DEM_REQUIRE(H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0,
+      DEM_REQUIRE(H5Fflush(file, H5F_SCOPE_LOCAL) >= 0,
                   "cannot flush '" << temporary << "'");
+      const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+      DEM_REQUIRE(size > 0,
+                  "cannot make the HDF5 image of '" << file_name << "'");
+      image.resize(static_cast<std::size_t>(size));
+      DEM_REQUIRE(H5Fget_file_image(file, image.data(), image.size()) == size,
+                  "cannot make the HDF5 image of '" << file_name << "'");
     }
-    DEM_REQUIRE(std::rename(temporary.c_str(), file_name.c_str()) == 0,
-                "cannot rename '" << temporary << "' to '" << file_name << "'");
+    errno = 0;
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(image.data(), static_cast<std::streamsize>(image.size()));
+    out.close();
+    if (!out)
+      {
+        const std::string reason = errno != 0 ? std::strerror(errno) : "";
+        std::remove(temporary.c_str());
+        DEM_REQUIRE(false,
+                    "cannot write '"
+                      << temporary << "'"
+                      << (reason.empty() ? "" : " (" + reason + ")")
+                      << "; the partial file was removed");
+      }
+    const int renamed = std::rename(temporary.c_str(), file_name.c_str());
+    const std::string reason = std::strerror(errno);
+    if (renamed != 0)
+      std::remove(temporary.c_str());
+    DEM_REQUIRE(renamed == 0,
+                "cannot rename '" << temporary << "' to '" << file_name << "' ("
+                                  << reason << ")");
   }
 
   RveStateFileContents
@@ -556,31 +611,15 @@ namespace femxdem::dem
       r.doubles(g, "radius", n, p.radius);
       r.doubles(g, "mass", n, p.mass);
       r.doubles(g, "inertia", n, p.inertia);
-      // Every particle dataset finite, named with the particle (a NaN would
-      // otherwise surface as "kinetic energy is not finite" at step 0).
-      const std::pair<const char *, const std::vector<Eigen::Vector3d> *>
-        vector_sets[] = {{"position", &p.position},
-                         {"reduced_position", &p.reduced_position},
-                         {"velocity", &p.velocity},
-                         {"angular_velocity", &p.angular_velocity},
-                         {"force", &p.force},
-                         {"torque", &p.torque}};
+      // (Every dataset is finite: Reader::dataset.) Sizes positive.
       const std::pair<const char *, const std::vector<double> *> scalar_sets[] =
         {{"radius", &p.radius}, {"mass", &p.mass}, {"inertia", &p.inertia}};
       for (std::size_t i = 0; i < n; ++i)
-        {
-          for (const auto &[name, v] : vector_sets)
-            DEM_REQUIRE((*v)[i].allFinite(),
-                        "'" << file_name << "': dataset 'particles/" << name
-                            << "', particle " << i << ": (" << (*v)[i][0]
-                            << ", " << (*v)[i][1] << ", " << (*v)[i][2]
-                            << ") is not finite");
-          for (const auto &[name, v] : scalar_sets)
-            DEM_REQUIRE(std::isfinite((*v)[i]) && (*v)[i] > 0.,
-                        "'" << file_name << "': dataset 'particles/" << name
-                            << "', particle " << i << ": " << (*v)[i]
-                            << " is not finite and positive");
-        }
+        for (const auto &[name, v] : scalar_sets)
+          DEM_REQUIRE((*v)[i] > 0.,
+                      "'" << file_name << "': dataset 'particles/" << name
+                          << "', particle " << i << ": " << (*v)[i]
+                          << " is not positive");
     }
     {
       Handle g(group("cell"), H5Gclose);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 using namespace femxdem::dem;
 
@@ -153,7 +154,9 @@ TEST(RveStateHdf5, BadFilesAreRefused)
   RveState nan_position                 = state;
   nan_position.particles.position[3][1] = std::nan("");
   write_rve_state_hdf5(dir + "nan.h5", nan_position, parameters.contact);
-  expect_error(dir + "nan.h5", "dataset 'particles/position', particle 3");
+  expect_error(dir + "nan.h5",
+               "dataset 'particles/position', particle 3, column 1: nan is "
+               "not finite");
 
   // A file of another format version (here a future one): refused naming
   // both versions. The attribute of a good file is rewritten in place.
@@ -178,6 +181,31 @@ TEST(RveStateHdf5, BadFilesAreRefused)
 
 // The byte image used in FEM x DEM checkpoints: exact, continues
 // identically, and a damaged image is refused.
+TEST(RveStateHdf5, NonFiniteValuesOutsideParticlesAreRefused)
+{
+  // A NaN in a bond's stiffness or a pair's shear force (datasets the
+  // particle checks do not see): refused naming the dataset and the row
+  // (a NaN bond stiffness was read and changed B_N silently).
+  RveParameters     parameters;
+  const PeriodicRve rve = sheared_bonded_sample(parameters);
+  const std::string dir = ::testing::TempDir();
+  ASSERT_GT(rve.state().bonds.size(), 2u);
+  RveState bond                             = rve.state();
+  bond.bonds.properties[2].normal_stiffness = std::nan("");
+  write_rve_state_hdf5(dir + "nan_bond.h5", bond, parameters.contact);
+  expect_error(dir + "nan_bond.h5",
+               "dataset 'bonds/properties', row 2, column 0: nan is not "
+               "finite");
+  RveState pair = rve.state();
+  ASSERT_GT(pair.pairs.size(), 1u);
+  pair.pairs.history[1].shear_force[2] =
+    std::numeric_limits<double>::infinity();
+  write_rve_state_hdf5(dir + "inf_pair.h5", pair, parameters.contact);
+  expect_error(dir + "inf_pair.h5",
+               "dataset 'pairs/shear_force', row 1, column 2: inf is not "
+               "finite");
+}
+
 TEST(RveStateBytes, RoundTripIsBitExactAndDamageIsRefused)
 {
   RveParameters parameters;
