@@ -1021,6 +1021,7 @@ namespace femxdem::coupling
           {
             fem::write_atomically(file, history_start + history_row());
             history_start.clear();
+            remove_snapshots_after(0); // an earlier run's, in this folder
           }
         else
           std::ofstream(file, std::ios::app) << history_row();
@@ -1047,6 +1048,38 @@ namespace femxdem::coupling
             kept += line + "\n";
         fem::write_atomically(file, kept.empty() ? history_header : kept);
         history_start.clear();
+        remove_snapshots_after(n_commits); // written after the checkpoint
+      }
+
+      /** Removes this point's snapshots (<base>_NNNN.vtu) of commits after
+       *  @p last: those of an earlier, longer run in the same folder (a
+       *  fresh run) or of a run killed past its checkpoint (a resume). */
+      void
+      remove_snapshots_after(const unsigned int last) const
+      {
+        namespace fs           = std::filesystem;
+        const fs::path    base = history_base;
+        const fs::path    dir  = base.parent_path();
+        const std::string stem = base.filename().string() + "_";
+        std::error_code   ignored;
+        if (!fs::is_directory(dir, ignored))
+          return;
+        for (const auto &entry : fs::directory_iterator(dir, ignored))
+          {
+            const std::string name = entry.path().filename().string();
+            if (name.size() != stem.size() + 8 || name.rfind(stem, 0) != 0 ||
+                name.compare(name.size() - 4, 4, ".vtu") != 0)
+              continue;
+            const std::string digits = name.substr(stem.size(), 4);
+            if (std::all_of(digits.begin(),
+                            digits.end(),
+                            [](const char c) {
+                              return std::isdigit(
+                                static_cast<unsigned char>(c));
+                            }) &&
+                std::stoul(digits) > last)
+              fs::remove(entry.path(), ignored);
+          }
       }
 
       /** Particle/bond VTU of the committed state every 'Snapshot every'. */

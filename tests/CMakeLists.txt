@@ -372,9 +372,10 @@ add_test(NAME hostile.bvp.byte_order_mark
 set_tests_properties(hostile.bvp.byte_order_mark PROPERTIES LABELS "hostile;app"
                      PASS_REGULAR_EXPRESSION "done: 1 steps.*BOM_EXIT_0")
 foreach(app bvp rve)
-  add_test(NAME hostile.${app}.version COMMAND ${${app}} --version)
+  add_test(NAME hostile.${app}.version
+           COMMAND bash -c "$0 --version && echo VERSION_EXIT_0" ${${app}})
   set_tests_properties(hostile.${app}.version PROPERTIES LABELS "hostile;app"
-                       PASS_REGULAR_EXPRESSION "femxdem-${app} \\(femxdem\\) revision [0-9a-f]+.*, build type")
+                       PASS_REGULAR_EXPRESSION "femxdem-${app} \\(femxdem\\) revision [0-9a-f]+.*, build type.*VERSION_EXIT_0")
 endforeach()
 add_test(NAME hostile.bvp.fresh_run_outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_fresh_run_outputs.sh ${bvp} ${hostile_dir}/valid.prm)

@@ -138,14 +138,24 @@ namespace
                         << std::endl;
           }
         std::filesystem::create_directories(parameters.output.directory);
+      }
+    const auto write_parameters = [&]() {
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
         fem::write_atomically(parameters.output.directory + "/parameters.prm",
                               listing.str());
-      }
+    };
+    if (!resume)
+      write_parameters();
     // The removal happens before any rank writes (the first output comes
     // after this barrier).
     MPI_Barrier(comm);
+    // A resume writes parameters.prm only once its checkpoint is accepted:
+    // a refused one leaves the run's directory as it was.
     if (resume)
-      solver.read_checkpoint(parameters.output.directory + "/checkpoint");
+      {
+        solver.read_checkpoint(parameters.output.directory + "/checkpoint");
+        write_parameters();
+      }
     solver.set_stop_after_step(max_steps);
     const auto   wall0 = std::chrono::steady_clock::now();
     const double cpu0  = process_cpu_seconds();

@@ -10,7 +10,7 @@
 #  3. a corrupted checkpoint and a checkpoint of another mesh are refused
 #     (exit code 1, never a signal) with a message naming the file / the
 #     mismatch; so are checkpoints of other parameters, of a finished run and
-#     of an older femxdem;
+#     of an older femxdem, and a refused resume leaves parameters.prm alone;
 #  4. a flipped byte in one RVE record, a NaN in a stored response and two
 #     points' q swapped are refused (exit code 1; checksum, finiteness)
 #     naming the file and the Gauss point, and no RVE history file is
@@ -110,6 +110,9 @@ refused material.log --threads 1 --resume material.prm
 grep -q "was written with other parameters" material.log &&
   grep -q "Material 0/dem rve/Tangent: 'sample moduli' there, 'contact stiffness' here" material.log ||
   { cat material.log; exit 1; }
+# A refused resume leaves the run's parameters.prm as it was.
+cmp -s ref/parameters.prm material/parameters.prm ||
+  { echo "a refused resume rewrote parameters.prm"; exit 1; }
 echo "checkpoint of other parameters refused"
 # End time not beyond the checkpoint: nothing to run, refused.
 cp -r ref ended
