@@ -12,6 +12,16 @@ set_tests_properties(coupling.determinism PROPERTIES FIXTURES_REQUIRED dem_sampl
                      LABELS "coupling;hostile" PROCESSORS 2
                      PASS_REGULAR_EXPRESSION IDENTICAL_INPUTS_IDENTICAL_OUTPUTS)
 
+# The same for the shipped cube case (the issue's 277 / 275 iterations).
+add_test(NAME coupling.determinism_cube
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability/check_determinism.sh $<TARGET_FILE:femxdem-bvp>
+                 ${PROJECT_SOURCE_DIR}/apps/bvp/cases/cube_element/ctt.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_gauss_points.py ${FEMXDEM_PYTHON} shipped
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(coupling.determinism_cube PROPERTIES FIXTURES_REQUIRED dem_sample
+                     LABELS "coupling;hostile" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION IDENTICAL_INPUTS_IDENTICAL_OUTPUTS)
+
 # Too few particles for a periodic RVE: refused at once, the count named.
 set(reliability_dir ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
 femxdem_hostile(rve.too_few_particles "15 particles are too few for a periodic RVE.*use more than [12][0-9] particles"
@@ -51,6 +61,18 @@ add_test(NAME hostile.bvp.dem_time_step_large
 set_tests_properties(hostile.bvp.dem_time_step_large PROPERTIES
                      FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
                      PASS_REGULAR_EXPRESSION "Time step = 0.001 s is above the critical time step.*REFUSED_CLEANLY"
+                     FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;DEVELOPER_LOCATION")
+
+# A DEM time step a million times below the critical one inside femxdem-bvp
+# (the issue's 1e-300 s): refused at model creation, naming both.
+add_test(NAME hostile.bvp.dem_time_step_tiny
+         COMMAND bash ${reliability_dir}/bvp_dem_refusal.sh $<TARGET_FILE:femxdem-bvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                 "s|    set Tangent = sample moduli|    set Tangent = sample moduli\\n    subsection Numerics\\n      set Time step = 1e-300\\n    end|"
+         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+set_tests_properties(hostile.bvp.dem_time_step_tiny PROPERTIES
+                     FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
+                     PASS_REGULAR_EXPRESSION "Time step = 1e-300 s is below 1e-6 of the critical time step.*REFUSED_CLEANLY"
                      FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;DEVELOPER_LOCATION")
 
 # The same with FEMXDEM_DEBUG=1: the message ends in the developers'
