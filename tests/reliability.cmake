@@ -26,6 +26,8 @@ set_tests_properties(coupling.determinism_cube PROPERTIES FIXTURES_REQUIRED dem_
 set(reliability_dir ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
 femxdem_hostile(rve.too_few_particles "15 particles are too few for a periodic RVE.*use more than [12][0-9] particles"
                 ${rve} ${reliability_dir}/rve_too_few_particles.prm)
+femxdem_hostile(rve.too_few_particles_late "periodic cell too small: .* of 20 particles: the cell holds too few particles for this deformation \\(use more\\)"
+                ${rve} ${reliability_dir}/rve_too_few_particles_late.prm)
 
 # A time-independent load that fails the first step: no cut can help, so the
 # run stops after one try at the Minimum step, naming the load.
