@@ -66,9 +66,27 @@ namespace femxdem::dem
     const std::size_t     n      = particles.size();
     const double          range  = 2. * max_radius(particles) + skin;
     const Eigen::Vector3d widths = cell.perpendicular_widths();
-    int                   bins[3];
+    // At most max(27, 8 N) bins: a cell stretched far beyond its particles
+    // (an RVE asked for a huge strain) would otherwise allocate bins for
+    // its empty volume (a reference run was killed at 24 GB) and overflow
+    // the bin index. Larger bins find the same pairs (any bin >= range
+    // does), so the largest count is halved, never below 3, until the
+    // total fits; packings of any solid fraction stay below the cap.
+    double count[3];
     for (int d = 0; d < 3; ++d)
-      bins[d] = static_cast<int>(std::floor(widths[d] / range));
+      count[d] = std::min(std::floor(widths[d] / range), 1e6);
+    const double cap = std::max(27., 8. * static_cast<double>(n));
+    while (count[0] * count[1] * count[2] > cap)
+      {
+        const int d =
+          static_cast<int>(std::max_element(count, count + 3) - count);
+        if (count[d] <= 3.)
+          break;
+        count[d] = std::max(3., std::floor(count[d] / 2.));
+      }
+    int bins[3];
+    for (int d = 0; d < 3; ++d)
+      bins[d] = static_cast<int>(count[d]);
     cells_used = bins[0] >= 3 && bins[1] >= 3 && bins[2] >= 3;
     if (!cells_used)
       {

@@ -6,7 +6,9 @@
  * Periodic linked-cell neighbour search in reduced coordinates (STYLE 4).
  * Bins of size >= the largest interaction range in the perpendicular width
  * of the (possibly sheared) cell, so that the 27-bin stencil finds every
- * pair; at least 3 bins per direction, else an O(N^2) minimum-image search.
+ * pair; at least 3 bins per direction, else an O(N^2) minimum-image search;
+ * at most max(27, 8 N) bins (a cell stretched far beyond its particles gets
+ * larger bins, not more of them).
  */
 
 #include "dem/particles.h"
@@ -48,6 +50,14 @@ namespace femxdem::dem
     used_cells() const
     {
       return cells_used;
+    }
+
+    /** The number of bins of the last linked-cell search (at most
+     *  max(27, 8 N)). */
+    std::size_t
+    bin_count() const
+    {
+      return head.size();
     }
 
   private:

@@ -85,6 +85,47 @@ TEST(NeighborSearch, LinkedCellsEqualBruteForceInShearedCell)
   expect_same_pairs(cells, brute);
 }
 
+TEST(NeighborSearch, StretchedCellKeepsItsBinsBoundedAndFindsEveryPair)
+{
+  // A cell stretched 3000 times along z and 40 times along x (as an RVE
+  // asked for a strain of thousands): without the cap it would take
+  // 10^8 bins for 300 particles (gigabytes); with it at most 8 N, and the
+  // pairs are still those of the brute-force search.
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  h(0, 0)           = 40 * 200e-6;
+  h(1, 1)           = 200e-6;
+  h(2, 2)           = 3000 * 200e-6;
+  h(0, 2)           = 30e-6;
+  PeriodicCell cell;
+  cell.set_matrix(h);
+  ParticleArrays p = random_particles(300, Eigen::Matrix3d::Identity(), 5);
+  // Clustered so that pairs exist: within 0.1 % of the cell's x and
+  // 0.003 % of its z, some at the near faces and some at the far ones, so
+  // that pairs across the periodic images exist too.
+  for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      Eigen::Vector3d &s = p.reduced_position[i];
+      s[0]               = (i % 2 ? 0.999 : 0.) + 0.001 * s[0];
+      s[2]               = (i % 3 ? 0.99997 : 0.) + 3.3e-5 * s[2];
+      s[0] -= std::floor(s[0]);
+      s[2] -= std::floor(s[2]);
+      p.position[i] = h * s;
+    }
+  NeighborSearch             search;
+  std::vector<PairCandidate> cells, brute;
+  search.find_pairs(p, cell, 3e-6, cells);
+  EXPECT_TRUE(search.used_cells());
+  EXPECT_LE(search.bin_count(), 8u * p.size());
+  EXPECT_GE(search.bin_count(), 27u);
+  find_pairs_brute_force(p, cell, 3e-6, brute);
+  EXPECT_GT(brute.size(), 100u);
+  expect_same_pairs(cells, brute);
+  std::size_t across = 0;
+  for (const PairCandidate &c : brute)
+    across += c.image_shift.squaredNorm() > 0.;
+  EXPECT_GT(across, 10u) << "test must include pairs across images";
+}
+
 TEST(NeighborSearch, SmallCellFallsBackToMinimumImage)
 {
   const Eigen::Matrix3d h = 70e-6 * Eigen::Matrix3d::Identity();
