@@ -442,6 +442,11 @@ namespace femxdem::coupling
     for (const std::string &v :
          Utilities::split_string_list(prm.get("Stress levels")))
       settings.stress_levels.push_back(Utilities::string_to_double(v));
+    settings.unload_fraction = prm.get_double("Unload fraction");
+    settings.unload_reload_strains.clear();
+    for (const std::string &v :
+         Utilities::split_string_list(prm.get("Unload-reload strains")))
+      settings.unload_reload_strains.push_back(Utilities::string_to_double(v));
     settings.stress_ratio       = prm.get_double("Stress ratio");
     settings.confining_pressure = prm.get_double("Confining pressure");
     settings.mean_stress        = prm.get_double("Mean stress");

@@ -157,3 +157,9 @@ add_test(NAME hostile.bvp.fresh_run_rve_snapshots
 set_tests_properties(hostile.bvp.fresh_run_rve_snapshots PROPERTIES
                      FIXTURES_REQUIRED dem_sample LABELS "hostile;app;coupling"
                      PASS_REGULAR_EXPRESSION FRESH_RUN_SNAPSHOTS_OK)
+
+# femxdem-rve's unload-reload entries are read (they were ignored).
+add_test(NAME app.rve.unload_reload
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_unload_reload.sh $<TARGET_FILE:femxdem-rve>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app.rve.unload_reload PROPERTIES LABELS app PASS_REGULAR_EXPRESSION UNLOAD_RELOAD_OK)
