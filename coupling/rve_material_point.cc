@@ -777,7 +777,12 @@ namespace femxdem::coupling
         has_trial      = false;
         last_is_trial  = false;
         update_state_variables(committed_state);
-        trim_history(); // only once the record has been accepted
+        // The history file and snapshots are trimmed at the first commit
+        // after the resume, not here: a resume refused later (another
+        // point's record, a rank's cell) must leave every file as it was.
+        history_start.clear();
+        trim_pending = !history_base.empty();
+        trim_at      = n_commits;
       }
 
       const dem::RveState &
@@ -978,6 +983,10 @@ namespace femxdem::coupling
       unsigned int                     n_commits = 0;
       /** Header and first row of a fresh history file, until it is started. */
       std::string history_start;
+      /** Loaded from a checkpoint at commit trim_at: trim_history() is due
+       *  at the next commit (write_history()). */
+      bool         trim_pending = false;
+      unsigned int trim_at      = 0;
 
       /** One history row; a particle VTU every Snapshot every commits. */
       static constexpr const char *history_header =
@@ -1009,7 +1018,8 @@ namespace femxdem::coupling
       /**
        * Appends the committed state's row to the history file; the first
        * call of a fresh run starts the file with the header and the sample's
-       * row (a resumed run has trimmed it in load()).
+       * row; the first call after a resume trims it to the checkpoint's
+       * commit first (trim_history()).
        */
       void
       write_history()
@@ -1017,6 +1027,11 @@ namespace femxdem::coupling
         if (history_base.empty())
           return;
         const std::string file = history_base + ".tsv";
+        if (trim_pending)
+          {
+            trim_history(trim_at);
+            trim_pending = false;
+          }
         if (!history_start.empty())
           {
             fem::write_atomically(file, history_start + history_row());
@@ -1029,13 +1044,13 @@ namespace femxdem::coupling
       }
 
       /**
-       * On resume (state loaded at commit n_commits): keeps the header and
-       * the rows up to the checkpoint and drops any written after it (a run
-       * killed past its checkpoint), so that the file ends as in an
+       * After a resume (state loaded at commit @p last): keeps the header
+       * and the rows up to the checkpoint and drops any written after it (a
+       * run killed past its checkpoint), so that the file ends as in an
        * uninterrupted run; later rows are appended.
        */
       void
-      trim_history()
+      trim_history(const unsigned int last)
       {
         if (history_base.empty())
           return;
@@ -1044,11 +1059,10 @@ namespace femxdem::coupling
         std::ifstream     in(file);
         for (std::string line; std::getline(in, line);)
           if (line.empty() || !std::isdigit(line[0]) ||
-              std::stoul(line) <= n_commits)
+              std::stoul(line) <= last)
             kept += line + "\n";
         fem::write_atomically(file, kept.empty() ? history_header : kept);
-        history_start.clear();
-        remove_snapshots_after(n_commits); // written after the checkpoint
+        remove_snapshots_after(last); // written after the checkpoint
       }
 
       /** Removes this point's snapshots (<base>_NNNN.vtu) of commits after

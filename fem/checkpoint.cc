@@ -5,8 +5,10 @@
 // checksums, 5 the manifest's checksum and the point keys in theirs):
 //   manifest.h5   rank 0: time, step, next dt, ranks, dofs, degree, quadrature,
 //                 cells; the problem definition, the time series rows and
-//                 PVD records so far; manifest_checksum [1] (FNV-1a of all
-//                 of these, in that order)
+//                 PVD records so far; rank_checksums [ranks] (each rank
+//                 file's digest: FNV-1a of its cell and point checksums);
+//                 manifest_checksum [1] (FNV-1a of all of these, in that
+//                 order, each dataset's length before its bytes)
 //   rank_<r>.h5   per rank: cell_keys [n_c], cell_dofs [n_c x dofs_per_cell]
 //                 (the FE solution by cell, so any partition can read it),
 //                 point_cell_keys / point_q [n_p], point_response
@@ -111,15 +113,33 @@ namespace femxdem::fem
       return fnv1a(record, record_size, h);
     }
 
-    /** FNV-1a of the bytes of @p v..., one after the other: the manifest's
-     *  datasets in the order they are written. */
+    /** FNV-1a of each of @p v..., its length (a uint64) and then its
+     *  bytes, one after the other: the manifest's datasets in the order
+     *  they are written. */
     template <typename... Vectors>
     std::uint64_t
     checksum_of(const Vectors &...v)
     {
       std::uint64_t h = 0xcbf29ce484222325ull;
-      ((h = fnv1a(v.data(), v.size() * sizeof(*v.data()), h)), ...);
+      const auto    add = [&h](const auto &x) {
+        const std::uint64_t n = x.size();
+        h                     = fnv1a(&n, sizeof(n), h);
+        h = fnv1a(x.data(), x.size() * sizeof(*x.data()), h);
+      };
+      (add(v), ...);
       return h;
+    }
+
+    /** The digest of a rank file that the manifest keeps (rank_checksums),
+     *  binding the file to it: FNV-1a of its cell checksum and its point
+     *  checksums. */
+    std::uint64_t
+    rank_digest(const std::uint64_t               cell_sum,
+                const std::vector<std::uint64_t> &point_sums)
+    {
+      return fnv1a(point_sums.data(),
+                   point_sums.size() * sizeof(std::uint64_t),
+                   fnv1a(&cell_sum, sizeof(cell_sum)));
     }
 
     std::string
@@ -206,6 +226,16 @@ namespace femxdem::fem
                                                  record.size()));
             }
         }
+    const std::uint64_t cell_sum =
+      fnv1a(cell_dofs.data(),
+            cell_dofs.size() * sizeof(double),
+            fnv1a(cell_keys.data(), cell_keys.size() * sizeof(std::uint64_t)));
+    // Every rank file's digest goes into the manifest (a rank file of
+    // another checkpoint is refused).
+    const std::vector<std::uint64_t> rank_digests =
+      Utilities::MPI::gather(mpi_communicator,
+                             rank_digest(cell_sum, checksums),
+                             0);
     // A write that fails on any rank (a full disk) fails the checkpoint on
     // all of them, after its temporary directory is removed: the previous
     // checkpoint stays, and no rank waits at a barrier for a failed one.
@@ -222,13 +252,7 @@ namespace femxdem::fem
           write(f, "point_offsets", offsets);
           write(f, "point_bytes", blob);
           write(f, "point_checksums", checksums);
-          write(f,
-                "cell_checksum",
-                std::vector<std::uint64_t>{
-                  fnv1a(cell_dofs.data(),
-                        cell_dofs.size() * sizeof(double),
-                        fnv1a(cell_keys.data(),
-                              cell_keys.size() * sizeof(std::uint64_t)))});
+          write(f, "cell_checksum", std::vector<std::uint64_t>{cell_sum});
           // The file's in-memory image holds them now: free them before
           // close() copies that image (peak memory 2x the file, not 3x).
           std::vector<char>().swap(blob);
@@ -268,6 +292,7 @@ namespace femxdem::fem
             write(f, "summary_rows", summary);
             write(f, "pvd_times", pvd_times);
             write(f, "pvd_names", names);
+            write(f, "rank_checksums", rank_digests);
             write(f,
                   "manifest_checksum",
                   std::vector<std::uint64_t>{checksum_of(scalars,
@@ -276,7 +301,8 @@ namespace femxdem::fem
                                                          steps,
                                                          summary,
                                                          pvd_times,
-                                                         names)});
+                                                         names,
+                                                         rank_digests)});
             f.close();
           }
       }
@@ -347,6 +373,7 @@ namespace femxdem::fem
     const auto summary    = read<char>(f, manifest, "summary_rows");
     const auto pvd_times  = read<double>(f, manifest, "pvd_times");
     const auto pvd_names  = read<char>(f, manifest, "pvd_names");
+    const auto rank_sums  = read<std::uint64_t>(f, manifest, "rank_checksums");
     const auto manifest_sum =
       read<std::uint64_t>(f, manifest, "manifest_checksum");
     AssertThrow(manifest_sum.size() == 1 &&
@@ -356,7 +383,9 @@ namespace femxdem::fem
                                                  steps,
                                                  summary,
                                                  pvd_times,
-                                                 pvd_names),
+                                                 pvd_names,
+                                                 rank_sums) &&
+                  rank_sums.size() == static_cast<std::size_t>(s[4]),
                 ExcMessage("checkpoint '" + manifest +
                            "' fails its checksum (damaged file)"));
     auto mismatch =
@@ -488,6 +517,10 @@ namespace femxdem::fem
                                    point +
                                    " fails its checksum (damaged file)"));
           }
+        AssertThrow(rank_digest(cell_sum[0], sums) == rank_sums[r],
+                    ExcMessage("checkpoint '" + name +
+                               "' does not belong to its manifest (a rank "
+                               "file of another checkpoint or step)"));
         for (std::size_t c = 0; c < keys.size(); ++c)
           if (own.count(keys[c]))
             cell_values[keys[c]].assign(values.begin() + c * per_cell,
@@ -502,27 +535,36 @@ namespace femxdem::fem
       }
 
     std::vector<types::global_dof_index> dofs(per_cell);
+    // Every owned cell and point has its data before any is applied (a
+    // point's load() keeps its record; its files are trimmed only at its
+    // next commit, so a refused resume changes nothing on disk).
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const std::uint64_t key = stable_cell_key(cell->id());
+          AssertThrow(cell_values.count(key) > 0,
+                      ExcMessage("checkpoint '" + directory +
+                                 "': no data for cell " +
+                                 cell->id().to_string()));
+          for (const auto &p : storage.get_data(cell))
+            AssertThrow(point_values.count({key, p->info.q_point}) > 0,
+                        ExcMessage("checkpoint '" + directory +
+                                   "': no data for Gauss point " +
+                                   std::to_string(p->info.q_point) +
+                                   " of cell " + cell->id().to_string()));
+        }
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           const std::uint64_t key = stable_cell_key(cell->id());
           const auto          it  = cell_values.find(key);
-          AssertThrow(it != cell_values.end(),
-                      ExcMessage("checkpoint '" + directory +
-                                 "': no data for cell " +
-                                 cell->id().to_string()));
           cell->get_dof_indices(dofs);
           for (unsigned int i = 0; i < per_cell; ++i)
             if (locally_owned.is_element(dofs[i]))
               solution[dofs[i]] = it->second[i];
           for (const auto &p : storage.get_data(cell))
             {
-              const auto pv = point_values.find({key, p->info.q_point});
-              AssertThrow(pv != point_values.end(),
-                          ExcMessage("checkpoint '" + directory +
-                                     "': no data for Gauss point " +
-                                     std::to_string(p->info.q_point) +
-                                     " of cell " + cell->id().to_string()));
+              const auto    pv = point_values.find({key, p->info.q_point});
               const double *v = pv->second.first.data();
               std::copy(v, v + 9, &p->grad_u[0][0]);
               unsigned int k = 9;

@@ -14,7 +14,8 @@
 #  4. a flipped byte in one RVE record, a NaN in a stored response and two
 #     points' q swapped are refused (exit code 1; checksum, finiteness)
 #     naming the file and the Gauss point, and no RVE history file is
-#     changed; so is a flipped byte of the manifest (its checksum).
+#     changed; so are a flipped byte of the manifest (its checksum) and a
+#     rank file of another checkpoint (the manifest's rank_checksums).
 set -euo pipefail
 bvp=$1 prm=$2 sample=$3
 work=$(mktemp -d restart.XXXX)
@@ -65,6 +66,7 @@ for d in ref stopped killed corrupt other; do make_prm $d; done
 "$bvp" --threads 1 ref.prm > ref.log
 "$bvp" --threads 1 --max-steps 3 stopped.prm > stopped1.log
 grep -q "stopped after step 3" stopped1.log
+mkdir stopped_step3 && cp stopped/checkpoint/rank_0.h5 stopped_step3/ # for part 4
 "$bvp" --threads 1 --resume stopped.prm > stopped2.log
 # A --max-steps stop checkpoints at its own step (Checkpoint every = 2).
 grep -q "resumed from .* at step 3" stopped2.log
@@ -146,6 +148,16 @@ damage swapped_q 'd = f["point_q"]; a, b = int(d[0]), int(d[1]); assert a != b; 
 grep -q "rank_0.h5': the record of Gauss point [0-9]* of cell key [0-9]* fails its checksum" swapped_q.log || { cat swapped_q.log; exit 1; }
 echo "damaged records refused, RVE histories untouched"
 
+# A rank file of another checkpoint (an earlier step's, each file valid in
+# itself): refused, as it does not belong to the manifest.
+cp -r ref foreign_rank
+make_prm foreign_rank
+sed -i 's/set End time = 0.1/set End time = 0.2/' foreign_rank.prm
+cp stopped_step3/rank_0.h5 foreign_rank/checkpoint/rank_0.h5
+refused foreign_rank.log --threads 1 --resume foreign_rank.prm
+grep -q "rank_0.h5' does not belong to its manifest" foreign_rank.log || { cat foreign_rank.log; exit 1; }
+echo "foreign rank file refused"
+
 # One byte of the manifest's time series: refused by its checksum.
 cp -r ref damaged_manifest
 make_prm damaged_manifest
@@ -174,11 +186,17 @@ with h5py.File(sys.argv[1], "r+") as f:
     f["problem_definition"] = np.frombuffer(kept.encode(), dtype=np.int8)
     # An older femxdem would have written a consistent manifest: its
     # checksum (FNV-1a of the datasets' bytes in this order) is renewed.
+    # (each dataset's length, a uint64, before its bytes)
     h = 0xcbf29ce484222325
-    for name in ["scalars", "problem_definition", "series_rows", "step_rows",
-                 "summary_rows", "pvd_times", "pvd_names"]:
-        for b in f[name][:].tobytes():
+    def add(data):
+        global h
+        for b in data:
             h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+    for name in ["scalars", "problem_definition", "series_rows", "step_rows",
+                 "summary_rows", "pvd_times", "pvd_names", "rank_checksums"]:
+        d = f[name][:]
+        add(np.uint64(len(d)).tobytes())
+        add(d.tobytes())
     f["manifest_checksum"][0] = np.uint64(h)
 PY
 refused older.log --threads 1 --resume older.prm
