@@ -532,36 +532,39 @@ namespace femxdem::coupling
   void
   RveSeriesWriter::write(const int stage, const dem::PeriodicRve &rve)
   {
-    errno                           = 0;
+    // The row is formatted first and written at once, so that errno is
+    // the write's when it fails (the arithmetic may set it too).
+    std::ostringstream row;
+    row << std::setprecision(8); // as out (constructor)
     const dem::Measurements &m      = rve.measurements();
     const Eigen::Matrix3d    eps    = rve.state().cell.strain - strain0;
     const dem::SoilStress    s      = dem::to_soil_stress(m.stress);
     const dem::SoilStrain    strain = dem::to_soil_strain(eps);
-    out << stage << '\t' << rve.state().step << '\t' << rve.state().time
-        << '\t' << -eps(2, 2) << '\t' << -eps(0, 0) << '\t' << -eps(1, 1)
-        << '\t' << strain.volumetric << '\t' << strain.shear << '\t'
-        << s.principal[0] << '\t' << s.principal[1] << '\t' << s.principal[2]
-        << '\t' << s.p << '\t' << s.q << '\t' << m.void_ratio << '\t'
+    row << stage << '\t' << rve.state().step << '\t' << rve.state().time << '\t'
+        << -eps(2, 2) << '\t' << -eps(0, 0) << '\t' << -eps(1, 1) << '\t'
+        << strain.volumetric << '\t' << strain.shear << '\t' << s.principal[0]
+        << '\t' << s.principal[1] << '\t' << s.principal[2] << '\t' << s.p
+        << '\t' << s.q << '\t' << m.void_ratio << '\t'
         << m.bond_degradation_number << '\t' << m.bond_degradation_stress
         << '\t' << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
         << m.n_broken_bonds << '\t' << m.inertial_number << '\t'
         << m.unbalanced_force_ratio;
     const dem::PlasticStrains plastic =
       dem::plastic_strains(eps, m.stress, stress0, moduli);
-    out << '\t' << plastic.volumetric << '\t' << plastic.shear << '\t'
+    row << '\t' << plastic.volumetric << '\t' << plastic.shear << '\t'
         << plastic.equivalent;
     if (envelope)
       {
         // nan where eta_f or B_sigma is undefined (p <= 0, B_0 outside
         // [0, 1]: dem/degradation_fits.h).
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        out << '\t' << (s.p > 0. ? envelope->failure_stress_ratio(s.p) : nan)
-            << '\t'
-            << dem::stress_path_independent_degradation(
-                 m.bond_degradation_stress,
-                 s.p,
-                 s.q,
-                 *envelope);
+        row
+          << '\t' << (s.p > 0. ? envelope->failure_stress_ratio(s.p) : nan)
+          << '\t'
+          << dem::stress_path_independent_degradation(m.bond_degradation_stress,
+                                                      s.p,
+                                                      s.q,
+                                                      *envelope);
       }
     if (rve.parameters().track_energy)
       {
@@ -571,7 +574,7 @@ namespace femxdem::coupling
         const double nan = std::numeric_limits<double>::quiet_NaN();
         if (!e.started)
           for (int c = 0; c < 10; ++c)
-            out << '\t' << nan;
+            row << '\t' << nan;
         else
           for (const double v : {e.boundary_work,
                                  e.elastic,
@@ -583,11 +586,13 @@ namespace femxdem::coupling
                                  e.breakage,
                                  e.fire,
                                  e.imbalance()})
-            out << '\t' << v;
+            row << '\t' << v;
       }
-    out << '\n';
+    row << '\n';
     // A full disk shows when the stream's buffer is written: stop then,
     // not after the whole test.
+    errno = 0;
+    out << row.str();
     if (!out)
       fail();
   }

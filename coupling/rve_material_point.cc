@@ -1081,11 +1081,15 @@ namespace femxdem::coupling
         for (const auto &entry : fs::directory_iterator(dir, ignored))
           {
             const std::string name = entry.path().filename().string();
-            if (name.size() != stem.size() + 8 || name.rfind(stem, 0) != 0 ||
+            // <stem><4 or more digits>.vtu (int_to_string pads to 4 digits
+            // and does not truncate).
+            if (name.size() < stem.size() + 8 || name.rfind(stem, 0) != 0 ||
                 name.compare(name.size() - 4, 4, ".vtu") != 0)
               continue;
-            const std::string digits = name.substr(stem.size(), 4);
-            if (std::all_of(digits.begin(),
+            const std::string digits =
+              name.substr(stem.size(), name.size() - stem.size() - 4);
+            if (digits.size() <= 9 &&
+                std::all_of(digits.begin(),
                             digits.end(),
                             [](const char c) {
                               return std::isdigit(

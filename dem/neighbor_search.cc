@@ -71,7 +71,8 @@ namespace femxdem::dem
     // its empty volume (a reference run was killed at 24 GB) and overflow
     // the bin index. Larger bins find the same pairs (any bin >= range
     // does), so the largest count is halved, never below 3, until the
-    // total fits; packings of any solid fraction stay below the cap.
+    // total fits. Packings denser than a solid fraction of about 0.03 stay
+    // below the cap, and the pairs found do not depend on the bins.
     double count[3];
     for (int d = 0; d < 3; ++d)
       count[d] = std::min(std::floor(widths[d] / range), 1e6);

@@ -13,8 +13,9 @@
 
 namespace femxdem::fem
 {
-  /** @p path made absolute against @p base (the .prm's folder) when it is
-   *  relative, lexically normalised; an absolute @p path is returned as
+  /** @p path joined to @p base (the .prm's folder, absolute where the apps
+   *  call it) when it is relative, lexically normalised ("a/../b" is "b",
+   *  also when a is a symbolic link); an absolute @p path is returned as
    *  given, and an empty one stays empty. */
   inline std::string
   resolve_path(const std::string &base, const std::string &path)

@@ -1186,10 +1186,16 @@ namespace femxdem::fem
               errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : "";
             const std::string stem =
               dir + "/solution_" + Utilities::int_to_string(step_number, 4);
-            const std::string piece =
+            // The piece as deal.II 9.4 names it: one file per rank below
+            // 4 ranks (the n_groups = 4 of the call), else one per group.
+            const unsigned int n_ranks =
+              Utilities::MPI::n_mpi_processes(mpi_communicator);
+            const unsigned int n_files = n_ranks < 4 ? n_ranks : 4;
+            const std::string  piece =
               stem + "." +
-              std::to_string(
-                Utilities::MPI::this_mpi_process(mpi_communicator)) +
+              Utilities::int_to_string(
+                Utilities::MPI::this_mpi_process(mpi_communicator) % n_files,
+                Utilities::needed_digits(n_files - 1)) +
               ".vtu";
             // Only files this rank may have begun (never a directory that
             // stands in their place).
@@ -1203,8 +1209,10 @@ namespace femxdem::fem
                           "cannot write the VTU output of step " +
                           std::to_string(step_number) + ": '" + piece +
                           "' (this rank's piece) or '" + stem + ".pvtu'" +
-                          (reason.empty() ? ": " + short_message(e) : reason) +
-                          "; this step's files were removed"));
+                          (reason.empty() ? "" : reason) + ": " +
+                          short_message(e) +
+                          "; this rank's files of this step were removed (on "
+                          "several ranks the others' stay)"));
           }
         pvd_records.emplace_back(current_time, pvtu);
         if (root)

@@ -150,7 +150,9 @@ namespace
     // after this barrier).
     MPI_Barrier(comm);
     // A resume writes parameters.prm only once its checkpoint is accepted:
-    // a refused one leaves the run's directory as it was.
+    // a refused one leaves the run's tables, fields, checkpoint and RVE
+    // histories as they were (setup has rewritten the history points'
+    // step-0 snapshots, with the same contents).
     if (resume)
       {
         solver.read_checkpoint(parameters.output.directory + "/checkpoint");

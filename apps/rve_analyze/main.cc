@@ -115,11 +115,13 @@ namespace
         while (first + 1 < s.rows && stage[first] != stage[s.rows - 1])
           ++first;
       }
+    // The last run of rows at or beyond 90 % of the strain, found from the
+    // end (epsilon_d_p need not grow monotonically).
     const std::vector<double> &x = s.column(name);
     const double from            = x[first] + 0.9 * (x[s.rows - 1] - x[first]);
-    std::size_t  row             = first;
-    while (row + 1 < s.rows && x[row] < from)
-      ++row;
+    std::size_t                row             = s.rows - 1;
+    while (row > first && x[row - 1] >= from)
+      --row;
     return {row, name};
   }
 

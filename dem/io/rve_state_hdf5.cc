@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -553,12 +554,16 @@ namespace femxdem::dem
     if (!out)
       {
         const std::string reason = errno != 0 ? std::strerror(errno) : "";
-        std::remove(temporary.c_str());
+        // A partial file only (never a directory of that name).
+        std::error_code ignored;
+        const bool      partial =
+          std::filesystem::is_regular_file(temporary, ignored) &&
+          std::filesystem::remove(temporary, ignored);
         DEM_REQUIRE(false,
                     "cannot write '"
                       << temporary << "'"
                       << (reason.empty() ? "" : " (" + reason + ")")
-                      << "; the partial file was removed");
+                      << (partial ? "; the partial file was removed" : ""));
       }
     const int renamed = std::rename(temporary.c_str(), file_name.c_str());
     const std::string reason = std::strerror(errno);

@@ -22,7 +22,7 @@ set_prm first.prm "Newton/Maximum iterations=2"
 if "$bvp" --threads 1 first.prm > first.log 2>&1; then cat first.log; echo "MINSTEP_RUN_EXIT_0"; exit 1; fi
 grep -q "load step cut below Minimum step" first.log || { cat first.log; exit 1; }
 # The message names the applied conditions (a later step than the first).
-grep -q "applied: Dirichlet boundaries '[^']*'.*Pressures '[^']*'" first.log ||
+grep -q "load step cut below Minimum step.*applied: Dirichlet boundaries '[^']*'.*Pressures '[^']*'" first.log ||
   { cat first.log; echo "the applied loads are not named"; exit 1; }
 grep -q "and a checkpoint of that state" first.log || { cat first.log; exit 1; }
 [[ -f out/checkpoint/manifest.h5 ]] || { echo "no checkpoint written"; exit 1; }

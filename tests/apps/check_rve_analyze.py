@@ -113,6 +113,37 @@ r = analyse("dense_late", dense_late)
 checks_peak.append(("rising end written densely refused",
                     r.returncode != 0 and "shows no peak" in r.stderr + r.stdout
                     and "90 % of its epsilon_d_p" in r.stderr + r.stdout))
+# A femxdem-rve series (stage and epsilon_1 columns): a long isotropic
+# stage to epsilon_1 = 0.5, then a shearing stage from 0.5 to 0.6 whose q
+# peaks at 0.55 and stays: the last tenth of the *shearing* strain
+# (0.59-0.6) is flat, so it is a strength (over all rows, 0.54-0.6 would
+# take in the rise and refuse it).
+def femxdem_series(name, rows):
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        f.write("# 1: stage (-)\n# 2: epsilon_1 (-)\n# 3: p (Pa)\n# 4: q (Pa)\n"
+                "# 5: B_0 (-)\n# 6: epsilon_d_p (-)\n")
+        for row in rows:
+            f.write("\t".join(f"{v:.10g}" for v in row) + "\n")
+    return path
+
+
+s3 = 100e3
+q_peak = s3
+for _ in range(200):
+    q_peak = eta_f(s3 + q_peak / 3.0) * (s3 + q_peak / 3.0)
+staged = [(1, 0.5 * k / 50, s3, 0.0, 0.0, 0.0) for k in range(51)]
+for k in range(1, 101):
+    e1 = 0.5 + 0.1 * k / 100
+    qk = q_peak * min(1.0, (e1 - 0.5) / 0.05)
+    pk = s3 + qk / 3.0
+    eps = e1 - 0.5
+    bs = 1.0 - math.exp(-ca * eps ** cb)
+    staged.append((2, e1, pk, qk, bs * (1.0 + (qk / pk / eta_f(pk)) ** 2) / 2.0, eps))
+r = analyse("staged", femxdem_series("ctt_staged.tsv", staged))
+if r.returncode != 0:
+    print(r.stdout + r.stderr)
+checks_peak.append(("plateau of the last stage (epsilon_1) accepted", r.returncode == 0))
 for name, good in checks_peak:
     print(f"{name}: {'ok' if good else 'FAIL'}")
     ok &= good

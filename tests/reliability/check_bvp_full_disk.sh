@@ -28,7 +28,7 @@ run() { # name, tmpfs size, VTU, Checkpoint every
   ls -la disk/out
 }
 run vtu 16k true 0
-grep -q "error: cannot write the VTU output of step 0: '[^']*/solution_0000.0.vtu' (this rank's piece) or '[^']*/solution_0000.pvtu' (No space left on device); this step's files were removed" vtu.log ||
+grep -q "error: cannot write the VTU output of step 0: '[^']*/solution_0000.0.vtu' (this rank's piece) or '[^']*/solution_0000.pvtu' (No space left on device): .*; this rank's files of this step were removed" vtu.log ||
   { echo "NO_MESSAGE: vtu"; exit 1; }
 left=$(ls disk/out/*vtu 2>/dev/null)
 [ -z "$left" ] || { echo "LEFT_BEHIND: $left"; exit 1; }
