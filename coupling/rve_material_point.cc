@@ -1174,12 +1174,7 @@ namespace femxdem::coupling
           << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
         const std::string name =
           history_base + "_" + Utilities::int_to_string(n_commits, 4) + ".vtu";
-        std::ofstream file(name + ".tmp");
-        file << vtu.str();
-        file.close();
-        AssertThrow(file,
-                    ExcMessage("dem rve: cannot write '" + name + ".tmp'"));
-        std::filesystem::rename(name + ".tmp", name);
+        fem::write_atomically(name, vtu.str());
       }
     };
   } // namespace

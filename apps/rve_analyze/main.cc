@@ -12,6 +12,7 @@
 // DIR/analysis.txt holds one 'key = value' line per result.
 #include "apps/command_line.h"
 #include "dem/degradation_fits.h"
+#include "dem/io/write_atomically.h"
 
 #include <algorithm>
 #include <cmath>
@@ -296,7 +297,7 @@ main(int argc, char **argv)
           dem::DegradationPath b0_path, bs_path;
           const std::string    file =
             output + "/" + base_name(s.name) + "_bsigma.tsv";
-          std::ofstream out(file + ".part");
+          std::ostringstream out;
           out << "# B_sigma (eq. 26) of " << s.name
               << "\n# 1: epsilon_d_p (-)\n# 2: eta (-)\n"
               << "# 3: eta_f (-)\n# 4: B_0 (-)\n# 5: B_sigma (-)\n"
@@ -327,8 +328,7 @@ main(int argc, char **argv)
                   bsigma_all.push_back(bs);
                 }
             }
-          out.close();
-          std::rename((file + ".part").c_str(), file.c_str());
+          dem::write_file_atomically(file, out.str());
           b0_paths.push_back(b0_path);
           bsigma_paths.push_back(bs_path);
         }
@@ -340,7 +340,7 @@ main(int argc, char **argv)
       const double spread_bsigma = dem::degradation_spread(bsigma_paths);
 
       const std::string file = output + "/analysis.txt";
-      std::ofstream     out(file + ".part");
+      std::ostringstream out;
       out << std::setprecision(6) << "# femxdem-rve-analyze: " << all.size()
           << " series, " << ctt.size() << " CTT peaks\n"
           << "envelope_M = " << envelope.M
@@ -361,8 +361,7 @@ main(int argc, char **argv)
           << "\nfit_points = " << eps_all.size()
           << "\nspread_B_0 = " << spread_b0
           << "\nspread_B_sigma = " << spread_bsigma << "\n";
-      out.close();
-      std::rename((file + ".part").c_str(), file.c_str());
+      dem::write_file_atomically(file, out.str());
       std::cout << "envelope M = " << envelope.M << ", p_t = " << envelope.p_t
                 << " Pa, p_c = " << envelope.p_c << " Pa, n = " << envelope.n
                 << " (R^2 = " << envelope_fit.r_squared

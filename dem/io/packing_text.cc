@@ -1,6 +1,7 @@
 #include "dem/io/packing_text.h"
 
 #include "dem/assert.h"
+#include "dem/io/write_atomically.h"
 
 #include <algorithm>
 #include <array>
@@ -125,25 +126,18 @@ namespace femxdem::dem
   void
   write_packing_text(const std::string &file_name, const Packing &packing)
   {
-    const std::string temporary = file_name + ".part";
-    {
-      std::ofstream out(temporary);
-      DEM_REQUIRE(out, "cannot write '" << temporary << "'");
-      out << "# femxdem packing 1\n# cell: H row by row [m]; then x y z "
-             "radius [m]\ncell";
-      out << std::setprecision(17);
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-          out << ' ' << packing.h(r, c);
-      out << '\n';
-      for (std::size_t i = 0; i < packing.radii.size(); ++i)
-        out << packing.positions[i][0] << ' ' << packing.positions[i][1] << ' '
-            << packing.positions[i][2] << ' ' << packing.radii[i] << '\n';
-      out.close();
-      DEM_REQUIRE(out, "error while writing '" << temporary << "'");
-    }
-    DEM_REQUIRE(std::rename(temporary.c_str(), file_name.c_str()) == 0,
-                "cannot rename '" << temporary << "' to '" << file_name << "'");
+    std::ostringstream out;
+    out << "# femxdem packing 1\n# cell: H row by row [m]; then x y z "
+           "radius [m]\ncell";
+    out << std::setprecision(17);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        out << ' ' << packing.h(r, c);
+    out << '\n';
+    for (std::size_t i = 0; i < packing.radii.size(); ++i)
+      out << packing.positions[i][0] << ' ' << packing.positions[i][1] << ' '
+          << packing.positions[i][2] << ' ' << packing.radii[i] << '\n';
+    write_file_atomically(file_name, out.str());
   }
 
   void

@@ -1,6 +1,7 @@
 #include "dem/io/rve_state_hdf5.h"
 
 #include "dem/assert.h"
+#include "dem/io/write_atomically.h"
 
 #include <hdf5.h>
 
@@ -547,31 +548,7 @@ namespace femxdem::dem
       DEM_REQUIRE(H5Fget_file_image(file, image.data(), image.size()) == size,
                   "cannot make the HDF5 image of '" << file_name << "'");
     }
-    errno = 0;
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(image.data(), static_cast<std::streamsize>(image.size()));
-    out.close();
-    if (!out)
-      {
-        const std::string reason = errno != 0 ? std::strerror(errno) : "";
-        // A partial file only (never a directory of that name).
-        std::error_code ignored;
-        const bool      partial =
-          std::filesystem::is_regular_file(temporary, ignored) &&
-          std::filesystem::remove(temporary, ignored);
-        DEM_REQUIRE(false,
-                    "cannot write '"
-                      << temporary << "'"
-                      << (reason.empty() ? "" : " (" + reason + ")")
-                      << (partial ? "; the partial file was removed" : ""));
-      }
-    const int renamed = std::rename(temporary.c_str(), file_name.c_str());
-    const std::string reason = std::strerror(errno);
-    if (renamed != 0)
-      std::remove(temporary.c_str());
-    DEM_REQUIRE(renamed == 0,
-                "cannot rename '" << temporary << "' to '" << file_name << "' ("
-                                  << reason << ")");
+    write_file_atomically(file_name, image.data(), image.size());
   }
 
   RveStateFileContents
