@@ -1083,19 +1083,8 @@ namespace femxdem::coupling
             const std::string name = entry.path().filename().string();
             // <stem><4 or more digits>.vtu (int_to_string pads to 4 digits
             // and does not truncate).
-            if (name.size() < stem.size() + 8 || name.rfind(stem, 0) != 0 ||
-                name.compare(name.size() - 4, 4, ".vtu") != 0)
-              continue;
-            const std::string digits =
-              name.substr(stem.size(), name.size() - stem.size() - 4);
-            if (digits.size() <= 9 &&
-                std::all_of(digits.begin(),
-                            digits.end(),
-                            [](const char c) {
-                              return std::isdigit(
-                                static_cast<unsigned char>(c));
-                            }) &&
-                std::stoul(digits) > last)
+            const auto index = fem::numbered_file_index(name, stem, {"vtu"});
+            if (index && *index > last)
               fs::remove(entry.path(), ignored);
           }
       }

@@ -3,6 +3,7 @@
 #include "fem/exception_text.h"
 #include "fem/hdf5_io.h"
 #include "fem/mesh.h"
+#include "fem/paths.h"
 #include "fem/point_statistics.h"
 #include "fem/write_atomically.h"
 
@@ -1372,27 +1373,7 @@ namespace femxdem::fem
     const auto numbered = [](const std::string           &name,
                              const std::string           &prefix,
                              const std::set<std::string> &extensions) {
-      if (name.rfind(prefix, 0) != 0)
-        return false;
-      std::size_t i = prefix.size(), digits = 0;
-      const auto  digit = [&](const std::size_t k) {
-        return k < name.size() &&
-               std::isdigit(static_cast<unsigned char>(name[k]));
-      };
-      while (digit(i))
-        ++i, ++digits;
-      if (digits < 4 || i >= name.size() || name[i] != '.')
-        return false;
-      std::size_t j = i + 1;
-      if (digit(j))
-        {
-          while (digit(j))
-            ++j;
-          if (j >= name.size() || name[j] != '.')
-            return false;
-          i = j;
-        }
-      return extensions.count(name.substr(i + 1)) > 0;
+      return numbered_file_index(name, prefix, extensions).has_value();
     };
     const std::set<std::string> series  = {"load_displacement.tsv",
                                            "steps.tsv",

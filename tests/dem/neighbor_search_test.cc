@@ -34,6 +34,15 @@ namespace
     return p;
   }
 
+  std::size_t
+  pairs_across_images(const std::vector<PairCandidate> &pairs)
+  {
+    std::size_t across = 0;
+    for (const PairCandidate &c : pairs)
+      across += c.image_shift.squaredNorm() > 0.;
+    return across;
+  }
+
   void
   expect_same_pairs(const std::vector<PairCandidate> &a,
                     const std::vector<PairCandidate> &b)
@@ -62,10 +71,8 @@ TEST(NeighborSearch, LinkedCellsEqualBruteForceInCubicCell)
       find_pairs_brute_force(p, cell, 3e-6, brute);
       EXPECT_GT(brute.size(), 100u);
       expect_same_pairs(cells, brute);
-      std::size_t across = 0;
-      for (const PairCandidate &c : brute)
-        across += c.image_shift.squaredNorm() > 0.;
-      EXPECT_GT(across, 10u) << "test must include pairs across images";
+      EXPECT_GT(pairs_across_images(brute), 10u)
+        << "test must include pairs across images";
     }
 }
 
@@ -120,10 +127,8 @@ TEST(NeighborSearch, StretchedCellKeepsItsBinsBoundedAndFindsEveryPair)
   find_pairs_brute_force(p, cell, 3e-6, brute);
   EXPECT_GT(brute.size(), 100u);
   expect_same_pairs(cells, brute);
-  std::size_t across = 0;
-  for (const PairCandidate &c : brute)
-    across += c.image_shift.squaredNorm() > 0.;
-  EXPECT_GT(across, 10u) << "test must include pairs across images";
+  EXPECT_GT(pairs_across_images(brute), 10u)
+    << "test must include pairs across images";
 }
 
 TEST(NeighborSearch, SmallCellFallsBackToMinimumImage)
