@@ -53,42 +53,36 @@ add_test(NAME app.rve_analyze.version
 set_tests_properties(app.rve_analyze.version PROPERTIES LABELS app
                      PASS_REGULAR_EXPRESSION "femxdem-rve-analyze \\(femxdem\\) revision .*build type.*VERSION_EXIT_0")
 
-# A DEM time step above the critical one inside femxdem-bvp: refused at model
-# creation, naming both time steps, with no developer location.
-add_test(NAME hostile.bvp.dem_time_step_large
-         COMMAND bash ${reliability_dir}/bvp_dem_refusal.sh $<TARGET_FILE:femxdem-bvp>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
-                 "s|    set Tangent = sample moduli|    set Tangent = sample moduli\\n    subsection Numerics\\n      set Time step = 1e-3\\n    end|"
-         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
-set_tests_properties(hostile.bvp.dem_time_step_large PROPERTIES
-                     FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
-                     PASS_REGULAR_EXPRESSION "Time step = 0.001 s is above the critical time step.*REFUSED_CLEANLY"
-                     FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;DEVELOPER_LOCATION")
-
-# A DEM time step a million times below the critical one inside femxdem-bvp
-# (the issue's 1e-300 s): refused at model creation, naming both.
-add_test(NAME hostile.bvp.dem_time_step_tiny
-         COMMAND bash ${reliability_dir}/bvp_dem_refusal.sh $<TARGET_FILE:femxdem-bvp>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
-                 "s|    set Tangent = sample moduli|    set Tangent = sample moduli\\n    subsection Numerics\\n      set Time step = 1e-300\\n    end|"
-         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
-set_tests_properties(hostile.bvp.dem_time_step_tiny PROPERTIES
-                     FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
-                     PASS_REGULAR_EXPRESSION "Time step = 1e-300 s is below 1e-6 of the critical time step.*REFUSED_CLEANLY"
-                     FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;DEVELOPER_LOCATION")
-
+# femxdem_bvp_dem_time_step(<name> <Time step> <pass regex> [debug]): the
+# two-cell FEM x DEM case with a fixed DEM Time step must be refused at model
+# creation (bvp_dem_refusal.sh); without "debug" the message must carry no
+# developer location, with it (FEMXDEM_DEBUG=1) it must.
+function(femxdem_bvp_dem_time_step name time_step pass)
+  set(fail "NOT_A_REFUSAL;DEVELOPER_LOCATION")
+  if(ARGN STREQUAL "debug")
+    set(fail "NOT_A_REFUSAL;NO_DEVELOPER_LOCATION")
+  endif()
+  add_test(NAME hostile.bvp.${name}
+           COMMAND bash ${reliability_dir}/bvp_dem_refusal.sh $<TARGET_FILE:femxdem-bvp>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
+                   "s|    set Tangent = sample moduli|    set Tangent = sample moduli\\n    subsection Numerics\\n      set Time step = ${time_step}\\n    end|"
+                   ${ARGN}
+           WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
+  set_tests_properties(hostile.bvp.${name} PROPERTIES
+                       FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
+                       PASS_REGULAR_EXPRESSION "${pass}"
+                       FAIL_REGULAR_EXPRESSION "${fail}")
+endfunction()
+# A DEM time step above the critical one, and a million times below it (the
+# issue's 1e-300 s), inside femxdem-bvp: refused, naming both time steps.
+femxdem_bvp_dem_time_step(dem_time_step_large 1e-3
+  "Time step = 0.001 s is above the critical time step.*REFUSED_CLEANLY")
+femxdem_bvp_dem_time_step(dem_time_step_tiny 1e-300
+  "Time step = 1e-300 s is below 1e-6 of the critical time step.*REFUSED_CLEANLY")
 # The same with FEMXDEM_DEBUG=1: the message ends in the developers'
 # location of the dem::Error.
-add_test(NAME hostile.bvp.dem_error_location_in_debug
-         COMMAND bash ${reliability_dir}/bvp_dem_refusal.sh $<TARGET_FILE:femxdem-bvp>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/two_cells.prm ${FEMXDEM_COUPLING_DIR}/sample_150.h5
-                 "s|    set Tangent = sample moduli|    set Tangent = sample moduli\\n    subsection Numerics\\n      set Time step = 1e-3\\n    end|"
-                 debug
-         WORKING_DIRECTORY ${FEMXDEM_COUPLING_DIR})
-set_tests_properties(hostile.bvp.dem_error_location_in_debug PROPERTIES
-                     FIXTURES_REQUIRED dem_sample LABELS "hostile;app"
-                     PASS_REGULAR_EXPRESSION "Time step = 0.001 s is above the critical time step.*\\.cc:[0-9]+\\].*REFUSED_CLEANLY"
-                     FAIL_REGULAR_EXPRESSION "NOT_A_REFUSAL;NO_DEVELOPER_LOCATION")
+femxdem_bvp_dem_time_step(dem_error_location_in_debug 1e-3
+  "Time step = 0.001 s is above the critical time step.*\\.cc:[0-9]+\\].*REFUSED_CLEANLY" debug)
 
 # Refusal tests defined elsewhere that belong to the hostile set too.
 set_property(TEST coupling.restart app.bvp.minimum_step_checkpoint
