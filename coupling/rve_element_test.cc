@@ -499,14 +499,17 @@ namespace femxdem::coupling
                              "unbalanced_force_ratio (-)",
                              "epsilon_v_p (-)",
                              "epsilon_s_p (-)",
-                             "epsilon_d_p (-)"};
+                             "epsilon_d_p (-)",
+                             "B_0_axial (-)"};
     out
       << "# femxdem-rve series: compression positive; strains from the start of the test,\n"
          "# epsilon_1 = axial (z), epsilon_2 = x, epsilon_3 = y; sigma_1 >= sigma_2 >= sigma_3\n"
       << "# plastic strains: eps_v^p = eps_v - (p - p0)/K, eps_s^p = eps_s - (q - q0)/(3G),\n"
       << "# eps_d^p = sqrt(eps_v^p^2 + eps_s^p^2); unload-reload probe moduli K = "
-      << moduli.bulk << " Pa, G = " << moduli.shear
-      << " Pa; p0 = " << stress0.p << " Pa, q0 = " << stress0.q << " Pa\n";
+      << moduli.bulk << " Pa, G = " << moduli.shear << " Pa; p0 = " << stress0.p
+      << " Pa, q0 = " << stress0.q << " Pa\n"
+      << "# B_0 = tr sigma^(d) / tr sigma (eq. 25, AMBIG-7); B_0_axial the same "
+         "of the zz (axial) components\n";
     int k = 1;
     for (const char *c : columns)
       out << "# " << k++ << ": " << c << "\n";
@@ -552,7 +555,7 @@ namespace femxdem::coupling
     const dem::PlasticStrains plastic =
       dem::plastic_strains(eps, m.stress, stress0, moduli);
     row << '\t' << plastic.volumetric << '\t' << plastic.shear << '\t'
-        << plastic.equivalent;
+        << plastic.equivalent << '\t' << dem::axial_bond_degradation_stress(m);
     if (envelope)
       {
         // nan where eta_f or B_sigma is undefined (p <= 0, B_0 outside

@@ -77,6 +77,20 @@ namespace femxdem::dem
   };
 
   /**
+   * B_0 of eq. 25 from the axial (z) normal component instead of the trace
+   * (AMBIG-7): sigma^(d)_zz / sigma_zz, the share of the stress along the
+   * loading axis (sigma_1 of every element test of the paper) carried by
+   * contacts without an intact bond; a sensitivity check of the trace
+   * definition (docs/paper_reproduction.md). 0 where sigma_zz = 0, as
+   * Measurements::bond_degradation_stress [-].
+   */
+  inline double
+  axial_bond_degradation_stress(const Measurements &m)
+  {
+    return m.stress(2, 2) != 0. ? m.stress_unbonded(2, 2) / m.stress(2, 2) : 0.;
+  }
+
+  /**
    * The energy balance of a run (docs/energy_balance.md), kept while
    * RveParameters::track_energy is on [J]. Values at the time of the last
    * force evaluation (step n): the work done on the sample by the cell, the

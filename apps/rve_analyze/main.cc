@@ -8,7 +8,15 @@
 // 2. B_sigma = 2 B_0 / (1 + (eta/eta_f)^2) (eq. 26) for every row of every
 //    series (CTT and --paths), written to DIR/<name>_bsigma.tsv;
 // 3. eq. 28 and eq. 29 fitted to (eps_d^p, B_sigma) of all series together;
-// 4. the spread across series of B_0 and of B_sigma at equal eps_d^p.
+// 4. the spread across series of B_0 and of B_sigma at equal eps_d^p;
+// 5. with --predict: eq. 28 fitted to the CTT and --paths series only (as
+//    the paper recommends: 1D + CTT), then evaluated on the --predict series
+//    (e.g. CSR 1.0, CSR 0.4, TTT): the RMS error of that prediction for
+//    B_sigma, and the same with B_0 in place of B_sigma (eq. 28 fitted to
+//    B_0 of the same series), the test of the collapse claim
+//    (docs/paper_reproduction.md).
+// --b0-column NAME reads B_0 from another column (B_0_axial: the
+// sensitivity check of eq. 25's trace definition).
 // DIR/analysis.txt holds one 'key = value' line per result.
 #include "apps/command_line.h"
 #include "dem/degradation_fits.h"
@@ -163,6 +171,17 @@ namespace
       }
   }
 
+  /** The value of "key = value" in the lines of @p text. */
+  std::string
+  value_of(const std::string &text, const std::string &key)
+  {
+    const std::size_t at = text.find("\n" + key + " = ");
+    if (at == std::string::npos)
+      return "";
+    const std::size_t from = at + key.size() + 4;
+    return text.substr(from, text.find('\n', from) - from);
+  }
+
   std::string
   base_name(const std::string &path)
   {
@@ -181,8 +200,8 @@ main(int argc, char **argv)
 {
   try
     {
-      std::vector<std::string>  ctt, paths;
-      std::string               output;
+      std::vector<std::string>  ctt, paths, predict;
+      std::string               output, b0_column = "B_0";
       std::vector<std::string> *target      = nullptr;
       bool                      peak_at_end = false;
       for (int a = 1; a < argc; ++a)
@@ -192,10 +211,16 @@ main(int argc, char **argv)
             {
               std::cout
                 << "usage: femxdem-rve-analyze --output DIR --ctt a.tsv b.tsv c.tsv d.tsv "
-                   "[--paths e.tsv ...] [--peak-at-end]\n"
+                   "[--paths e.tsv ...] [--predict f.tsv ...] [--b0-column NAME] "
+                   "[--peak-at-end]\n"
                    "       femxdem-rve-analyze --help | --version\n"
                    "  --peak-at-end: take a CTT's last q as its peak when q is "
-                   "still rising there (else refused)\n";
+                   "still rising there (else refused)\n"
+                   "  --predict: series left out of the eq. 28/29 fits; eq. 28 "
+                   "fitted to the other series' B_sigma and to their B_0 is "
+                   "evaluated on them (predict_rms_B_sigma, predict_rms_B_0)\n"
+                   "  --b0-column NAME: B_0 from column NAME (default B_0; "
+                   "e.g. B_0_axial)\n";
               return 0;
             }
           if (arg == "--version")
@@ -213,6 +238,15 @@ main(int argc, char **argv)
             target = &ctt;
           else if (arg == "--paths")
             target = &paths;
+          else if (arg == "--predict")
+            target = &predict;
+          else if (arg == "--b0-column")
+            {
+              if (a + 1 >= argc)
+                throw std::runtime_error("--b0-column needs a column name");
+              b0_column = argv[++a];
+              target    = nullptr;
+            }
           else if (arg == "--output")
             {
               if (a + 1 >= argc)
@@ -274,6 +308,11 @@ main(int argc, char **argv)
         }
       for (const std::string &f : paths)
         all.push_back(read_series(f));
+      // The first n_fitted series are fitted; the --predict ones after them
+      // only evaluated.
+      const std::size_t n_fitted = all.size();
+      for (const std::string &f : predict)
+        all.push_back(read_series(f));
 
       double p_max = 0., eta_max = 0.;
       for (std::size_t k = 0; k < peak_p.size(); ++k)
@@ -290,10 +329,11 @@ main(int argc, char **argv)
                                            envelope_fit.parameters[2],
                                            envelope_fit.parameters[3]};
 
-      std::vector<double>               eps_all, bsigma_all;
+      std::vector<double>               eps_all, bsigma_all, b0_all;
       std::vector<dem::DegradationPath> b0_paths, bsigma_paths;
-      for (const Series &s : all)
+      for (std::size_t i = 0; i < all.size(); ++i)
         {
+          const Series        &s = all[i];
           dem::DegradationPath b0_path, bs_path;
           const std::string    file =
             output + "/" + base_name(s.name) + "_bsigma.tsv";
@@ -301,11 +341,15 @@ main(int argc, char **argv)
           out << "# B_sigma (eq. 26) of " << s.name
               << "\n# 1: epsilon_d_p (-)\n# 2: eta (-)\n"
               << "# 3: eta_f (-)\n# 4: B_0 (-)\n# 5: B_sigma (-)\n"
+              << "# 6: stage (-)\n"
+              << (b0_column == "B_0" ? "" :
+                                       "# B_0 from column " + b0_column + "\n")
               << std::setprecision(8);
+          const bool has_stage = s.columns.count("stage") > 0;
           for (std::size_t k = 0; k < s.rows; ++k)
             {
               const double p  = s.column("p")[k];
-              const double b0 = s.column("B_0")[k];
+              const double b0 = s.column(b0_column)[k];
               const double bs =
                 dem::stress_path_independent_degradation(b0,
                                                          p,
@@ -317,15 +361,17 @@ main(int argc, char **argv)
               const double eta_f = envelope.failure_stress_ratio(p);
               const double eps   = s.column("epsilon_d_p")[k];
               out << eps << '\t' << eta << '\t' << eta_f << '\t' << b0 << '\t'
-                  << bs << '\n';
+                  << bs << '\t' << (has_stage ? s.column("stage")[k] : 0.)
+                  << '\n';
               b0_path.plastic_strain.push_back(eps);
               b0_path.degradation.push_back(b0);
               bs_path.plastic_strain.push_back(eps);
               bs_path.degradation.push_back(bs);
-              if (eps > 0.)
+              if (eps > 0. && i < n_fitted)
                 {
                   eps_all.push_back(eps);
                   bsigma_all.push_back(bs);
+                  b0_all.push_back(b0);
                 }
             }
           dem::write_file_atomically(file, out.str());
@@ -338,6 +384,61 @@ main(int argc, char **argv)
         dem::fit_hyperbolic_degradation(eps_all, bsigma_all);
       const double spread_b0     = dem::degradation_spread(b0_paths);
       const double spread_bsigma = dem::degradation_spread(bsigma_paths);
+
+      // The prediction of the --predict series by eq. 28 fitted to the
+      // others: for B_sigma with the fit above, for B_0 with eq. 28 fitted
+      // to B_0 of the same rows. RMS over the rows with eps_d^p > 0.
+      std::ostringstream prediction;
+      if (!predict.empty())
+        {
+          const dem::FitResult b0_exponential =
+            dem::fit_exponential_degradation(eps_all, b0_all);
+          double      sum_bs = 0., sum_b0 = 0.;
+          std::size_t count = 0;
+          prediction << std::setprecision(6)
+                     << "\neq28_B_0_c_a = " << b0_exponential.parameters[0]
+                     << "\neq28_B_0_c_b = " << b0_exponential.parameters[1]
+                     << "\neq28_B_0_r_squared = " << b0_exponential.r_squared;
+          for (std::size_t i = n_fitted; i < all.size(); ++i)
+            {
+              const dem::DegradationPath &b0 = b0_paths[i],
+                                         &bs = bsigma_paths[i];
+              double      path_bs = 0., path_b0 = 0.;
+              std::size_t n = 0;
+              for (std::size_t k = 0; k < bs.plastic_strain.size(); ++k)
+                {
+                  const double eps = bs.plastic_strain[k];
+                  if (!(eps > 0.))
+                    continue;
+                  const double e_bs =
+                    bs.degradation[k] -
+                    dem::exponential_degradation(eps,
+                                                 exponential.parameters[0],
+                                                 exponential.parameters[1]);
+                  const double e_b0 =
+                    b0.degradation[k] -
+                    dem::exponential_degradation(eps,
+                                                 b0_exponential.parameters[0],
+                                                 b0_exponential.parameters[1]);
+                  path_bs += e_bs * e_bs;
+                  path_b0 += e_b0 * e_b0;
+                  ++n;
+                }
+              sum_bs += path_bs;
+              sum_b0 += path_b0;
+              count += n;
+              prediction << "\npredict_" << i - n_fitted << " = " << all[i].name
+                         << " points " << n << " rms_B_sigma "
+                         << (n ? std::sqrt(path_bs / n) : 0.) << " rms_B_0 "
+                         << (n ? std::sqrt(path_b0 / n) : 0.);
+            }
+          if (count == 0)
+            throw std::runtime_error(
+              "the --predict series have no row with eps_d^p > 0");
+          prediction << "\npredict_points = " << count
+                     << "\npredict_rms_B_sigma = " << std::sqrt(sum_bs / count)
+                     << "\npredict_rms_B_0 = " << std::sqrt(sum_b0 / count);
+        }
 
       const std::string file = output + "/analysis.txt";
       std::ostringstream out;
@@ -360,7 +461,8 @@ main(int argc, char **argv)
           << "\neq29_r_squared = " << hyperbolic.r_squared
           << "\nfit_points = " << eps_all.size()
           << "\nspread_B_0 = " << spread_b0
-          << "\nspread_B_sigma = " << spread_bsigma << "\n";
+          << "\nspread_B_sigma = " << spread_bsigma << prediction.str()
+          << "\nb0_column = " << b0_column << "\n";
       dem::write_file_atomically(file, out.str());
       std::cout << "envelope M = " << envelope.M << ", p_t = " << envelope.p_t
                 << " Pa, p_c = " << envelope.p_c << " Pa, n = " << envelope.n
@@ -373,7 +475,15 @@ main(int argc, char **argv)
                 << " (R^2 = " << hyperbolic.r_squared
                 << ")\nspread across paths at equal "
                 << "eps_d^p: B_0 " << spread_b0 << ", B_sigma " << spread_bsigma
-                << "\nwrote " << file << "\n";
+                << "\n";
+      if (!predict.empty())
+        std::cout << "eq. 28 fitted to " << n_fitted
+                  << " series, RMS error on the " << predict.size()
+                  << " --predict series: B_sigma "
+                  << value_of(prediction.str(), "predict_rms_B_sigma")
+                  << ", B_0 " << value_of(prediction.str(), "predict_rms_B_0")
+                  << "\n";
+      std::cout << "wrote " << file << "\n";
     }
   catch (std::exception &exc)
     {

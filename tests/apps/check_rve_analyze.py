@@ -3,6 +3,10 @@
 known eq-27 envelope and whose B_0 follows a known eq-28 law of B_sigma
 (B_0 = B_sigma (1 + (eta/eta_f)^2) / 2), plus a constant-eta path. The
 analysis must recover the law and find B_sigma less path-dependent than B_0.
+Also: the 'no peak' check by the last tenth of the strain; --predict (a
+path left out of the fits is predicted exactly for B_sigma and not for B_0,
+a path of another law not at all, the fit unchanged); --b0-column (B_0 from
+another column: its law recovered; a missing column refused by name).
 Usage: check_rve_analyze.py <femxdem-rve-analyze> <work dir>"""
 import math
 import os
@@ -145,6 +149,78 @@ if r.returncode != 0:
     print(r.stdout + r.stderr)
 checks_peak.append(("plateau of the last stage (epsilon_1) accepted", r.returncode == 0))
 for name, good in checks_peak:
+    print(f"{name}: {'ok' if good else 'FAIL'}")
+    ok &= good
+
+# --predict: series left out of the fits and predicted by eq. 28 fitted to
+# the others. A path at eta = 0.6 whose B_sigma follows the same law is
+# predicted exactly for B_sigma, not for B_0 (whose law differs by path).
+def compression(eta, name, law_ca=ca):
+    rows = []
+    for k in range(1, 101):
+        eps = 0.001 * k
+        pk = 50e3 + 3e6 * eps
+        bs = 1.0 - math.exp(-law_ca * eps ** cb)
+        rows.append((pk, eta * pk, bs * (1.0 + (eta / eta_f(pk)) ** 2) / 2.0, eps))
+    return write(name, rows)
+
+
+predicted = compression(0.6, "csr_predicted.tsv")
+out_predict = os.path.join(work, "predict")
+r = subprocess.run([app, "--output", out_predict, "--ctt", *ctt, "--paths", path,
+                    "--predict", predicted], capture_output=True, text=True)
+pred = {}
+if r.returncode == 0:
+    for line in open(os.path.join(out_predict, "analysis.txt")):
+        if "=" in line and not line.startswith("#"):
+            k, v = line.split("=", 1)
+            pred[k.strip()] = v.strip()
+else:
+    print(r.stdout + r.stderr)
+get = lambda k: float(pred.get(k, "nan"))
+checks_predict = [
+    ("predicted B_sigma exact (rms < 1e-3)", get("predict_rms_B_sigma") < 1e-3),
+    ("predicted B_0 off (rms > 0.02)", get("predict_rms_B_0") > 0.02),
+    ("100 predicted points", pred.get("predict_points") == "100"),
+    # The predicted rows stay out of the fit: it still recovers the law.
+    ("fit unchanged by --predict", abs(get("eq28_c_a") - float(result["eq28_c_a"])) < 1e-6 * ca),
+    ("one line per predicted series", pred.get("predict_0", "").startswith(predicted)),
+    ("summary printed", "--predict series: B_sigma" in r.stdout),
+]
+# A predicted path whose B_sigma follows another law (c_a = 10) is not
+# predicted: its B_sigma error is large.
+r2 = subprocess.run([app, "--output", os.path.join(work, "predict_other"), "--ctt", *ctt,
+                     "--paths", path, "--predict", compression(0.6, "csr_other.tsv", 10.0)],
+                    capture_output=True, text=True)
+other = dict(l.split(" = ", 1) for l in open(os.path.join(work, "predict_other", "analysis.txt"))
+             if " = " in l) if r2.returncode == 0 else {}
+checks_predict.append(("other law: B_sigma prediction off (rms > 0.05)",
+                       float(other.get("predict_rms_B_sigma", "0")) > 0.05))
+# --b0-column: B_0 read from another column. The same CTT series with a
+# column B_0_alt built from the law with c_a = 10: the fit recovers 10.
+alt = []
+for c in ctt:
+    rows = [[float(v) for v in l.split()] for l in open(c) if not l.startswith("#")]
+    name = os.path.basename(c).replace(".tsv", "_alt.tsv")
+    with open(os.path.join(work, name), "w") as f:
+        f.write("# 1: p (Pa)\n# 2: q (Pa)\n# 3: B_0 (-)\n# 4: epsilon_d_p (-)\n# 5: B_0_alt (-)\n")
+        for pk, qk, b0, eps in rows:
+            bs = 1.0 - math.exp(-10.0 * eps ** cb)
+            f.write("\t".join(f"{v:.10g}" for v in (pk, qk, b0, eps,
+                                                    bs * (1.0 + (qk / pk / eta_f(pk)) ** 2) / 2.0)) + "\n")
+    alt.append(os.path.join(work, name))
+r3 = subprocess.run([app, "--output", os.path.join(work, "alt"), "--ctt", *alt, "--b0-column", "B_0_alt"],
+                    capture_output=True, text=True)
+alt_result = dict(l.strip().split(" = ", 1) for l in open(os.path.join(work, "alt", "analysis.txt"))
+                  if " = " in l) if r3.returncode == 0 else {}
+checks_predict.append(("--b0-column B_0_alt: c_a = 10 recovered",
+                       abs(float(alt_result.get("eq28_c_a", "0")) - 10.0) < 0.1))
+checks_predict.append(("--b0-column named in analysis.txt", alt_result.get("b0_column") == "B_0_alt"))
+r4 = subprocess.run([app, "--output", os.path.join(work, "alt_missing"), "--ctt", *ctt, "--b0-column", "B_0_axial"],
+                    capture_output=True, text=True)
+checks_predict.append(("missing --b0-column refused, column named",
+                       r4.returncode != 0 and "no column 'B_0_axial'" in r4.stderr))
+for name, good in checks_predict:
     print(f"{name}: {'ok' if good else 'FAIL'}")
     ok &= good
 

@@ -45,7 +45,7 @@ cat from_sample.prm > with_envelope.prm
 printf 'subsection Degradation\n  set Strength envelope = 1.2, 1e5, 1e7, 2\nend\n' >> with_envelope.prm
 mv series.tsv series_plain.tsv
 "$app" with_envelope.prm > log3
-grep -q '^# 25: eta_f (-)' series.tsv && grep -q '^# 26: B_sigma (-)' series.tsv \
+grep -q '^# 26: eta_f (-)' series.tsv && grep -q '^# 27: B_sigma (-)' series.tsv \
   || { echo "envelope columns missing"; exit 1; }
 /usr/bin/python3 - series_plain.tsv series.tsv <<'PY'
 import math, sys
@@ -53,8 +53,8 @@ rows = lambda f: [l.split() for l in open(f) if not l.startswith('#')]
 plain, full = rows(sys.argv[1]), rows(sys.argv[2])
 assert len(plain) == len(full) > 2, (len(plain), len(full))
 for a, b in zip(plain, full):
-    assert a == b[:24], "columns 1-24 differ with the envelope"
-    p, q, b0, eta_f, bs = float(b[11]), float(b[12]), float(b[15]), float(b[24]), float(b[25])
+    assert a == b[:25], "columns 1-25 differ with the envelope"
+    p, q, b0, eta_f, bs = float(b[11]), float(b[12]), float(b[15]), float(b[25]), float(b[26])
     M, pt, pc, n = 1.2, 1e5, 1e7, 2.   # eq. 27, as in dem/degradation_fits.h
     base = pc / (p + pt) - 1
     expect_eta_f = max(M * (p + pt) / p * base**(1 / n), M) if base > 0 else M
