@@ -131,14 +131,15 @@ set_tests_properties(app.localisation_map PROPERTIES PASS_REGULAR_EXPRESSION "LO
 
 # The paper-claims checker reports every claim, 'not-run' when its inputs are missing.
 add_test(NAME app.check_paper_claims.empty
-         COMMAND bash -c "set -o pipefail && mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign > empty_campaign/claims.txt && grep -c 'verdict=not-run' empty_campaign/claims.txt | grep -qx 15 && echo ALL_NOT_RUN"
+         COMMAND bash -c "set -o pipefail && mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign > empty_campaign/claims.txt && test $(grep -c '^claim=' empty_campaign/claims.txt) -ge 50 && ! grep '^claim=' empty_campaign/claims.txt | grep -v 'verdict=not-run' && echo ALL_NOT_RUN"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # (The script's own exit code counts: it is no longer lost in a pipe.)
 set_tests_properties(app.check_paper_claims.empty PROPERTIES PASS_REGULAR_EXPRESSION "ALL_NOT_RUN" LABELS app)
-# Its holds/fails logic, on three tiny synthetic campaigns (1D, CSR 0.4 and
-# CTT series and analysis.txt of samples I and II): each of the 15 claims
-# holds in one and fails in another, in cases that change verdict if the
-# claim's comparison is inverted; its exit code is checked directly (no pipe).
+# Its holds/fails logic on synthetic campaigns (every run of
+# scripts/paper_campaign.py for two seeds, analytic series): every claim
+# holds on a baseline built to agree with the paper, and each of 37
+# perturbations of one feature turns the claims it names to 'fails' (or
+# 'not-run'); its exit code is checked directly (no pipe).
 add_test(NAME app.check_paper_claims.synthetic
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_paper_claims_synthetic.py
                  ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py ${CMAKE_CURRENT_BINARY_DIR}/synthetic_campaign)

@@ -1,204 +1,287 @@
 #!/usr/bin/python3
 """check_paper_claims_synthetic.py <check_paper_claims.py> <work dir>: the
-paper-claims checker's holds/fails logic on tiny synthetic campaigns whose
-verdicts are known: 1D and CSR 0.4 compression series and two CTTs of
-samples I and II (with B_0 and B_N), and the two samples' analysis.txt.
-Every one of the 15 claims holds in one campaign and fails in another, with
-its numbers printed, and each case is built so that inverting the claim's
-comparison (or dropping one of its conditions) changes its verdict:
-structural yield of I, gradual yield of II, the CSR 0.4 separation of I and
-II (too early, too late, never), B -> 1 in shearing (the largest final B_N
-counts), B_0 below B_N in compression (CSR 0.4 of I left out, of II not),
-B_0 reaching B_N at the end of shearing (every CTT), more softening and
-more dilation with stronger bonds (strictly), the same critical state (q
-and e each checked), the B_sigma collapse of I and of II. A third campaign
-has no analysis: its two collapse claims are 'not-run'.
-The checker's exit code must be 0 (a crash is not a verdict), read
-directly, not through a pipe. Prints PAPER_CLAIMS_SYNTHETIC_OK."""
+paper-claims checker on synthetic campaigns whose verdicts are known.
+
+A baseline campaign (two seeds, samples I and II, every run of
+scripts/paper_campaign.py, analytic series built to agree with the paper:
+a sharp yield of I and a gradual one of II, coincident 1D/CSR 1.0/0.7
+curves, CSR 0.4 separating at 1.5x the paper's p, B rising at a decreasing
+rate after a threshold strain, B_0 < B_N in compression but not in sample
+I's CSR 0.4, softening and dilation stronger in II, the same critical
+state, ...) must give 'holds' for every claim. Then each perturbation
+changes one feature of the baseline and must turn the claims it names to
+'fails' (or 'not-run'), so that every claim is seen to fail when its
+feature is absent, and the rule's direction is checked. An empty campaign
+gives 'not-run' for every claim. The checker's exit code must be 0.
+Prints PAPER_CLAIMS_SYNTHETIC_OK."""
+import copy
+import math
 import os
 import shutil
 import subprocess
 import sys
 
+import numpy as np
+
 checker, root = sys.argv[1], sys.argv[2]
 shutil.rmtree(root, ignore_errors=True)
+os.makedirs(root)
+
+COLUMNS = ["stage", "epsilon_1", "epsilon_v", "epsilon_s", "sigma_1", "p", "q", "void_ratio",
+           "B_N", "B_0", "epsilon_d_p"]
+K_PROBE, G_PROBE = 5e7, 4e7
+LEVELS = [25e3 * 2 ** (k / 2) for k in range(15)]
+CTT = (25e3, 50e3, 100e3, 200e3, 400e3)
+
+BASE = {
+    # compression: e = e0 - pre log10(p/p0) - (post-pre) max(0, log10(p/p_y))
+    "I": dict(pre=0.01, post=0.2, p_y=100e3, csr_factor={"csr_0.4": 1.3, "csr_0.7": 1.15, "csr_1.0": 1.0, "1d": 1.1},
+              sep=65e3, threshold=0.001, a_comp=120.0, b0_power=1.5, b0_power_csr04=0.8,
+              curve_offset=0.0, concave=True,
+              # shearing
+              q_peak=lambda s3: 1.6 * s3 + 20e3, q_cs=lambda s3: 1.5 * s3, soft_length=0.02,
+              dilation=0.0, b_start=lambda s3: 0.1 if s3 > 50e3 else 0.0,
+              a_shear=lambda k: 40.0 * (1 + 0.02 * k), b0_shear_power=1.5, b0_end_shift=0.0,
+              ttt_q=lambda b: 200e3 * (1 - 0.2 * b), ttt_e=lambda b: 0.85 + 0.01 * b,
+              ttt_a=lambda b: 40.0 * (1 - 0.02 * b), ttt_soft=0.1, e_drift=0.0, q_drift=0.0,
+              half_rate_q=1.0, cycle_G=1.0, cycle_K=1.0,
+              rms=(0.05, 0.15), r2=0.95, h_b=1.0, bsigma_max=1.0),
+    "II": dict(pre=0.01, post=0.03, p_y=200e3, csr_factor={"csr_0.4": 1.6, "csr_0.7": 1.3, "csr_1.0": 1.0, "1d": 1.2},
+               sep=400e3, threshold=0.005, a_comp=120.0, b0_power=1.5, b0_power_csr04=1.5,
+               curve_offset=0.0, concave=True,
+               q_peak=lambda s3: 2.0 * s3 + 150e3, q_cs=lambda s3: 1.5 * s3, soft_length=0.02,
+               dilation=0.02, b_start=lambda s3: 0.0,
+               a_shear=lambda k: 20.0 * (1 + 0.3 * k), b0_shear_power=1.5, b0_end_shift=0.0,
+               ttt_q=lambda b: 300e3 * (1 - 0.2 * b), ttt_e=lambda b: 0.86 + 0.01 * b,
+               ttt_a=lambda b: 40.0 * (1 - 0.3 * b), ttt_soft=0.3, e_drift=0.0, q_drift=0.0,
+               half_rate_q=1.0, cycle_G=1.0, cycle_K=1.0,
+               rms=(0.05, 0.15), r2=0.95, h_b=1.0, bsigma_max=1.0),
+}
 
 
-def write_series(work, name, header, rows):
-    os.makedirs(os.path.join(work, name))
-    with open(os.path.join(work, name, "series.tsv"), "w") as f:
-        for i, n in enumerate(header, 1):
-            f.write(f"# {i}: {n}\n")
-        f.writelines("\t".join(repr(float(v)) for v in r) + "\n" for r in rows)
+def write(folder, rows, moduli=True):
+    os.makedirs(folder)
+    with open(os.path.join(folder, "series.tsv"), "w") as f:
+        if moduli:
+            f.write(f"# plastic strains ...; unload-reload probe moduli K = {K_PROBE:g} Pa, G = {G_PROBE:g} Pa; p0 = 0 Pa\n")
+        for i, n in enumerate(COLUMNS, 1):
+            f.write(f"# {i}: {n} (-)\n")
+        for r in rows:
+            f.write("\t".join(repr(float(r[c])) for c in COLUMNS) + "\n")
 
 
-def series(work, name, void_ratios, b0, bn):
-    """A compression series (1D or CSR): stage 0 (compaction, ignored), then
-    stages 1..4 at p = sigma_1 = 1e4..1e7 Pa ending at the given void
-    ratios."""
-    rows = [(0, 5e3, 5e3, 0.85, 0.0, 0.0)]
-    for k, e in enumerate(void_ratios, start=1):
-        p = 10.0 ** (3 + k)
-        rows += [(k, 0.5 * p, 0.5 * p, e + 0.001, b0, bn), (k, p, p, e, b0, bn)]
-    write_series(work, name, ["stage ()", "p (Pa)", "sigma_1 (Pa)", "void_ratio ()", "B_0 ()", "B_N ()"],
-                 rows)
+def compression(k, case, seed, cycles=False):
+    """Stage-end rows (one row per level, stage = level number)."""
+    csr = case != "1d" and float(case.split("_")[1])
+    e0, rows, stage = 0.95 + 0.001 * seed, [], 0
+    ev = 0.0
+    for j, p in enumerate(LEVELS):
+        e = e0 - k["pre"] * math.log10(p / LEVELS[0]) - (k["post"] - k["pre"]) * max(0.0, math.log10(p / k["p_y"]))
+        if case == "csr_0.7":
+            e += k["curve_offset"]
+        if case == "csr_0.4" and p > k["sep"]:
+            e -= 0.1 * math.log10(p / k["sep"])
+        eps = 0.001 * (j + 1) ** 1.5
+        a = k["a_comp"] * k["csr_factor"][case]
+        x = max(0.0, eps - k["threshold"])
+        bn = 1 - math.exp(-a * x) if k["concave"] else min(1.0, (a * x / 6) ** 2)
+        power = k["b0_power_csr04"] if case == "csr_0.4" else k["b0_power"]
+        ev += 0.01
+        row = dict(epsilon_1=ev, epsilon_v=ev, epsilon_s=0.0, sigma_1=p, p=p, q=(0.5 * p if csr and csr < 1 else 0.0),
+                   void_ratio=e, B_N=bn, B_0=bn ** power, epsilon_d_p=eps)
+        stage += 1
+        rows.append(dict(row, stage=stage))
+        if cycles:
+            stage += 1
+            rows.append(dict(row, stage=stage, p=p / 2, epsilon_v=ev - (p / 2) / (K_PROBE * k["cycle_K"])))
+            stage += 1
+            rows.append(dict(row, stage=stage))
+    return rows
 
 
-def ctt(work, name, q, e, b0, bn):
-    """A CTT series: q and e along the shearing (one stage); B_0 and B_N rise
-    linearly to their final values."""
-    n = len(q)
-    rows = [(1, q[i], e[i], b0 * i / (n - 1), bn * i / (n - 1)) for i in range(n)]
-    write_series(work, name, ["stage ()", "q (Pa)", "void_ratio ()", "B_0 ()", "B_N ()"], rows)
+def shear(k, s3, level, seed, marks=(), q_scale=1.0):
+    """Stage 1 (isotropic, two rows), then the shearing to 20 % (stage 2, or
+    split at the marks with an unloading stage after each)."""
+    iso = dict(epsilon_1=0.0, epsilon_v=0.0, epsilon_s=0.0, sigma_1=s3, p=s3, q=0.0, void_ratio=0.93)
+    b_start = k["b_start"](s3)
+    eps_start = 0.02 if b_start > 0 else 0.0
+    rows = [dict(iso, stage=1, B_N=0.0, B_0=0.0, epsilon_d_p=0.0),
+            dict(iso, stage=1, B_N=b_start, B_0=b_start ** k["b0_shear_power"], epsilon_d_p=eps_start)]
+    e_cs = 0.9 - 0.05 * math.log2(s3 / 25e3)
+    qp, qcs = k["q_peak"](s3) * q_scale, k["q_cs"](s3)
+    a = k["a_shear"](level)
+    stage = 2
+    for e1 in np.linspace(0.0, 0.2, 201):
+        q = qp * e1 / 0.01 if e1 < 0.01 else qcs + (qp - qcs) * math.exp(-(e1 - 0.01) / k["soft_length"])
+        q *= 1 - k["q_drift"] * max(0.0, e1 - 0.1)
+        e = (e_cs + (0.93 - e_cs) * math.exp(-e1 / 0.02) - k["dilation"] * math.exp(-((e1 - 0.05) / 0.02) ** 2)
+             + k["e_drift"] * e1)
+        eps = eps_start + e1
+        bn = 1 - (1 - b_start) * math.exp(-a * e1)
+        b0 = bn ** k["b0_shear_power"]
+        if e1 > 0.15:
+            b0 = min(1.0, b0 + k["b0_end_shift"] * (e1 - 0.15) / 0.05)
+        row = dict(stage=stage, epsilon_1=e1, epsilon_v=0.0, epsilon_s=e1, sigma_1=s3 + q, p=s3 + q / 3, q=q,
+                   void_ratio=e + 0.001 * seed, B_N=bn, B_0=b0, epsilon_d_p=eps)
+        rows.append(row)
+        if any(abs(e1 - m) < 1e-9 for m in marks):
+            stage += 1
+            rows.append(dict(row, stage=stage, q=q / 2, p=s3 + q / 6,
+                             epsilon_s=e1 - (q / 2) / (3 * G_PROBE * k["cycle_G"])))
+            stage += 1
+    return rows
 
 
-def analysis(work, sample, spread_b0, spread_bs):
-    os.makedirs(os.path.join(work, f"analysis_{sample}"))
-    with open(os.path.join(work, f"analysis_{sample}", "analysis.txt"), "w") as f:
-        f.write(f"# synthetic\nspread_B_0 = {spread_b0}\nspread_B_sigma = {spread_bs}\n"
-                "eq28_r_squared = 0.99\neq29_r_squared = 0.98\n")
+def ttt(k, b, seed):
+    rows = [dict(stage=1, epsilon_1=0.0, epsilon_v=0.0, epsilon_s=0.0, sigma_1=1e5, p=1e5, q=0.0, void_ratio=0.93,
+                 B_N=0.0, B_0=0.0, epsilon_d_p=0.0)]
+    qp, a = k["ttt_q"](b), k["ttt_a"](b)
+    for e1 in np.linspace(0.0, 0.2, 101):
+        q = qp * e1 / 0.01 if e1 < 0.01 else qp * (1 - k["ttt_soft"] * (1 - math.exp(-(e1 - 0.01) / 0.02)))
+        e = k["ttt_e"](b) + 0.08 * math.exp(-e1 / 0.02) - k["dilation"] * math.exp(-((e1 - 0.05) / 0.02) ** 2)
+        bn = 1 - math.exp(-a * e1)
+        rows.append(dict(stage=2, epsilon_1=e1, epsilon_v=0.0, epsilon_s=e1, sigma_1=1e5 + q, p=1e5, q=q,
+                         void_ratio=e + 0.001 * seed, B_N=bn, B_0=bn ** k["b0_shear_power"], epsilon_d_p=e1))
+    return rows
 
 
-def check(work, want):
-    """Runs the checker on work; a list of what is wrong. want: claim ->
-    (verdict, substrings its line must hold, substrings it must not hold);
-    every claim not in want must be 'not-run'."""
-    out_path = os.path.join(work, "claims.txt")
-    with open(out_path, "w") as out:
-        rc = subprocess.run([sys.executable, checker, work], stdout=out,
-                            stderr=subprocess.STDOUT).returncode
-    text = open(out_path).read()
-    print(f"{os.path.basename(work)}:\n{text}", end="")
+def analysis(folder, k, seed, kind):
+    os.makedirs(folder)
+    with open(os.path.join(folder, "analysis.txt"), "w") as f:
+        es, e0 = k["rms"]
+        if isinstance(e0, tuple):  # a per-seed value
+            e0 = e0[seed - 1]
+        f.write(f"# synthetic\neq28_r_squared = {k['r2']}\neq29_r_squared = {k['r2']}\neq29_h_b = {k['h_b']}\n"
+                f"predict_rms_B_sigma = {es}\npredict_rms_B_0 = {e0}\n")
+    if kind == "analysis":
+        for name in ("ctt_100000", "csr_1.0"):
+            with open(os.path.join(folder, f"x_{name}_series_bsigma.tsv"), "w") as f:
+                f.write("# 1: epsilon_d_p (-)\n# 2: eta (-)\n# 3: eta_f (-)\n# 4: B_0 (-)\n# 5: B_sigma (-)\n# 6: stage (-)\n")
+                for j in range(1, 51):
+                    eps = 0.002 * j
+                    bs = k["bsigma_max"] * (1 - math.exp(-50 * eps))
+                    f.write(f"{eps}\t0.5\t1.0\t{bs * 0.9}\t{bs}\t2\n")
+
+
+def make(work, knobs, seeds=(1, 2)):
+    for seed in seeds:
+        d = os.path.join(work, f"seed_{seed}")
+        for s, k in knobs.items():
+            for case in ("1d", "csr_1.0", "csr_0.7", "csr_0.4"):
+                write(os.path.join(d, f"{s}_{case}"), compression(k, case, seed))
+                write(os.path.join(d, f"{s}_{case}_cycles"), compression(k, case, seed, cycles=True))
+            for level, s3 in enumerate(CTT):
+                write(os.path.join(d, f"{s}_ctt_{s3:g}"), shear(k, s3, level, seed))
+            write(os.path.join(d, f"{s}_ctt_100000_half"), shear(k, 100e3, 2, seed, q_scale=k["half_rate_q"]))
+            for s3 in (50e3, 200e3):
+                write(os.path.join(d, f"{s}_ctt_{s3:g}_cycles"), shear(k, s3, CTT.index(s3), seed, marks=(0.02, 0.05, 0.1)))
+            for b in ("0", "0.5", "1"):
+                write(os.path.join(d, f"{s}_ttt_b{b}"), ttt(k, float(b), seed))
+            for kind in ("analysis", "prediction", "prediction_axial"):
+                analysis(os.path.join(d, f"{kind}_{s}"), k, seed, kind)
+
+
+def verdicts(work):
+    out = os.path.join(work, "claims.txt")
+    with open(out, "w") as f:
+        rc = subprocess.run([sys.executable, checker, work], stdout=f, stderr=subprocess.STDOUT).returncode
+    text = open(out).read()
     if rc != 0:
-        return [f"check_paper_claims.py exited with code {rc}"]
-    verdicts = {}
+        print(text)
+        sys.exit(f"check_paper_claims.py exited with {rc} on {work}")
+    v = {}
     for line in text.splitlines():
-        fields = dict(f.split("=", 1) for f in line.split()[:2] if "=" in f)
-        if "claim" in fields:
-            verdicts[fields["claim"]] = (fields.get("verdict"), line)
-    bad = []
-    for claim, (verdict, present, *absent) in want.items():
-        got, line = verdicts.get(claim, (None, ""))
-        present = [present] if isinstance(present, str) else present
-        absent = absent[0] if absent else []
-        if got != verdict or any(s not in line for s in present) or any(s in line for s in absent):
-            bad.append(f"{os.path.basename(work)}: {claim}: expected verdict={verdict} with "
-                       f"{present}{' and without ' + str(absent) if absent else ''}, got '{line}'")
-    others = {c: v for c, (v, _) in verdicts.items() if c not in want}
-    if len(verdicts) != 15 or any(v != "not-run" for v in others.values()):
-        bad.append(f"{os.path.basename(work)}: expected 15 claims, the {15 - len(want)} not listed "
-                   f"not-run: got {len(verdicts)}, {others}")
-    return bad
+        if line.startswith("claim="):
+            fields = dict(x.split("=", 1) for x in line.split()[:2])
+            v[fields["claim"]] = (fields["verdict"], line)
+    return v, text
 
 
-# Campaign a. 1D: compression indices de/dlog10(p) between the stage ends of
-# I 0.01, 0.01, 0.08 (last / first = 8 > 2: a structural yield), of II
-# 0.005, 0.005, 0.19 (ratio 38, not below I's 8: "II bends more gradually"
-# fails). CSR 0.4 against 1D: I separates (|de| > 0.005) first at
-# sigma_1 = 1e5 Pa, within x4 of 65 kPa (holds; with the |de| test inverted
-# it would be 1e4, outside); II at 1e4, below 400 kPa / 4 (fails). B_0 < B_N
-# in I's 1D test (holds; I's CSR 0.4 has B_0 > B_N and is left out), not in
-# II's 1D test (fails). CTTs (final B_0, B_N): I (0.9, 0.92), (0.6, 0.5): the
-# largest B_N 0.92 >= 0.8 (holds; the smallest would fail), B_0 >= B_N - 0.05
-# in both (holds); II (0.95, 0.9), (0.85, 0.85) likewise. q_peak / q_end
-# 1.5, 1.5 in I, 2.381, 2.439 in II (II softens more: holds); e_end - e_min
-# 0.02, 0.01 in I, 0.04, 0.025 in II (holds); final q 200, 400 in I, 210,
-# 410 in II (|dq|/q 0.05 < 0.15), final e differ by 0.01, 0.005 (< 0.02):
-# the same critical state holds. The B_sigma spread below 0.8 x the B_0
-# spread in I (holds), not in II (fails).
-a = os.path.join(root, "campaign_a")
-series(a, "I_1d", [0.80, 0.79, 0.78, 0.70], b0=0.2, bn=0.5)
-series(a, "II_1d", [0.80, 0.795, 0.79, 0.60], b0=0.6, bn=0.4)
-series(a, "I_csr_0.4", [0.80, 0.78, 0.77, 0.69], b0=0.7, bn=0.3)
-series(a, "II_csr_0.4", [0.79, 0.785, 0.78, 0.59], b0=0.3, bn=0.6)
-ctt(a, "I_ctt_100", q=[0, 300, 200], e=[0.80, 0.75, 0.77], b0=0.9, bn=0.92)
-ctt(a, "I_ctt_200", q=[0, 600, 400], e=[0.78, 0.74, 0.75], b0=0.6, bn=0.5)
-ctt(a, "II_ctt_100", q=[0, 500, 210], e=[0.80, 0.74, 0.78], b0=0.95, bn=0.9)
-ctt(a, "II_ctt_200", q=[0, 1000, 410], e=[0.78, 0.73, 0.755], b0=0.85, bn=0.85)
-analysis(a, "I", 0.5, 0.1)
-analysis(a, "II", 0.5, 0.45)
-# Campaign b: every one of these verdicts the other way round. 1D: I without
-# a yield (ratio 1), II more gradual still (ratio 0.25). CSR 0.4: I never
-# separates by more than 0.005 (fails), II first at 1e6 Pa, within x4 of
-# 400 kPa (holds; with the |de| test inverted it would be 1e4). B_0 > B_N in
-# I only (II's CSR 0.4 holds as well). CTTs: the largest final B_N 0.7 in
-# I, 0.79 in II (< 0.8: both fail); B_0 0.5 < B_N 0.7 - 0.05 in one CTT of
-# I and of II (fails, though the other CTT of II reaches it). Softening and
-# dilation of a's I and II swapped (II less: both fail); final q of II 1.5x
-# that of I, final e the same (the q condition alone fails the critical
-# state).
-b = os.path.join(root, "campaign_b")
-series(b, "I_1d", [0.80, 0.79, 0.78, 0.77], b0=0.6, bn=0.4)
-series(b, "II_1d", [0.80, 0.78, 0.77, 0.765], b0=0.2, bn=0.5)
-series(b, "I_csr_0.4", [0.801, 0.792, 0.777, 0.774], b0=0.3, bn=0.6)
-series(b, "II_csr_0.4", [0.80, 0.778, 0.76, 0.75], b0=0.3, bn=0.6)
-ctt(b, "I_ctt_100", q=[0, 500, 200], e=[0.80, 0.74, 0.78], b0=0.5, bn=0.7)
-ctt(b, "I_ctt_200", q=[0, 1000, 400], e=[0.78, 0.73, 0.755], b0=0.6, bn=0.6)
-ctt(b, "II_ctt_100", q=[0, 450, 300], e=[0.82, 0.77, 0.78], b0=0.5, bn=0.79)
-ctt(b, "II_ctt_200", q=[0, 900, 600], e=[0.76, 0.745, 0.755], b0=0.79, bn=0.7)
-analysis(b, "I", 0.5, 0.45)
-analysis(b, "II", 0.5, 0.1)
-# Campaign c (no analysis: the collapse claims are not run): a's 1D series
-# with other B's. CSR 0.4 separates too late in I (1e6 Pa > 4 x 65 kPa) and
-# in II (1e7 Pa > 4 x 400 kPa): both fail. B_0 < B_N in both 1D tests, I's
-# CSR 0.4 B_0 > B_N left out (holds), II's counted (fails). CTTs: final
-# B_N exactly 0.8 in I (holds: >= 0.8), 0.5 in II (fails); B_0 = B_N - 0.04
-# in I (holds), 0.1 below in II (fails). The same softening and dilation in
-# I and II (not more: fails; e in binary fractions, so that the two
-# e_end - e_min are exactly equal); final q equal but final e 0.0625 apart
-# (the e condition alone fails the critical state).
-c = os.path.join(root, "campaign_c")
-series(c, "I_1d", [0.80, 0.79, 0.78, 0.70], b0=0.2, bn=0.5)
-series(c, "II_1d", [0.80, 0.795, 0.79, 0.60], b0=0.2, bn=0.5)
-series(c, "I_csr_0.4", [0.80, 0.79, 0.77, 0.69], b0=0.9, bn=0.1)
-series(c, "II_csr_0.4", [0.80, 0.795, 0.79, 0.58], b0=0.7, bn=0.3)
-ctt(c, "I_ctt_100", q=[0, 300, 200], e=[0.75, 0.5, 0.625], b0=0.76, bn=0.8)
-ctt(c, "II_ctt_100", q=[0, 300, 200], e=[0.8125, 0.5625, 0.6875], b0=0.4, bn=0.5)
-bad = check(a, {"structural_yield_I": ("holds", "ratio=8 "),
-                "gradual_yield_II": ("fails", "II=38 vs I=8 "),
-                "csr04_separation_I": ("holds", "separates at sigma_1=1e+05 Pa"),
-                "csr04_separation_II": ("fails", "separates at sigma_1=1e+04 Pa"),
-                "degradation_to_one_I": ("holds", "max final B_N=0.92 "),
-                "degradation_to_one_II": ("holds", "max final B_N=0.9 "),
-                "compression_B0_below_BN_I": ("holds", "1d:B0=0.2,BN=0.5", ["csr_0.4"]),
-                "compression_B0_below_BN_II": ("fails", ["1d:B0=0.6,BN=0.4", "csr_0.4:B0=0.3,BN=0.6"]),
-                "shearing_B0_reaches_BN_I": ("holds", "ctt_100:B0=0.9,BN=0.92 ctt_200:B0=0.6,BN=0.5"),
-                "shearing_B0_reaches_BN_II": ("holds", "ctt_100:B0=0.95,BN=0.9 ctt_200:B0=0.85,BN=0.85"),
-                "softening_increases_with_strength": ("holds", "I=1.5 II=2.41"),
-                "dilation_increases_with_strength": ("holds", "I=0.015 II=0.0325"),
-                "same_critical_state": ("holds", "max |dq|/q=0.05 (< 0.15) max |de|=0.01 (< 0.02)"),
-                "bsigma_collapse_I": ("holds", "spread B_0=0.5 B_sigma=0.1 "),
-                "bsigma_collapse_II": ("fails", "spread B_0=0.5 B_sigma=0.45 ")})
-bad += check(b, {"structural_yield_I": ("fails", "ratio=1 "),
-                 "gradual_yield_II": ("holds", "II=0.25 vs I=1 "),
-                 "csr04_separation_I": ("fails", "no separation up to sigma_1=1e+07 Pa"),
-                 "csr04_separation_II": ("holds", "separates at sigma_1=1e+06 Pa"),
-                 "degradation_to_one_I": ("fails", "max final B_N=0.7 "),
-                 "degradation_to_one_II": ("fails", "max final B_N=0.79 "),
-                 "compression_B0_below_BN_I": ("fails", "1d:B0=0.6,BN=0.4", ["csr_0.4"]),
-                 "compression_B0_below_BN_II": ("holds", ["1d:B0=0.2,BN=0.5", "csr_0.4:B0=0.3,BN=0.6"]),
-                 "shearing_B0_reaches_BN_I": ("fails", "ctt_100:B0=0.5,BN=0.7 ctt_200:B0=0.6,BN=0.6"),
-                 "shearing_B0_reaches_BN_II": ("fails", "ctt_100:B0=0.5,BN=0.79 ctt_200:B0=0.79,BN=0.7"),
-                 "softening_increases_with_strength": ("fails", "I=2.5 II=1.5"),
-                 "dilation_increases_with_strength": ("fails", "I=0.0325 II=0.01"),
-                 "same_critical_state": ("fails", "max |dq|/q=0.5 (< 0.15) max |de|=0 (< 0.02)"),
-                 "bsigma_collapse_I": ("fails", "spread B_0=0.5 B_sigma=0.45 "),
-                 "bsigma_collapse_II": ("holds", "spread B_0=0.5 B_sigma=0.1 ")})
-bad += check(c, {"structural_yield_I": ("holds", "ratio=8 "),
-                 "gradual_yield_II": ("fails", "II=38 vs I=8 "),
-                 "csr04_separation_I": ("fails", "separates at sigma_1=1e+06 Pa"),
-                 "csr04_separation_II": ("fails", "separates at sigma_1=1e+07 Pa"),
-                 "degradation_to_one_I": ("holds", "max final B_N=0.8 "),
-                 "degradation_to_one_II": ("fails", "max final B_N=0.5 "),
-                 "compression_B0_below_BN_I": ("holds", "1d:B0=0.2,BN=0.5", ["csr_0.4"]),
-                 "compression_B0_below_BN_II": ("fails", ["1d:B0=0.2,BN=0.5", "csr_0.4:B0=0.7,BN=0.3"]),
-                 "shearing_B0_reaches_BN_I": ("holds", "ctt_100:B0=0.76,BN=0.8"),
-                 "shearing_B0_reaches_BN_II": ("fails", "ctt_100:B0=0.4,BN=0.5"),
-                 "softening_increases_with_strength": ("fails", "I=1.5 II=1.5"),
-                 "dilation_increases_with_strength": ("fails", "I=0.125 II=0.125"),
-                 "same_critical_state": ("fails", "max |dq|/q=0 (< 0.15) max |de|=0.0625 (< 0.02)")})
+bad = []
+base = os.path.join(root, "baseline")
+make(base, BASE)
+baseline, text = verdicts(base)
+print(text, end="")
+for claim, (verdict, line) in baseline.items():
+    if verdict != "holds":
+        bad.append(f"baseline: {line}")
+if len(baseline) < 50:
+    bad.append(f"baseline: only {len(baseline)} claims")
+
+empty = os.path.join(root, "empty")
+os.makedirs(empty)
+none, _ = verdicts(empty)
+if set(none) != set(baseline) or any(v != "not-run" for v, _ in none.values()):
+    bad.append(f"empty campaign: not every claim not-run: {[l for v, l in none.values() if v != 'not-run']}")
+
+
+def perturb(name, changes, expect, verdict="fails"):
+    """changes: (sample, knob, value); expect: claims that must change to
+    the verdict; every other claim must keep its baseline verdict."""
+    knobs = copy.deepcopy(BASE)
+    for sample, key, value in changes:
+        if isinstance(knobs[sample][key], dict) and isinstance(value, dict):
+            knobs[sample][key] = dict(knobs[sample][key], **value)
+        else:
+            knobs[sample][key] = value
+    work = os.path.join(root, name)
+    make(work, knobs)
+    got, _ = verdicts(work)
+    expect = [expect] if isinstance(expect, str) else expect
+    for claim in expect:
+        if got.get(claim, ("missing",))[0] != verdict:
+            bad.append(f"{name}: {claim} expected {verdict}, got {got.get(claim, ('missing', ''))[1]}")
+    changed = [c for c in got if c not in expect and got[c][0] != baseline[c][0]]
+    print(f"{name}: {', '.join(expect)} -> {verdict}" + (f"; also changed: {changed}" if changed else ""))
+    return got
+
+
+P = perturb
+P("no_yield_I", [("I", "post", 0.02)], ["structural_yield_I", "gradual_yield_II"])
+P("curves_apart", [("I", "curve_offset", 0.05)], "compression_curves_coincide_I")
+P("no_separation_I", [("I", "sep", 1e9)], ["csr04_separation_I", "csr04_separation_later_in_II"])
+P("early_separation_I", [("I", "sep", 20e3)], "csr04_separation_I")
+P("early_separation_II", [("II", "sep", 50e3)], ["csr04_separation_II", "csr04_separation_later_in_II"])
+P("compression_not_to_one", [("I", "a_comp", 25.0)], "compression_B_to_one_I")
+P("compression_convex", [("II", "concave", False)], "compression_B_decreasing_rate_II")
+P("csr_order_inverted", [("I", "csr_factor", {"csr_0.4": 1.0, "csr_1.0": 1.3})],
+  "compression_B_falls_with_csr_I")
+P("csr_effect_weak_in_II", [("II", "csr_factor", {"csr_0.4": 1.1, "csr_0.7": 1.05})], "csr_effect_larger_in_II")
+P("B0_above_BN_compression", [("II", "b0_power", 0.8)], "compression_B0_below_BN_II")
+P("no_exception_I", [("I", "b0_power_csr04", 1.5)], "compression_csr04_exception_I")
+P("threshold_II_small", [("II", "threshold", 0.0)], "compression_threshold_strain_larger_in_II")
+P("ctt_q_not_rising", [("I", "q_peak", lambda s3: 300e3)], "ctt_sigma3_trend_I")
+P("softening_equal", [("II", "q_peak", lambda s3: 1.6 * s3 + 20e3)], "ctt_softening_increases_with_strength")
+P("dilation_equal", [("II", "dilation", 0.0)], ["ctt_dilation_increases_with_strength",
+                                               "ttt_dilation_increases_with_strength"])
+P("no_critical_state_II", [("II", "e_drift", 0.5)], ["ctt_critical_state_reached_II"])
+P("critical_state_differs", [("II", "q_cs", lambda s3: 2.0 * s3)], "same_critical_state")
+P("no_initial_degradation_I", [("I", "b_start", lambda s3: 0.0)], "ctt_initial_degradation_I")
+P("initial_degradation_II", [("II", "b_start", lambda s3: 0.1)], "ctt_initial_degradation_II")
+P("sigma3_effect_reversed_II", [("II", "a_shear", lambda k: 20.0 * (1 + 0.3 * (4 - k)))], "ctt_B_rises_with_sigma3_II")
+P("sigma3_effect_strong_I", [("I", "a_shear", lambda k: 10.0 * (1 + 1.5 * k))], "ctt_sigma3_effect_weaker_in_I")
+P("ttt_q_rising", [("II", "ttt_q", lambda b: 300e3 * (1 + 0.2 * b))], "ttt_b_trend_II")
+P("ttt_B_rising_II", [("II", "ttt_a", lambda b: 40.0 * (1 + 0.3 * b))], "ttt_B_falls_with_b_II")
+P("ttt_b_strong_I", [("I", "ttt_a", lambda b: 40.0 * (1 - 0.45 * b))], "ttt_b_effect_weaker_in_I")
+P("B0_above_BN_midway", [("I", "b0_shear_power", 0.7)], "shearing_B0_below_BN_midway_I")
+P("B0_below_BN_at_end", [("II", "b0_end_shift", -0.3)], "shearing_B0_reaches_BN_II")
+P("shearing_not_to_one", [("I", "a_shear", lambda k: 8.0)], "shearing_B_to_one_I")
+P("no_collapse", [("I", "rms", (0.15, 0.15))], "bsigma_collapse_I")
+# The gain of 0.1 is within twice its seed spread (0.1 +- 0.095).
+P("collapse_within_seed_spread", [("II", "rms", (0.05, (0.055, 0.245)))], "bsigma_collapse_II")
+P("bsigma_above_one", [("I", "bsigma_max", 1.5)], "bsigma_bounds_I")
+P("ultimate_not_one", [("II", "h_b", 0.5)], "bsigma_bounds_II")
+P("poor_fit", [("I", "r2", 0.5)], "bsigma_fits_I")
+P("rate_dependent", [("II", "half_rate_q", 0.9)], "rate_independent_II")
+P("cycle_moduli_differ", [("I", "cycle_G", 2.0)], "probe_moduli_describe_cycles_I")
+P("cycle_bulk_differs", [("II", "cycle_K", 0.5)], "probe_moduli_describe_cycles_II")
+# Without any critical state in sample II, the same critical state cannot
+# be judged: not-run.
+P("no_critical_state_not_run", [("II", "e_drift", 0.5)], "same_critical_state", verdict="not-run")
+# Still softening (q) at the end: no critical state either.
+P("softening_at_end_II", [("II", "q_drift", 2.0)], "ctt_critical_state_reached_II")
+
 if bad:
     print("\n".join(bad))
     sys.exit(1)
-print("PAPER_CLAIMS_SYNTHETIC_OK (three campaigns: each of the 15 claims holds in one and "
-      "fails in another; the collapse claims not run without analysis)")
+print("PAPER_CLAIMS_SYNTHETIC_OK")
