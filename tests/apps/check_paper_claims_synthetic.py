@@ -12,7 +12,8 @@ state, ...) must give 'holds' for every claim. Then each perturbation
 changes one feature of the baseline and must turn the claims it names to
 'fails' (or 'not-run'), so that every claim is seen to fail when its
 feature is absent, and the rule's direction is checked. An empty campaign
-gives 'not-run' for every claim. The checker's exit code must be 0.
+gives 'not-run' for every claim. The checker's exit code must be 0, and
+scripts/plot_paper_figures.py must draw the baseline's nine figures.
 Prints PAPER_CLAIMS_SYNTHETIC_OK."""
 import copy
 import math
@@ -280,6 +281,19 @@ P("cycle_bulk_differs", [("II", "cycle_K", 0.5)], "probe_moduli_describe_cycles_
 P("no_critical_state_not_run", [("II", "e_drift", 0.5)], "same_critical_state", verdict="not-run")
 # Still softening (q) at the end: no critical state either.
 P("softening_at_end_II", [("II", "q_drift", 2.0)], "ctt_critical_state_reached_II")
+
+# The figures of the campaign (Debian's matplotlib): nine PNGs (Figs. 4-12).
+try:
+    import matplotlib  # noqa: F401
+    plot = os.path.join(os.path.dirname(os.path.abspath(checker)), "plot_paper_figures.py")
+    figures = os.path.join(root, "figures")
+    rc = subprocess.run([sys.executable, plot, base, figures]).returncode
+    pngs = [f for f in os.listdir(figures) if f.endswith(".png") and os.path.getsize(os.path.join(figures, f))] \
+        if os.path.isdir(figures) else []
+    if rc != 0 or len(pngs) != 9:
+        bad.append(f"plot_paper_figures.py: exit {rc}, {len(pngs)} PNGs (9 expected)")
+except ImportError:
+    print("matplotlib missing: plot_paper_figures.py not checked")
 
 if bad:
     print("\n".join(bad))
