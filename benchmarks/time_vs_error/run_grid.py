@@ -444,11 +444,19 @@ STRESS = ("stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_xz",
           "stress_yz")
 
 
-def errors(directory, reference, case, end_time):
-    """Error measures of a run against the reference (NaN: not reached)."""
+def errors(directory, reference, case, end_time, until=None):
+    """Error measures of a run against the reference (NaN: not reached).
+    until: compare over t <= until only (a reference that stopped early:
+    its peak, curve and the field times up to there)."""
     e = {}
     t, F = load_curve(directory, case)
     tr, Fr = load_curve(reference, case)
+    if until is not None:
+        keep = tr <= until * (1 + 1e-9)
+        tr, Fr = tr[keep], Fr[keep]
+        if t[-1] > tr[-1]:
+            F = np.append(F[t < tr[-1]], np.interp(tr[-1], t, F))
+            t = np.append(t[t < tr[-1]], tr[-1])
     complete = t[-1] >= tr[-1] * (1 - 1e-9)
     e["completed"] = int(complete)
     peak_ref = np.max(Fr)
@@ -464,6 +472,8 @@ def errors(directory, reference, case, end_time):
     run_f, ref_f = gauss_fields(directory), gauss_fields(reference)
     acc = {k: [] for k in ("B_sigma", "eps_d_p", "stress")}
     for frac in FIELD_TIMES:
+        if until is not None and frac * end_time > until * (1 + 1e-9):
+            continue
         a, b = fields_at(run_f, frac * end_time), fields_at(ref_f,
                                                             frac * end_time)
         if a is None or b is None:
