@@ -8,6 +8,7 @@
 #include "dem/degradation_fits.h"
 #include "dem/io/packing_text.h"
 #include "dem/io/rve_state_hdf5.h"
+#include "dem/io/write_atomically.h"
 
 #include <deal.II/base/utilities.h>
 
@@ -16,8 +17,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -229,6 +232,13 @@ namespace femxdem::coupling
                       "false",
                       Patterns::Bool(),
                       "No timings in the screen output");
+    prm.declare_entry("Checkpoint every",
+                      "0",
+                      Patterns::Integer(0),
+                      "DEM steps between checkpoints of the element test "
+                      "(in <Directory>/checkpoint; femxdem-rve --resume "
+                      "continues from the newest, exactly as if never "
+                      "stopped); 0 = none. Removed when the run ends");
     prm.declare_entry(
       "Energy balance",
       "false",
@@ -471,6 +481,7 @@ namespace femxdem::coupling
     : file(file)
     , out(file + ".part")
     , strain0(start.state().cell.strain)
+    , stress0_tensor(start.measurements().stress)
     , stress0(dem::to_soil_stress(start.measurements().stress))
     , moduli(moduli)
     , envelope(envelope)
@@ -598,6 +609,205 @@ namespace femxdem::coupling
     out << row.str();
     if (!out)
       fail();
+  }
+
+  RveSeriesWriter::RveSeriesWriter(
+    const std::string                          &file,
+    const Eigen::Matrix3d                      &strain0,
+    const Eigen::Matrix3d                      &start_stress,
+    const dem::ElasticModuli                   &moduli,
+    const std::optional<dem::StrengthEnvelope> &envelope,
+    const std::string                          &written)
+    : file(file)
+    , out(file + ".part")
+    , strain0(strain0)
+    , stress0_tensor(start_stress)
+    , stress0(dem::to_soil_stress(start_stress))
+    , moduli(moduli)
+    , envelope(envelope)
+  {
+    AssertThrow(out, ExcMessage("cannot write '" + file + ".part'"));
+    errno = 0;
+    out << written;
+    if (!out)
+      fail();
+    out << std::setprecision(8);
+  }
+
+  std::string
+  RveSeriesWriter::text_so_far()
+  {
+    errno = 0;
+    out.flush();
+    if (!out)
+      fail();
+    std::ifstream      in(file + ".part", std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  namespace
+  {
+    /** Exact text of a double (hexadecimal, strtod reads it back). */
+    std::string
+    exact(const double v)
+    {
+      char buffer[64];
+      std::snprintf(buffer, sizeof(buffer), "%a", v);
+      return buffer;
+    }
+
+    std::string
+    exact(const Eigen::Matrix3d &m)
+    {
+      std::string out;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          out += (out.empty() ? "" : " ") + exact(m(i, j));
+      return out;
+    }
+
+    double
+    exact_double(const std::string &text, const std::string &what)
+    {
+      char        *end = nullptr;
+      const double v   = std::strtod(text.c_str(), &end);
+      AssertThrow(end != text.c_str() && *end == '\0',
+                  ExcMessage("checkpoint entry '" + what + "' = '" + text +
+                             "' is not a number"));
+      return v;
+    }
+
+    Eigen::Matrix3d
+    exact_matrix(const std::string &text, const std::string &what)
+    {
+      std::istringstream words(text);
+      Eigen::Matrix3d    m;
+      std::string        w;
+      for (int k = 0; k < 9; ++k)
+        {
+          AssertThrow(static_cast<bool>(words >> w),
+                      ExcMessage("checkpoint entry '" + what +
+                                 "' has fewer than 9 numbers"));
+          m(k / 3, k % 3) = exact_double(w, what);
+        }
+      return m;
+    }
+
+    std::string
+    checkpoint_file(const std::string  &directory,
+                    const std::uint64_t number,
+                    const char         *kind)
+    {
+      return directory + "/" + kind + "_" + std::to_string(number) +
+             (std::string(kind) == "rve" ? ".h5" : ".tsv");
+    }
+  } // namespace
+
+  void
+  write_rve_mode_checkpoint(const std::string       &directory,
+                            const dem::PeriodicRve  &rve,
+                            const RveModeCheckpoint &c)
+  {
+    namespace fs = std::filesystem;
+    fs::create_directories(directory);
+    dem::write_file_atomically(checkpoint_file(directory, c.number, "series"),
+                               c.series_text);
+    const dem::StageProgress          &p = c.progress;
+    std::map<std::string, std::string> meta{
+      {"femxdem-rve checkpoint", "1"},
+      {"number", std::to_string(c.number)},
+      {"stage", std::to_string(c.stage)},
+      {"stage strain0", exact(p.strain0)},
+      {"stage q0", exact(p.q0)},
+      {"stage stress0", exact(p.stress0)},
+      {"stage steps", std::to_string(p.steps)},
+      {"stage since output", std::to_string(p.since_output)},
+      {"strain origin", exact(c.strain_origin)},
+      {"series strain0", exact(c.series_strain0)},
+      {"series stress0", exact(c.series_stress0)},
+      {"bulk modulus", exact(c.moduli.bulk)},
+      {"shear modulus", exact(c.moduli.shear)},
+      {"series bytes", std::to_string(c.series_text.size())},
+      {"parameters", c.parameters}};
+    dem::write_rve_state_hdf5(checkpoint_file(directory, c.number, "rve"),
+                              rve.state(),
+                              rve.parameters().contact,
+                              meta);
+    // The new checkpoint is complete: the older ones go.
+    for (const auto &entry : fs::directory_iterator(directory))
+      {
+        const std::string name = entry.path().filename().string();
+        const std::string mine = "_" + std::to_string(c.number) + ".";
+        if ((name.rfind("rve_", 0) == 0 || name.rfind("series_", 0) == 0) &&
+            name.find(mine) == std::string::npos)
+          fs::remove(entry.path());
+      }
+  }
+
+  std::pair<RveModeCheckpoint, dem::RveStateFileContents>
+  read_rve_mode_checkpoint(const std::string &directory)
+  {
+    namespace fs = std::filesystem;
+    AssertThrow(fs::is_directory(directory),
+                ExcMessage("--resume: no checkpoint folder '" + directory +
+                           "' (the run wrote none: set Output/Checkpoint "
+                           "every > 0)"));
+    // The newest complete one: the highest number with its RVE file.
+    std::uint64_t newest = 0;
+    for (const auto &entry : fs::directory_iterator(directory))
+      {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("rve_", 0) == 0 && entry.path().extension() == ".h5")
+          {
+            const std::string digits = name.substr(4, name.size() - 7);
+            if (!digits.empty() &&
+                digits.find_first_not_of("0123456789") == std::string::npos)
+              newest = std::max<std::uint64_t>(newest, std::stoull(digits));
+          }
+      }
+    AssertThrow(newest > 0,
+                ExcMessage("--resume: no checkpoint in '" + directory + "'"));
+    const std::string rve_file = checkpoint_file(directory, newest, "rve");
+    dem::RveStateFileContents contents = dem::read_rve_state_hdf5(rve_file);
+    const auto get = [&](const std::string &key) -> const std::string & {
+      const auto it = contents.metadata.find(key);
+      AssertThrow(it != contents.metadata.end(),
+                  ExcMessage("checkpoint '" + rve_file + "' has no entry '" +
+                             key + "' (not a femxdem-rve checkpoint?)"));
+      return it->second;
+    };
+    get("femxdem-rve checkpoint");
+    RveModeCheckpoint c;
+    c.number           = std::stoull(get("number"));
+    c.stage            = std::stoull(get("stage"));
+    c.progress.started = true;
+    c.progress.strain0 = exact_matrix(get("stage strain0"), "stage strain0");
+    c.progress.q0      = exact_double(get("stage q0"), "stage q0");
+    c.progress.stress0 = exact_double(get("stage stress0"), "stage stress0");
+    c.progress.steps   = std::stoull(get("stage steps"));
+    c.progress.since_output = std::stoull(get("stage since output"));
+    c.strain_origin  = exact_matrix(get("strain origin"), "strain origin");
+    c.series_strain0 = exact_matrix(get("series strain0"), "series strain0");
+    c.series_stress0 = exact_matrix(get("series stress0"), "series stress0");
+    c.moduli.bulk    = exact_double(get("bulk modulus"), "bulk modulus");
+    c.moduli.shear   = exact_double(get("shear modulus"), "shear modulus");
+    c.parameters     = get("parameters");
+    const std::string  series = checkpoint_file(directory, newest, "series");
+    std::ifstream      in(series, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    c.series_text = text.str();
+    AssertThrow(in &&
+                  std::to_string(c.series_text.size()) == get("series bytes"),
+                ExcMessage("checkpoint series '" + series +
+                           "' is missing or "
+                           "has " +
+                           std::to_string(c.series_text.size()) +
+                           " bytes, not the " + get("series bytes") +
+                           " its checkpoint recorded"));
+    return {c, contents};
   }
 
   void

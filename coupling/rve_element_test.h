@@ -18,6 +18,8 @@
 #include "dem/degradation_fits.h"
 #include "dem/elastic_probe.h"
 #include "dem/element_tests.h"
+#include "dem/io/rve_state_hdf5.h"
+#include "dem/loading.h"
 #include "dem/rve.h"
 
 #include <fstream>
@@ -68,6 +70,16 @@ namespace femxdem::coupling
                     const dem::ElasticModuli                   &moduli,
                     const std::optional<dem::StrengthEnvelope> &envelope);
 
+    /** Continues a series whose rows so far are @p written (header
+     *  included), measured from @p strain0 and the Love stress
+     *  @p start_stress of its start (a resumed run). */
+    RveSeriesWriter(const std::string                          &file,
+                    const Eigen::Matrix3d                      &strain0,
+                    const Eigen::Matrix3d                      &start_stress,
+                    const dem::ElasticModuli                   &moduli,
+                    const std::optional<dem::StrengthEnvelope> &envelope,
+                    const std::string                          &written);
+
     /** The row of @p rve's current state, in stage @p stage. */
     void
     write(int stage, const dem::PeriodicRve &rve);
@@ -75,6 +87,22 @@ namespace femxdem::coupling
     /** Completes the file (the rename of <file>.part). */
     void
     close();
+
+    /** The text written so far (flushed), for a checkpoint. */
+    std::string
+    text_so_far();
+
+    const Eigen::Matrix3d &
+    strain_origin() const
+    {
+      return strain0;
+    }
+
+    const Eigen::Matrix3d &
+    start_stress() const
+    {
+      return stress0_tensor;
+    }
 
   private:
     /** A write failed (a full disk, a file-size limit): the partial file
@@ -96,10 +124,47 @@ namespace femxdem::coupling
     std::string                          file;
     std::ofstream                        out;
     Eigen::Matrix3d                      strain0;
+    Eigen::Matrix3d                      stress0_tensor;
     dem::SoilStress                      stress0;
     dem::ElasticModuli                   moduli;
     std::optional<dem::StrengthEnvelope> envelope;
   };
+
+  /**
+   * What femxdem-rve --resume needs besides the RVE state to continue an
+   * element test exactly where a checkpoint left it: the stage and its
+   * progress, the strain origin, the probed moduli, the series so far and
+   * the run's parameters (a resume with other parameters is refused).
+   */
+  struct RveModeCheckpoint
+  {
+    /** Checkpoints written so far by the run (1 for the first). */
+    std::uint64_t      number = 0;
+    std::size_t        stage  = 0; ///< index of the running stage
+    dem::StageProgress progress;
+    Eigen::Matrix3d    strain_origin  = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d    series_strain0 = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d    series_stress0 = Eigen::Matrix3d::Zero();
+    dem::ElasticModuli moduli;
+    std::string        series_text;
+    std::string        parameters;
+  };
+
+  /**
+   * Writes checkpoint @p c of @p rve into @p directory (created): its series
+   * text, then the RVE state with the rest as HDF5 attributes, renamed into
+   * place last, so that a crash leaves the previous checkpoint readable; the
+   * previous checkpoint's files are removed after.
+   */
+  void
+  write_rve_mode_checkpoint(const std::string       &directory,
+                            const dem::PeriodicRve  &rve,
+                            const RveModeCheckpoint &c);
+
+  /** The newest complete checkpoint in @p directory and its RVE state;
+   *  throws naming the file when there is none or it is damaged. */
+  std::pair<RveModeCheckpoint, dem::RveStateFileContents>
+  read_rve_mode_checkpoint(const std::string &directory);
 } // namespace femxdem::coupling
 
 #endif

@@ -116,29 +116,48 @@ namespace femxdem::dem
   run_stage(PeriodicRve         &rve,
             const LoadingStage  &stage,
             const StageObserver &observer,
-            Eigen::Matrix3d     *strain_origin)
+            Eigen::Matrix3d     *strain_origin,
+            StageCheckpoints    *checkpoints)
   {
     stage.validate();
     DEM_REQUIRE(strain_origin != nullptr ||
                   !(stage.sets_strain_origin || stage.stop_strain_from_origin),
                 "stage '" << stage.name << "' uses a strain origin but none "
                           << "was given");
-    if (stage.sets_strain_origin)
+    const bool resumed =
+      checkpoints != nullptr && checkpoints->progress.started;
+    if (stage.sets_strain_origin && !resumed)
       *strain_origin = rve.state().cell.strain;
+    // A resumed stage was checkpointed right after a check, when the control
+    // had just been set from the measurements that the RVE state still holds:
+    // the same control results.
     CellControl control = stage.control;
     if (stage.path == StressPath::true_triaxial)
       apply_true_triaxial(stage, rve.measurements().stress, control);
     rve.set_control(control);
 
-    const Eigen::Matrix3d strain0 =
-      stage.stop_strain_from_origin ? *strain_origin : rve.state().cell.strain;
-    const double q0 = to_soil_stress(rve.measurements().stress).q;
-    const double stress0 =
-      stage.stop_stress_component >= 0 ?
-        component(rve.measurements().stress, stage.stop_stress_component) :
-        0.;
-    StageResult   result;
-    std::uint64_t since_output = 0;
+    StageProgress start;
+    if (resumed)
+      start = checkpoints->progress;
+    else
+      {
+        start.started = true;
+        start.strain0 = stage.stop_strain_from_origin ? *strain_origin :
+                                                        rve.state().cell.strain;
+        start.q0      = to_soil_stress(rve.measurements().stress).q;
+        start.stress0 =
+          stage.stop_stress_component >= 0 ?
+            component(rve.measurements().stress, stage.stop_stress_component) :
+            0.;
+      }
+    const Eigen::Matrix3d strain0 = start.strain0;
+    const double          q0      = start.q0;
+    const double          stress0 = start.stress0;
+    StageResult           result;
+    result.steps                     = start.steps;
+    std::uint64_t       since_output = start.since_output;
+    const std::uint64_t every        = checkpoints ? checkpoints->interval : 0;
+    std::uint64_t       since_saved  = 0;
     while (result.steps < stage.max_steps)
       {
         const std::uint64_t n =
@@ -206,6 +225,16 @@ namespace femxdem::dem
                 result.end = StageEnd::equilibrium;
                 break;
               }
+          }
+        since_saved += n;
+        if (every > 0 && since_saved >= every && checkpoints->save)
+          {
+            StageProgress &p = checkpoints->progress;
+            p                = start;
+            p.steps          = result.steps;
+            p.since_output   = since_output;
+            checkpoints->save(p);
+            since_saved = 0;
           }
       }
     const bool has_stop =

@@ -113,14 +113,48 @@ namespace femxdem::dem
   using StageObserver = std::function<void(const PeriodicRve &)>;
 
   /**
+   * What run_stage keeps besides the RVE state while a stage runs: with the
+   * RVE state and the strain origin it continues the stage exactly where it
+   * was (a checkpoint of a long element test, femxdem-rve --resume).
+   */
+  struct StageProgress
+  {
+    /** False: the stage has not started (run_stage starts it). */
+    bool started = false;
+    /** Strain the strain stop counts from [-]. */
+    Eigen::Matrix3d strain0 = Eigen::Matrix3d::Zero();
+    /** q and the stop stress component at the start of the stage [Pa]. */
+    double        q0           = 0.;
+    double        stress0      = 0.;
+    std::uint64_t steps        = 0;
+    std::uint64_t since_output = 0;
+  };
+
+  /**
+   * Checkpoints of a stage: every @p interval steps (at a check of the stop
+   * conditions that did not end the stage) run_stage fills @p progress and
+   * calls @p save. A @p progress that has started is continued instead of
+   * starting the stage.
+   */
+  struct StageCheckpoints
+  {
+    std::uint64_t                              interval = 0;
+    StageProgress                              progress;
+    std::function<void(const StageProgress &)> save;
+  };
+
+  /**
    * Run @p stage on @p rve. @p strain_origin (needed when the stage sets or
    * uses the origin) carries the strain origin between stages.
+   * @p checkpoints: save the stage's progress every so many steps, or
+   * continue a stage from a saved progress (see StageCheckpoints).
    */
   StageResult
   run_stage(PeriodicRve         &rve,
             const LoadingStage  &stage,
             const StageObserver &observer      = {},
-            Eigen::Matrix3d     *strain_origin = nullptr);
+            Eigen::Matrix3d     *strain_origin = nullptr,
+            StageCheckpoints    *checkpoints   = nullptr);
 
   /** Run @p stages in order, sharing one strain origin. */
   std::vector<StageResult>

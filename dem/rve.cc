@@ -176,6 +176,14 @@ namespace femxdem::dem
   }
 
   void
+  PeriodicRve::continue_state(const RveState &state)
+  {
+    set_state(state);
+    if (!state.needs_rebuild)
+      current.time_step = state.time_step;
+  }
+
+  void
   PeriodicRve::update_pair_stiffnesses()
   {
     const ParticleArrays &p = current.particles;

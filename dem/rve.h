@@ -156,6 +156,17 @@ namespace femxdem::dem
     void
     set_state(const RveState &state);
 
+    /**
+     * Replace the state by one that an engine with these parameters saved
+     * during a run (a checkpoint), so that the run continues exactly: as
+     * set_state, but the state's time step is kept. set_state recomputes it
+     * from the current pair list, which differs from the time step the
+     * running engine uses (set at its last rebuild) once bonds have broken
+     * since that rebuild.
+     */
+    void
+    continue_state(const RveState &state);
+
     const RveParameters &
     parameters() const
     {

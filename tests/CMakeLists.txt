@@ -104,6 +104,13 @@ add_test(NAME app.rve.bad_envelope
 set_tests_properties(app.rve.bad_envelope PROPERTIES
                      PASS_REGULAR_EXPRESSION "'Strength envelope': 'abc' is not a number"
                      FAIL_REGULAR_EXPRESSION "${refused_badly}" LABELS app)
+# femxdem-rve --resume: stopped after a checkpoint and resumed (twice), a
+# CTT with cycles and a TTT write the series of the uninterrupted run byte
+# for byte; resume without a checkpoint or with other parameters refused.
+add_test(NAME app.rve.resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_resume.sh $<TARGET_FILE:femxdem-rve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.prm)
+set_tests_properties(app.rve.resume PROPERTIES PASS_REGULAR_EXPRESSION "RVE_RESUME_OK" LABELS rve)
 add_test(NAME app.rve.target_void_ratio
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_target.sh $<TARGET_FILE:femxdem-rve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_target_void_ratio.prm
