@@ -730,7 +730,8 @@ namespace femxdem::coupling
       {"bulk modulus", exact(c.moduli.bulk)},
       {"shear modulus", exact(c.moduli.shear)},
       {"series bytes", std::to_string(c.series_text.size())},
-      {"parameters", c.parameters}};
+      {"parameters", c.parameters},
+      {"program", c.program}};
     dem::write_rve_state_hdf5(checkpoint_file(directory, c.number, "rve"),
                               rve.state(),
                               rve.parameters().contact,
@@ -794,6 +795,7 @@ namespace femxdem::coupling
     c.moduli.bulk    = exact_double(get("bulk modulus"), "bulk modulus");
     c.moduli.shear   = exact_double(get("shear modulus"), "shear modulus");
     c.parameters     = get("parameters");
+    c.program        = get("program");
     const std::string  series = checkpoint_file(directory, newest, "series");
     std::ifstream      in(series, std::ios::binary);
     std::ostringstream text;

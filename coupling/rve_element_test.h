@@ -148,6 +148,9 @@ namespace femxdem::coupling
     dem::ElasticModuli moduli;
     std::string        series_text;
     std::string        parameters;
+    /** The program that wrote it (its version text): a resume by another
+     *  build would not continue exactly, and is refused. */
+    std::string program;
   };
 
   /**

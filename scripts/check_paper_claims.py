@@ -6,7 +6,9 @@ scripts/paper_campaign.py, one line per claim:
 
 Every number is the mean over the seeds of the campaign (folders seed_<k>
 of the campaign directory; seed_1_n<N>, the larger RVEs, is read by the
-report, not here), with its seed-to-seed standard deviation after '+-'. A
+report, not here), with its seed-to-seed standard deviation after '+-'
+(population deviation, ddof = 0; with one seed it is 0, so a rule "by more
+than 2 standard deviations" reduces to "> 0" and the line says seeds=1). A
 claim is decided on those means, by the rule printed on its line; the rules
 and their thresholds are those of docs/paper_reproduction.md (taken from
 the paper's words where it gives numbers, otherwise stated there before the
@@ -195,7 +197,8 @@ def decide(claim, per_seed, rule, text):
         print(f"claim={claim} verdict=not-run {skip[0]} seeds={len(have)} ({text})")
         return
     have = [m for m in have if not m.get("_not_run")]
-    keys = [k for k in have[0] if not k.startswith("_")]
+    # The metrics every seed has (a seed may lack one, e.g. a failed run).
+    keys = [k for k in have[0] if not k.startswith("_") and all(k in m for m in have)]
     means = {k: float(np.mean([m[k] for m in have])) for k in keys}
     stds = {k: float(np.std([m[k] for m in have])) for k in keys}
     means.update({f"std_{k}": v for k, v in stds.items()})
@@ -205,11 +208,12 @@ def decide(claim, per_seed, rule, text):
 
 
 def per_seed(seeds, fn):
+    """fn of every seed; None where a seed lacks a run (or its numbers)."""
     out = []
     for data in seeds.values():
         try:
             out.append(fn(data))
-        except KeyError:
+        except (KeyError, TypeError, ValueError, IndexError):
             out.append(None)
     return out
 
@@ -260,15 +264,24 @@ def compression_claims(seeds):
             hit = np.nonzero(de > E_COINCIDE)[0]
             if not len(hit):
                 return {"p_sep": math.inf, "p_max": float(grid[-1])}
+            if hit[0] == 0:
+                # Apart from the first common p on: no separation point.
+                return {"p_sep": float(grid[0]), "p_max": float(grid[-1]), "_from_start": True}
             return {"p_sep": float(grid[hit[0]]), "p_max": float(grid[-1])}
         sep[s] = per_seed(seeds, separation)
+        for m in sep[s]:
+            if m is not None and not m.get("_not_run"):
+                m["from_start"] = 1.0 if m.get("_from_start") else 0.0
         paper = PAPER_SEPARATION[s]
         decide(f"csr04_separation_{s}", sep[s],
-               lambda m, paper=paper: math.isfinite(m["p_sep"]) and
+               lambda m, paper=paper: math.isfinite(m["p_sep"]) and m["from_start"] == 0 and
                abs(math.log(m["p_sep"] / paper)) <= math.log(SEPARATION_FACTOR),
                f"CSR 0.4 leaves CSR 1.0 (|de| > {E_COINCIDE:g}) at p within x{SEPARATION_FACTOR:g} "
-               f"of the paper's {paper:g} Pa; p_sep=inf: not up to p_max")
+               f"of the paper's {paper:g} Pa; p_sep=inf: not up to p_max; from_start=1: apart "
+               "from the first common p, no separation point")
     pair = [None if a is None or b is None or a.get("_not_run") or b.get("_not_run") else
+            {"_not_run": "a sample's CSR 0.4 is apart from CSR 1.0 from the first common p on"}
+            if a.get("_from_start") or b.get("_from_start") else
             {"p_sep_I": a["p_sep"], "p_sep_II": b["p_sep"], "p_max_II": b["p_max"]}
             for a, b in zip(sep["I"], sep["II"])]
     decide("csr04_separation_later_in_II", pair,
@@ -314,9 +327,11 @@ def compression_claims(seeds):
             t = []
             for v in c.values():
                 hit = np.nonzero(v["B_N"] >= B_STARTED)[0]
-                if len(hit):
+                # A path degraded from its first state on shows no threshold.
+                if len(hit) and hit[0] > 0:
                     t.append(float(v["epsilon_d_p"][hit[0]]))
-            return {"eps_threshold": float(np.mean(t))} if t else {"_not_run": "B_N never >= 0.05"}
+            return ({"eps_threshold": float(np.mean(t))} if t else
+                    {"_not_run": "no compression crosses B_N = 0.05 after its first level"})
         thresholds[s] = per_seed(seeds, threshold)
 
         def falls_with_csr(d, s=s):
@@ -458,9 +473,9 @@ def shear_claims(seeds):
                     spread.append(max(means) - min(means))
                 return {"rank_correlation": float(np.mean(rho)), "spread": float(np.mean(spread))}
             effect[(test, s)] = per_seed(seeds, b_effect)
-    decide("ctt_B_rises_with_sigma3_II", effect[("ctt", "II")], lambda m: m["rank_correlation"] >= RANK_RISE,
+    decide("ctt_B_rises_with_sigma3_II", effect[("ctt", "II")], lambda m: m["rank_correlation"] >= RANK_RISE - 1e-9,
            f"sample II: rank correlation of sigma_3 and mean B (B_N, B_0) at equal eps_d^p >= {RANK_RISE:g}")
-    decide("ttt_B_falls_with_b_II", effect[("ttt", "II")], lambda m: m["rank_correlation"] <= -RANK_RISE,
+    decide("ttt_B_falls_with_b_II", effect[("ttt", "II")], lambda m: m["rank_correlation"] <= -RANK_RISE + 1e-9,
            f"sample II: rank correlation of b and mean B at equal eps_d^p <= -{RANK_RISE:g}")
     for test, what in (("ctt", "sigma_3"), ("ttt", "b")):
         pair = [None if a is None or b is None or a.get("_not_run") or b.get("_not_run") else
@@ -558,7 +573,7 @@ def bsigma_claims(seeds):
                 t = np.loadtxt(f, comments="#", ndmin=2)
                 if t.shape[0] == 0 or t.shape[1] < 6:
                     continue
-                if "ctt" in f or "ttt" in f:
+                if re.search(r"_(ctt|ttt)_", os.path.basename(f)):
                     t = t[t[:, 5] == t[:, 5].max()]
                 tables.append(t[t[:, 0] > 0])
             return tables
@@ -602,7 +617,10 @@ def setup_checks(seeds):
             for case, series in d["series"][s].items():
                 if not case.endswith("_cycles"):
                     continue
-                K, G = probe_moduli(series["_path"])
+                moduli_of = probe_moduli(series["_path"])
+                if moduli_of is None:
+                    continue
+                K, G = moduli_of
                 e = stage_ends(series)
                 shear = case.startswith("ctt")
                 x = series["q"] if shear else series["p"]

@@ -13,7 +13,7 @@ search for this size and seed), then for samples I (sigma_c^b = 5 MPa) and
 II (25 MPa), each bonded from that packing:
   ctt_<s3>         CTT at sigma_3 = 25, 50, 100, 200, 400 kPa to 20 % axial
                    strain
-  ctt_100e3_half   the 100 kPa CTT at half the strain rate (rate check)
+  ctt_100000_half  the 100 kPa CTT at half the strain rate (rate check)
   ctt_<s3>_cycles  the 50 and 200 kPa CTTs with unload-reload cycles of q
                    to half at 2, 5 and 10 % axial strain (a tenth, a quarter
                    and half of the final strain; plastic strain, AMBIG-8)
@@ -34,7 +34,10 @@ again repeats only the runs that had not finished. Then per seed and sample
 femxdem-rve-analyze writes
   analysis_<S>           all paths together (the paper's Fig. 12 fits)
   prediction_<S>         eq. 28 fitted to 1D + CTT, predicting CSR 1.0,
-                         CSR 0.4 and TTT, for B_sigma and for B_0
+                         CSR 0.4 and TTT, for B_sigma and for B_0, on the
+                         loading rows (--loading-rows: a CTT/TTT's shearing,
+                         a compression's equilibrium states), each path
+                         weighing the same
   prediction_axial_<S>   the same with B_0 from the axial components
 and scripts/check_paper_claims.py the verdicts (claims.txt), and
 scripts/plot_paper_figures.py the figures in the layout of the paper's
@@ -44,6 +47,7 @@ import argparse
 import concurrent.futures
 import glob
 import os
+import shutil
 import subprocess
 import sys
 import threading
@@ -169,7 +173,7 @@ def run(out, rve, prm, directory, name):
     return time.time() - start
 
 
-def analyse(build, out, seed_dir, sample):
+def analyse(build, out, seed_dir, sample, failures):
     analyze = os.path.join(build, "apps", "femxdem-rve-analyze")
     s = lambda n: os.path.join(seed_dir, f"{sample}_{n}", "series.tsv")
     ctt = [s(f"ctt_{p:g}") for p in CTT_PRESSURES]
@@ -180,18 +184,22 @@ def analyse(build, out, seed_dir, sample):
     predict = [f for f in (s("csr_1.0"), s("csr_0.4"), *[s(f"ttt_b{b}") for b in TTT_B])
                if os.path.exists(f)]
     runs = [(f"analysis_{sample}", ["--paths", *others]),
-            (f"prediction_{sample}", ["--paths", s("1d"), "--predict", *predict]),
+            (f"prediction_{sample}", ["--paths", s("1d"), "--predict", *predict, "--loading-rows"]),
             (f"prediction_axial_{sample}", ["--paths", s("1d"), "--predict", *predict,
-                                            "--b0-column", "B_0_axial"])]
+                                            "--b0-column", "B_0_axial", "--loading-rows"])]
     for name, extra in runs:
         if "--predict" in extra and (not os.path.exists(s("1d")) or not predict):
             continue
         d = os.path.join(seed_dir, name)
+        # A fresh folder: an earlier analysis must not pass for this one.
+        shutil.rmtree(d, ignore_errors=True)
         with open(d + ".log", "w") as logf:
             rc = subprocess.run([analyze, "--output", d, "--peak-at-end", "--ctt", *ctt, *extra],
                                 stdout=logf, stderr=subprocess.STDOUT).returncode
         if rc != 0:
-            log(out, f"analysis {d} failed: " + open(d + ".log").read().strip().splitlines()[-1])
+            lines = open(d + ".log").read().strip().splitlines()
+            failures.append(f"analysis {d}")
+            log(out, f"analysis {d} failed: " + (lines[-1] if lines else f"exit {rc}"))
 
 
 def main():
@@ -290,7 +298,7 @@ def main():
     for folder, _, _, large in sets:
         if not large:
             for sample in SAMPLES:
-                analyse(build, out, os.path.join(out, folder), sample)
+                analyse(build, out, os.path.join(out, folder), sample, failures)
     with open(os.path.join(out, "claims.txt"), "w") as f:
         rc = subprocess.run([PYTHON, os.path.join(ROOT, "scripts", "check_paper_claims.py"), out],
                             stdout=f, stderr=subprocess.STDOUT).returncode

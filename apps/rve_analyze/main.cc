@@ -17,6 +17,11 @@
 //    (docs/paper_reproduction.md).
 // --b0-column NAME reads B_0 from another column (B_0_axial: the
 // sensitivity check of eq. 25's trace definition).
+// --loading-rows: fits, spreads and predictions use, of a series with a stage
+// column,
+// the rows of its last stage when it has at most two stages (the shearing of
+// a CTT or TTT, not its consolidation), else its stage ends (the equilibrium
+// states of an incremental compression, not its servo transients).
 // DIR/analysis.txt holds one 'key = value' line per result.
 #include "apps/command_line.h"
 #include "dem/degradation_fits.h"
@@ -202,6 +207,7 @@ main(int argc, char **argv)
     {
       std::vector<std::string>  ctt, paths, predict;
       std::string               output, b0_column = "B_0";
+      bool                      loading_rows = false;
       std::vector<std::string> *target      = nullptr;
       bool                      peak_at_end = false;
       for (int a = 1; a < argc; ++a)
@@ -220,7 +226,12 @@ main(int argc, char **argv)
                    "fitted to the other series' B_sigma and to their B_0 is "
                    "evaluated on them (predict_rms_B_sigma, predict_rms_B_0)\n"
                    "  --b0-column NAME: B_0 from column NAME (default B_0; "
-                   "e.g. B_0_axial)\n";
+                   "e.g. B_0_axial)\n"
+                   "  --loading-rows: fit and predict on the last stage of a "
+                   "series of at most two stages (a CTT/TTT's shearing) and on "
+                   "the stage ends of one with more (a compression's "
+                   "equilibrium states); the predictions' RMS is then the RMS "
+                   "over the --predict series of each one's RMS\n";
               return 0;
             }
           if (arg == "--version")
@@ -240,6 +251,11 @@ main(int argc, char **argv)
             target = &paths;
           else if (arg == "--predict")
             target = &predict;
+          else if (arg == "--loading-rows")
+            {
+              loading_rows = true;
+              target       = nullptr;
+            }
           else if (arg == "--b0-column")
             {
               if (a + 1 >= argc)
@@ -346,6 +362,21 @@ main(int argc, char **argv)
                                        "# B_0 from column " + b0_column + "\n")
               << std::setprecision(8);
           const bool has_stage = s.columns.count("stage") > 0;
+          // --loading-rows: which rows count in the fits and predictions.
+          std::vector<char> counts(s.rows, 1);
+          if (loading_rows && has_stage)
+            {
+              const std::vector<double> &stage = s.column("stage");
+              std::vector<double>        distinct(stage);
+              std::sort(distinct.begin(), distinct.end());
+              distinct.erase(std::unique(distinct.begin(), distinct.end()),
+                             distinct.end());
+              for (std::size_t k = 0; k < s.rows; ++k)
+                counts[k] = distinct.size() <= 2 ?
+                              stage[k] == distinct.back() :
+                              stage[k] > 0 &&
+                                (k + 1 == s.rows || stage[k + 1] != stage[k]);
+            }
           for (std::size_t k = 0; k < s.rows; ++k)
             {
               const double p  = s.column("p")[k];
@@ -363,6 +394,8 @@ main(int argc, char **argv)
               out << eps << '\t' << eta << '\t' << eta_f << '\t' << b0 << '\t'
                   << bs << '\t' << (has_stage ? s.column("stage")[k] : 0.)
                   << '\n';
+              if (!counts[k])
+                continue;
               b0_path.plastic_strain.push_back(eps);
               b0_path.degradation.push_back(b0);
               bs_path.plastic_strain.push_back(eps);
@@ -424,9 +457,20 @@ main(int argc, char **argv)
                   path_b0 += e_b0 * e_b0;
                   ++n;
                 }
-              sum_bs += path_bs;
-              sum_b0 += path_b0;
-              count += n;
+              // Each path weighs the same with --loading-rows (its RMS), each
+              // row without.
+              if (loading_rows && n > 0)
+                {
+                  sum_bs += path_bs / n;
+                  sum_b0 += path_b0 / n;
+                  count += 1;
+                }
+              else
+                {
+                  sum_bs += path_bs;
+                  sum_b0 += path_b0;
+                  count += n;
+                }
               prediction << "\npredict_" << i - n_fitted << " = " << all[i].name
                          << " points " << n << " rms_B_sigma "
                          << (n ? std::sqrt(path_bs / n) : 0.) << " rms_B_0 "
@@ -436,6 +480,7 @@ main(int argc, char **argv)
             throw std::runtime_error(
               "the --predict series have no row with eps_d^p > 0");
           prediction << "\npredict_points = " << count
+                     << (loading_rows ? " (paths, each weighing the same)" : "")
                      << "\npredict_rms_B_sigma = " << std::sqrt(sum_bs / count)
                      << "\npredict_rms_B_0 = " << std::sqrt(sum_b0 / count);
         }

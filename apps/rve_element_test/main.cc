@@ -101,6 +101,14 @@ namespace
                       "' differ from those of the run that wrote "
                       "the checkpoint in '" +
                       checkpoint_directory + "' (resume with the same file)"));
+        AssertThrow(resumed->first.program ==
+                      femxdem::apps::version_text("femxdem-rve"),
+                    ExcMessage("--resume: the checkpoint in '" +
+                               checkpoint_directory + "' was written by '" +
+                               resumed->first.program + "', not by this '" +
+                               femxdem::apps::version_text("femxdem-rve") +
+                               "' (another build need not continue exactly; "
+                               "resume with the binary that wrote it)"));
         AssertThrow(resumed->first.stage < stages.size(),
                     ExcMessage("--resume: the checkpoint's stage is beyond "
                                "this test's stages"));
@@ -192,6 +200,7 @@ namespace
           c.moduli         = moduli;
           c.series_text    = series->text_so_far();
           c.parameters     = listing.str();
+          c.program        = femxdem::apps::version_text("femxdem-rve");
           femxdem::coupling::write_rve_mode_checkpoint(checkpoint_directory,
                                                        rve,
                                                        c);

@@ -10,8 +10,9 @@ rate after a threshold strain, B_0 < B_N in compression but not in sample
 I's CSR 0.4, softening and dilation stronger in II, the same critical
 state, ...) must give 'holds' for every claim. Then each perturbation
 changes one feature of the baseline and must turn the claims it names to
-'fails' (or 'not-run'), so that every claim is seen to fail when its
-feature is absent, and the rule's direction is checked. An empty campaign
+'fails' (or 'not-run'), and no other claim than those it lists as sharing
+the feature, so that every claim is seen to fail when its feature is
+absent, and the rule's direction is checked. An empty campaign
 gives 'not-run' for every claim. The checker's exit code must be 0, and
 scripts/plot_paper_figures.py must draw the baseline's nine figures.
 Prints PAPER_CLAIMS_SYNTHETIC_OK."""
@@ -46,7 +47,7 @@ BASE = {
               ttt_q=lambda b: 200e3 * (1 - 0.2 * b), ttt_e=lambda b: 0.85 + 0.01 * b,
               ttt_a=lambda b: 40.0 * (1 - 0.02 * b), ttt_soft=0.1, e_drift=0.0, q_drift=0.0,
               half_rate_q=1.0, cycle_G=1.0, cycle_K=1.0,
-              rms=(0.05, 0.15), r2=0.95, h_b=1.0, bsigma_max=1.0),
+              rms=(0.05, 0.15), rms_axial=(0.06, 0.14), r2=0.95, h_b=1.0, bsigma_max=1.0),
     "II": dict(pre=0.01, post=0.03, p_y=200e3, csr_factor={"csr_0.4": 1.6, "csr_0.7": 1.3, "csr_1.0": 1.0, "1d": 1.2},
                sep=400e3, threshold=0.005, a_comp=120.0, b0_power=1.5, b0_power_csr04=1.5,
                curve_offset=0.0, concave=True,
@@ -56,7 +57,7 @@ BASE = {
                ttt_q=lambda b: 300e3 * (1 - 0.2 * b), ttt_e=lambda b: 0.86 + 0.01 * b,
                ttt_a=lambda b: 40.0 * (1 - 0.3 * b), ttt_soft=0.3, e_drift=0.0, q_drift=0.0,
                half_rate_q=1.0, cycle_G=1.0, cycle_K=1.0,
-               rms=(0.05, 0.15), r2=0.95, h_b=1.0, bsigma_max=1.0),
+               rms=(0.05, 0.15), rms_axial=(0.06, 0.14), r2=0.95, h_b=1.0, bsigma_max=1.0),
 }
 
 
@@ -149,7 +150,7 @@ def ttt(k, b, seed):
 def analysis(folder, k, seed, kind):
     os.makedirs(folder)
     with open(os.path.join(folder, "analysis.txt"), "w") as f:
-        es, e0 = k["rms"]
+        es, e0 = k["rms_axial" if kind == "prediction_axial" else "rms"]
         if isinstance(e0, tuple):  # a per-seed value
             e0 = e0[seed - 1]
         f.write(f"# synthetic\neq28_r_squared = {k['r2']}\neq29_r_squared = {k['r2']}\neq29_h_b = {k['h_b']}\n"
@@ -216,9 +217,10 @@ if set(none) != set(baseline) or any(v != "not-run" for v, _ in none.values()):
     bad.append(f"empty campaign: not every claim not-run: {[l for v, l in none.values() if v != 'not-run']}")
 
 
-def perturb(name, changes, expect, verdict="fails"):
+def perturb(name, changes, expect, verdict="fails", also=()):
     """changes: (sample, knob, value); expect: claims that must change to
-    the verdict; every other claim must keep its baseline verdict."""
+    the verdict; also: claims that may change with them (a feature that two
+    claims share); every other claim must keep its baseline verdict."""
     knobs = copy.deepcopy(BASE)
     for sample, key, value in changes:
         if isinstance(knobs[sample][key], dict) and isinstance(value, dict):
@@ -234,6 +236,9 @@ def perturb(name, changes, expect, verdict="fails"):
             bad.append(f"{name}: {claim} expected {verdict}, got {got.get(claim, ('missing', ''))[1]}")
     changed = [c for c in got if c not in expect and got[c][0] != baseline[c][0]]
     print(f"{name}: {', '.join(expect)} -> {verdict}" + (f"; also changed: {changed}" if changed else ""))
+    for c in changed:
+        if c not in also:
+            bad.append(f"{name}: {c} changed too: {got[c][1]}")
     return got
 
 
@@ -243,33 +248,41 @@ P("curves_apart", [("I", "curve_offset", 0.05)], "compression_curves_coincide_I"
 P("no_separation_I", [("I", "sep", 1e9)], ["csr04_separation_I", "csr04_separation_later_in_II"])
 P("early_separation_I", [("I", "sep", 20e3)], "csr04_separation_I")
 P("early_separation_II", [("II", "sep", 50e3)], ["csr04_separation_II", "csr04_separation_later_in_II"])
-P("compression_not_to_one", [("I", "a_comp", 25.0)], "compression_B_to_one_I")
+P("compression_not_to_one", [("I", "a_comp", 25.0)], "compression_B_to_one_I", also=["csr_effect_larger_in_II"])
 P("compression_convex", [("II", "concave", False)], "compression_B_decreasing_rate_II")
 P("csr_order_inverted", [("I", "csr_factor", {"csr_0.4": 1.0, "csr_1.0": 1.3})],
   "compression_B_falls_with_csr_I")
 P("csr_effect_weak_in_II", [("II", "csr_factor", {"csr_0.4": 1.1, "csr_0.7": 1.05})], "csr_effect_larger_in_II")
-P("B0_above_BN_compression", [("II", "b0_power", 0.8)], "compression_B0_below_BN_II")
+P("B0_above_BN_compression", [("II", "b0_power", 0.8)], "compression_B0_below_BN_II",
+  also=["compression_B_falls_with_csr_II", "csr_effect_larger_in_II"])
 P("no_exception_I", [("I", "b0_power_csr04", 1.5)], "compression_csr04_exception_I")
-P("threshold_II_small", [("II", "threshold", 0.0)], "compression_threshold_strain_larger_in_II")
+P("threshold_I_large", [("I", "threshold", 0.02)], "compression_threshold_strain_larger_in_II")
+# A sample degraded from the first level on shows no threshold strain.
+P("no_threshold_II", [("II", "threshold", 0.0)], "compression_threshold_strain_larger_in_II", verdict="not-run")
 P("ctt_q_not_rising", [("I", "q_peak", lambda s3: 300e3)], "ctt_sigma3_trend_I")
 P("softening_equal", [("II", "q_peak", lambda s3: 1.6 * s3 + 20e3)], "ctt_softening_increases_with_strength")
 P("dilation_equal", [("II", "dilation", 0.0)], ["ctt_dilation_increases_with_strength",
                                                "ttt_dilation_increases_with_strength"])
-P("no_critical_state_II", [("II", "e_drift", 0.5)], ["ctt_critical_state_reached_II"])
+P("no_critical_state_II", [("II", "e_drift", 0.5)], ["ctt_critical_state_reached_II"],
+  also=["same_critical_state"])
 P("critical_state_differs", [("II", "q_cs", lambda s3: 2.0 * s3)], "same_critical_state")
 P("no_initial_degradation_I", [("I", "b_start", lambda s3: 0.0)], "ctt_initial_degradation_I")
 P("initial_degradation_II", [("II", "b_start", lambda s3: 0.1)], "ctt_initial_degradation_II")
 P("sigma3_effect_reversed_II", [("II", "a_shear", lambda k: 20.0 * (1 + 0.3 * (4 - k)))], "ctt_B_rises_with_sigma3_II")
-P("sigma3_effect_strong_I", [("I", "a_shear", lambda k: 10.0 * (1 + 1.5 * k))], "ctt_sigma3_effect_weaker_in_I")
+P("sigma3_effect_strong_I", [("I", "a_shear", lambda k: 20.0 * (1 + 1.5 * k))], "ctt_sigma3_effect_weaker_in_I")
 P("ttt_q_rising", [("II", "ttt_q", lambda b: 300e3 * (1 + 0.2 * b))], "ttt_b_trend_II")
 P("ttt_B_rising_II", [("II", "ttt_a", lambda b: 40.0 * (1 + 0.3 * b))], "ttt_B_falls_with_b_II")
 P("ttt_b_strong_I", [("I", "ttt_a", lambda b: 40.0 * (1 - 0.45 * b))], "ttt_b_effect_weaker_in_I")
 P("B0_above_BN_midway", [("I", "b0_shear_power", 0.7)], "shearing_B0_below_BN_midway_I")
-P("B0_below_BN_at_end", [("II", "b0_end_shift", -0.3)], "shearing_B0_reaches_BN_II")
-P("shearing_not_to_one", [("I", "a_shear", lambda k: 8.0)], "shearing_B_to_one_I")
+P("B0_below_BN_at_end", [("II", "b0_end_shift", -0.3)], "shearing_B0_reaches_BN_II",
+  also=["shearing_B_to_one_II"])
+P("shearing_not_to_one", [("I", "a_shear", lambda k: 8.0)], "shearing_B_to_one_I",
+  also=["shearing_B0_reaches_BN_I"])
 P("no_collapse", [("I", "rms", (0.15, 0.15))], "bsigma_collapse_I")
+P("no_collapse_axial", [("I", "rms_axial", (0.15, 0.15))], "bsigma_collapse_axial_B0_I")
 # The gain of 0.1 is within twice its seed spread (0.1 +- 0.095).
 P("collapse_within_seed_spread", [("II", "rms", (0.05, (0.055, 0.245)))], "bsigma_collapse_II")
+P("ttt_softening_equal", [("II", "ttt_soft", 0.1)], "ttt_softening_increases_with_strength")
 P("bsigma_above_one", [("I", "bsigma_max", 1.5)], "bsigma_bounds_I")
 P("ultimate_not_one", [("II", "h_b", 0.5)], "bsigma_bounds_II")
 P("poor_fit", [("I", "r2", 0.5)], "bsigma_fits_I")
@@ -278,9 +291,16 @@ P("cycle_moduli_differ", [("I", "cycle_G", 2.0)], "probe_moduli_describe_cycles_
 P("cycle_bulk_differs", [("II", "cycle_K", 0.5)], "probe_moduli_describe_cycles_II")
 # Without any critical state in sample II, the same critical state cannot
 # be judged: not-run.
-P("no_critical_state_not_run", [("II", "e_drift", 0.5)], "same_critical_state", verdict="not-run")
+P("no_critical_state_not_run", [("II", "e_drift", 0.5)], "same_critical_state", verdict="not-run",
+  also=["ctt_critical_state_reached_II"])
 # Still softening (q) at the end: no critical state either.
-P("softening_at_end_II", [("II", "q_drift", 2.0)], "ctt_critical_state_reached_II")
+P("softening_at_end_II", [("II", "q_drift", 2.0)], "ctt_critical_state_reached_II",
+  also=["ctt_softening_increases_with_strength", "same_critical_state"])
+# Apart from the first common p on: no separation point (fails), and the
+# comparison of the two samples cannot be made (not-run).
+got = P("apart_from_start_I", [("I", "sep", 10e3)], "csr04_separation_I", also=["csr04_separation_later_in_II"])
+if got["csr04_separation_later_in_II"][0] != "not-run":
+    bad.append(f"apart_from_start_I: csr04_separation_later_in_II not not-run: {got['csr04_separation_later_in_II'][1]}")
 
 # The figures of the campaign (Debian's matplotlib): nine PNGs (Figs. 4-12).
 try:

@@ -220,6 +220,29 @@ r4 = subprocess.run([app, "--output", os.path.join(work, "alt_missing"), "--ctt"
                     capture_output=True, text=True)
 checks_predict.append(("missing --b0-column refused, column named",
                        r4.returncode != 0 and "no column 'B_0_axial'" in r4.stderr))
+# --loading-rows: a predicted TTT-like series whose consolidation stage
+# (stage 1) is off the law and whose shearing (stage 2) follows it is
+# predicted exactly with the option (only the shearing counts), not without.
+two_stage = [(1, 0.0, 50e3, 0.0, 0.4, 0.001 * k) for k in range(1, 21)]
+for k in range(1, 101):
+    eps = 0.02 + 0.001 * k
+    pk = 50e3 + 3e6 * eps
+    bs = 1.0 - math.exp(-ca * eps ** cb)
+    two_stage.append((2, eps, pk, 0.6 * pk, bs * (1.0 + (0.6 / eta_f(pk)) ** 2) / 2.0, eps))
+staged_predict = femxdem_series("ttt_two_stages.tsv", two_stage)
+def predict_rms(name, extra):
+    r = subprocess.run([app, "--output", os.path.join(work, name), "--ctt", *ctt, "--paths", path,
+                        "--predict", staged_predict, *extra], capture_output=True, text=True)
+    if r.returncode != 0:
+        print(r.stdout + r.stderr)
+        return math.nan, ""
+    a = dict(l.strip().split(" = ", 1) for l in open(os.path.join(work, name, "analysis.txt")) if " = " in l)
+    return float(a["predict_rms_B_sigma"]), a["predict_points"]
+with_rows, points = predict_rms("loading_rows", ["--loading-rows"])
+without_rows, _ = predict_rms("all_rows", [])
+checks_predict.append(("--loading-rows: only the shearing predicted (rms < 1e-3)", with_rows < 1e-3))
+checks_predict.append(("--loading-rows: one path counted", points.startswith("1 (paths")))
+checks_predict.append(("without it the consolidation rows count (rms > 0.05)", without_rows > 0.05))
 for name, good in checks_predict:
     print(f"{name}: {'ok' if good else 'FAIL'}")
     ok &= good
