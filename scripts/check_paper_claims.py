@@ -218,6 +218,21 @@ def per_seed(seeds, fn):
     return out
 
 
+def both_samples(per_seed_I, per_seed_II, fn):
+    """Per seed, fn(metrics of I, metrics of II) for a claim that compares
+    the samples: None where a seed lacks either, the not-run reason of
+    either where one is not-run."""
+    out = []
+    for a, b in zip(per_seed_I, per_seed_II):
+        if a is None or b is None:
+            out.append(None)
+        elif a.get("_not_run") or b.get("_not_run"):
+            out.append({"_not_run": a.get("_not_run") or b.get("_not_run")})
+        else:
+            out.append(fn(a, b))
+    return out
+
+
 # ---------------------------------------------------------------- claims
 def compression_claims(seeds):
     def curves(d, s, names=COMPRESSION):
@@ -234,8 +249,8 @@ def compression_claims(seeds):
         ratio[s] = per_seed(seeds, yield_ratio)
     decide("structural_yield_I", ratio["I"], lambda m: m["post_over_pre"] >= YIELD_RATIO,
            f"post/pre-yield compression index of 1D, CSR 1.0, 0.7 >= {YIELD_RATIO:g}")
-    both = [None if a is None or b is None else
-            {"I": a["post_over_pre"], "II": b["post_over_pre"]} for a, b in zip(ratio["I"], ratio["II"])]
+    both = both_samples(ratio["I"], ratio["II"],
+                        lambda a, b: {"I": a["post_over_pre"], "II": b["post_over_pre"]})
     decide("gradual_yield_II", both, lambda m: m["II"] < m["I"],
            "post/pre-yield index of II below that of I")
 
@@ -279,11 +294,11 @@ def compression_claims(seeds):
                f"CSR 0.4 leaves CSR 1.0 (|de| > {E_COINCIDE:g}) at p within x{SEPARATION_FACTOR:g} "
                f"of the paper's {paper:g} Pa; p_sep=inf: not up to p_max; from_start=1: apart "
                "from the first common p, no separation point")
-    pair = [None if a is None or b is None or a.get("_not_run") or b.get("_not_run") else
-            {"_not_run": "a sample's CSR 0.4 is apart from CSR 1.0 from the first common p on"}
-            if a.get("_from_start") or b.get("_from_start") else
-            {"p_sep_I": a["p_sep"], "p_sep_II": b["p_sep"], "p_max_II": b["p_max"]}
-            for a, b in zip(sep["I"], sep["II"])]
+    pair = both_samples(
+        sep["I"], sep["II"],
+        lambda a, b: {"_not_run": "a sample's CSR 0.4 is apart from CSR 1.0 from the first common p on"}
+        if a.get("_from_start") or b.get("_from_start") else
+        {"p_sep_I": a["p_sep"], "p_sep_II": b["p_sep"], "p_max_II": b["p_max"]})
     decide("csr04_separation_later_in_II", pair,
            lambda m: math.isfinite(m["p_sep_I"]) and m["p_sep_II"] > m["p_sep_I"],
            "II separates at a higher p than I (or not up to its p_max)")
@@ -364,14 +379,12 @@ def compression_claims(seeds):
                lambda m: m["share_B0_below"] >= THROUGHOUT,
                f"B_0 < B_N in >= {THROUGHOUT:g} of the equilibrium states with 0.05 <= B_N <= 0.95 "
                "(1D, CSR 1.0, 0.7" + (", 0.4)" if s == "II" else "; CSR 0.4 is the paper's exception)"))
-    pair = [None if a is None or b is None or a.get("_not_run") or b.get("_not_run") else
-            {"eps_I": a["eps_threshold"], "eps_II": b["eps_threshold"]}
-            for a, b in zip(thresholds["I"], thresholds["II"])]
+    pair = both_samples(thresholds["I"], thresholds["II"],
+                        lambda a, b: {"eps_I": a["eps_threshold"], "eps_II": b["eps_threshold"]})
     decide("compression_threshold_strain_larger_in_II", pair, lambda m: m["eps_II"] > m["eps_I"],
            "eps_d^p where B_N first reaches 0.05, mean over the compressions: II > I")
-    pair = [None if a is None or b is None or a.get("_not_run") or b.get("_not_run") else
-            {"I": a["B_04_minus_B_10"], "II": b["B_04_minus_B_10"]}
-            for a, b in zip(thresholds["I_csr"], thresholds["II_csr"])]
+    pair = both_samples(thresholds["I_csr"], thresholds["II_csr"],
+                        lambda a, b: {"I": a["B_04_minus_B_10"], "II": b["B_04_minus_B_10"]})
     decide("csr_effect_larger_in_II", pair, lambda m: m["II"] > m["I"],
            "mean B(CSR 0.4) - B(CSR 1.0) at equal eps_d^p: II > I")
 
@@ -478,9 +491,8 @@ def shear_claims(seeds):
     decide("ttt_B_falls_with_b_II", effect[("ttt", "II")], lambda m: m["rank_correlation"] <= -RANK_RISE + 1e-9,
            f"sample II: rank correlation of b and mean B at equal eps_d^p <= -{RANK_RISE:g}")
     for test, what in (("ctt", "sigma_3"), ("ttt", "b")):
-        pair = [None if a is None or b is None or a.get("_not_run") or b.get("_not_run") else
-                {"spread_I": a["spread"], "spread_II": b["spread"]}
-                for a, b in zip(effect[(test, "I")], effect[(test, "II")])]
+        pair = both_samples(effect[(test, "I")], effect[(test, "II")],
+                            lambda a, b: {"spread_I": a["spread"], "spread_II": b["spread"]})
         decide(f"{test}_{'sigma3' if test == 'ctt' else 'b'}_effect_weaker_in_I", pair,
                lambda m: m["spread_I"] < m["spread_II"],
                f"spread of mean B at equal eps_d^p across {what}: I < II")

@@ -29,6 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from check_paper_claims import shearing as shear_rows, stage_ends  # noqa: E402
 from series_io import read_series  # noqa: E402
 
 CTT = ("25000", "50000", "100000", "200000", "400000")
@@ -62,16 +63,6 @@ def analysis(seed_dir, sample):
 def style(k):
     """Seed k: the first in full, the others faded."""
     return dict(lw=1.4, alpha=1.0) if k == 0 else dict(lw=0.6, alpha=0.35)
-
-
-def shear_rows(s):
-    return s["stage"] == s["stage"].max()
-
-
-def stage_ends(s):
-    st = s["stage"]
-    idx = [i for i in range(len(st) - 1) if st[i + 1] != st[i]] + [len(st) - 1]
-    return np.array([i for i in idx if st[i] > 0], dtype=int)
 
 
 def label_of(case):
