@@ -57,12 +57,17 @@ SAMPLES = ("I", "II")
 
 
 # ---------------------------------------------------------------- reading
+def seed_folders(root):
+    """The campaign's seed folders seed_<k>, sorted; not seed_1_n<N> (the
+    larger RVEs)."""
+    return [d for d in sorted(glob.glob(os.path.join(root, "seed_*")))
+            if os.path.isdir(d) and not re.search(r"_n\d+$", d)]
+
+
 def load_campaign(root):
     """seed folder -> sample -> case -> series; the analyses beside them."""
     seeds = {}
-    for d in sorted(glob.glob(os.path.join(root, "seed_*"))):
-        if not os.path.isdir(d) or re.search(r"_n\d+$", d):
-            continue
+    for d in seed_folders(root):
         data = {"series": {s: {} for s in SAMPLES}, "analysis": {}}
         for sd in glob.glob(os.path.join(d, "*_*")):
             name = os.path.basename(sd)

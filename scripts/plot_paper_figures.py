@@ -29,7 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from check_paper_claims import shearing as shear_rows, stage_ends  # noqa: E402
+from check_paper_claims import parse_analysis, seed_folders, shearing as shear_rows, stage_ends  # noqa: E402
 from series_io import read_series  # noqa: E402
 
 CTT = ("25000", "50000", "100000", "200000", "400000")
@@ -40,8 +40,7 @@ COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
 
 def seeds(root):
-    return [d for d in sorted(glob.glob(os.path.join(root, "seed_*")))
-            if os.path.isdir(d) and not re.search(r"_n\d+$", d)]
+    return seed_folders(root)
 
 
 def series(seed_dir, sample, case):
@@ -51,13 +50,7 @@ def series(seed_dir, sample, case):
 
 def analysis(seed_dir, sample):
     path = os.path.join(seed_dir, f"analysis_{sample}", "analysis.txt")
-    out = {}
-    if os.path.exists(path):
-        for line in open(path):
-            if "=" in line and not line.startswith("#"):
-                k, v = line.split("=", 1)
-                out[k.strip()] = v.strip()
-    return out
+    return parse_analysis(path) if os.path.exists(path) else {}
 
 
 def style(k):
