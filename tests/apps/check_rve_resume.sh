@@ -60,6 +60,14 @@ out=$("$app" --output other changed.prm --resume 2>&1); rc=$?
 set -e
 [[ $rc == 1 && $out == *"differ from those of the run that wrote the checkpoint"* ]] \
   || fail "resume with other parameters: rc $rc: $out"
+# A bad stop count is refused, naming the option, before any run.
+for bad in 0 abc; do
+  set +e
+  out=$("$app" --output badstop ctt.prm --stop-after-checkpoint $bad 2>&1); rc=$?
+  set -e
+  [[ $rc == 1 && $out == *"--stop-after-checkpoint needs a positive whole number"* && ! -e badstop ]] \
+    || fail "--stop-after-checkpoint $bad: rc $rc: $out"
+done
 # A fresh run in that folder removes the earlier run's checkpoint.
 "$app" --output other changed.prm > /dev/null
 [[ ! -e other/checkpoint ]] || fail "a fresh run kept an earlier run's checkpoint"
