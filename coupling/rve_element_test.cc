@@ -836,4 +836,177 @@ namespace femxdem::coupling
                            reason + "; the partial file was removed"));
     std::abort(); // not reached
   }
+
+  void
+  run_rve_element_test(ParameterHandler        &prm,
+                       dem::RveParameters       parameters,
+                       const RveModeRunOptions &options,
+                       std::ostream            &log)
+  {
+    prm.enter_subsection("Output");
+    const std::string   directory        = prm.get("Directory");
+    const bool          test_mode        = prm.get_bool("Test mode");
+    const bool          energy_balance   = prm.get_bool("Energy balance");
+    const std::uint64_t checkpoint_every = prm.get_integer("Checkpoint every");
+    prm.leave_subsection();
+    const dem::ElementTestSettings settings = parse_element_test_settings(prm);
+    const std::vector<dem::LoadingStage> stages =
+      dem::make_element_test(settings);
+
+    const std::optional<dem::StrengthEnvelope> envelope =
+      parse_strength_envelope(prm);
+    // The parameters a checkpoint is bound to (a resume with others is
+    // refused): every entry as read, in deal.II's canonical listing.
+    std::ostringstream listing;
+    prm.print_parameters(listing, ParameterHandler::ShortPRM);
+    const std::string checkpoint_directory = directory + "/checkpoint";
+    std::optional<std::pair<RveModeCheckpoint, dem::RveStateFileContents>>
+      resumed;
+    if (options.resume)
+      {
+        resumed = read_rve_mode_checkpoint(checkpoint_directory);
+        AssertThrow(resumed->first.parameters == listing.str(),
+                    ExcMessage(
+                      "--resume: the parameters of '" + options.parameter_file +
+                      "' differ from those of the run that wrote "
+                      "the checkpoint in '" +
+                      checkpoint_directory + "' (resume with the same file)"));
+        AssertThrow(resumed->first.program == options.program,
+                    ExcMessage("--resume: the checkpoint in '" +
+                               checkpoint_directory + "' was written by '" +
+                               resumed->first.program + "', not by this '" +
+                               options.program +
+                               "' (another build need not continue exactly; "
+                               "resume with the binary that wrote it)"));
+        AssertThrow(resumed->first.stage < stages.size(),
+                    ExcMessage("--resume: the checkpoint's stage is beyond "
+                               "this test's stages"));
+      }
+    // The input is accepted: an earlier run's series in the folder must not
+    // pass for this run's result if this one fails. It is kept aside.
+    if (!options.resume)
+      {
+        // A fresh run: checkpoints of an earlier run are no longer valid.
+        std::filesystem::remove_all(checkpoint_directory);
+        namespace fs         = std::filesystem;
+        const fs::path older = fs::path(directory) / "series.tsv";
+        if (fs::exists(older))
+          {
+            fs::rename(older, fs::path(directory) / "series.previous.tsv");
+            log << "moved the earlier " << older.string()
+                << " to series.previous.tsv\n";
+          }
+      }
+    const auto start = std::chrono::steady_clock::now();
+    if (resumed)
+      {
+        parameters.track_energy = energy_balance;
+        // The contact parameters come from the .prm, which is the one the
+        // checkpoint was written with (its listing was compared above).
+      }
+    dem::PeriodicRve rve =
+      resumed ? dem::PeriodicRve(parameters, resumed->second.state) :
+                prepare_rve_mode_sample(prm, parameters, log, !test_mode);
+    // The checkpoint's time step, not one recomputed from its pair list
+    // (dem::PeriodicRve::continue_state).
+    if (resumed)
+      rve.continue_state(resumed->second.state);
+    dem::ElasticModuli moduli;
+    if (resumed)
+      moduli = resumed->first.moduli;
+    else
+      {
+        prm.enter_subsection("Element test");
+        const double probe_strain = prm.get_double("Elastic probe strain");
+        prm.leave_subsection();
+        moduli = dem::probe_elastic_moduli(rve, probe_strain);
+        log << "elastic moduli (unload-reload probes of " << probe_strain
+            << "): K = " << moduli.bulk << " Pa, G = " << moduli.shear
+            << " Pa\n";
+        if (energy_balance)
+          rve.set_energy_tracking(true);
+      }
+    std::optional<RveSeriesWriter> series;
+    if (resumed)
+      series.emplace(directory + "/series.tsv",
+                     resumed->first.series_strain0,
+                     resumed->first.series_stress0,
+                     moduli,
+                     envelope,
+                     resumed->first.series_text);
+    else
+      {
+        series.emplace(directory + "/series.tsv", rve, moduli, envelope);
+        series->write(0, rve);
+      }
+    Eigen::Matrix3d strain_origin =
+      resumed ? resumed->first.strain_origin : rve.state().cell.strain;
+    const std::size_t first_stage         = resumed ? resumed->first.stage : 0;
+    std::uint64_t     checkpoints_written = resumed ? resumed->first.number : 0;
+    if (resumed)
+      log << "resumed from checkpoint " << checkpoints_written << " in stage "
+          << first_stage + 1 << " after " << resumed->first.progress.steps
+          << " of its steps (step " << rve.state().step << ")\n";
+    for (std::size_t k = first_stage; k < stages.size(); ++k)
+      {
+        const int             stage_number = static_cast<int>(k + 1);
+        dem::StageCheckpoints checkpoints;
+        checkpoints.interval = checkpoint_every;
+        if (resumed && k == first_stage)
+          checkpoints.progress = resumed->first.progress;
+        checkpoints.save = [&](const dem::StageProgress &progress) {
+          RveModeCheckpoint c;
+          c.number         = ++checkpoints_written;
+          c.stage          = k;
+          c.progress       = progress;
+          c.strain_origin  = strain_origin;
+          c.series_strain0 = series->strain_origin();
+          c.series_stress0 = series->start_stress();
+          c.moduli         = moduli;
+          c.series_text    = series->text_so_far();
+          c.parameters     = listing.str();
+          c.program        = options.program;
+          write_rve_mode_checkpoint(checkpoint_directory, rve, c);
+          if (!test_mode)
+            log << "  checkpoint " << c.number << ": stage " << stage_number
+                << ", step " << rve.state().step << "\n";
+          if (options.stop_after_checkpoint > 0 &&
+              c.number >= options.stop_after_checkpoint)
+            {
+              log << "stopped after checkpoint " << c.number
+                  << " (--stop-after-checkpoint); continue with "
+                     "--resume\n";
+              log.flush();
+              std::_Exit(stopped_after_checkpoint);
+            }
+        };
+        const dem::StageResult r = dem::run_stage(
+          rve,
+          stages[k],
+          [&](const dem::PeriodicRve &v) { series->write(stage_number, v); },
+          &strain_origin,
+          &checkpoints);
+        const dem::SoilStress s =
+          dem::to_soil_stress(rve.measurements().stress);
+        log << "stage " << stage_number << " (" << stages[k].name
+            << "): " << dem::to_string(r.end) << " after " << r.steps
+            << " steps; p = " << s.p << " Pa, q = " << s.q
+            << " Pa, e = " << rve.measurements().void_ratio
+            << ", B_N = " << rve.measurements().bond_degradation_number << "\n";
+        AssertThrow(r.converged,
+                    ExcMessage("stage '" + stages[k].name +
+                               "' ended by its step budget of " +
+                               std::to_string(stages[k].max_steps) + " steps"));
+      }
+    series->close();
+    std::filesystem::remove_all(checkpoint_directory);
+    log << "wrote " << directory << "/series.tsv";
+    if (!test_mode)
+      log << " ("
+          << std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                           start)
+               .count()
+          << " s)";
+    log << "\n";
+  }
 } // namespace femxdem::coupling

@@ -168,6 +168,44 @@ namespace femxdem::coupling
    *  throws naming the file when there is none or it is damaged. */
   std::pair<RveModeCheckpoint, dem::RveStateFileContents>
   read_rve_mode_checkpoint(const std::string &directory);
+
+  /** How femxdem-rve runs its element test (run_rve_element_test()). */
+  struct RveModeRunOptions
+  {
+    /** The .prm file, named in the refusal of a resume with other
+     *  parameters. */
+    std::string parameter_file;
+    /** Continue from the newest checkpoint in <Output/Directory>/checkpoint
+     *  instead of starting afresh. */
+    bool resume = false;
+    /** For tests of resume: after writing this many checkpoints (0: never)
+     *  the process ends at once with exit code stopped_after_checkpoint,
+     *  without unwinding, as an interrupted run would. */
+    std::uint64_t stop_after_checkpoint = 0;
+    /** The program's version text, bound into every checkpoint (a resume by
+     *  another build is refused). */
+    std::string program;
+  };
+
+  /** Exit code of a run stopped by RveModeRunOptions::stop_after_checkpoint. */
+  constexpr int stopped_after_checkpoint = 75;
+
+  /**
+   * The element test of @p prm's subsections Element test, Degradation and
+   * Output on the sample of subsection Sample, with @p parameters (parsed
+   * from @p prm, whose output folders the caller has checked): the sample is
+   * prepared (or the checkpoint read, when @p options.resume), its moduli
+   * probed, every stage run with checkpoints every Output/Checkpoint every
+   * steps, and <Output/Directory>/series.tsv written; progress and stage
+   * summaries go to @p log. An earlier run's series is moved aside to
+   * series.previous.tsv once the input is accepted. Throws on bad input and
+   * on a stage that ends by its step budget.
+   */
+  void
+  run_rve_element_test(dealii::ParameterHandler &prm,
+                       dem::RveParameters        parameters,
+                       const RveModeRunOptions  &options,
+                       std::ostream             &log);
 } // namespace femxdem::coupling
 
 #endif
