@@ -77,6 +77,16 @@ namespace femxdem::coupling
       f("Envelope shear", c.envelope_shear, 0., "m_s of eq. 15 [-]");
       f("Envelope rolling", c.envelope_rolling, 0., "m_r of eq. 15 [-]");
       f("Envelope twisting", c.envelope_twisting, 0., "m_t of eq. 15 [-]");
+      f("Young modulus",
+        c.young_modulus,
+        0.,
+        "Grain Young's modulus E [Pa] (Contact law = hertz mindlin only, "
+        "docs/model.md HM2)");
+      f("Poisson ratio",
+        c.poisson_ratio,
+        -1.,
+        "Grain Poisson's ratio nu in (-1, 0.5) [-] (Contact law = hertz "
+        "mindlin only, HM2-HM3)");
     }
 
     std::string
@@ -94,6 +104,16 @@ namespace femxdem::coupling
   {
     dem::ContactParameters defaults;
     prm.enter_subsection("Contact model");
+    prm.declare_entry("Contact law",
+                      dem::to_string(defaults.law),
+                      dealii::Patterns::Selection(
+                        "bonded rolling twisting|hertz mindlin"),
+                      "The contact law (docs/model.md section 1): the "
+                      "paper's bonded law (eqs. 1-16), or Hertz-Mindlin with "
+                      "the paper's rolling and twisting resistance and no "
+                      "bonds (§1.10; uses Young modulus and Poisson ratio "
+                      "instead of Particle modulus and Stiffness ratio, and "
+                      "needs Sample/Install bonds = false)");
     for_each_contact_entry(defaults,
                            [&](const char   *name,
                                const double &value,
@@ -112,6 +132,7 @@ namespace femxdem::coupling
   {
     dem::ContactParameters c;
     prm.enter_subsection("Contact model");
+    c.law = dem::parse_contact_law(prm.get("Contact law"));
     for_each_contact_entry(c,
                            [&](const char *name,
                                double     &value,

@@ -2,6 +2,7 @@
 
 #include "dem/assert.h"
 #include "dem/laws/bonded_rolling_twisting.h"
+#include "dem/laws/contact_law.h"
 
 #include <Eigen/Sparse>
 
@@ -52,7 +53,10 @@ namespace femxdem::dem
       const double rj = s.particles.radius[cs.j];
       if (cs.d <= ri + rj)
         {
-          const PairStiffness ks = pair_stiffness(c, ri, rj);
+          // The tangent at the current overlap (the law's constants as
+          // they are for the bonded law's linear springs).
+          const PairStiffness ks =
+            stiffness_at(c.law, pair_constants(c, ri, rj), ri + rj - cs.d);
           cs.kn += ks.normal;
           cs.kt += ks.shear;
           cs.kr += ks.rolling;

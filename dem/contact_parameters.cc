@@ -54,5 +54,34 @@ namespace femxdem::dem
     require_in("envelope shear", envelope_shear, 0., inf, true);
     require_in("envelope rolling", envelope_rolling, 0., inf, true);
     require_in("envelope twisting", envelope_twisting, 0., inf, true);
+    DEM_REQUIRE(law == ContactLaw::bonded_rolling_twisting ||
+                  law == ContactLaw::hertz_mindlin,
+                "unknown contact law " << static_cast<int>(law));
+    require_in("Young modulus", young_modulus, 0., inf, true);
+    require_in("Poisson ratio", poisson_ratio, -1., 0.5, true);
+    DEM_REQUIRE(poisson_ratio < 0.5,
+                "parameter 'Poisson ratio' = " << poisson_ratio
+                                               << " is outside (-1, 0.5)");
+  }
+
+  std::string
+  to_string(const ContactLaw law)
+  {
+    return law == ContactLaw::hertz_mindlin ? "hertz mindlin" :
+                                              "bonded rolling twisting";
+  }
+
+  ContactLaw
+  parse_contact_law(const std::string &name)
+  {
+    for (const ContactLaw law :
+         {ContactLaw::bonded_rolling_twisting, ContactLaw::hertz_mindlin})
+      if (name == to_string(law))
+        return law;
+    DEM_REQUIRE(false,
+                "unknown contact law '" << name
+                                        << "' (known: 'bonded rolling "
+                                           "twisting', 'hertz mindlin')");
+    return ContactLaw::bonded_rolling_twisting; // not reached
   }
 } // namespace femxdem::dem

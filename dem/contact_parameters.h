@@ -11,11 +11,42 @@
  * docs/model.md.
  */
 
+#include <string>
+
 namespace femxdem::dem
 {
-  /** Table 1 of the paper: particle interaction, van der Waals and bond. */
+  /** The contact laws (dem/laws/contact_law.h, docs/model.md section 1). */
+  enum class ContactLaw
+  {
+    /** The paper's law: linear springs, rolling and twisting, van der Waals,
+     *  cementation bonds (eqs. 1-16). */
+    bonded_rolling_twisting,
+    /** Hertz-Mindlin with the paper's rolling and twisting resistance and
+     *  van der Waals, no bonds (docs/model.md §1.10). */
+    hertz_mindlin
+  };
+
+  /** The .prm name of @p law: "bonded rolling twisting", "hertz mindlin". */
+  std::string
+  to_string(ContactLaw law);
+
+  /** The law named @p name (to_string()); throws dem::Error naming it and
+   *  the known names otherwise. */
+  ContactLaw
+  parse_contact_law(const std::string &name);
+
+  /** Table 1 of the paper: particle interaction, van der Waals and bond;
+   *  and the Hertz-Mindlin law's grain elasticity. */
   struct ContactParameters
   {
+    /** The contact law. Its particle-interaction constants: particle
+     *  modulus and stiffness ratio (bonded law), or Young's modulus and
+     *  Poisson's ratio (Hertz-Mindlin); the rest is shared. */
+    ContactLaw law = ContactLaw::bonded_rolling_twisting;
+    /** Grain Young's modulus E [Pa] (Hertz-Mindlin, HM2). */
+    double young_modulus = 70e9;
+    /** Grain Poisson's ratio nu in (-1, 0.5) [-] (Hertz-Mindlin, HM2-HM3). */
+    double poisson_ratio = 0.25;
     /** Particle density rho [kg/m^3]. */
     double density = 2710.;
     /** Cundall local damping coefficient alpha [-] (spec N3). */

@@ -3,9 +3,11 @@
 #include "dem/assert.h"
 #include "dem/conventions.h"
 #include "dem/laws/bonded_rolling_twisting.h"
+#include "dem/laws/contact_law.h"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace femxdem::dem
 {
@@ -25,6 +27,11 @@ namespace femxdem::dem
     DEM_REQUIRE(max_step_displacement > 0.,
                 "max step displacement " << max_step_displacement
                                          << " must be positive");
+    DEM_REQUIRE(!track_energy ||
+                  contact.law == ContactLaw::bonded_rolling_twisting,
+                "energy tracking is not available for the contact law '"
+                  << to_string(contact.law)
+                  << "' (docs/model.md HM6): switch it off");
   }
 
   namespace
@@ -190,7 +197,7 @@ namespace femxdem::dem
     pair_stiffnesses.resize(current.pairs.size());
     for (std::size_t k = 0; k < current.pairs.size(); ++k)
       pair_stiffnesses[k] =
-        pair_stiffness(rve_parameters.contact,
+        pair_constants(rve_parameters.contact,
                        p.radius[key_first(current.pairs.keys[k])],
                        p.radius[key_second(current.pairs.keys[k])]);
   }
@@ -199,9 +206,16 @@ namespace femxdem::dem
   PeriodicRve::set_contact_parameters(const ContactParameters &contact)
   {
     contact.validate();
+    RveParameters changed = rve_parameters;
+    changed.contact       = contact;
+    changed.validate(); // a law without energy tracking, say
+    const bool law_changed = contact.law != rve_parameters.contact.law;
     rve_parameters.contact = contact;
     update_pair_stiffnesses();
     select_features();
+    // Another law has other stiffnesses, hence another critical step.
+    if (law_changed && !current.needs_rebuild)
+      update_time_step();
   }
 
   void
@@ -222,7 +236,32 @@ namespace femxdem::dem
     const bool               bonds   = current.bonds.n_intact > 0;
     const bool               rolling = c.shape_factor > 0.;
     const bool               vdw     = c.van_der_waals_force > 0.;
-    feature_index = (bonds ? 4 : 0) + (rolling ? 2 : 0) + (vdw ? 1 : 0);
+    const bool               hertz   = c.law == ContactLaw::hertz_mindlin;
+    // A bonded state under a law without bonds would keep bonds whose forces
+    // no kernel computes: refused (a sample with bonds loaded for the
+    // Hertz-Mindlin law, say).
+    DEM_REQUIRE(!bonds || law_has_bonds(c.law),
+                "the state has " << current.bonds.n_intact
+                                 << " intact bonds, but the contact law '"
+                                 << to_string(c.law)
+                                 << "' has no bonds (use an unbonded sample)");
+    feature_index = hertz ? 8 + (rolling ? 2 : 0) + (vdw ? 1 : 0) :
+                            (bonds ? 4 : 0) + (rolling ? 2 : 0) + (vdw ? 1 : 0);
+  }
+
+  double
+  PeriodicRve::time_step_overlap(const std::size_t k) const
+  {
+    const ParticleArrays &p = current.particles;
+    const std::uint32_t   i = key_first(current.pairs.keys[k]);
+    const std::uint32_t   j = key_second(current.pairs.keys[k]);
+    const Eigen::Vector3d branch =
+      p.position[j] - p.position[i] +
+      current.cell.h * current.pairs.image_shift[k];
+    const double overlap = p.radius[i] + p.radius[j] - branch.norm();
+    // At least 1e-3 of the common radius: a network of light contacts (or
+    // of none yet) must not get a step its next loading cannot keep.
+    return std::max(overlap, 1e-3 * common_radius(p.radius[i], p.radius[j]));
   }
 
   double
@@ -238,7 +277,9 @@ namespace femxdem::dem
       {
         const std::uint32_t  i = key_first(current.pairs.keys[k]);
         const std::uint32_t  j = key_second(current.pairs.keys[k]);
-        const PairStiffness &s = pair_stiffnesses[k];
+        PairStiffness        s = pair_stiffnesses[k];
+        if (c.law != ContactLaw::bonded_rolling_twisting)
+          s = stiffness_at(c.law, s, time_step_overlap(k));
         double kn = s.normal, ks = s.shear, kr = s.rolling + s.twisting;
         const std::int32_t b = current.pairs.bond[k];
         if (b != no_bond)
@@ -258,7 +299,9 @@ namespace femxdem::dem
       {
         if (k_tr[i] == 0.)
           {
-            const PairStiffness s = pair_stiffness(c, p.radius[i], p.radius[i]);
+            PairStiffness s = pair_constants(c, p.radius[i], p.radius[i]);
+            if (c.law != ContactLaw::bonded_rolling_twisting)
+              s = stiffness_at(c.law, s, 1e-3 * p.radius[i]);
             k_tr[i]               = s.normal;
             k_rot[i] =
               s.shear * p.radius[i] * p.radius[i] + s.rolling + s.twisting;
@@ -488,6 +531,7 @@ namespace femxdem::dem
     const Eigen::Matrix3d  &h = current.cell.h;
     const Eigen::Matrix3d  &L = current.cell.velocity_gradient;
     const std::size_t       n = p.size();
+    using Interaction         = typename Features::interaction;
 
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -658,9 +702,16 @@ namespace femxdem::dem
 
           if (servo_active)
             {
-              const PairStiffness &stiffness = pair_stiffnesses[k];
-              double               k_n       = touching ? stiffness.normal : 0.;
-              double               k_t       = touching ? stiffness.shear : 0.;
+              PairStiffness stiffness = pair_stiffnesses[k];
+              if constexpr (Interaction::overlap_dependent)
+                {
+                  const double scale = Interaction::stiffness_scale(
+                    p.radius[i] + p.radius[j] - std::sqrt(dist2[l]));
+                  stiffness.normal *= scale;
+                  stiffness.shear *= scale;
+                }
+              double k_n = touching ? stiffness.normal : 0.;
+              double k_t = touching ? stiffness.shear : 0.;
               if (bonded)
                 {
                   k_n += bonds.properties[b].normal_stiffness;
@@ -704,7 +755,8 @@ namespace femxdem::dem
         if (contact_lanes == 4)
           for (; t + 4 <= lanes_end; t += 4)
             {
-              lanes::compute_group_avx2<Features::bonds,
+              lanes::compute_group_avx2<Interaction,
+                                        Features::bonds,
                                         Features::rolling,
                                         Features::adhesion>(c,
                                                             view,
@@ -716,6 +768,7 @@ namespace femxdem::dem
         for (; t + 2 <= lanes_end; t += 2)
           {
             lanes::compute_group<2,
+                                 Interaction,
                                  Features::bonds,
                                  Features::rolling,
                                  Features::adhesion>(c, view, t, lane_results);
@@ -725,6 +778,7 @@ namespace femxdem::dem
           for (; t < m_near; ++t)
             {
               lanes::compute_group<1,
+                                   Interaction,
                                    Features::bonds,
                                    Features::rolling,
                                    Features::adhesion,
@@ -739,6 +793,7 @@ namespace femxdem::dem
         for (; t < m_near; ++t)
           {
             lanes::compute_group<1,
+                                 Interaction,
                                  Features::bonds,
                                  Features::rolling,
                                  Features::adhesion>(c, view, t, lane_results);
@@ -777,6 +832,11 @@ namespace femxdem::dem
   void
   PeriodicRve::set_energy_tracking(const bool on)
   {
+    DEM_REQUIRE(!on || rve_parameters.contact.law ==
+                         ContactLaw::bonded_rolling_twisting,
+                "energy tracking is not available for the contact law '"
+                  << to_string(rve_parameters.contact.law)
+                  << "' (docs/model.md HM6): switch it off");
     rve_parameters.track_energy = on;
     current.energy              = EnergyAccounts();
   }
@@ -1129,11 +1189,18 @@ namespace femxdem::dem
 
   namespace
   {
+    /** Feature index: bit 2 bonds, bit 1 rolling, bit 0 adhesion, 8 the
+     *  Hertz-Mindlin law (which has no bonds: 8..11). */
     template <int index>
     using FeaturesOf =
-      ContactFeatures<(index & 4) != 0, (index & 2) != 0, (index & 1) != 0>;
+      ContactFeatures<(index & 4) != 0,
+                      (index & 2) != 0,
+                      (index & 1) != 0,
+                      std::conditional_t<(index & 8) != 0,
+                                         lanes::HertzMindlinInteraction,
+                                         lanes::LinearSpringInteraction>>;
 
-    /** Call @p f with the ContactFeatures of @p index (0..7), chosen once. */
+    /** Call @p f with the ContactFeatures of @p index (0..11), chosen once. */
     template <class Function>
     void
     with_features(const int index, const Function &f)
@@ -1156,6 +1223,14 @@ namespace femxdem::dem
             return f(FeaturesOf<6>());
           case 7:
             return f(FeaturesOf<7>());
+          case 8:
+            return f(FeaturesOf<8>());
+          case 9:
+            return f(FeaturesOf<9>());
+          case 10:
+            return f(FeaturesOf<10>());
+          case 11:
+            return f(FeaturesOf<11>());
           default:
             DEM_REQUIRE(false, "bad feature index " << index);
         }
@@ -1230,6 +1305,11 @@ namespace femxdem::dem
   {
     const ParticleArrays    &p     = current.particles;
     const ContactParameters &c     = rve_parameters.contact;
+    DEM_REQUIRE(law_has_bonds(c.law),
+                "the contact law '" << to_string(c.law)
+                                    << "' has no bonds: none can be "
+                                       "installed (Sample/Install bonds = "
+                                       "false)");
     double                   r_max = 0.;
     for (const double r : p.radius)
       r_max = std::max(r_max, r);

@@ -216,6 +216,12 @@ namespace femxdem::dem
     double
     critical_time_step() const;
 
+    /** Overlap of pair @p k at which critical_time_step() evaluates a law
+     *  whose stiffness grows with the overlap: the current one, at least
+     *  1e-3 of the common radius [m]. */
+    double
+    time_step_overlap(std::size_t k) const;
+
   private:
     template <class Features>
     void

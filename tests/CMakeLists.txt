@@ -10,6 +10,7 @@ function(femxdem_add_gtest name label)
 endfunction()
 
 femxdem_add_gtest(contact_law_test dem dem/contact_law_test.cc)
+femxdem_add_gtest(hertz_mindlin_test dem dem/hertz_mindlin_test.cc)
 femxdem_add_gtest(neighbor_search_test dem dem/neighbor_search_test.cc)
 femxdem_add_gtest(rve_test rve dem/rve_test.cc)
 femxdem_add_gtest(allocation_test rve dem/allocation_test.cc)
@@ -111,6 +112,11 @@ add_test(NAME app.rve.resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_resume.sh $<TARGET_FILE:femxdem-rve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_ctt_small.prm)
 set_tests_properties(app.rve.resume PROPERTIES PASS_REGULAR_EXPRESSION "RVE_RESUME_OK" LABELS rve)
+# The Hertz-Mindlin law selected in the .prm: a CTT runs; bonds, energy
+# tracking and an unknown law are refused (docs/model.md §1.10).
+add_test(NAME app.rve.hertz_mindlin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_hertz_mindlin.sh $<TARGET_FILE:femxdem-rve>)
+set_tests_properties(app.rve.hertz_mindlin PROPERTIES PASS_REGULAR_EXPRESSION "HERTZ_MINDLIN_OK" LABELS rve)
 add_test(NAME app.rve.target_void_ratio
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_target.sh $<TARGET_FILE:femxdem-rve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_target_void_ratio.prm

@@ -6,7 +6,10 @@
 //   case=<name> particles=<N> contacts=<C> particle_steps_per_s=<x>
 //   ns_per_contact_step=<y>
 // Cases: full (bonds + rolling/twisting + van der Waals), no_bonds,
-// no_rolling (beta = 0), no_vdw (F_v = 0), plain (none of the three).
+// no_rolling (beta = 0), no_vdw (F_v = 0), plain (none of the three), and
+// hertz_mindlin (the Hertz-Mindlin law, docs/model.md §1.10, with rolling and
+// van der Waals; grain E = 70 GPa, whose stiffness at the packing's overlaps
+// is of the order of the bonded law's).
 // Packings are cached as text files so that repeated runs skip compaction;
 // Each case reports the best of --repeat runs. --write-lammps also writes the
 // packing as a LAMMPS data file for the reference run in run_benchmark.sh.
@@ -96,6 +99,7 @@ namespace
   {
     std::string name;
     bool        bonds, rolling, vdw;
+    ContactLaw  law = ContactLaw::bonded_rolling_twisting;
   };
 } // namespace
 
@@ -156,11 +160,13 @@ main(int argc, char **argv)
             throw std::runtime_error("unknown option '" + key + "'");
         }
       mkdir(cache_dir.c_str(), 0755);
-      const std::vector<Case> cases = {{"full", true, true, true},
-                                       {"no_bonds", false, true, true},
-                                       {"no_rolling", true, false, true},
-                                       {"no_vdw", true, true, false},
-                                       {"plain", false, false, false}};
+      const std::vector<Case> cases = {
+        {"full", true, true, true},
+        {"no_bonds", false, true, true},
+        {"no_rolling", true, false, true},
+        {"no_vdw", true, true, false},
+        {"plain", false, false, false},
+        {"hertz_mindlin", false, true, true, ContactLaw::hertz_mindlin}};
       for (const std::uint64_t n : sizes)
         {
           const Packing packing = dense_packing(n, cache_dir);
@@ -174,6 +180,7 @@ main(int argc, char **argv)
               if (!only_case.empty() && c.name != only_case)
                 continue;
               RveParameters parameters;
+              parameters.contact.law = c.law;
               if (!c.rolling)
                 parameters.contact.shape_factor = 0.;
               if (!c.vdw)

@@ -533,6 +533,17 @@ namespace femxdem::dem
         for_each_parameter(parameters, [&](const char *name, const double &v) {
           w.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
         });
+        // The contact law and its grain elasticity (files without them,
+        // written before there was a choice, have the bonded law).
+        w.string_attribute(g, "contact_law", to_string(parameters.law));
+        w.attribute(g,
+                    "young_modulus",
+                    H5T_NATIVE_DOUBLE,
+                    &parameters.young_modulus);
+        w.attribute(g,
+                    "poisson_ratio",
+                    H5T_NATIVE_DOUBLE,
+                    &parameters.poisson_ratio);
       }
       {
         Handle g(group("metadata"), H5Gclose);
@@ -568,10 +579,15 @@ namespace femxdem::dem
                     << "(no format attribute 'femxdem-rve-state')");
     int version = 0;
     r.attribute(file, "version", H5T_NATIVE_INT, &version);
-    DEM_REQUIRE(version == rve_state_format_version,
-                "'" << file_name << "' has format version " << version
-                    << ", this build reads version "
-                    << rve_state_format_version);
+    DEM_REQUIRE(
+      version >= rve_state_oldest_format_version &&
+        version <= rve_state_format_version,
+      "'" << file_name << "' has format version " << version
+          << ", this build reads version " << rve_state_format_version
+          << (rve_state_oldest_format_version < rve_state_format_version ?
+                " (and older ones from " +
+                  std::to_string(rve_state_oldest_format_version) + ")" :
+                std::string()));
 
     auto group = [&](const char *name) {
       DEM_REQUIRE(H5Lexists(file, name, H5P_DEFAULT) > 0,
@@ -720,6 +736,27 @@ namespace femxdem::dem
       for_each_parameter(contents.parameters, [&](const char *name, double &v) {
         r.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
       });
+      // Version 1 files have no law: the bonded one (the defaults).
+      if (version >= 2)
+        {
+          const std::string law = r.string_attribute(g, "contact_law");
+          try
+            {
+              contents.parameters.law = parse_contact_law(law);
+            }
+          catch (const Error &e)
+            {
+              DEM_REQUIRE(false, "'" << file_name << "': " << e.what());
+            }
+          r.attribute(g,
+                      "young_modulus",
+                      H5T_NATIVE_DOUBLE,
+                      &contents.parameters.young_modulus);
+          r.attribute(g,
+                      "poisson_ratio",
+                      H5T_NATIVE_DOUBLE,
+                      &contents.parameters.poisson_ratio);
+        }
     }
     if (H5Lexists(file, "metadata", H5P_DEFAULT) > 0)
       {

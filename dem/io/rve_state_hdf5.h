@@ -23,8 +23,14 @@
 
 namespace femxdem::dem
 {
-  /** Version written by write_rve_state_hdf5 and accepted on reading. */
-  inline constexpr int rve_state_format_version = 1;
+  /** Version written by write_rve_state_hdf5 and accepted on reading. 2:
+   *  the contact law and its grain elasticity are stored (parameters
+   *  contact_law, young_modulus, poisson_ratio); version 1 files (without
+   *  them, written before there was a choice of law) are read as the bonded
+   *  law. */
+  inline constexpr int rve_state_format_version = 2;
+  /** The oldest version still read. */
+  inline constexpr int rve_state_oldest_format_version = 1;
 
   /** What is stored besides the state. */
   struct RveStateFileContents

@@ -41,20 +41,28 @@
 
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 namespace femxdem::dem
 {
   /**
    * Compile-time feature set of a scene. Bonds: bonded contacts exist.
    * Rolling: the particle interaction has rolling and twisting springs
-   * (beta > 0). Adhesion: van der Waals attraction (F_v > 0).
+   * (beta > 0). Adhesion: van der Waals attraction (F_v > 0). Interaction:
+   * the particle interaction's kernel policy (the contact law:
+   * lanes::LinearSpringInteraction of this law, or
+   * lanes::HertzMindlinInteraction).
    */
-  template <bool Bonds, bool Rolling, bool Adhesion>
+  template <bool Bonds,
+            bool Rolling,
+            bool Adhesion,
+            class Interaction = lanes::LinearSpringInteraction>
   struct ContactFeatures
   {
     static constexpr bool bonds    = Bonds;
     static constexpr bool rolling  = Rolling;
     static constexpr bool adhesion = Adhesion;
+    using interaction              = Interaction;
   };
 
   /** Particle-interaction stiffnesses of a pair (spec P1-P3, eqs. 5-6). */
@@ -449,9 +457,11 @@ namespace femxdem::dem
   }
 
   /**
-   * The particle (unbonded) interaction of He et al. (2024) eqs. 1-4 with
-   * van der Waals attraction and Jiang et al. (2015) rolling/twisting limits
-   * (lanes::particle_interaction()).
+   * The particle (unbonded) interaction with Eigen types on one lane: that
+   * of Features::interaction, by default He et al. (2024) eqs. 1-4 with van
+   * der Waals attraction and Jiang et al. (2015) rolling/twisting limits
+   * (lanes::particle_interaction()); HertzMindlinLaw (hertz_mindlin.h) is
+   * this with lanes::HertzMindlinInteraction.
    */
   template <class Features>
   struct ParticleInteractionLaw
@@ -468,8 +478,8 @@ namespace femxdem::dem
             const ParticleContactHistory &old_history) noexcept
     {
       using namespace scalar;
-      const lanes::ParticleOutcome<1> out =
-        lanes::particle_interaction<1, Features::rolling, Features::adhesion>(
+      const lanes::ParticleOutcome<1> out = Features::interaction::
+        template interact<1, Features::rolling, Features::adhesion, false>(
           parameters,
           lane(stiffness),
           lane(kinematics),
@@ -545,6 +555,10 @@ namespace femxdem::dem
   template <class Features>
   struct BondedRollingTwistingLaw
   {
+    static_assert(std::is_same_v<typename Features::interaction,
+                                 lanes::LinearSpringInteraction>,
+                  "BondedRollingTwistingLaw is the linear-spring law; the "
+                  "Hertz-Mindlin law is HertzMindlinLaw (hertz_mindlin.h)");
     struct Result
     {
       ContactForce           force;               ///< total force on particle 2

@@ -218,6 +218,119 @@ namespace femxdem::dem::lanes
     return k > zero ? x / (O::broadcast(2.) * k) : zero;
   }
 
+  /** The three sliders of W contacts after one step (spec P5-P7, V3). */
+  template <int W>
+  struct SliderState
+  {
+    typename Ops<W>::Vec  shear;    ///< F_s on 2 [N]
+    typename Ops<W>::Vec  rolling;  ///< M_r on 2 [N m]
+    typename Ops<W>::Real twisting; ///< M_t on 2 about n [N m]
+    typename Ops<W>::Vec  moment;   ///< M_r + M_t n [N m]
+    /** Before the limits (Energy only, else zero). */
+    typename Ops<W>::Vec  shear_trial, rolling_trial;
+    typename Ops<W>::Real twisting_trial;
+  };
+
+  /**
+   * The incremental shear, rolling and twisting springs of eqs. 2-4 with
+   * stiffnesses @p k_s, @p k_r, @p k_w (at this step) and their independent
+   * limits mu L, 0.25 zeta_c R_c L and 0.65 mu R_c L, L = @p limit_base =
+   * F_n^p + F_v (spec P5-P7, V3), on the old histories carried with the
+   * contact frame (K7). Shared by the particle interactions of both laws
+   * (the Hertz-Mindlin law passes its overlap-dependent stiffnesses).
+   */
+  template <int W, bool Rolling, bool Energy>
+  FEMXDEM_KERNEL_INLINE SliderState<W>
+                        incremental_sliders(const ContactParameters    &parameters,
+                                            const typename Ops<W>::Real k_s,
+                                            const typename Ops<W>::Real k_r,
+                                            const typename Ops<W>::Real k_w,
+                                            const typename Ops<W>::Real contact_radius,
+                                            const typename Ops<W>::Real limit_base,
+                                            const Kinematics<W>        &kinematics,
+                                            const ParticleState<W>     &old)
+  {
+    using O              = Ops<W>;
+    using Real           = typename O::Real;
+    using Vec            = typename O::Vec;
+    const Real     zero  = O::broadcast(0.);
+    const Real     one   = O::broadcast(1.);
+    const Vec      vzero = {zero, zero, zero};
+    const Vec     &n     = kinematics.normal;
+    SliderState<W> out;
+    // Eq. 2 with the Coulomb limit.
+    Vec shear = O::sub(kinematics.frame.rotate_tangential(old.shear_force, n),
+                       O::scale(k_s, kinematics.shear_increment));
+    // Trials before the sliders (Energy only).
+    out.shear_trial = out.rolling_trial = vzero;
+    out.twisting_trial                  = zero;
+    {
+      const Real limit =
+        O::broadcast(parameters.friction_coefficient) * limit_base;
+      const Real m2 = O::dot(shear, shear);
+      if constexpr (Energy)
+        out.shear_trial = shear;
+      shear = O::scale(m2 > limit * limit ? limit / O::sqrt(m2) : one, shear);
+    }
+    Vec  rolling  = vzero;
+    Real twisting = zero;
+    Vec  moment   = vzero;
+    if constexpr (Rolling)
+      {
+        rolling =
+          O::sub(kinematics.frame.rotate_tangential(old.rolling_moment, n),
+                 O::scale(k_r, kinematics.rolling_increment));
+        const Real rolling_limit =
+          O::broadcast(0.25 * parameters.crushing_parameter) * contact_radius *
+          limit_base;
+        const Real m2 = O::dot(rolling, rolling);
+        if constexpr (Energy)
+          out.rolling_trial = rolling;
+        rolling = O::scale(m2 > rolling_limit * rolling_limit ?
+                             rolling_limit / O::sqrt(m2) :
+                             one,
+                           rolling);
+        twisting = old.twisting_moment - k_w * kinematics.twisting_increment;
+        const Real twisting_limit =
+          O::broadcast(0.65 * parameters.friction_coefficient) *
+          contact_radius * limit_base;
+        if constexpr (Energy)
+          out.twisting_trial = twisting;
+        twisting = O::abs(twisting) > twisting_limit ?
+                     O::copysign(twisting_limit, twisting) :
+                     twisting;
+        moment   = O::add(rolling, O::scale(twisting, n));
+      }
+    out.shear    = shear;
+    out.rolling  = rolling;
+    out.twisting = twisting;
+    out.moment   = moment;
+    return out;
+  }
+
+  /** The outcome of W particle interactions with normal force
+   *  @p normal_force and sliders @p sliders: zero force and history where
+   *  the spheres do not touch (spec P4); energies zero. */
+  template <int W>
+  FEMXDEM_KERNEL_INLINE ParticleOutcome<W>
+                        particle_outcome(const typename Ops<W>::Mask touching,
+                                         const typename Ops<W>::Real normal_force,
+                                         const SliderState<W>       &sliders)
+  {
+    using O                      = Ops<W>;
+    const typename O::Real zero  = O::broadcast(0.);
+    const typename O::Vec  vzero = {zero, zero, zero};
+    ParticleOutcome<W>     out;
+    out.touching                = touching;
+    out.history.shear_force     = O::select(touching, sliders.shear, vzero);
+    out.history.rolling_moment  = O::select(touching, sliders.rolling, vzero);
+    out.history.twisting_moment = touching ? sliders.twisting : zero;
+    out.normal_force            = touching ? normal_force : zero;
+    out.moment                  = O::select(touching, sliders.moment, vzero);
+    out.elastic = out.sliding = out.rolling = out.twisting = zero;
+    return out;
+  }
+
   /**
    * The particle (unbonded) interaction of He et al. (2024) eqs. 1-4: linear
    * normal spring with constant van der Waals attraction F_v (eq. 1),
@@ -234,73 +347,33 @@ namespace femxdem::dem::lanes
                        const Kinematics<W>     &kinematics,
                        const ParticleState<W>  &old)
   {
-    using O                  = Ops<W>;
-    using Real               = typename O::Real;
-    using Vec                = typename O::Vec;
-    const Real         zero  = O::broadcast(0.);
-    const Real         one   = O::broadcast(1.);
-    const Vec          vzero = {zero, zero, zero};
-    const Vec         &n     = kinematics.normal;
-    ParticleOutcome<W> out;
-    out.touching = kinematics.overlap >= zero;
+    using O         = Ops<W>;
+    using Real      = typename O::Real;
+    using Vec       = typename O::Vec;
+    const Real zero = O::broadcast(0.);
     // k_n delta_n = F_n^p + F_v is the base of every limit (spec V3).
     const Real limit_base = stiffness.normal * kinematics.overlap;
     const Real normal_force =
       Adhesion ? limit_base - O::broadcast(parameters.van_der_waals_force) :
                  limit_base;
-    // Eq. 2 with the Coulomb limit.
-    Vec shear = O::sub(kinematics.frame.rotate_tangential(old.shear_force, n),
-                       O::scale(stiffness.shear, kinematics.shear_increment));
-    // Trials before the sliders (Energy only).
-    Vec  shear_trial = vzero, rolling_trial = vzero;
-    Real twisting_trial = zero;
-    {
-      const Real limit =
-        O::broadcast(parameters.friction_coefficient) * limit_base;
-      const Real m2 = O::dot(shear, shear);
-      if constexpr (Energy)
-        shear_trial = shear;
-      shear = O::scale(m2 > limit * limit ? limit / O::sqrt(m2) : one, shear);
-    }
-    Vec  rolling  = vzero;
-    Real twisting = zero;
-    Vec  moment   = vzero;
-    if constexpr (Rolling)
-      {
-        rolling =
-          O::sub(kinematics.frame.rotate_tangential(old.rolling_moment, n),
-                 O::scale(stiffness.rolling, kinematics.rolling_increment));
-        const Real rolling_limit =
-          O::broadcast(0.25 * parameters.crushing_parameter) *
-          stiffness.contact_radius * limit_base;
-        const Real m2 = O::dot(rolling, rolling);
-        if constexpr (Energy)
-          rolling_trial = rolling;
-        rolling       = O::scale(m2 > rolling_limit * rolling_limit ?
-                             rolling_limit / O::sqrt(m2) :
-                             one,
-                           rolling);
-        twisting = old.twisting_moment -
-                   stiffness.twisting * kinematics.twisting_increment;
-        const Real twisting_limit =
-          O::broadcast(0.65 * parameters.friction_coefficient) *
-          stiffness.contact_radius * limit_base;
-        if constexpr (Energy)
-          twisting_trial = twisting;
-        twisting = O::abs(twisting) > twisting_limit ?
-                     O::copysign(twisting_limit, twisting) :
-                     twisting;
-        moment   = O::add(rolling, O::scale(twisting, n));
-      }
-    out.history.shear_force     = O::select(out.touching, shear, vzero);
-    out.history.rolling_moment  = O::select(out.touching, rolling, vzero);
-    out.history.twisting_moment = out.touching ? twisting : zero;
-    out.normal_force            = out.touching ? normal_force : zero;
-    out.moment                  = O::select(out.touching, moment, vzero);
-    out.elastic = out.sliding = out.rolling = out.twisting = zero;
+    const SliderState<W> sliders =
+      incremental_sliders<W, Rolling, Energy>(parameters,
+                                              stiffness.shear,
+                                              stiffness.rolling,
+                                              stiffness.twisting,
+                                              stiffness.contact_radius,
+                                              limit_base,
+                                              kinematics,
+                                              old);
+    ParticleOutcome<W> out =
+      particle_outcome<W>(kinematics.overlap >= zero, normal_force, sliders);
     if constexpr (Energy)
       {
-        const auto &h         = out.history;
+        const Vec  &n              = kinematics.normal;
+        const Vec  &shear_trial    = sliders.shear_trial;
+        const Vec  &rolling_trial  = sliders.rolling_trial;
+        const Real &twisting_trial = sliders.twisting_trial;
+        const auto &h              = out.history;
         const Real  shear2    = O::dot(h.shear_force, h.shear_force);
         const Real  rolling2  = O::dot(h.rolling_moment, h.rolling_moment);
         const Real  twisting2 = h.twisting_moment * h.twisting_moment;
@@ -343,6 +416,38 @@ namespace femxdem::dem::lanes
       }
     return out;
   }
+
+  /**
+   * The particle interaction of the bonded law (particle_interaction()) as
+   * the kernel's interaction policy: compute_group() is written once for
+   * any policy with this static member (hertz_mindlin_kernel.h is the
+   * other), reading the same PairStiffness fields and ParticleState history.
+   */
+  struct LinearSpringInteraction
+  {
+    /** Constant stiffnesses: the engine uses the PairStiffness values as
+     *  they are. */
+    static constexpr bool overlap_dependent = false;
+
+    static constexpr double
+    stiffness_scale(double)
+    {
+      return 1.;
+    }
+
+    template <int W, bool Rolling, bool Adhesion, bool Energy>
+    static FEMXDEM_KERNEL_INLINE ParticleOutcome<W>
+                                 interact(const ContactParameters &parameters,
+                                          const PairConstants<W>  &stiffness,
+                                          const Kinematics<W>     &kinematics,
+                                          const ParticleState<W>  &old)
+    {
+      return particle_interaction<W, Rolling, Adhesion, Energy>(parameters,
+                                                                stiffness,
+                                                                kinematics,
+                                                                old);
+    }
+  };
 
   /** Bond properties of W bonds that the update needs (BondProperties). */
   template <int W>
@@ -544,13 +649,19 @@ namespace femxdem::dem::lanes
 
   /**
    * Contacts near[t], ..., near[t + W - 1] of block @p v: kinematics and the
-   * whole contact of spec 1.7 (particle interaction while the spheres touch,
+   * whole contact of spec 1.7 (particle interaction of @p Interaction
+   * (LinearSpringInteraction, HertzMindlinInteraction) while the spheres touch,
    * in parallel with an intact bond, spec C1), new particle and (intact) bond
    * histories written to the pair and bond arrays, force and torque
    * contributions to @p results. The caller finishes each contact in order
    * (bond removal, particle sums).
    */
-  template <int W, bool Bonds, bool Rolling, bool Adhesion, bool Energy = false>
+  template <int W,
+            class Interaction,
+            bool Bonds,
+            bool Rolling,
+            bool Adhesion,
+            bool Energy = false>
   void
   compute_group(const ContactParameters &parameters,
                 const BlockView         &v,
@@ -630,10 +741,10 @@ namespace femxdem::dem::lanes
           O::gather(v.history, k, PH::size, PH::twisting_moment);
       }
     const ParticleOutcome<W> particle =
-      particle_interaction<W, Rolling, Adhesion, Energy>(parameters,
-                                                         stiffness,
-                                                         kin,
-                                                         old);
+      Interaction::template interact<W, Rolling, Adhesion, Energy>(parameters,
+                                                                   stiffness,
+                                                                   kin,
+                                                                   old);
     O::scatter_vec(v.history,
                    k,
                    PH::size,
@@ -729,7 +840,7 @@ namespace femxdem::dem::lanes
 
   /** compute_group<4, ...> compiled for AVX2 (contact_lanes_avx2.cc);
    *  call only where avx2_available(). */
-  template <bool Bonds, bool Rolling, bool Adhesion>
+  template <class Interaction, bool Bonds, bool Rolling, bool Adhesion>
   void
   compute_group_avx2(const ContactParameters &parameters,
                      const BlockView         &v,

@@ -8,6 +8,8 @@
 #include "expect_error.h"
 
 #include <gtest/gtest.h>
+
+#include <cstring>
 #include <hdf5.h>
 
 #include <cmath>
@@ -177,6 +179,66 @@ TEST(RveStateHdf5, BadFilesAreRefused)
                  std::to_string(rve_state_format_version + 1) +
                  ", this build reads version " +
                  std::to_string(rve_state_format_version));
+}
+
+// The contact law and its grain elasticity are stored (format version 2)
+// and read back; a version 1 file (written before there was a choice of
+// law, without them) is read as the bonded law; an unknown law name is
+// refused naming the file.
+TEST(RveStateHdf5, ContactLawIsStored)
+{
+  RveParameters     parameters;
+  const PeriodicRve rve = sheared_bonded_sample(parameters);
+  const std::string dir = ::testing::TempDir();
+  ContactParameters hertz;
+  hertz.law           = ContactLaw::hertz_mindlin;
+  hertz.young_modulus = 30e9;
+  hertz.poisson_ratio = 0.3;
+  write_rve_state_hdf5(dir + "law.h5", rve.state(), hertz);
+  const RveStateFileContents c = read_rve_state_hdf5(dir + "law.h5");
+  EXPECT_EQ(c.parameters.law, ContactLaw::hertz_mindlin);
+  EXPECT_EQ(c.parameters.young_modulus, 30e9);
+  EXPECT_EQ(c.parameters.poisson_ratio, 0.3);
+
+  const auto rewrite =
+    [&](const std::string &file, const int version, const char *law) {
+      const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      ASSERT_GE(f, 0);
+      const hid_t a = H5Aopen(f, "version", H5P_DEFAULT);
+      ASSERT_GE(a, 0);
+      ASSERT_GE(H5Awrite(a, H5T_NATIVE_INT, &version), 0);
+      H5Aclose(a);
+      const hid_t g = H5Gopen2(f, "parameters", H5P_DEFAULT);
+      ASSERT_GE(H5Adelete(g, "contact_law"), 0);
+      if (law != nullptr)
+        {
+          const hid_t type = H5Tcopy(H5T_C_S1);
+          H5Tset_size(type, std::strlen(law) + 1);
+          const hid_t space = H5Screate(H5S_SCALAR);
+          const hid_t attr =
+            H5Acreate2(g, "contact_law", type, space, H5P_DEFAULT, H5P_DEFAULT);
+          ASSERT_GE(H5Awrite(attr, type, law), 0);
+          H5Aclose(attr);
+          H5Sclose(space);
+          H5Tclose(type);
+        }
+      else
+        {
+          ASSERT_GE(H5Adelete(g, "young_modulus"), 0);
+          ASSERT_GE(H5Adelete(g, "poisson_ratio"), 0);
+        }
+      H5Gclose(g);
+      H5Fclose(f);
+    };
+  write_rve_state_hdf5(dir + "v1.h5", rve.state(), hertz);
+  rewrite(dir + "v1.h5", 1, nullptr);
+  const RveStateFileContents old = read_rve_state_hdf5(dir + "v1.h5");
+  EXPECT_EQ(old.parameters.law, ContactLaw::bonded_rolling_twisting);
+  EXPECT_EQ(old.parameters.young_modulus, ContactParameters().young_modulus);
+
+  write_rve_state_hdf5(dir + "bad_law.h5", rve.state(), hertz);
+  rewrite(dir + "bad_law.h5", rve_state_format_version, "hertz");
+  expect_error(dir + "bad_law.h5", "bad_law.h5': unknown contact law 'hertz'");
 }
 
 // The byte image used in FEM x DEM checkpoints: exact, continues

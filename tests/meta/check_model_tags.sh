@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every model tag the code cites resolves inside the repository: each
-# "spec X" / bare tag (K1, P4, B10, F6, C5, V3, N4, PC4, MC1, T1, M4, ...),
+# "spec X" / bare tag (K1, P4, B10, F6, C5, V3, N4, PC4, MC1, T1, M4, HM3, ...),
 # each "spec 2.5"-style section and each AMBIG-n cited in dem/, coupling/,
 # fem/ and apps/ is defined in docs/model.md (as **TAG** or a "§X.Y"
 # heading). With --self-test, also checks that a made-up tag is caught.
@@ -19,6 +19,7 @@ tags=$( {
   cited '\bspec (PC|MC|[KPVBFCNTM])[0-9]{1,2}\b' | sed 's/^spec //'
   cited '\b(PC|MC|[KPVBFCNT])[0-9]{1,2}\b' | grep -vE '^K0$'
   cited '\(M[1-7]\)' | tr -d '()'
+  cited '\bHM[0-9]\b'
   cited '\bAMBIG-[0-9]+\b'
   [[ $extra == --self-test ]] && echo "ZZ99" && echo "AMBIG-99"
 } | sort -u)
