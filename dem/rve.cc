@@ -518,63 +518,25 @@ namespace femxdem::dem
     }
   } // namespace
 
-  template <class Features>
-  void
-  PeriodicRve::compute_forces(const double dt)
+  lanes::BlockView
+  PeriodicRve::block_view(const double dt)
   {
     ParticleArrays &p     = current.particles;
     PairList       &pairs = current.pairs;
     BondList       &bonds = current.bonds;
-    // A local copy: the compiler can then keep the parameters (and the
-    // divisions by them) in registers across the stores of the loop.
-    const ContactParameters c = rve_parameters.contact;
-    const Eigen::Matrix3d  &h = current.cell.h;
-    const Eigen::Matrix3d  &L = current.cell.velocity_gradient;
-    const std::size_t       n = p.size();
-    using Interaction         = typename Features::interaction;
-
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        p.force[i].setZero();
-        p.torque[i].setZero();
-      }
-    Eigen::Matrix3d sum_bonded   = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d sum_unbonded = Eigen::Matrix3d::Zero();
-    double          sum_force    = 0.;
-    std::uint64_t   n_active = 0, n_bonded = 0, n_touching = 0;
-    servo_stiffness.setZero();
-    // Energy terms of this evaluation (track_energy only) [J].
-    const bool energy    = rve_parameters.track_energy;
-    double     e_elastic = 0., e_sliding = 0., e_rolling = 0., e_twisting = 0.,
-           e_breakage = 0.;
-
-    // Blocks of pair_block pairs (their scratch stays in L1), each in two
-    // passes. Pass 1: branch vector of every pair of the block and the list of
-    // those that are bonded or touching. Pass 2: the contact-law kernel on
-    // groups of 4, 2 and 1 such pairs (it computes distance, normal and frame
-    // rotation itself).
-    const std::size_t n_pairs = pairs.size();
     block.resize(pair_block); // once: no allocation in a step
-    std::uint32_t *const near  = block.near.data();
-    double *const        bx    = block.bx.data();
-    double *const        by    = block.by.data();
-    double *const        bz    = block.bz.data();
-    double *const        nx    = block.nx.data();
-    double *const        ny    = block.ny.data();
-    double *const        nz    = block.nz.data();
-    double *const        dist2 = block.squared_distance.data();
-    // Plain-array view of the same data for the kernel (field layouts:
-    // static_asserts in bonded_rolling_twisting.h).
+    // Plain-array view of the scratch, pairs, bonds and particles for the
+    // kernel (field layouts: static_asserts in bonded_rolling_twisting.h).
     lanes::BlockView view;
-    view.bx               = bx;
-    view.by               = by;
-    view.bz               = bz;
-    view.squared_distance = dist2;
-    view.nx               = nx;
-    view.ny               = ny;
-    view.nz               = nz;
+    view.bx               = block.bx.data();
+    view.by               = block.by.data();
+    view.bz               = block.bz.data();
+    view.squared_distance = block.squared_distance.data();
+    view.nx               = block.nx.data();
+    view.ny               = block.ny.data();
+    view.nz               = block.nz.data();
     view.old_normal       = pairs.normal.data()->data();
-    view.near             = near;
+    view.near             = block.near.data();
     view.first_pair       = 0;
     view.keys             = pairs.keys.data();
     view.bond             = pairs.bond.data();
@@ -586,247 +548,326 @@ namespace femxdem::dem
     view.velocity          = p.velocity.data()->data();
     view.angular_velocity  = p.angular_velocity.data()->data();
     view.radius            = p.radius.data();
-    view.velocity_gradient = L.data();
+    view.velocity_gradient = current.cell.velocity_gradient.data();
     view.dt                = dt;
+    return view;
+  }
+
+  // The per-block steps are inlined into compute_forces: as calls they
+  // would reload the arrays' addresses at every contact (+3 % of the
+  // instructions of a bonded step).
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  inline void
+  PeriodicRve::gather_block_geometry(const std::size_t k0, const std::size_t m)
+  {
+    const ParticleArrays  &p     = current.particles;
+    const PairList        &pairs = current.pairs;
+    const Eigen::Matrix3d &h     = current.cell.h;
+    double *const          bx    = block.bx.data();
+    double *const          by    = block.by.data();
+    double *const          bz    = block.bz.data();
+    double *const          dist2 = block.squared_distance.data();
+    for (std::size_t l = 0; l < m; ++l)
+      {
+        const std::size_t   k      = k0 + l;
+        const std::uint32_t i      = key_first(pairs.keys[k]);
+        const std::uint32_t j      = key_second(pairs.keys[k]);
+        Eigen::Vector3d     branch = p.position[j] - p.position[i];
+        if (pairs.image_shift[k][0] != 0. || pairs.image_shift[k][1] != 0. ||
+            pairs.image_shift[k][2] != 0.)
+          branch += h * pairs.image_shift[k];
+        bx[l]    = branch[0];
+        by[l]    = branch[1];
+        bz[l]    = branch[2];
+        dist2[l] = branch.squaredNorm();
+      }
+  }
+
+  template <class Features>
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  inline std::size_t
+  PeriodicRve::select_near_pairs(const std::size_t k0,
+                                 const std::size_t m,
+                                 ForceSums        &sums)
+  {
+    const ParticleArrays &p      = current.particles;
+    PairList             &pairs  = current.pairs;
+    const double *const   dist2  = block.squared_distance.data();
+    std::uint32_t *const  near   = block.near.data();
+    const bool            energy = rve_parameters.track_energy;
+    std::size_t           m_near = 0;
+    for (std::size_t l = 0; l < m; ++l)
+      {
+        const std::size_t   k     = k0 + l;
+        const std::uint32_t i     = key_first(pairs.keys[k]);
+        const std::uint32_t j     = key_second(pairs.keys[k]);
+        const double        reach = p.radius[i] + p.radius[j];
+        const bool bonded         = Features::bonds && pairs.bond[k] != no_bond;
+        if (bonded || dist2[l] <= reach * reach)
+          near[m_near++] = std::uint32_t(l);
+        else if (current.pair_active[k])
+          {
+            if (energy)
+              {
+                // The springs' energy goes with the history.
+                const ParticleContactHistory &o = pairs.history[k];
+                const PairStiffness          &s = pair_stiffnesses[k];
+                sums.sliding +=
+                  lanes::half_over_stiffness<1>(o.shear_force.squaredNorm(),
+                                                s.shear);
+                sums.rolling +=
+                  lanes::half_over_stiffness<1>(o.rolling_moment.squaredNorm(),
+                                                s.rolling);
+                sums.twisting +=
+                  lanes::half_over_stiffness<1>(o.twisting_moment *
+                                                  o.twisting_moment,
+                                                s.twisting);
+              }
+            pairs.history[k]       = ParticleContactHistory();
+            pairs.force[k]         = Eigen::Vector3d::Zero();
+            current.pair_active[k] = 0;
+          }
+      }
+    return m_near;
+  }
+
+  template <class Features>
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  inline void
+  PeriodicRve::finish_contact(const std::size_t            k,
+                              const std::size_t            l,
+                              const lanes::ContactResults &r,
+                              const int                    s,
+                              ForceSums                   &sums)
+  {
+    using Interaction                 = typename Features::interaction;
+    ParticleArrays       &p           = current.particles;
+    PairList             &pairs       = current.pairs;
+    BondList             &bonds       = current.bonds;
+    const bool            touching    = r.touching[s] != 0;
+    const bool            bond_broken = r.broken[s] != 0;
+    const Eigen::Vector3d f2(r.force[0][s], r.force[1][s], r.force[2][s]);
+    const std::uint32_t   i = key_first(pairs.keys[k]);
+    const std::uint32_t   j = key_second(pairs.keys[k]);
+    const std::int32_t    b = Features::bonds ? pairs.bond[k] : no_bond;
+    pairs.normal[k] = Eigen::Vector3d(block.nx[l], block.ny[l], block.nz[l]);
+    bool bonded     = b != no_bond;
+    if (bonded && bond_broken)
+      {
+        bonds.intact[b]  = 0;
+        bonds.history[b] = BondHistory();
+        --bonds.n_intact;
+        pairs.bond[k] = no_bond;
+        bonded        = false;
+      }
+    const bool active      = bonded || touching;
+    current.pair_active[k] = active;
+    if (!active)
+      {
+        pairs.force[k].setZero();
+        return;
+      }
+    pairs.force[k] = f2;
+    p.force[j] += f2;
+    p.force[i] -= f2;
+    p.torque[j] +=
+      Eigen::Vector3d(r.torque_2[0][s], r.torque_2[1][s], r.torque_2[2][s]);
+    p.torque[i] -=
+      Eigen::Vector3d(r.torque_1[0][s], r.torque_1[1][s], r.torque_1[2][s]);
+    const Eigen::Vector3d branch(block.bx[l], block.by[l], block.bz[l]);
+    if (bonded)
+      sums.bonded.noalias() += f2 * branch.transpose();
+    else
+      sums.unbonded.noalias() += f2 * branch.transpose();
+    sums.force += r.force_norm[s];
+    ++sums.active;
+    sums.n_bonded += bonded;
+    sums.touching += touching;
+
+    if (servo_active)
+      {
+        PairStiffness stiffness = pair_stiffnesses[k];
+        if constexpr (Interaction::overlap_dependent)
+          {
+            const double scale = Interaction::stiffness_scale(
+              p.radius[i] + p.radius[j] - std::sqrt(block.squared_distance[l]));
+            stiffness.normal *= scale;
+            stiffness.shear *= scale;
+          }
+        double k_n = touching ? stiffness.normal : 0.;
+        double k_t = touching ? stiffness.shear : 0.;
+        if (bonded)
+          {
+            k_n += bonds.properties[b].normal_stiffness;
+            k_t += bonds.properties[b].shear_stiffness;
+          }
+        add_servo_stiffness(servo_stiffness,
+                            branch.squaredNorm(),
+                            Eigen::Vector3d(block.nx[l],
+                                            block.ny[l],
+                                            block.nz[l]),
+                            k_n,
+                            k_t);
+      }
+  }
+
+  template <class Features>
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  inline void
+  PeriodicRve::run_contact_groups(lanes::BlockView &view,
+                                  const std::size_t k0,
+                                  const std::size_t m_near,
+                                  ForceSums        &sums)
+  {
+    using Interaction = typename Features::interaction;
+    // A local copy: the compiler can then keep the parameters (and the
+    // divisions by them) in registers across the stores of the loop.
+    const ContactParameters c      = rve_parameters.contact;
+    const bool              energy = rve_parameters.track_energy;
+    const std::uint32_t    *near   = block.near.data();
+    // Contacts [0, lanes_end) go to the kernel in groups of four (AVX2)
+    // then one of two, the rest one at a time.
+    std::size_t lanes_end = 0;
+    if (energy)
+      lanes_end = 0; // one at a time, with the energy terms
+    else if (contact_lanes == 4)
+      lanes_end = m_near / 4 * 4 + (m_near % 4) / 2 * 2;
+    else if (contact_lanes == 2)
+      lanes_end = m_near / 2 * 2;
+
+    // The kernel on groups of W = 4 (AVX2), 2 and 1 contacts, one per lane
+    // (bonded_rolling_twisting_kernel.h: the same code for every W);
+    // contacts are finished in order, so the accumulation is that of a
+    // scalar loop.
     lanes::ContactResults lane_results;
+    view.first_pair          = k0;
+    std::size_t t            = 0;
+    const auto  finish_group = [&](const int width) {
+      for (int s = 0; s < width; ++s)
+        {
+          const std::size_t l = near[t + s];
+          finish_contact<Features>(k0 + l, l, lane_results, s, sums);
+        }
+    };
+#ifdef FEMXDEM_HAVE_AVX2_LANES
+    if (contact_lanes == 4)
+      for (; t + 4 <= lanes_end; t += 4)
+        {
+          lanes::compute_group_avx2<Interaction,
+                                    Features::bonds,
+                                    Features::rolling,
+                                    Features::adhesion>(c,
+                                                        view,
+                                                        t,
+                                                        lane_results);
+          finish_group(4);
+        }
+#endif
+    for (; t + 2 <= lanes_end; t += 2)
+      {
+        lanes::compute_group<2,
+                             Interaction,
+                             Features::bonds,
+                             Features::rolling,
+                             Features::adhesion>(c, view, t, lane_results);
+        finish_group(2);
+      }
+    if (energy)
+      for (; t < m_near; ++t)
+        {
+          lanes::compute_group<1,
+                               Interaction,
+                               Features::bonds,
+                               Features::rolling,
+                               Features::adhesion,
+                               true>(c, view, t, lane_results);
+          finish_group(1);
+          sums.elastic += lane_results.elastic[0];
+          sums.sliding += lane_results.sliding[0];
+          sums.rolling += lane_results.rolling[0];
+          sums.twisting += lane_results.twisting[0];
+          sums.breakage += lane_results.breakage[0];
+        }
+    for (; t < m_near; ++t)
+      {
+        lanes::compute_group<1,
+                             Interaction,
+                             Features::bonds,
+                             Features::rolling,
+                             Features::adhesion>(c, view, t, lane_results);
+        finish_group(1);
+      }
+  }
+
+  void
+  PeriodicRve::add_energy_terms(const ForceSums &sums, const double dt)
+  {
+    EnergyAccounts        &e = current.energy;
+    const Eigen::Matrix3d &L = current.cell.velocity_gradient;
+    e.elastic                = sums.elastic;
+    e.sliding += sums.sliding;
+    e.rolling += sums.rolling;
+    e.twisting += sums.twisting;
+    e.breakage += sums.breakage;
+    // Work of the cell over the motion these increments followed (L over
+    // dt), trapezoidal: sum 1/2 dt (S + S') : L with S = -sum f2 branch^T,
+    // whose symmetric part is V sigma. The whole L, spin included (a FEM x
+    // DEM point's L need not be symmetric): the affine increment of every
+    // contact is L branch dt.
+    const Eigen::Matrix3d vs = -(sums.bonded + sums.unbonded);
+    if (e.has_volume_stress)
+      e.boundary_work +=
+        0.5 * dt * (e.volume_stress + vs).cwiseProduct(L).sum();
+    e.volume_stress     = vs;
+    e.has_volume_stress = true;
+  }
+
+  template <class Features>
+  void
+  PeriodicRve::compute_forces(const double dt)
+  {
+    ParticleArrays &p = current.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      {
+        p.force[i].setZero();
+        p.torque[i].setZero();
+      }
+    servo_stiffness.setZero();
+    ForceSums sums; // the stress sums, counts and (track_energy) energies
+
+    // Blocks of pair_block pairs (their scratch stays in L1), each in two
+    // passes. Pass 1: branch vector of every pair of the block and the list
+    // of those that are bonded or touching (the others carry no force: they
+    // are reset, if they were active, and skipped). Pass 2: the contact-law
+    // kernel on groups of 4, 2 and 1 such pairs (it computes distance,
+    // normal and frame rotation itself), each contact then finished in
+    // order: bond removal, particle sums, stress and servo stiffness.
+    lanes::BlockView  view    = block_view(dt);
+    const std::size_t n_pairs = current.pairs.size();
     for (std::size_t k0 = 0; k0 < n_pairs; k0 += pair_block)
       {
         const std::size_t m = std::min(pair_block, n_pairs - k0);
-        for (std::size_t l = 0; l < m; ++l)
-          {
-            const std::size_t   k      = k0 + l;
-            const std::uint32_t i      = key_first(pairs.keys[k]);
-            const std::uint32_t j      = key_second(pairs.keys[k]);
-            Eigen::Vector3d     branch = p.position[j] - p.position[i];
-            if (pairs.image_shift[k][0] != 0. ||
-                pairs.image_shift[k][1] != 0. || pairs.image_shift[k][2] != 0.)
-              branch += h * pairs.image_shift[k];
-            bx[l]    = branch[0];
-            by[l]    = branch[1];
-            bz[l]    = branch[2];
-            dist2[l] = branch.squaredNorm();
-          }
-        // Pairs that are neither bonded nor touching carry no force: they
-        // are reset here (if they were active) and skipped from now on.
-        std::size_t m_near = 0;
-        for (std::size_t l = 0; l < m; ++l)
-          {
-            const std::size_t   k     = k0 + l;
-            const std::uint32_t i     = key_first(pairs.keys[k]);
-            const std::uint32_t j     = key_second(pairs.keys[k]);
-            const double        reach = p.radius[i] + p.radius[j];
-            const bool bonded = Features::bonds && pairs.bond[k] != no_bond;
-            if (bonded || dist2[l] <= reach * reach)
-              near[m_near++] = std::uint32_t(l);
-            else if (current.pair_active[k])
-              {
-                if (energy)
-                  {
-                    // The springs' energy goes with the history.
-                    const ParticleContactHistory &o = pairs.history[k];
-                    const PairStiffness          &s = pair_stiffnesses[k];
-                    e_sliding +=
-                      lanes::half_over_stiffness<1>(o.shear_force.squaredNorm(),
-                                                    s.shear);
-                    e_rolling += lanes::half_over_stiffness<1>(
-                      o.rolling_moment.squaredNorm(),
-                      s.rolling);
-                    e_twisting +=
-                      lanes::half_over_stiffness<1>(o.twisting_moment *
-                                                      o.twisting_moment,
-                                                    s.twisting);
-                  }
-                pairs.history[k]       = ParticleContactHistory();
-                pairs.force[k]         = Eigen::Vector3d::Zero();
-                current.pair_active[k] = 0;
-              }
-          }
-        // Contacts [0, lanes_end) go to the kernel in groups of four (AVX2)
-        // then one of two, the rest one at a time.
-        std::size_t lanes_end = 0;
-        if (energy)
-          lanes_end = 0; // one at a time, with the energy terms
-        else if (contact_lanes == 4)
-          lanes_end = m_near / 4 * 4 + (m_near % 4) / 2 * 2;
-        else if (contact_lanes == 2)
-          lanes_end = m_near / 2 * 2;
-
-        // Pass 2. Finishing a contact: bond removal, particle sums, stress
-        // and servo stiffness.
-        const auto finish = [&](const std::size_t      k,
-                                const std::size_t      l,
-                                const bool             touching,
-                                const bool             bond_broken,
-                                const Eigen::Vector3d &f2,
-                                const Eigen::Vector3d &torque_2,
-                                const Eigen::Vector3d &torque_1,
-                                const double           force_norm)
-#if defined(__GNUC__)
-          __attribute__((always_inline))
-#endif
-        {
-          const std::uint32_t i = key_first(pairs.keys[k]);
-          const std::uint32_t j = key_second(pairs.keys[k]);
-          const std::int32_t  b = Features::bonds ? pairs.bond[k] : no_bond;
-          pairs.normal[k]       = Eigen::Vector3d(nx[l], ny[l], nz[l]);
-          bool bonded           = b != no_bond;
-          if (bonded && bond_broken)
-            {
-              bonds.intact[b]  = 0;
-              bonds.history[b] = BondHistory();
-              --bonds.n_intact;
-              pairs.bond[k] = no_bond;
-              bonded        = false;
-            }
-          const bool active      = bonded || touching;
-          current.pair_active[k] = active;
-          if (!active)
-            {
-              pairs.force[k].setZero();
-              return;
-            }
-          pairs.force[k] = f2;
-          p.force[j] += f2;
-          p.force[i] -= f2;
-          p.torque[j] += torque_2;
-          p.torque[i] -= torque_1;
-          const Eigen::Vector3d branch(bx[l], by[l], bz[l]);
-          if (bonded)
-            sum_bonded.noalias() += f2 * branch.transpose();
-          else
-            sum_unbonded.noalias() += f2 * branch.transpose();
-          sum_force += force_norm;
-          ++n_active;
-          n_bonded += bonded;
-          n_touching += touching;
-
-          if (servo_active)
-            {
-              PairStiffness stiffness = pair_stiffnesses[k];
-              if constexpr (Interaction::overlap_dependent)
-                {
-                  const double scale = Interaction::stiffness_scale(
-                    p.radius[i] + p.radius[j] - std::sqrt(dist2[l]));
-                  stiffness.normal *= scale;
-                  stiffness.shear *= scale;
-                }
-              double k_n = touching ? stiffness.normal : 0.;
-              double k_t = touching ? stiffness.shear : 0.;
-              if (bonded)
-                {
-                  k_n += bonds.properties[b].normal_stiffness;
-                  k_t += bonds.properties[b].shear_stiffness;
-                }
-              add_servo_stiffness(servo_stiffness,
-                                  branch.squaredNorm(),
-                                  Eigen::Vector3d(nx[l], ny[l], nz[l]),
-                                  k_n,
-                                  k_t);
-            }
-        };
-
-        // The kernel on groups of W = 4 (AVX2), 2 and 1 contacts, one per
-        // lane (bonded_rolling_twisting_kernel.h: the same code for every
-        // W); contacts are finished in order, so the accumulation is that
-        // of a scalar loop.
-        view.first_pair          = k0;
-        std::size_t t            = 0;
-        const auto  finish_group = [&](const int width) {
-          for (int s = 0; s < width; ++s)
-            {
-              const std::size_t l = near[t + s];
-              finish(k0 + l,
-                     l,
-                     lane_results.touching[s] != 0,
-                     lane_results.broken[s] != 0,
-                     Eigen::Vector3d(lane_results.force[0][s],
-                                     lane_results.force[1][s],
-                                     lane_results.force[2][s]),
-                     Eigen::Vector3d(lane_results.torque_2[0][s],
-                                     lane_results.torque_2[1][s],
-                                     lane_results.torque_2[2][s]),
-                     Eigen::Vector3d(lane_results.torque_1[0][s],
-                                     lane_results.torque_1[1][s],
-                                     lane_results.torque_1[2][s]),
-                     lane_results.force_norm[s]);
-            }
-        };
-#ifdef FEMXDEM_HAVE_AVX2_LANES
-        if (contact_lanes == 4)
-          for (; t + 4 <= lanes_end; t += 4)
-            {
-              lanes::compute_group_avx2<Interaction,
-                                        Features::bonds,
-                                        Features::rolling,
-                                        Features::adhesion>(c,
-                                                            view,
-                                                            t,
-                                                            lane_results);
-              finish_group(4);
-            }
-#endif
-        for (; t + 2 <= lanes_end; t += 2)
-          {
-            lanes::compute_group<2,
-                                 Interaction,
-                                 Features::bonds,
-                                 Features::rolling,
-                                 Features::adhesion>(c, view, t, lane_results);
-            finish_group(2);
-          }
-        if (energy)
-          for (; t < m_near; ++t)
-            {
-              lanes::compute_group<1,
-                                   Interaction,
-                                   Features::bonds,
-                                   Features::rolling,
-                                   Features::adhesion,
-                                   true>(c, view, t, lane_results);
-              finish_group(1);
-              e_elastic += lane_results.elastic[0];
-              e_sliding += lane_results.sliding[0];
-              e_rolling += lane_results.rolling[0];
-              e_twisting += lane_results.twisting[0];
-              e_breakage += lane_results.breakage[0];
-            }
-        for (; t < m_near; ++t)
-          {
-            lanes::compute_group<1,
-                                 Interaction,
-                                 Features::bonds,
-                                 Features::rolling,
-                                 Features::adhesion>(c, view, t, lane_results);
-            finish_group(1);
-          }
+        gather_block_geometry(k0, m);
+        const std::size_t m_near = select_near_pairs<Features>(k0, m, sums);
+        run_contact_groups<Features>(view, k0, m_near, sums);
       }
 
-    store_measurements(sum_bonded,
-                       sum_unbonded,
-                       sum_force,
-                       n_active,
-                       n_bonded,
-                       n_touching);
-    if (energy)
-      {
-        EnergyAccounts &e = current.energy;
-        e.elastic         = e_elastic;
-        e.sliding += e_sliding;
-        e.rolling += e_rolling;
-        e.twisting += e_twisting;
-        e.breakage += e_breakage;
-        // Work of the cell over the motion these increments followed (L
-        // over dt), trapezoidal: sum 1/2 dt (S + S') : L with S = -sum f2
-        // branch^T, whose symmetric part is V sigma. The whole L, spin
-        // included (a FEM x DEM point's L need not be symmetric): the
-        // affine increment of every contact is L branch dt.
-        const Eigen::Matrix3d vs = -(sum_bonded + sum_unbonded);
-        if (e.has_volume_stress)
-          e.boundary_work +=
-            0.5 * dt * (e.volume_stress + vs).cwiseProduct(L).sum();
-        e.volume_stress     = vs;
-        e.has_volume_stress = true;
-      }
+    store_measurements(sums.bonded,
+                       sums.unbonded,
+                       sums.force,
+                       sums.active,
+                       sums.n_bonded,
+                       sums.touching);
+    if (rve_parameters.track_energy)
+      add_energy_terms(sums, dt);
   }
 
   void

@@ -31,6 +31,12 @@
 
 namespace femxdem::dem
 {
+  namespace lanes
+  {
+    struct BlockView;
+    struct ContactResults;
+  } // namespace lanes
+
   /** Numerical parameters of an RVE run, with the contact model. */
   struct RveParameters
   {
@@ -227,9 +233,62 @@ namespace femxdem::dem
     void
     run_steps(const std::uint64_t n_steps);
 
+    /** What one force evaluation sums over its contacts. */
+    struct ForceSums
+    {
+      /** sum f2 branch^T over bonded and unbonded contacts [N m]. */
+      Eigen::Matrix3d bonded   = Eigen::Matrix3d::Zero();
+      Eigen::Matrix3d unbonded = Eigen::Matrix3d::Zero();
+      double          force    = 0.; ///< sum |f| [N]
+      std::uint64_t   active = 0, n_bonded = 0, touching = 0;
+      /** Energy terms (track_energy only) [J]: stored, and dissipated by
+       *  the sliders and bond breakage in this evaluation. */
+      double elastic = 0., sliding = 0., rolling = 0., twisting = 0.,
+             breakage = 0.;
+    };
+
+    /** The forces of the current state over the step @p dt, in named
+     *  steps: block_view(), then per block of pairs
+     *  gather_block_geometry(), select_near_pairs(), run_contact_groups()
+     *  (the kernel, and finish_contact() for each contact), then
+     *  store_measurements() and add_energy_terms(). */
     template <class Features>
     void
     compute_forces(const double dt);
+    /** The kernel's view of the block scratch, pairs, bonds and particles. */
+    lanes::BlockView
+    block_view(double dt);
+    /** Branch vectors and squared distances of pairs [k0, k0 + m). */
+    void
+    gather_block_geometry(std::size_t k0, std::size_t m);
+    /** The block positions of the pairs of [k0, k0 + m) that are bonded or
+     *  touching (into block.near); the others are reset if they were
+     *  active (their springs' energy released into @p sums). Returns how
+     *  many are near. */
+    template <class Features>
+    std::size_t
+    select_near_pairs(std::size_t k0, std::size_t m, ForceSums &sums);
+    /** The kernel on the near pairs of the block at @p k0, in groups of 4
+     *  (AVX2), 2 and 1, each contact finished in order. */
+    template <class Features>
+    void
+    run_contact_groups(lanes::BlockView &view,
+                       std::size_t       k0,
+                       std::size_t       m_near,
+                       ForceSums        &sums);
+    /** Contact @p k (block position @p l) from lane @p s of the kernel's
+     *  results: bond removal, forces and torques on the particles, stress
+     *  sums and counts, servo stiffness. */
+    template <class Features>
+    void
+    finish_contact(std::size_t                  k,
+                   std::size_t                  l,
+                   const lanes::ContactResults &r,
+                   int                          s,
+                   ForceSums                   &sums);
+    /** The energy terms of one evaluation into the accounts. */
+    void
+    add_energy_terms(const ForceSums &sums, double dt);
     /** The measurements of the state from compute_forces' sums (Love-Weber
      *  stress, bonded and unbonded, counts, e, B_N, B_0) and the servo
      *  stiffness divided by the volume. */
