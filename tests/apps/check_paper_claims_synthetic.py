@@ -302,6 +302,29 @@ got = P("apart_from_start_I", [("I", "sep", 10e3)], "csr04_separation_I", also=[
 if got["csr04_separation_later_in_II"][0] != "not-run":
     bad.append(f"apart_from_start_I: csr04_separation_later_in_II not not-run: {got['csr04_separation_later_in_II'][1]}")
 
+# The report's verdict table (claims_table.py) of a perturbed campaign:
+# one row per claim, the count line matching the verdicts, a failing claim
+# in bold; a file without claims is refused.
+table_script = os.path.join(os.path.dirname(os.path.abspath(checker)), "claims_table.py")
+perturbed = os.path.join(root, "apart_from_start_I", "claims.txt")
+if os.path.exists(perturbed):
+    r = subprocess.run([sys.executable, table_script, perturbed], capture_output=True, text=True)
+    lines = open(perturbed).read().splitlines()
+    claims = [l for l in lines if l.startswith("claim=")]
+    n = {v: sum(f" verdict={v} " in l + " " for l in claims) for v in ("holds", "fails", "not-run")}
+    rows = [l for l in r.stdout.splitlines() if l.startswith("| `")]
+    head = f"{len(claims)} claims: {n['holds']} hold, {n['fails']} fail, {n['not-run']} not run."
+    if r.returncode != 0 or len(rows) != len(claims) or not r.stdout.startswith(head) \
+            or "| `csr04_separation_I` | **fails** |" not in r.stdout:
+        bad.append(f"claims_table.py on {perturbed}: exit {r.returncode}, {len(rows)} rows for "
+                   f"{len(claims)} claims, head '{r.stdout.splitlines()[0] if r.stdout else ''}'")
+    r = subprocess.run([sys.executable, table_script, os.path.join(root, "baseline", "claims_none.txt")],
+                       capture_output=True, text=True)
+    if r.returncode == 0:
+        bad.append("claims_table.py accepted a missing file")
+else:
+    bad.append(f"no {perturbed} for the claims_table.py check")
+
 # The figures of the campaign (Debian's matplotlib): nine PNGs (Figs. 4-12).
 try:
     import matplotlib  # noqa: F401
