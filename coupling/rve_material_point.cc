@@ -50,6 +50,39 @@ namespace femxdem::coupling
 
   namespace
   {
+    /** The state variables of a 'dem rve' point, addressed by name; their
+     *  order is that of RveModel::state_variable_names(). */
+    enum StateVariable : unsigned int
+    {
+      sv_B_N,
+      sv_B_0,
+      sv_B_sigma,
+      sv_eps_d_p,
+      sv_void_ratio,
+      sv_coordination_number,
+      sv_intact_bond_fraction,
+      sv_fabric_anisotropy,
+      sv_B_sigma_law,
+      sv_B_sigma_error,
+      sv_dem_steps,
+      n_state_variables
+    };
+    constexpr std::array<const char *, n_state_variables>
+      state_variable_names_in_order = {{"B_N",
+                                        "B_0",
+                                        "B_sigma",
+                                        "eps_d_p",
+                                        "void_ratio",
+                                        "coordination_number",
+                                        "intact_bond_fraction",
+                                        "fabric_anisotropy",
+                                        "B_sigma_law",
+                                        "B_sigma_error",
+                                        "dem_steps"}};
+  } // namespace
+
+  namespace
+  {
     /** The declared defaults of the eq-27 envelope and eq-28/29 law
      *  parameters: placeholders (RveModelParameters::placeholder_entries). */
     std::array<std::pair<const char *, const char *>, 6>
@@ -351,7 +384,8 @@ namespace femxdem::coupling
     envelope.p_t     = prm.get_double("Envelope p_t");
     envelope.p_c     = prm.get_double("Envelope p_c");
     envelope.n       = prm.get_double("Envelope n");
-    law              = prm.get("Evolution law");
+    law = prm.get("Evolution law") == "hyperbolic" ? EvolutionLaw::hyperbolic :
+                                                     EvolutionLaw::exponential;
     law_a            = prm.get_double("Law parameter a");
     law_b            = prm.get_double("Law parameter b");
     placeholder_entries.clear();
@@ -930,26 +964,30 @@ namespace femxdem::coupling
                                m.stress,
                                sample->stress0,
                                sample->moduli);
-        const double law = parameters.law == "exponential" ?
-                             dem::exponential_degradation(eps_p.equivalent,
-                                                          parameters.law_a,
-                                                          parameters.law_b) :
-                             dem::hyperbolic_degradation(eps_p.equivalent,
-                                                         parameters.law_a,
-                                                         parameters.law_b);
-        state_variables  = {m.bond_degradation_number,
-                            m.bond_degradation_stress,
-                            b_sigma,
-                            eps_p.equivalent,
-                            m.void_ratio,
-                            m.coordination_number,
-                           sample->n_bonds0 ? double(s.bonds.n_intact) /
-                                                double(sample->n_bonds0) :
-                                               0.0,
-                            dem::fabric_anisotropy(dem::fabric_tensor(s)),
-                            law,
-                            law - b_sigma,
-                            double(s.step - sample->state.step)};
+        const double law =
+          parameters.law == RveModelParameters::EvolutionLaw::exponential ?
+            dem::exponential_degradation(eps_p.equivalent,
+                                         parameters.law_a,
+                                         parameters.law_b) :
+            dem::hyperbolic_degradation(eps_p.equivalent,
+                                        parameters.law_a,
+                                        parameters.law_b);
+        state_variables.assign(n_state_variables, 0.);
+        std::vector<double> &v    = state_variables;
+        v[sv_B_N]                 = m.bond_degradation_number;
+        v[sv_B_0]                 = m.bond_degradation_stress;
+        v[sv_B_sigma]             = b_sigma;
+        v[sv_eps_d_p]             = eps_p.equivalent;
+        v[sv_void_ratio]          = m.void_ratio;
+        v[sv_coordination_number] = m.coordination_number;
+        v[sv_intact_bond_fraction] =
+          sample->n_bonds0 ?
+            double(s.bonds.n_intact) / double(sample->n_bonds0) :
+            0.0;
+        v[sv_fabric_anisotropy] = dem::fabric_anisotropy(dem::fabric_tensor(s));
+        v[sv_B_sigma_law]       = law;
+        v[sv_B_sigma_error]     = law - b_sigma;
+        v[sv_dem_steps]         = double(s.step - sample->state.step);
       }
 
       const RveModelParameters        &parameters;
@@ -1010,9 +1048,9 @@ namespace femxdem::coupling
             << '\t' << committed_state.time << '\t' << e.volumetric << '\t'
             << e.shear << '\t' << s.p << '\t' << s.q << '\t' << m.void_ratio
             << '\t' << m.bond_degradation_number << '\t'
-            << m.bond_degradation_stress << '\t' << state_variables[2] << '\t'
-            << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
-            << m.n_broken_bonds << '\t' << state_variables[3] << '\n';
+            << m.bond_degradation_stress << '\t' << state_variables[sv_B_sigma]
+            << '\t' << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
+            << m.n_broken_bonds << '\t' << state_variables[sv_eps_d_p] << '\n';
         return out.str();
       }
 
@@ -1181,17 +1219,8 @@ namespace femxdem::coupling
   std::vector<std::string>
   RveModel::state_variable_names() const
   {
-    return {"B_N",
-            "B_0",
-            "B_sigma",
-            "eps_d_p",
-            "void_ratio",
-            "coordination_number",
-            "intact_bond_fraction",
-            "fabric_anisotropy",
-            "B_sigma_law",
-            "B_sigma_error",
-            "dem_steps"};
+    return {state_variable_names_in_order.begin(),
+            state_variable_names_in_order.end()};
   }
 
   double

@@ -131,9 +131,15 @@ namespace femxdem::coupling
     /** Numerics of the RVEs (the contact model comes from the samples). */
     dem::RveParameters    numerics;
     dem::StrengthEnvelope envelope;
-    /** exponential (eq. 28: c_a, c_b) | hyperbolic (eq. 29: h_a, h_b) */
-    std::string law   = "exponential";
-    double      law_a = 1., law_b = 1.;
+    /** The fitted evolution law of B_sigma(eps_d^p) (Evolution law, parsed
+     *  once): eq. 28 (parameters c_a, c_b) or eq. 29 (h_a, h_b). */
+    enum class EvolutionLaw
+    {
+      exponential,
+      hyperbolic
+    };
+    EvolutionLaw law   = EvolutionLaw::exponential;
+    double       law_a = 1., law_b = 1.;
     /** The Envelope and Law parameter entries whose value equals (as a
      *  number) its declared default, a placeholder not fitted to the
      *  samples: "Envelope M = 1.2", ... (a warning names them). */
