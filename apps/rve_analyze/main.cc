@@ -21,7 +21,8 @@
 // column,
 // the rows of its last stage when it has at most two stages (the shearing of
 // a CTT or TTT, not its consolidation), else its stage ends (the equilibrium
-// states of an incremental compression, not its servo transients).
+// states of an incremental compression, not its servo transients); the
+// initial row (stage 0) is not a stage.
 // DIR/analysis.txt holds one 'key = value' line per result.
 #include "apps/command_line.h"
 #include "dem/degradation_fits.h"
@@ -366,13 +367,20 @@ main(int argc, char **argv)
           std::vector<char> counts(s.rows, 1);
           if (loading_rows && has_stage)
             {
+              // Stage 0 is the initial row femxdem-rve writes before the
+              // first stage: it is not a stage (a CTT is 0, 1, 2).
               const std::vector<double> &stage = s.column("stage");
-              std::vector<double>        distinct(stage);
+              std::vector<double>        distinct;
+              for (const double v : stage)
+                if (v > 0)
+                  distinct.push_back(v);
               std::sort(distinct.begin(), distinct.end());
               distinct.erase(std::unique(distinct.begin(), distinct.end()),
                              distinct.end());
               for (std::size_t k = 0; k < s.rows; ++k)
-                counts[k] = distinct.size() <= 2 ?
+                counts[k] = distinct.empty() ?
+                              0 :
+                            distinct.size() <= 2 ?
                               stage[k] == distinct.back() :
                               stage[k] > 0 &&
                                 (k + 1 == s.rows || stage[k + 1] != stage[k]);

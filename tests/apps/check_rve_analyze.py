@@ -223,7 +223,11 @@ checks_predict.append(("missing --b0-column refused, column named",
 # --loading-rows: a predicted TTT-like series whose consolidation stage
 # (stage 1) is off the law and whose shearing (stage 2) follows it is
 # predicted exactly with the option (only the shearing counts), not without.
-two_stage = [(1, 0.0, 50e3, 0.0, 0.4, 0.001 * k) for k in range(1, 21)]
+# The initial row (stage 0), as femxdem-rve writes it, is not a stage: with
+# it the series still has two stages (it once made the TTTs and CTTs of the
+# campaign count as compressions, two rows each).
+two_stage = [(0, 0.0, 50e3, 0.0, 0.4, 0.0)]
+two_stage += [(1, 0.0, 50e3, 0.0, 0.4, 0.001 * k) for k in range(1, 21)]
 for k in range(1, 101):
     eps = 0.02 + 0.001 * k
     pk = 50e3 + 3e6 * eps
@@ -237,9 +241,11 @@ def predict_rms(name, extra):
         print(r.stdout + r.stderr)
         return math.nan, ""
     a = dict(l.strip().split(" = ", 1) for l in open(os.path.join(work, name, "analysis.txt")) if " = " in l)
-    return float(a["predict_rms_B_sigma"]), a["predict_points"]
-with_rows, points = predict_rms("loading_rows", ["--loading-rows"])
-without_rows, _ = predict_rms("all_rows", [])
+    return float(a["predict_rms_B_sigma"]), a["predict_points"], a.get("predict_0", "")
+with_rows, points, first = predict_rms("loading_rows", ["--loading-rows"])
+checks_predict.append(("--loading-rows: the 100 shearing rows of the staged series counted",
+                       " points 100 " in first))
+without_rows, _, _ = predict_rms("all_rows", [])
 checks_predict.append(("--loading-rows: only the shearing predicted (rms < 1e-3)", with_rows < 1e-3))
 checks_predict.append(("--loading-rows: one path counted", points.startswith("1 (paths")))
 checks_predict.append(("without it the consolidation rows count (rms > 0.05)", without_rows > 0.05))
