@@ -12,6 +12,7 @@
 #include "fem/models/linear_elastic.h"
 #include "fem/paths.h"
 #include "fem/quasi_static_solver.h"
+#include "fem/voigt.h"
 #include "fem/write_atomically.h"
 
 #include <deal.II/base/utilities.h>
@@ -47,6 +48,23 @@ namespace femxdem::coupling
     static RveCounters counters;
     return counters;
   }
+
+  namespace
+  {
+    /** dem/ and fem/ each name the Voigt order (neither includes the
+     *  other): it must be one order. */
+    constexpr bool
+    voigt_orders_agree()
+    {
+      for (unsigned int v = 0; v < 6; ++v)
+        for (unsigned int k = 0; k < 2; ++k)
+          if (unsigned(dem::voigt_pairs[v][k]) != fem::voigt_pairs[v][k])
+            return false;
+      return true;
+    }
+    static_assert(voigt_orders_agree(),
+                  "dem/conventions.h and fem/voigt.h differ in Voigt order");
+  } // namespace
 
   namespace
   {
@@ -908,9 +926,7 @@ namespace femxdem::coupling
         const double          h     = parameters.probe_strain;
         const double          dt    = sample->parameters.time_step;
         SymmetricTensor<4, 3> C;
-        const unsigned int    ij[6][2] =
-          {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
-        for (const auto &c : ij)
+        for (const auto &c : fem::voigt_pairs)
           {
             SymmetricTensor<2, 3> stress[2];
             for (int side = 0; side < 2; ++side)

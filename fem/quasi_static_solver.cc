@@ -5,6 +5,7 @@
 #include "fem/mesh.h"
 #include "fem/paths.h"
 #include "fem/point_statistics.h"
+#include "fem/voigt.h"
 #include "fem/write_atomically.h"
 
 #include <deal.II/base/parallel.h>
@@ -1097,9 +1098,8 @@ namespace femxdem::fem
 
     // Cell averages of stress, strain, p, q and the state variables.
     const unsigned int n_cells = triangulation.n_active_cells();
-    const char        *comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
-    const unsigned int ij[6][2] =
-      {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+    const auto                &comp    = voigt_names;
+    const auto                &ij      = voigt_pairs;
     std::vector<Vector<float>> stress(6, Vector<float>(n_cells)),
       strain(6, Vector<float>(n_cells));
     Vector<float> p_field(n_cells), q_field(n_cells), material(n_cells),
@@ -1253,16 +1253,16 @@ namespace femxdem::fem
     const auto &out = parameters.output;
     if (out.summary_variables.empty() && !(fields && out.gauss_point_data))
       return;
-    // Rows: x, y, z, 6 stresses, state variables in state_names order.
+    // Rows: x, y, z, the 6 stresses in Voigt order (fem/voigt.h), state
+    // variables in state_names order.
     const std::size_t   width = 9 + state_names.size();
     std::vector<double> rows, values;
     for (const auto &p : points)
       {
         for (unsigned int d = 0; d < 3; ++d)
           rows.push_back(p->info.position[d]);
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = i; j < 3; ++j)
-            rows.push_back(p->response.stress[i][j]);
+        for (const auto &c : voigt_pairs)
+          rows.push_back(p->response.stress[c[0]][c[1]]);
         std::vector<double> sv(state_names.size(), 0.0);
         p->material->get_state_variables(values);
         const auto names = models[p->info.material_id]->state_variable_names();
@@ -1336,17 +1336,13 @@ namespace femxdem::fem
                 v[i] = table[i * width + c];
               return v;
             };
-            const char *labels[9] = {"x",
-                                     "y",
-                                     "z",
-                                     "stress_xx",
-                                     "stress_xy",
-                                     "stress_xz",
-                                     "stress_yy",
-                                     "stress_yz",
-                                     "stress_zz"};
-            for (unsigned int c = 0; c < 9; ++c)
-              hdf5_io::write(f, labels[c], column(c));
+            const char *position[3] = {"x", "y", "z"};
+            for (unsigned int c = 0; c < 3; ++c)
+              hdf5_io::write(f, position[c], column(c));
+            for (unsigned int c = 0; c < 6; ++c)
+              hdf5_io::write(f,
+                             std::string("stress_") + voigt_names[c],
+                             column(3 + c));
             for (unsigned int k = 0; k < state_names.size(); ++k)
               hdf5_io::write(f, state_names[k], column(9 + k));
             hdf5_io::write(f, "time", std::vector<double>{current_time});
