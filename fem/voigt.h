@@ -4,8 +4,9 @@
 /**
  * @file
  * The one Voigt order of femxdem's outputs, in fem/: xx, yy, zz, yz, xz, xy
- * (components 0..5), the order of dem/conventions.h (dem::voigt_pairs;
- * coupling/ checks that the two agree). Used for the cell fields of the VTU
+ * (components 0..5), the order of the DEM engine's conventions header
+ * (fem/ does not include it; coupling/ checks that the two agree). Used for
+ * the cell fields of the VTU
  * output (stress_<c>, strain_<c>), the stress columns of the Gauss-point
  * HDF5 files (datasets stress_<c>, written in this order) and the RVE probe
  * tangent.
