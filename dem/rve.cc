@@ -249,6 +249,16 @@ namespace femxdem::dem
                             (bonds ? 4 : 0) + (rolling ? 2 : 0) + (vdw ? 1 : 0);
   }
 
+  namespace
+  {
+    /** The least overlap, as a fraction of the common radius, at which the
+     *  critical time step evaluates a law whose stiffness grows with the
+     *  overlap: a network of light contacts (or of none yet) must not get
+     *  a step its next loading cannot keep. (An isolated sphere: the
+     *  common radius of two of it is its radius.) */
+    constexpr double time_step_overlap_floor = 1e-3;
+  } // namespace
+
   double
   PeriodicRve::time_step_overlap(const std::size_t k) const
   {
@@ -259,9 +269,9 @@ namespace femxdem::dem
       p.position[j] - p.position[i] +
       current.cell.h * current.pairs.image_shift[k];
     const double overlap = p.radius[i] + p.radius[j] - branch.norm();
-    // At least 1e-3 of the common radius: a network of light contacts (or
-    // of none yet) must not get a step its next loading cannot keep.
-    return std::max(overlap, 1e-3 * common_radius(p.radius[i], p.radius[j]));
+    return std::max(overlap,
+                    time_step_overlap_floor *
+                      common_radius(p.radius[i], p.radius[j]));
   }
 
   double
@@ -301,7 +311,7 @@ namespace femxdem::dem
           {
             PairStiffness s = pair_constants(c, p.radius[i], p.radius[i]);
             if (c.law != ContactLaw::bonded_rolling_twisting)
-              s = stiffness_at(c.law, s, 1e-3 * p.radius[i]);
+              s = stiffness_at(c.law, s, time_step_overlap_floor * p.radius[i]);
             k_tr[i]               = s.normal;
             k_rot[i] =
               s.shear * p.radius[i] * p.radius[i] + s.rolling + s.twisting;
