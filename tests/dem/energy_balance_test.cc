@@ -113,6 +113,64 @@ TEST(EnergyBalance, ConservedWithoutDampingAndFriction)
     }
 }
 
+// The same gas without contacts that open or close: the packing is first
+// brought to a frictionless equilibrium (unbalanced-force ratio 1e-5, with
+// damping), then given velocities of 1e-3 m/s, so that it only vibrates
+// about that equilibrium. The balance error is then leapfrog's own: bounded
+// (no drift: the worst over 2*10^5 steps is at most 1.5x the worst over the
+// first 2*10^4) and second order in dt (the worst falls >= 3x when dt
+// halves). Measured (2026-12-17): 6.1e-3 / 6.4e-3 of the kinetic energy at
+// safety 0.5, 1.5e-3 / 1.5e-3 at 0.25 (docs/energy_balance.md).
+TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
+{
+  RveParameters parameters                = RveParameters();
+  parameters.contact.friction_coefficient = 0.;
+  parameters.contact.van_der_waals_force  = 0.;
+  parameters.contact.shape_factor         = 0.;
+  PeriodicRve frictionless(parameters, packing(RveParameters(), 200, false));
+  ASSERT_TRUE(
+    compact_isotropically(frictionless, 50e3, 1000., 0.02, 1e-5, 5000000)
+      .converged);
+  double worst_at[2] = {0., 0.};
+  int    which       = 0;
+  for (const double safety : {0.5, 0.25})
+    {
+      RveParameters p                              = parameters;
+      p.contact.local_damping                      = 0.;
+      p.time_step_safety                           = safety;
+      p.track_energy                               = true;
+      RveState                               start = frictionless.state();
+      std::mt19937                           rng(7);
+      std::uniform_real_distribution<double> u(-1., 1.);
+      for (auto &v : start.particles.velocity)
+        v = 1e-3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      for (auto &w : start.particles.angular_velocity)
+        w.setZero();
+      PeriodicRve rve(p, start);
+      rve.set_control(
+        CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+      rve.run(1);
+      const double kinetic = rve.state().energy.kinetic;
+      ASSERT_GT(kinetic, 0.);
+      double early = 0., worst = 0.;
+      for (int block = 0; block < 200; ++block)
+        {
+          rve.run(1000);
+          const double r = std::abs(rve.state().energy.imbalance()) / kinetic;
+          worst          = std::max(worst, r);
+          if (block < 20)
+            early = worst;
+        }
+      std::cout << "safety " << safety << ": |imbalance| / kinetic energy at "
+                << "most " << early << " over 2e4 steps, " << worst
+                << " over 2e5\n";
+      EXPECT_LT(worst, 1.5 * early) << "the error drifts at safety " << safety;
+      EXPECT_LT(worst, 1.5e-2) << "at safety " << safety;
+      worst_at[which++] = worst;
+    }
+  EXPECT_GT(worst_at[0], 3. * worst_at[1]) << "not second order in dt";
+}
+
 // A bonded packing compressed along z to 1 % at constant lateral stress:
 // bonds break, contacts slide, roll and twist. The boundary work equals the
 // change of stored and kinetic energy plus every dissipation to 1 % (the
