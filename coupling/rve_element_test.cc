@@ -4,6 +4,7 @@
 #include "coupling/rve_element_test.h"
 
 #include "coupling/dem_parameters.h"
+#include "coupling/parameter_table.h"
 #include "dem/conventions.h"
 #include "dem/degradation_fits.h"
 #include "dem/io/packing_text.h"
@@ -30,6 +31,31 @@ namespace femxdem::coupling
 
   namespace
   {
+    /** The entries of a generated sample's gas (subsection Sample), with
+     *  dem::GasParameters' defaults. */
+    const auto gas_entries = [](auto &table, auto &gas) {
+      table.count("Number of particles",
+                  gas.n_particles,
+                  Patterns::Integer(10),
+                  "Spheres of a generated sample");
+      table.count("Seed",
+                  gas.seed,
+                  Patterns::Integer(0),
+                  "Random seed of a generated sample");
+      table.number("Minimum diameter",
+                   gas.min_diameter,
+                   Patterns::Double(0.),
+                   "Mass-uniform GSD, smallest d [m]");
+      table.number("Maximum diameter",
+                   gas.max_diameter,
+                   Patterns::Double(0.),
+                   "Mass-uniform GSD, largest d [m]");
+      table.number("Initial solid fraction",
+                   gas.solid_fraction,
+                   Patterns::Double(0., 0.5),
+                   "Solid fraction of the gas [-]");
+    };
+
     /**
      * A progress line at most every 10 s of wall time during the compactions
      * of a preparation (large samples take minutes to hours).
@@ -72,26 +98,7 @@ namespace femxdem::coupling
                       "",
                       Patterns::Anything(),
                       "Sample file for Source = hdf5|text");
-    prm.declare_entry("Number of particles",
-                      "400",
-                      Patterns::Integer(10),
-                      "Spheres of a generated sample");
-    prm.declare_entry("Seed",
-                      "1",
-                      Patterns::Integer(0),
-                      "Random seed of a generated sample");
-    prm.declare_entry("Minimum diameter",
-                      "15e-6",
-                      Patterns::Double(0.),
-                      "Mass-uniform GSD, smallest d [m]");
-    prm.declare_entry("Maximum diameter",
-                      "25e-6",
-                      Patterns::Double(0.),
-                      "Mass-uniform GSD, largest d [m]");
-    prm.declare_entry("Initial solid fraction",
-                      "0.2",
-                      Patterns::Double(0., 0.5),
-                      "Solid fraction of the gas [-]");
+    declare_entries<dem::GasParameters>(prm, gas_entries);
     prm.declare_entry(
       "Preparation friction",
       "0.5",
@@ -254,9 +261,9 @@ namespace femxdem::coupling
 
   dem::PeriodicRve
   prepare_rve_mode_sample(ParameterHandler         &prm,
-                 const dem::RveParameters &parameters,
-                 std::ostream             &log,
-                 const bool                report_progress)
+                          const dem::RveParameters &parameters,
+                          std::ostream             &log,
+                          const bool                report_progress)
   {
     prm.enter_subsection("Sample");
     const std::string source = prm.get("Source");
@@ -289,12 +296,8 @@ namespace femxdem::coupling
     else
       {
         dem::GasParameters gas;
-        gas.n_particles    = prm.get_integer("Number of particles");
-        gas.seed           = prm.get_integer("Seed");
-        gas.min_diameter   = prm.get_double("Minimum diameter");
-        gas.max_diameter   = prm.get_double("Maximum diameter");
-        gas.solid_fraction = prm.get_double("Initial solid fraction");
-        state              = dem::generate_periodic_gas(gas, parameters);
+        parse_entries(prm, gas, gas_entries);
+        state = dem::generate_periodic_gas(gas, parameters);
       }
     dem::PreparationSettings preparation;
     preparation.preparation_pressure = prm.get_double("Preparation pressure");
@@ -585,7 +588,7 @@ namespace femxdem::coupling
         // Before the first tracked step (row 0) the balance has no
         // origin yet: nan, not zeros that would read as energies.
         const dem::EnergyAccounts &e = rve.state().energy;
-        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const double nan             = std::numeric_limits<double>::quiet_NaN();
         if (!e.started)
           for (int c = 0; c < 10; ++c)
             row << '\t' << nan;
@@ -832,8 +835,8 @@ namespace femxdem::coupling
     out.close();
     std::remove((file + ".part").c_str());
     AssertThrow(false,
-                ExcMessage("error while writing '" + file + ".part'" +
-                           reason + "; the partial file was removed"));
+                ExcMessage("error while writing '" + file + ".part'" + reason +
+                           "; the partial file was removed"));
     std::abort(); // not reached
   }
 

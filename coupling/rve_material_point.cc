@@ -1,6 +1,7 @@
 #include "coupling/rve_material_point.h"
 
 #include "coupling/dem_parameters.h"
+#include "coupling/parameter_table.h"
 #include "coupling/rve_snapshot.h"
 #include "coupling/tensor_conversion.h"
 #include "dem/assert.h"
@@ -101,19 +102,224 @@ namespace femxdem::coupling
 
   namespace
   {
-    /** The declared defaults of the eq-27 envelope and eq-28/29 law
-     *  parameters: placeholders (RveModelParameters::placeholder_entries). */
-    std::array<std::pair<const char *, const char *>, 6>
-    placeholder_law_defaults()
+    const ChoiceNames<RveModelParameters::Tangent> &
+    tangent_names()
     {
-      return {{{"Envelope M", "1.2"},
-               {"Envelope p_t", "1e5"},
-               {"Envelope p_c", "1e7"},
-               {"Envelope n", "2"},
-               {"Law parameter a", "30"},
-               {"Law parameter b", "1"}}};
+      using T                           = RveModelParameters::Tangent;
+      static const ChoiceNames<T> names = {
+        {T::contact_stiffness, "contact stiffness"},
+        {T::relaxed_network, "relaxed network"},
+        {T::sample_moduli, "sample moduli"},
+        {T::sample_secant, "sample secant"},
+        {T::probe, "probe"}};
+      return names;
     }
+
+    const ChoiceNames<RveModelParameters::EvolutionLaw> &
+    evolution_law_names()
+    {
+      using L                           = RveModelParameters::EvolutionLaw;
+      static const ChoiceNames<L> names = {{L::exponential, "exponential"},
+                                           {L::hyperbolic, "hyperbolic"}};
+      return names;
+    }
+
+    /** The eq-27 envelope and eq-28/29 law entries: their defaults are
+     *  placeholders (RveModelParameters::placeholder_entries). */
+    constexpr std::array<const char *, 6> placeholder_names = {
+      {"Envelope M",
+       "Envelope p_t",
+       "Envelope p_c",
+       "Envelope n",
+       "Law parameter a",
+       "Law parameter b"}};
   } // namespace
+
+  template <class Table>
+  void
+  RveModelParameters::entries(Table &table)
+  {
+    table.number("Maximum strain per step",
+                 max_strain_per_step,
+                 Patterns::Double(0),
+                 "Largest |D_ij| applied in one DEM step (spec PC4) [-]");
+    table.count("Minimum steps",
+                min_steps,
+                Patterns::Integer(1),
+                "DEM steps per increment, at least");
+    table.count("Relaxation steps",
+                relaxation_steps,
+                Patterns::Integer(0),
+                "DEM steps at L = 0 after each increment");
+    table.number(
+      "Relaxation tolerance",
+      relaxation_tolerance,
+      Patterns::Double(0),
+      "After each increment (and its Relaxation steps): DEM steps at L = 0 "
+      "until the unbalanced-force ratio (mean |net force| / mean |contact "
+      "force|, spec 2.5) is at most this, checked every Relaxation check "
+      "steps, at most Maximum relaxation steps (docs/quasi_static_rve.md); "
+      "0: off");
+    table.number(
+      "Relaxation stress tolerance",
+      relaxation_stress_tolerance,
+      Patterns::Double(0),
+      "After each increment: DEM steps at L = 0 until the stress changes by "
+      "at most this times |sigma| (Frobenius) over one Relaxation check "
+      "window (at least one window); with Relaxation tolerance as well, "
+      "the first criterion met stops; at most Maximum relaxation steps "
+      "(docs/quasi_static_rve.md); 0: off");
+    table.flag_choice(
+      "Relaxation method",
+      relaxation_fire,
+      "damped",
+      "FIRE",
+      "How the steps at L = 0 (Relaxation steps / tolerance) move the "
+      "particles: damped = the engine's steps (Cundall local damping); FIRE "
+      "= fast inertial relaxation (velocities mixed towards the forces, "
+      "stopped at negative power, adaptive time step up to FIRE time step "
+      "factor x the engine's; docs/quasi_static_rve.md)");
+    table.number("FIRE time step factor",
+                 fire_time_step_factor,
+                 Patterns::Double(1),
+                 "Largest FIRE time step over the engine's [-]");
+    table.count("Relaxation check",
+                relaxation_check,
+                Patterns::Integer(1),
+                "DEM steps between two checks of Relaxation tolerance");
+    table.count("Maximum relaxation steps",
+                max_relaxation_steps,
+                Patterns::Integer(1),
+                "Cap of the steps added by Relaxation tolerance");
+    table.number(
+      "Maximum inertial number",
+      max_inertial_number,
+      Patterns::Double(0),
+      "The DEM steps of an increment are also at least those that keep the "
+      "inertial number I = |sym D| d_mean sqrt(rho / p) / (n dt) at most this, "
+      "p the committed mean pressure, at least a tenth of the sample's (spec "
+      "2.5: <= 1e-3, 1e-4 for clean rate "
+      "independence; docs/quasi_static_rve.md); 0: off");
+    table.choice(
+      "Tangent",
+      tangent,
+      tangent_names(),
+      "contact stiffness: Voigt bound of the current contact network; "
+      "relaxed network: stiffness of the current network with the particles "
+      "relaxed to equilibrium (dem/contact_network.h, one sparse LDL^T of "
+      "6 N unknowns per evaluation); sample "
+      "moduli: isotropic K, G of the sample (probed once, or Bulk/Shear "
+      "modulus); sample secant: those moduli softened along the point's "
+      "increment from its committed state to its work secant (the last "
+      "step's at the commit), at least Secant minimum times the elastic "
+      "stiffness, elastic across it (docs/newton.md); probe: six strain "
+      "probes of the trial state (6 x 2 x Probe steps more DEM steps)");
+    table.number("Secant minimum",
+                 secant_minimum,
+                 Patterns::Double(1e-6, 1),
+                 "Tangent = sample secant: the least factor a on the "
+                 "sample moduli along the increment [-]");
+    table.flag_choice(
+      "Tangent update",
+      tangent_per_step,
+      "evaluation",
+      "step",
+      "For the two network tangents: 'evaluation' recomputes them for every "
+      "trial state; 'step' computes them from the committed state (at the "
+      "start and after every accepted step) and keeps them through the "
+      "step's Newton iterations (cheaper, but the cube TTT case stalled with "
+      "it: apps/bvp/README.md)");
+    table.flag_choice(
+      "DEM steps per trial",
+      steps_per_step,
+      "from each trial",
+      "fixed per load step",
+      "from each trial: n = ceil(max |D_ij| / Maximum strain per step) for "
+      "every trial; fixed per load step: n of the step's first trial for all "
+      "its Newton trials (recomputed if a trial needs 1.25x more), so that the "
+      "RVE stress is a continuous function of the trial strain");
+    table.number(
+      "Continue trials below",
+      continue_below,
+      Patterns::Double(0),
+      "A Newton trial whose strain differs from the RVE's last trial by at "
+      "most this fraction of its increment (max |D_ij|) continues the DEM "
+      "from that trial state instead of re-running the increment from the "
+      "committed state (cheaper, but path dependent: benchmarks/"
+      "time_vs_error); 0: always re-run");
+    table.flag(
+      "Elastic prediction",
+      elastic_prediction,
+      "A point whose last DEM increment was elastic (no bond broke, no "
+      "contact opened or closed, and its stress change within Elastic "
+      "prediction tolerance of the prediction) predicts its stress from its "
+      "last DEM state without running DEM: along the last increment's "
+      "strain by that increment's secant, across it by the tangent; only "
+      "while the strain step keeps its direction (cosine >= 0.9 with the "
+      "last step), q/p moves by at most Elastic prediction stress ratio from "
+      "the DEM state's, and for at most Elastic prediction every steps in a "
+      "row. The next DEM run applies the whole pending strain "
+      "(docs/elastic_prediction.md)");
+    table.number("Elastic prediction tolerance",
+                 elastic_prediction_tolerance,
+                 Patterns::Double(0),
+                 "Largest |Delta sigma_DEM - Delta sigma_predicted| / "
+                 "|Delta sigma_predicted| of a DEM increment for the "
+                 "point to count as elastic [-]");
+    table.number("Elastic prediction stress ratio",
+                 elastic_prediction_stress_ratio,
+                 Patterns::Double(0),
+                 "Largest change of eta = q/p of a prediction from the "
+                 "last DEM state [-]");
+    table.count("Elastic prediction every",
+                elastic_prediction_every,
+                Patterns::Integer(1),
+                "At most this many load steps in a row are predicted "
+                "(DEM runs at least every this + 1 steps)");
+    table.number("Probe strain", probe_strain, Patterns::Double(0), "[-]");
+    table.count("Probe steps", probe_steps, Patterns::Integer(1), "");
+    table.number(
+      "Bulk modulus",
+      bulk_modulus,
+      Patterns::Double(0),
+      "K for the plastic strains [Pa]; 0: probe each sample once (AMBIG-8)");
+    table.number("Shear modulus",
+                 shear_modulus,
+                 Patterns::Double(0),
+                 "G [Pa]; 0: probe");
+    table.number("History radius", history_radius, Patterns::Double(0), "[m]");
+    table.count("Snapshot every",
+                snapshot_every,
+                Patterns::Integer(0),
+                "Particle VTU of a history point every N steps; 0: never");
+    table.number("Envelope M",
+                 envelope.M,
+                 Patterns::Double(0),
+                 "Eq. 27 [-] (the default is a placeholder: fit it to "
+                 "the samples, apps/bvp/samples/fit_library.sh)");
+    table.number("Envelope p_t",
+                 envelope.p_t,
+                 Patterns::Double(0),
+                 "Eq. 27 [Pa]");
+    table.number("Envelope p_c",
+                 envelope.p_c,
+                 Patterns::Double(0),
+                 "Eq. 27 [Pa]");
+    table.number("Envelope n", envelope.n, Patterns::Double(0), "Eq. 27 [-]");
+    table.choice(
+      "Evolution law",
+      law,
+      evolution_law_names(),
+      "Fitted law of B_sigma(eps_d^p) from RVE mode: eq. 28 or eq. 29");
+    table.number("Law parameter a",
+                 law_a,
+                 Patterns::Double(0),
+                 "c_a (eq. 28) or h_a (eq. 29)");
+    table.number("Law parameter b",
+                 law_b,
+                 Patterns::Double(0),
+                 "c_b (eq. 28) or h_b (eq. 29)");
+  }
 
   void
   RveModelParameters::declare_parameters(ParameterHandler &prm)
@@ -125,153 +331,7 @@ namespace femxdem::coupling
       "Prepared samples (femxdem-rve 'Save sample' HDF5 files), separated by ','; "
       "with several, each Gauss point gets one by a hash of its cell id and "
       "quadrature index (independent of the MPI partition)");
-    prm.declare_entry("Maximum strain per step",
-                      "1e-5",
-                      Patterns::Double(0),
-                      "Largest |D_ij| applied in one DEM step (spec PC4) [-]");
-    prm.declare_entry("Minimum steps",
-                      "2",
-                      Patterns::Integer(1),
-                      "DEM steps per increment, at least");
-    prm.declare_entry("Relaxation steps",
-                      "0",
-                      Patterns::Integer(0),
-                      "DEM steps at L = 0 after each increment");
-    prm.declare_entry(
-      "Relaxation tolerance",
-      "0",
-      Patterns::Double(0),
-      "After each increment (and its Relaxation steps): DEM steps at L = 0 "
-      "until the unbalanced-force ratio (mean |net force| / mean |contact "
-      "force|, spec 2.5) is at most this, checked every Relaxation check "
-      "steps, at most Maximum relaxation steps (docs/quasi_static_rve.md); "
-      "0: off");
-    prm.declare_entry(
-      "Relaxation stress tolerance",
-      "0",
-      Patterns::Double(0),
-      "After each increment: DEM steps at L = 0 until the stress changes by "
-      "at most this times |sigma| (Frobenius) over one Relaxation check "
-      "window (at least one window); with Relaxation tolerance as well, "
-      "the first criterion met stops; at most Maximum relaxation steps "
-      "(docs/quasi_static_rve.md); 0: off");
-    prm.declare_entry(
-      "Relaxation method",
-      "damped",
-      Patterns::Selection("damped|FIRE"),
-      "How the steps at L = 0 (Relaxation steps / tolerance) move the "
-      "particles: damped = the engine's steps (Cundall local damping); FIRE "
-      "= fast inertial relaxation (velocities mixed towards the forces, "
-      "stopped at negative power, adaptive time step up to FIRE time step "
-      "factor x the engine's; docs/quasi_static_rve.md)");
-    prm.declare_entry("FIRE time step factor",
-                      "2",
-                      Patterns::Double(1),
-                      "Largest FIRE time step over the engine's [-]");
-    prm.declare_entry("Relaxation check",
-                      "10",
-                      Patterns::Integer(1),
-                      "DEM steps between two checks of Relaxation tolerance");
-    prm.declare_entry("Maximum relaxation steps",
-                      "1000",
-                      Patterns::Integer(1),
-                      "Cap of the steps added by Relaxation tolerance");
-    prm.declare_entry(
-      "Maximum inertial number",
-      "0",
-      Patterns::Double(0),
-      "The DEM steps of an increment are also at least those that keep the "
-      "inertial number I = |sym D| d_mean sqrt(rho / p) / (n dt) at most this, "
-      "p the committed mean pressure, at least a tenth of the sample's (spec "
-      "2.5: <= 1e-3, 1e-4 for clean rate "
-      "independence; docs/quasi_static_rve.md); 0: off");
-    prm.declare_entry(
-      "Tangent",
-      "relaxed network",
-      Patterns::Selection(
-        "contact stiffness|relaxed network|sample moduli|sample secant|probe"),
-      "contact stiffness: Voigt bound of the current contact network; "
-      "relaxed network: stiffness of the current network with the particles "
-      "relaxed to equilibrium (dem/contact_network.h, one sparse LDL^T of "
-      "6 N unknowns per evaluation); sample "
-      "moduli: isotropic K, G of the sample (probed once, or Bulk/Shear "
-      "modulus); sample secant: those moduli softened along the point's "
-      "increment from its committed state to its work secant (the last "
-      "step's at the commit), at least Secant minimum times the elastic "
-      "stiffness, elastic across it (docs/newton.md); probe: six strain "
-      "probes of the trial state (6 x 2 x Probe steps more DEM steps)");
-    prm.declare_entry("Secant minimum",
-                      "0.05",
-                      Patterns::Double(1e-6, 1),
-                      "Tangent = sample secant: the least factor a on the "
-                      "sample moduli along the increment [-]");
-    prm.declare_entry(
-      "Tangent update",
-      "evaluation",
-      Patterns::Selection("evaluation|step"),
-      "For the two network tangents: 'evaluation' recomputes them for every "
-      "trial state; 'step' computes them from the committed state (at the "
-      "start and after every accepted step) and keeps them through the "
-      "step's Newton iterations (cheaper, but the cube TTT case stalled with "
-      "it: apps/bvp/README.md)");
-    prm.declare_entry(
-      "DEM steps per trial",
-      "from each trial",
-      Patterns::Selection("from each trial|fixed per load step"),
-      "from each trial: n = ceil(max |D_ij| / Maximum strain per step) for "
-      "every trial; fixed per load step: n of the step's first trial for all "
-      "its Newton trials (recomputed if a trial needs 1.25x more), so that the "
-      "RVE stress is a continuous function of the trial strain");
-    prm.declare_entry(
-      "Continue trials below",
-      "0",
-      Patterns::Double(0),
-      "A Newton trial whose strain differs from the RVE's last trial by at "
-      "most this fraction of its increment (max |D_ij|) continues the DEM "
-      "from that trial state instead of re-running the increment from the "
-      "committed state (cheaper, but path dependent: benchmarks/"
-      "time_vs_error); 0: always re-run");
-    prm.declare_entry(
-      "Elastic prediction",
-      "false",
-      Patterns::Bool(),
-      "A point whose last DEM increment was elastic (no bond broke, no "
-      "contact opened or closed, and its stress change within Elastic "
-      "prediction tolerance of the prediction) predicts its stress from its "
-      "last DEM state without running DEM: along the last increment's "
-      "strain by that increment's secant, across it by the tangent; only "
-      "while the strain step keeps its direction (cosine >= 0.9 with the "
-      "last step), q/p moves by at most Elastic prediction stress ratio from "
-      "the DEM state's, and for at most Elastic prediction every steps in a "
-      "row. The next DEM run applies the whole pending strain "
-      "(docs/elastic_prediction.md)");
-    prm.declare_entry("Elastic prediction tolerance",
-                      "0.05",
-                      Patterns::Double(0),
-                      "Largest |Delta sigma_DEM - Delta sigma_predicted| / "
-                      "|Delta sigma_predicted| of a DEM increment for the "
-                      "point to count as elastic [-]");
-    prm.declare_entry("Elastic prediction stress ratio",
-                      "0.1",
-                      Patterns::Double(0),
-                      "Largest change of eta = q/p of a prediction from the "
-                      "last DEM state [-]");
-    prm.declare_entry("Elastic prediction every",
-                      "5",
-                      Patterns::Integer(1),
-                      "At most this many load steps in a row are predicted "
-                      "(DEM runs at least every this + 1 steps)");
-    prm.declare_entry("Probe strain", "1e-6", Patterns::Double(0), "[-]");
-    prm.declare_entry("Probe steps", "20", Patterns::Integer(1));
-    prm.declare_entry(
-      "Bulk modulus",
-      "0",
-      Patterns::Double(0),
-      "K for the plastic strains [Pa]; 0: probe each sample once (AMBIG-8)");
-    prm.declare_entry("Shear modulus",
-                      "0",
-                      Patterns::Double(0),
-                      "G [Pa]; 0: probe");
+    declare_entries<RveModelParameters>(prm);
     prm.declare_entry(
       "History points",
       "",
@@ -279,62 +339,7 @@ namespace femxdem::coupling
       "x, y, z; ...  [m]: Gauss points within History radius of a "
       "location write <output>/rve_history/rve_<cell>_<q>.tsv (the RVE-mode "
       "columns, one row per step) and particle snapshots (VTU)");
-    prm.declare_entry("History radius", "0.005", Patterns::Double(0), "[m]");
-    prm.declare_entry(
-      "Snapshot every",
-      "5",
-      Patterns::Integer(0),
-      "Particle VTU of a history point every N steps; 0: never");
-    const auto d = placeholder_law_defaults();
-    prm.declare_entry("Envelope M",
-                      d[0].second,
-                      Patterns::Double(0),
-                      "Eq. 27 [-] (the default is a placeholder: fit it to "
-                      "the samples, apps/bvp/samples/fit_library.sh)");
-    prm.declare_entry("Envelope p_t",
-                      d[1].second,
-                      Patterns::Double(0),
-                      "Eq. 27 [Pa]");
-    prm.declare_entry("Envelope p_c",
-                      d[2].second,
-                      Patterns::Double(0),
-                      "Eq. 27 [Pa]");
-    prm.declare_entry("Envelope n",
-                      d[3].second,
-                      Patterns::Double(0),
-                      "Eq. 27 [-]");
-    prm.declare_entry(
-      "Evolution law",
-      "exponential",
-      Patterns::Selection("exponential|hyperbolic"),
-      "Fitted law of B_sigma(eps_d^p) from RVE mode: eq. 28 or eq. 29");
-    prm.declare_entry("Law parameter a",
-                      d[4].second,
-                      Patterns::Double(0),
-                      "c_a (eq. 28) or h_a (eq. 29)");
-    prm.declare_entry("Law parameter b",
-                      d[5].second,
-                      Patterns::Double(0),
-                      "c_b (eq. 28) or h_b (eq. 29)");
     declare_rve_numerics(prm);
-  }
-
-  RveModelParameters::Tangent
-  RveModelParameters::parse_tangent(const std::string &name)
-  {
-    if (name == "relaxed network")
-      return Tangent::relaxed_network;
-    if (name == "contact stiffness")
-      return Tangent::contact_stiffness;
-    if (name == "sample moduli")
-      return Tangent::sample_moduli;
-    if (name == "sample secant")
-      return Tangent::sample_secant;
-    AssertThrow(name == "probe",
-                ExcMessage("dem rve: Tangent '" + name +
-                           "' is not relaxed network, contact stiffness, "
-                           "sample moduli, sample secant or probe"));
-    return Tangent::probe;
   }
 
   void
@@ -353,8 +358,6 @@ namespace femxdem::coupling
                                "' must be 'x, y, z'"));
         history_points.emplace_back(v[0], v[1], v[2]);
       }
-    history_radius    = prm.get_double("History radius");
-    snapshot_every    = prm.get_integer("Snapshot every");
     history_directory = output_directory + "/rve_history";
     sample_files.clear();
     for (const auto &f :
@@ -365,51 +368,29 @@ namespace femxdem::coupling
       ExcMessage(
         "dem rve: 'Sample files' is empty: give at least one sample saved by "
         "femxdem-rve (Sample/Save sample)"));
-    max_strain_per_step = prm.get_double("Maximum strain per step");
+    parse_entries(prm, *this);
     AssertThrow(max_strain_per_step > 0,
                 ExcMessage(
                   "dem rve: Maximum strain per step must be positive"));
-    min_steps        = prm.get_integer("Minimum steps");
-    relaxation_steps = prm.get_integer("Relaxation steps");
-    relaxation_tolerance = prm.get_double("Relaxation tolerance");
-    relaxation_stress_tolerance = prm.get_double("Relaxation stress tolerance");
-    relaxation_fire             = prm.get("Relaxation method") == "FIRE";
-    fire_time_step_factor       = prm.get_double("FIRE time step factor");
     AssertThrow(!relaxation_fire || relaxation_steps > 0 ||
                   relaxation_tolerance > 0 || relaxation_stress_tolerance > 0,
                 ExcMessage("dem rve: 'Relaxation method = FIRE' relaxes "
                            "nothing without 'Relaxation steps', 'Relaxation "
                            "tolerance' or 'Relaxation stress tolerance' > 0"));
-    relaxation_check     = prm.get_integer("Relaxation check");
-    max_relaxation_steps = prm.get_integer("Maximum relaxation steps");
-    max_inertial_number  = prm.get_double("Maximum inertial number");
-    tangent                     = parse_tangent(prm.get("Tangent"));
-    secant_minimum              = prm.get_double("Secant minimum");
-    tangent_per_step = prm.get("Tangent update") == "step";
-    continue_below   = prm.get_double("Continue trials below");
-    steps_per_step   = prm.get("DEM steps per trial") == "fixed per load step";
-    elastic_prediction   = prm.get_bool("Elastic prediction");
-    elastic_prediction_tolerance =
-      prm.get_double("Elastic prediction tolerance");
-    elastic_prediction_stress_ratio =
-      prm.get_double("Elastic prediction stress ratio");
-    elastic_prediction_every = prm.get_integer("Elastic prediction every");
-    probe_strain     = prm.get_double("Probe strain");
-    probe_steps      = prm.get_integer("Probe steps");
-    bulk_modulus     = prm.get_double("Bulk modulus");
-    shear_modulus    = prm.get_double("Shear modulus");
-    envelope.M       = prm.get_double("Envelope M");
-    envelope.p_t     = prm.get_double("Envelope p_t");
-    envelope.p_c     = prm.get_double("Envelope p_c");
-    envelope.n       = prm.get_double("Envelope n");
-    law = prm.get("Evolution law") == "hyperbolic" ? EvolutionLaw::hyperbolic :
-                                                     EvolutionLaw::exponential;
-    law_a            = prm.get_double("Law parameter a");
-    law_b            = prm.get_double("Law parameter b");
+    const RveModelParameters                       defaults;
+    const std::array<std::pair<double, double>, 6> placeholders = {
+      {{envelope.M, defaults.envelope.M},
+       {envelope.p_t, defaults.envelope.p_t},
+       {envelope.p_c, defaults.envelope.p_c},
+       {envelope.n, defaults.envelope.n},
+       {law_a, defaults.law_a},
+       {law_b, defaults.law_b}}};
     placeholder_entries.clear();
-    for (const auto &[key, value] : placeholder_law_defaults())
-      if (prm.get_double(key) == std::stod(value))
-        placeholder_entries.push_back(std::string(key) + " = " + value);
+    for (std::size_t k = 0; k < placeholders.size(); ++k)
+      if (placeholders[k].first == placeholders[k].second)
+        placeholder_entries.push_back(std::string(placeholder_names[k]) +
+                                      " = " +
+                                      shortest_decimal(placeholders[k].second));
     parse_rve_numerics(prm, numerics);
   }
 
@@ -1017,9 +998,9 @@ namespace femxdem::coupling
       bool         engine_valid = true;
       /** DEM steps of the trials of this load step (DEM steps per trial =
        *  fixed per load step); 0 until the step's first trial. */
-      std::uint64_t                    step_dem_steps = 0;
-      fem::MaterialResponse            committed_response, trial_response;
-      bool                             has_trial = false, last_is_trial = false;
+      std::uint64_t         step_dem_steps = 0;
+      fem::MaterialResponse committed_response, trial_response;
+      bool                  has_trial = false, last_is_trial = false;
       /** Elastic prediction: the gradient and response of committed_state
        *  (the last DEM state; committed_grad_u and committed_response run
        *  ahead of it after predicted steps), the last committed step's strain,
@@ -1029,13 +1010,13 @@ namespace femxdem::coupling
       fem::MaterialResponse dem_response;
       SymmetricTensor<2, 3> last_increment;
       /** Strain and stress change of the last DEM increment (the secant). */
-      SymmetricTensor<2, 3>            last_dem_strain, last_dem_stress;
-      std::uint32_t                    skipped_steps   = 0;
-      bool                             elastic         = false;
-      bool                             trial_predicted = false;
-      std::vector<double>              state_variables;
-      std::string                      history_base;
-      unsigned int                     n_commits = 0;
+      SymmetricTensor<2, 3> last_dem_strain, last_dem_stress;
+      std::uint32_t         skipped_steps   = 0;
+      bool                  elastic         = false;
+      bool                  trial_predicted = false;
+      std::vector<double>   state_variables;
+      std::string           history_base;
+      unsigned int          n_commits = 0;
       /** Header and first row of a fresh history file, until it is started. */
       std::string history_start;
       /** Loaded from a checkpoint at commit trim_at: trim_history() is due

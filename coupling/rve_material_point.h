@@ -69,18 +69,18 @@ namespace femxdem::coupling
     /** Relaxation tolerance: after an increment (and its Relaxation steps),
      *  steps at L = 0 until the unbalanced-force ratio is <= this, checked
      *  every relaxation_check steps, at most max_relaxation_steps (0: off). */
-    double       relaxation_tolerance = 0.;
+    double relaxation_tolerance = 0.;
     /** Relaxation stress tolerance: also stop (or, alone, run the steps at
      *  L = 0 until) the stress moved by at most this times |sigma| over one
      *  relaxation_check window (0: off). */
-    double       relaxation_stress_tolerance = 0.;
+    double relaxation_stress_tolerance = 0.;
     /** Relaxation method = FIRE: the steps at L = 0 are FIRE steps
      *  (dem::FireRelaxation) with time steps up to fire_time_step_factor x
      *  the engine's; else the engine's damped steps. */
     bool         relaxation_fire       = false;
     double       fire_time_step_factor = 2.;
-    unsigned int max_relaxation_steps = 1000;
-    unsigned int relaxation_check     = 10;
+    unsigned int max_relaxation_steps  = 1000;
+    unsigned int relaxation_check      = 10;
     /** Maximum inertial number: n is also at least the number of steps that
      *  keeps I = |sym D| d_mean sqrt(rho / p_n) / (n dt) <= this, with p_n
      *  the committed mean pressure, at least a tenth of the sample's (0: off;
@@ -96,23 +96,19 @@ namespace femxdem::coupling
       probe
     };
     Tangent tangent = Tangent::relaxed_network;
-    /** The Tangent entry's value for @p name ("relaxed network", ...);
-     *  throws naming the value otherwise. */
-    static Tangent
-    parse_tangent(const std::string &name);
     /** Tangent = sample secant: the least factor on the sample moduli
      *  (softening and noise are clamped to it). */
     double secant_minimum = 0.05;
     /** Tangent update = step: network tangents from the committed state,
      *  kept through a step (default: evaluation, recomputed per trial). */
-    bool         tangent_per_step = false;
+    bool tangent_per_step = false;
     /** Continue trials below: a trial within this fraction of its
      *  increment from the last trial continues from that trial's state
      *  (0: every trial re-runs the increment from the committed state). */
     double continue_below = 0.;
     /** DEM steps per trial = fixed per load step: the n of a step's first
      *  trial serves all its Newton trials. */
-    bool         steps_per_step   = false;
+    bool steps_per_step = false;
     /** Elastic prediction (docs/elastic_prediction.md): a point whose last
      *  DEM increment was elastic (network unchanged, stress change within
      *  elastic_prediction_tolerance of its prediction) answers from its last
@@ -126,11 +122,12 @@ namespace femxdem::coupling
     double       elastic_prediction_tolerance    = 0.05;
     double       elastic_prediction_stress_ratio = 0.1;
     unsigned int elastic_prediction_every        = 5;
-    double       probe_strain     = 1e-6;
-    unsigned int probe_steps      = 20;
+    double       probe_strain                    = 1e-6;
+    unsigned int probe_steps                     = 20;
     /** Numerics of the RVEs (the contact model comes from the samples). */
-    dem::RveParameters    numerics;
-    dem::StrengthEnvelope envelope;
+    dem::RveParameters numerics;
+    /** Eq. 27; the defaults are placeholders (placeholder_entries). */
+    dem::StrengthEnvelope envelope{1.2, 1e5, 1e7, 2.};
     /** The fitted evolution law of B_sigma(eps_d^p) (Evolution law, parsed
      *  once): eq. 28 (parameters c_a, c_b) or eq. 29 (h_a, h_b). */
     enum class EvolutionLaw
@@ -139,7 +136,7 @@ namespace femxdem::coupling
       hyperbolic
     };
     EvolutionLaw law   = EvolutionLaw::exponential;
-    double       law_a = 1., law_b = 1.;
+    double       law_a = 30., law_b = 1.;
     /** The Envelope and Law parameter entries whose value equals (as a
      *  number) its declared default, a placeholder not fitted to the
      *  samples: "Envelope M = 1.2", ... (a warning names them). */
@@ -152,6 +149,14 @@ namespace femxdem::coupling
     std::string                   history_directory;
     /** Moduli for the plastic strains; 0: probe each sample once. */
     double bulk_modulus = 0., shear_modulus = 0.;
+
+    /** The .prm entries with a fixed type, one table for declaration and
+     *  parsing (coupling/parameter_table.h): the defaults above are the
+     *  only defaults. Sample files and History points are read by
+     *  parse_parameters. */
+    template <class Table>
+    void
+    entries(Table &table);
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -56,7 +56,7 @@ namespace femxdem::dem
   /** Parameters of a loose periodic gas. */
   struct GasParameters
   {
-    std::uint64_t n_particles    = 500;
+    std::uint64_t n_particles    = 400;
     double        min_diameter   = 15e-6; ///< [m]
     double        max_diameter   = 25e-6; ///< [m]
     double        solid_fraction = 0.2;   ///< of the initial gas [-]

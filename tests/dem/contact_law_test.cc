@@ -1,6 +1,7 @@
 // Unit tests of the bonded contact law against the numbers of
 // docs/model.md section 0 (numbers in docs/verification.md), and single-contact loading
 // paths driven through BondedRollingTwistingLaw::compute.
+#include "contact_kinematics.h"
 #include "dem/laws/bonded_rolling_twisting.h"
 
 #include <gtest/gtest.h>
@@ -31,17 +32,16 @@ namespace
                      const Eigen::Vector3d &rolling_increment,
                      const double           twisting_increment)
   {
-    ContactKinematics k;
-    k.normal             = Eigen::Vector3d::UnitX();
-    k.overlap            = overlap;
-    k.normal_increment   = normal_increment;
-    k.shear_increment    = shear_increment;
-    k.rolling_increment  = rolling_increment;
-    k.twisting_increment = twisting_increment;
-    k.frame_rotation     = Eigen::Matrix3d::Identity();
-    k.lever_1            = (R10 - 0.5 * overlap) * k.normal;
-    k.lever_2            = -k.lever_1;
-    return k;
+    // Equal spheres of R10: each lever reaches the middle of the overlap.
+    const Eigen::Vector3d lever =
+      (R10 - 0.5 * overlap) * Eigen::Vector3d::UnitX();
+    return femxdem::testing::kinematics_along_x(overlap,
+                                                normal_increment,
+                                                shear_increment,
+                                                rolling_increment,
+                                                twisting_increment,
+                                                lever,
+                                                -lever);
   }
 } // namespace
 

@@ -3,6 +3,7 @@
 // engine running it: every contact force of a compacted packing is the Hertz
 // force of its overlap, the 2- and 4-lane kernels give the one-lane state
 // bitwise, and bonds and energy tracking are refused.
+#include "contact_kinematics.h"
 #include "dem/assert.h"
 #include "dem/contact_parameters.h"
 #include "dem/laws/contact_law.h"
@@ -44,17 +45,13 @@ namespace
           const Eigen::Vector3d &rolling_increment,
           const double           twisting_increment)
   {
-    ContactKinematics k;
-    k.normal             = Eigen::Vector3d::UnitX();
-    k.overlap            = overlap;
-    k.normal_increment   = 0.;
-    k.shear_increment    = shear_increment;
-    k.rolling_increment  = rolling_increment;
-    k.twisting_increment = twisting_increment;
-    k.frame_rotation     = Eigen::Matrix3d::Identity();
-    k.lever_1            = Eigen::Vector3d(R1, 0., 0.);
-    k.lever_2            = Eigen::Vector3d(-R2, 0., 0.);
-    return k;
+    return femxdem::testing::kinematics_along_x(overlap,
+                                                0.,
+                                                shear_increment,
+                                                rolling_increment,
+                                                twisting_increment,
+                                                Eigen::Vector3d(R1, 0., 0.),
+                                                Eigen::Vector3d(-R2, 0., 0.));
   }
 
   void
