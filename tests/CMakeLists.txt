@@ -276,7 +276,7 @@ add_test(NAME stability.extreme_inputs_smoke
          COMMAND ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/stability/extreme_inputs.py
                  --build ${PROJECT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/extreme_smoke
                  --timeout 120 --sample ${FEMXDEM_COUPLING_DIR}/sample_150.h5
-                 --only "confinement 100 MPa,size ratio 10,bonds 1000x stronger,pressure beyond strength,ramp that inverts an element")
+                 --only "confinement 100 MPa,size ratio 10 (400 spheres),bonds 1000x stronger,pressure beyond strength,ramp that inverts an element")
 set_tests_properties(stability.extreme_inputs_smoke PROPERTIES FIXTURES_REQUIRED dem_sample
                      LABELS stability PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "5 of 5 cases finished or refused with the cause named")

@@ -46,11 +46,16 @@ CASES = {
         {"Sample/Preparation pressure": "1e8",
          "Element test/Confining pressure": "1e8"},
         r"non-positive moduli .* the packing is not elastic"),
-    "size ratio 10": (
+    "size ratio 10 (400 spheres)": (
         "rve", None,
         {"Sample/Minimum diameter": "5e-6", "Sample/Maximum diameter": "50e-6",
          "Sample/Number of particles": "400"},
-        r"cell too small|interaction range|diameter"),
+        r"too few for a periodic RVE.*twice the largest diameter"),
+    "size ratio 10 (2000 spheres)": (
+        "rve", None,
+        {"Sample/Minimum diameter": "5e-6", "Sample/Maximum diameter": "50e-6",
+         "Sample/Number of particles": "2000"},
+        None),
     "zero friction": (
         "rve", None,
         {"Contact model/Friction coefficient": "0",
