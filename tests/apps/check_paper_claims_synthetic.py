@@ -19,6 +19,7 @@ Prints PAPER_CLAIMS_SYNTHETIC_OK."""
 import copy
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -324,6 +325,30 @@ if os.path.exists(perturbed):
         bad.append("claims_table.py accepted a missing file")
 else:
     bad.append(f"no {perturbed} for the claims_table.py check")
+
+# The seed robustness table (claims_by_seed.py): the baseline's two seeds
+# agree on every claim; a campaign of the baseline's seed 1 and the
+# apart_from_start_I campaign's seed 2 differs in exactly the claims that
+# perturbation turns (csr04_separation_I and csr04_separation_later_in_II).
+by_seed = os.path.join(os.path.dirname(os.path.abspath(checker)), "claims_by_seed.py")
+r = subprocess.run([sys.executable, by_seed, base], capture_output=True, text=True)
+if r.returncode != 0 or not re.match(r"(\d+) of \1 claims have the same verdict in each of the 2 seeds", r.stdout):
+    bad.append(f"claims_by_seed.py on the baseline: exit {r.returncode}: {r.stdout[:200]} {r.stderr[:200]}")
+mixed = os.path.join(root, "mixed_seeds")
+if os.path.exists(os.path.join(root, "apart_from_start_I", "seed_2")):
+    shutil.rmtree(mixed, ignore_errors=True)
+    os.makedirs(mixed)
+    shutil.copytree(os.path.join(base, "seed_1"), os.path.join(mixed, "seed_1"))
+    shutil.copytree(os.path.join(root, "apart_from_start_I", "seed_2"), os.path.join(mixed, "seed_2"))
+    r = subprocess.run([sys.executable, by_seed, mixed], capture_output=True, text=True)
+    rows = sorted(re.findall(r"^\| `(\S+)` \|", r.stdout, re.M))
+    if r.returncode != 0 or rows != ["csr04_separation_I", "csr04_separation_later_in_II"]:
+        bad.append(f"claims_by_seed.py on mixed seeds: exit {r.returncode}, rows {rows}")
+else:
+    bad.append("no apart_from_start_I/seed_2 for the claims_by_seed.py check")
+r = subprocess.run([sys.executable, by_seed, os.path.join(mixed, "seed_1")], capture_output=True, text=True)
+if r.returncode == 0:
+    bad.append("claims_by_seed.py accepted a folder without two seed folders")
 
 # The figures of the campaign (Debian's matplotlib): nine PNGs (Figs. 4-12).
 try:
