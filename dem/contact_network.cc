@@ -14,16 +14,6 @@ namespace femxdem::dem
 {
   namespace
   {
-    /** Branch vector of pair k (centre of particle 1 to the image of 2) [m]. */
-    Eigen::Vector3d
-    branch_vector(const RveState &s, const std::size_t k)
-    {
-      const std::uint32_t i = key_first(s.pairs.keys[k]);
-      const std::uint32_t j = key_second(s.pairs.keys[k]);
-      return s.particles.position[j] - s.particles.position[i] +
-             s.cell.h * s.pairs.image_shift[k];
-    }
-
     /** Geometry and springs in parallel of active pair k: the particle
      *  interaction if touching (eqs 5-6) plus the intact bond (eqs 11-12). */
     struct ContactSprings
@@ -43,7 +33,7 @@ namespace femxdem::dem
       ContactSprings cs;
       cs.i = key_first(s.pairs.keys[k]);
       cs.j = key_second(s.pairs.keys[k]);
-      cs.l = branch_vector(s, k);
+      cs.l = s.pair_branch(k);
       cs.d = cs.l.norm();
       DEM_REQUIRE(cs.d > 0,
                   "contact stiffness: coincident centres of pair "
@@ -233,7 +223,7 @@ namespace femxdem::dem
     for (std::size_t k = 0; k < s.pairs.size(); ++k)
       if (s.pair_active[k])
         {
-          const Eigen::Vector3d l = branch_vector(s, k).normalized();
+          const Eigen::Vector3d l = s.pair_branch(k).normalized();
           phi += l * l.transpose();
           ++n;
         }

@@ -265,10 +265,8 @@ namespace femxdem::dem
     const ParticleArrays &p = current.particles;
     const std::uint32_t   i = key_first(current.pairs.keys[k]);
     const std::uint32_t   j = key_second(current.pairs.keys[k]);
-    const Eigen::Vector3d branch =
-      p.position[j] - p.position[i] +
-      current.cell.h * current.pairs.image_shift[k];
-    const double overlap = p.radius[i] + p.radius[j] - branch.norm();
+    const double          overlap =
+      p.radius[i] + p.radius[j] - current.pair_branch(k).norm();
     return std::max(overlap,
                     time_step_overlap_floor *
                       common_radius(p.radius[i], p.radius[j]));

@@ -189,6 +189,19 @@ namespace femxdem::dem
              n_rebuilds == o.n_rebuilds && measurements == o.measurements &&
              energy == o.energy;
     }
+
+    /** Branch vector of pair @p k: from the centre of its first particle to
+     *  the periodic image of its second, x_2 - x_1 + H shift [m] (the
+     *  critical time step and the contact network; the force loop gathers
+     *  the same sum per block). */
+    Eigen::Vector3d
+    pair_branch(const std::size_t k) const
+    {
+      const std::uint32_t i = key_first(pairs.keys[k]);
+      const std::uint32_t j = key_second(pairs.keys[k]);
+      return particles.position[j] - particles.position[i] +
+             cell.h * pairs.image_shift[k];
+    }
   };
 } // namespace femxdem::dem
 
