@@ -28,6 +28,7 @@
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 #include <cmath>
 #include <cstdio>
@@ -129,6 +130,19 @@ namespace femxdem::coupling
         prm.declare_entry(name, std::to_string(value), pattern, doc);
       }
 
+      /** A comma-separated list of numbers. */
+      void
+      numbers(const char                          *name,
+              const std::vector<double>           &values,
+              const dealii::Patterns::PatternBase &pattern,
+              const char                          *doc)
+      {
+        std::string list;
+        for (const double v : values)
+          list += (list.empty() ? "" : ", ") + shortest_decimal(v);
+        prm.declare_entry(name, list, pattern, doc);
+      }
+
       void
       flag(const char *name, const bool &value, const char *doc)
       {
@@ -195,6 +209,18 @@ namespace femxdem::coupling
             const char *)
       {
         value = static_cast<Integer>(prm.get_integer(name));
+      }
+
+      void
+      numbers(const char          *name,
+              std::vector<double> &values,
+              const dealii::Patterns::PatternBase &,
+              const char *)
+      {
+        values.clear();
+        for (const std::string &v :
+             dealii::Utilities::split_string_list(prm.get(name)))
+          values.push_back(dealii::Utilities::string_to_double(v));
       }
 
       void

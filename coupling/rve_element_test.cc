@@ -56,6 +56,84 @@ namespace femxdem::coupling
                    "Solid fraction of the gas [-]");
     };
 
+    const ChoiceNames<dem::ElementTest> &
+    element_test_names()
+    {
+      using T                           = dem::ElementTest;
+      static const ChoiceNames<T> names = {{T::isotropic, "isotropic"},
+                                           {T::constant_stress_ratio, "csr"},
+                                           {T::oedometric, "oedometric"},
+                                           {T::conventional_triaxial, "ctt"},
+                                           {T::true_triaxial, "ttt"}};
+      return names;
+    }
+
+    /** The entries of subsection Element test, with
+     *  dem::ElementTestSettings' defaults. */
+    const auto element_test_entries = [](auto &table, auto &settings) {
+      table.choice(
+        "Type",
+        settings.test,
+        element_test_names(),
+        "isotropic / csr / oedometric: stress increments to equilibrium; "
+        "ctt: isotropic to sigma_3 then axial strain; ttt: constant p and b");
+      table.numbers("Stress levels",
+                    settings.stress_levels,
+                    Patterns::List(Patterns::Double(0.)),
+                    "sigma_1 levels of the incremental tests [Pa]");
+      table.number("Unload fraction",
+                   settings.unload_fraction,
+                   Patterns::Double(0., 1.),
+                   "isotropic/csr/oedometric: after each level unload to "
+                   "this fraction of it and reload (0 = no cycles) [-]");
+      table.numbers("Unload-reload strains",
+                    settings.unload_reload_strains,
+                    Patterns::List(Patterns::Double(0.)),
+                    "ctt/ttt: axial strains of the shearing at which q is "
+                    "unloaded to 'Unload fraction' (0.5 if 0) of its value "
+                    "and reloaded, e.g. '0.01, 0.03' (empty: none)");
+      table.number("Stress ratio",
+                   settings.stress_ratio,
+                   Patterns::Double(0., 1.),
+                   "CSR = sigma_3/sigma_1 [-]");
+      table.number("Confining pressure",
+                   settings.confining_pressure,
+                   Patterns::Double(0.),
+                   "sigma_3 of the CTT [Pa]");
+      table.number("Mean stress",
+                   settings.mean_stress,
+                   Patterns::Double(0.),
+                   "p of the TTT [Pa]");
+      table.number("Intermediate coefficient",
+                   settings.intermediate_coefficient,
+                   Patterns::Double(0., 1.),
+                   "b of the TTT [-]");
+      table.number("Axial strain rate",
+                   settings.axial_strain_rate,
+                   Patterns::Double(0.),
+                   "Shearing rate [1/s]");
+      table.number("Final axial strain",
+                   settings.final_axial_strain,
+                   Patterns::Double(0.),
+                   "End of shearing [-]");
+      table.number("Maximum strain rate",
+                   settings.max_strain_rate,
+                   Patterns::Double(0.),
+                   "Cap of servo strain rates [1/s]");
+      table.number("Stress tolerance",
+                   settings.stress_tolerance,
+                   Patterns::Double(0.),
+                   "Equilibrium: relative stress error [-]");
+      table.number("Unbalanced force tolerance",
+                   settings.unbalanced_tolerance,
+                   Patterns::Double(0.),
+                   "Equilibrium: unbalanced-force ratio [-]");
+      table.count("Output interval",
+                  settings.output_interval,
+                  Patterns::Integer(1),
+                  "DEM steps between series rows");
+    };
+
     /**
      * A progress line at most every 10 s of wall time during the compactions
      * of a preparation (large samples take minutes to hours).
@@ -150,73 +228,13 @@ namespace femxdem::coupling
     prm.leave_subsection();
 
     prm.enter_subsection("Element test");
-    prm.declare_entry(
-      "Type",
-      "ctt",
-      Patterns::Selection("isotropic|csr|oedometric|ctt|ttt"),
-      "isotropic / csr / oedometric: stress increments to equilibrium; "
-      "ctt: isotropic to sigma_3 then axial strain; ttt: constant p and b");
-    prm.declare_entry("Stress levels",
-                      "25e3, 50e3, 100e3, 200e3",
-                      Patterns::List(Patterns::Double(0.)),
-                      "sigma_1 levels of the incremental tests [Pa]");
-    prm.declare_entry("Unload fraction",
-                      "0",
-                      Patterns::Double(0., 1.),
-                      "isotropic/csr/oedometric: after each level unload to "
-                      "this fraction of it and reload (0 = no cycles) [-]");
-    prm.declare_entry("Unload-reload strains",
-                      "",
-                      Patterns::List(Patterns::Double(0.)),
-                      "ctt/ttt: axial strains of the shearing at which q is "
-                      "unloaded to 'Unload fraction' (0.5 if 0) of its value "
-                      "and reloaded, e.g. '0.01, 0.03' (empty: none)");
-    prm.declare_entry("Stress ratio",
-                      "0.4",
-                      Patterns::Double(0., 1.),
-                      "CSR = sigma_3/sigma_1 [-]");
-    prm.declare_entry("Confining pressure",
-                      "50e3",
-                      Patterns::Double(0.),
-                      "sigma_3 of the CTT [Pa]");
-    prm.declare_entry("Mean stress",
-                      "50e3",
-                      Patterns::Double(0.),
-                      "p of the TTT [Pa]");
-    prm.declare_entry("Intermediate coefficient",
-                      "0.5",
-                      Patterns::Double(0., 1.),
-                      "b of the TTT [-]");
-    prm.declare_entry("Axial strain rate",
-                      "20",
-                      Patterns::Double(0.),
-                      "Shearing rate [1/s]");
-    prm.declare_entry("Final axial strain",
-                      "0.1",
-                      Patterns::Double(0.),
-                      "End of shearing [-]");
-    prm.declare_entry("Maximum strain rate",
-                      "200",
-                      Patterns::Double(0.),
-                      "Cap of servo strain rates [1/s]");
-    prm.declare_entry("Stress tolerance",
-                      "0.01",
-                      Patterns::Double(0.),
-                      "Equilibrium: relative stress error [-]");
-    prm.declare_entry("Unbalanced force tolerance",
-                      "1e-4",
-                      Patterns::Double(0.),
-                      "Equilibrium: unbalanced-force ratio [-]");
+    declare_entries<dem::ElementTestSettings>(prm, element_test_entries);
     prm.declare_entry("Elastic probe strain",
                       "1e-5",
                       Patterns::Double(0., 1e-2),
                       "Amplitude of the unload-reload probes that measure K "
                       "and G of the prepared sample (plastic strains, "
                       "AMBIG-8) [-]");
-    prm.declare_entry("Output interval",
-                      "2000",
-                      Patterns::Integer(1),
-                      "DEM steps between series rows");
     prm.leave_subsection();
 
     prm.enter_subsection("Degradation");
@@ -450,28 +468,7 @@ namespace femxdem::coupling
   {
     dem::ElementTestSettings settings;
     prm.enter_subsection("Element test");
-    settings.test = dem::parse_element_test(prm.get("Type"));
-    settings.stress_levels.clear();
-    for (const std::string &v :
-         Utilities::split_string_list(prm.get("Stress levels")))
-      settings.stress_levels.push_back(Utilities::string_to_double(v));
-    settings.unload_fraction = prm.get_double("Unload fraction");
-    settings.unload_reload_strains.clear();
-    for (const std::string &v :
-         Utilities::split_string_list(prm.get("Unload-reload strains")))
-      settings.unload_reload_strains.push_back(Utilities::string_to_double(v));
-    settings.stress_ratio       = prm.get_double("Stress ratio");
-    settings.confining_pressure = prm.get_double("Confining pressure");
-    settings.mean_stress        = prm.get_double("Mean stress");
-    settings.intermediate_coefficient =
-      prm.get_double("Intermediate coefficient");
-    settings.axial_strain_rate  = prm.get_double("Axial strain rate");
-    settings.final_axial_strain = prm.get_double("Final axial strain");
-    settings.max_strain_rate    = prm.get_double("Maximum strain rate");
-    settings.stress_tolerance   = prm.get_double("Stress tolerance");
-    settings.unbalanced_tolerance =
-      prm.get_double("Unbalanced force tolerance");
-    settings.output_interval = prm.get_integer("Output interval");
+    parse_entries(prm, settings, element_test_entries);
     prm.leave_subsection();
     return settings;
   }
