@@ -7,24 +7,6 @@
 
 namespace femxdem::dem
 {
-  ElementTest
-  parse_element_test(const std::string &name)
-  {
-    if (name == "isotropic")
-      return ElementTest::isotropic;
-    if (name == "csr")
-      return ElementTest::constant_stress_ratio;
-    if (name == "oedometric")
-      return ElementTest::oedometric;
-    if (name == "ctt")
-      return ElementTest::conventional_triaxial;
-    if (name == "ttt")
-      return ElementTest::true_triaxial;
-    DEM_REQUIRE(false,
-                "unknown element test '"
-                  << name << "' (isotropic|csr|oedometric|ctt|ttt)");
-  }
-
   void
   ElementTestSettings::validate() const
   {

@@ -36,9 +36,6 @@ namespace femxdem::dem
     true_triaxial
   };
 
-  /** Parse "isotropic", "csr", "oedometric", "ctt", "ttt"; throws otherwise. */
-  ElementTest
-  parse_element_test(const std::string &name);
 
   struct ElementTestSettings
   {
