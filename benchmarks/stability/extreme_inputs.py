@@ -75,6 +75,16 @@ CASES = {
         # try at the Minimum step, then the load is named (issue 13).
         r"cut below Minimum step|The loads Pressures '6: 1e8' do not "
         r"depend on time"),
+    # A DEM material loaded past its peak by a pressure ramp (load control
+    # cannot follow the softening): the run must stop at the Minimum step
+    # with a message, its outputs and checkpoint kept.
+    "DEM pressure ramp beyond strength": (
+        "bvp", "apps/bvp/cases/cube_element/ctt.prm",
+        {"Boundary conditions/Dirichlet boundaries": "0: x; 2: y; 4: z",
+         "Boundary conditions/Pressures": "1: 50e3; 3: 50e3; 5: 50e3 + 400e3*t",
+         "Output/VTU": "false", "Output/Checkpoint every": "1",
+         "Material 0/dem rve/History points": ""},
+        r"cut below Minimum step"),
     "ramp that inverts an element": (
         "bvp", "apps/bvp/cases/cube_element/ctt.prm",
         {"Boundary conditions/Dirichlet boundaries":
