@@ -19,11 +19,11 @@
  *     }
  *
  * and is declared by `declare_entries<S>(prm)` (the defaults are those of
- * a default-constructed S) and parsed by `parse_entries(prm, s)`. A number's
- * default is written as the shortest decimal that reads back to the same
- * double (integers below 1e4 as integers, exponents without '+' or leading
- * zeros, an integer mantissa where that is shorter: 1e-5, 1e5, 0.005, 30,
- * 15e-6).
+ * a default-constructed S) and parsed by `parse_entries(prm, s)` (both in the
+ * .cc that defines S::entries). A number's default is written as the
+ * shortest %g form that reads back to the same double (integers below 1e4 as
+ * integers, exponents without '+' or leading zeros, an integer mantissa where
+ * that is shorter: 1e-5, 1e5, 0.005, 30, 15e-6).
  */
 
 #include <deal.II/base/exceptions.h>
@@ -43,7 +43,9 @@ namespace femxdem::coupling
   inline std::string
   shortest_decimal(const double value)
   {
-    if (value == static_cast<long long>(value) && std::abs(value) < 1e4)
+    AssertThrow(std::isfinite(value),
+                dealii::ExcMessage("a parameter default must be finite"));
+    if (std::abs(value) < 1e4 && value == std::trunc(value))
       return std::to_string(static_cast<long long>(value));
     char buffer[32];
     for (int digits = 1; digits <= 17; ++digits)
@@ -253,6 +255,8 @@ namespace femxdem::coupling
               value = v;
               return;
             }
+        // Unreachable through a ParameterHandler (its Selection pattern
+        // refuses the value first), kept for a table used without one.
         AssertThrow(false,
                     dealii::ExcMessage(std::string(name) + " = '" + given +
                                        "' is not one of " +

@@ -36,7 +36,6 @@ namespace femxdem::dem
     true_triaxial
   };
 
-
   struct ElementTestSettings
   {
     ElementTest test = ElementTest::conventional_triaxial;
