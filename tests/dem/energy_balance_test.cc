@@ -118,9 +118,11 @@ TEST(EnergyBalance, ConservedWithoutDampingAndFriction)
 // damping), then given velocities of 1e-3 m/s, so that it only vibrates
 // about that equilibrium. The balance error is then leapfrog's own: bounded
 // (no drift: the worst over 2*10^5 steps is at most 1.5x the worst over the
-// first 2*10^4) and second order in dt (the worst falls >= 3x when dt
-// halves). Measured (2026-12-17): 6.1e-3 / 6.4e-3 of the kinetic energy at
-// safety 0.5, 1.5e-3 / 1.5e-3 at 0.25 (docs/energy_balance.md).
+// first 2*10^4, and its mean over the last tenth is within 0.2 of that
+// worst of its mean over the first tenth) and second order in dt (the worst
+// falls >= 3x when dt halves). Measured (2026-12-17): 6.1e-3 / 6.4e-3 of the
+// kinetic energy at safety 0.5, 1.5e-3 / 1.5e-3 at 0.25
+// (docs/energy_balance.md).
 TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
 {
   RveParameters parameters                = RveParameters();
@@ -152,19 +154,33 @@ TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
       rve.run(1);
       const double kinetic = rve.state().energy.kinetic;
       ASSERT_GT(kinetic, 0.);
-      double early = 0., worst = 0.;
+      double early = 0., worst = 0., mean_first = 0., mean_last = 0.;
       for (int block = 0; block < 200; ++block)
         {
           rve.run(1000);
-          const double r = std::abs(rve.state().energy.imbalance()) / kinetic;
-          worst          = std::max(worst, r);
+          const double signed_r = rve.state().energy.imbalance() / kinetic;
+          const double r        = std::abs(signed_r);
+          worst                 = std::max(worst, r);
           if (block < 20)
-            early = worst;
+            {
+              early = worst;
+              mean_first += signed_r / 20.;
+            }
+          if (block >= 180)
+            mean_last += signed_r / 20.;
         }
       std::cout << "safety " << safety << ": |imbalance| / kinetic energy at "
                 << "most " << early << " over 2e4 steps, " << worst
-                << " over 2e5\n";
+                << " over 2e5; mean " << mean_first << " over the first tenth, "
+                << mean_last << " over the last\n";
       EXPECT_LT(worst, 1.5 * early) << "the error drifts at safety " << safety;
+      // The error oscillates about a constant offset: its mean over the
+      // last tenth is near that of the first tenth (measured: 7.2e-4 apart
+      // at safety 0.5 against a bound of 1.2e-3, 1.6e-4 against 3.0e-4 at
+      // 0.25).
+      EXPECT_LT(std::abs(mean_last - mean_first), 0.2 * early)
+        << "the mean error drifts at safety " << safety << ": " << mean_first
+        << " -> " << mean_last;
       EXPECT_LT(worst, 1.5e-2) << "at safety " << safety;
       worst_at[which++] = worst;
     }
