@@ -1,6 +1,6 @@
 #include "coupling/dem_parameters.h"
 
-#include <sstream>
+#include "coupling/parameter_table.h"
 
 namespace femxdem::coupling
 {
@@ -88,15 +88,6 @@ namespace femxdem::coupling
         "Grain Poisson's ratio nu in (-1, 0.5) [-] (Contact law = hertz "
         "mindlin only, HM2-HM3)");
     }
-
-    std::string
-    to_prm(const double value)
-    {
-      std::ostringstream out;
-      out.precision(17);
-      out << value;
-      return out.str();
-    }
   } // namespace
 
   void
@@ -120,7 +111,7 @@ namespace femxdem::coupling
                                const double  lower,
                                const char   *doc) {
                              prm.declare_entry(name,
-                                               to_prm(value),
+                                               shortest_decimal(value),
                                                Double(lower),
                                                doc);
                            });
@@ -149,19 +140,19 @@ namespace femxdem::coupling
     const dem::RveParameters d;
     prm.enter_subsection("Numerics");
     prm.declare_entry("Skin factor",
-                      to_prm(d.skin_factor),
+                      shortest_decimal(d.skin_factor),
                       Double(0.),
                       "Verlet skin / smallest radius [-]");
     prm.declare_entry("Time step",
-                      to_prm(d.time_step),
+                      shortest_decimal(d.time_step),
                       Double(0.),
                       "Fixed time step [s]; 0 = automatic (spec N4)");
     prm.declare_entry("Time step safety",
-                      to_prm(d.time_step_safety),
+                      shortest_decimal(d.time_step_safety),
                       Double(0., 1.),
                       "Safety factor of the automatic time step [-]");
     prm.declare_entry("Density scaling",
-                      to_prm(d.density_scaling),
+                      shortest_decimal(d.density_scaling),
                       Double(1.),
                       "Multiplier of the inertial masses [-] (spec 2.5)");
     prm.leave_subsection();
