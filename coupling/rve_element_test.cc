@@ -96,6 +96,15 @@ namespace femxdem::coupling
                    settings.stress_ratio,
                    Patterns::Double(0., 1.),
                    "CSR = sigma_3/sigma_1 [-]");
+      table.number("CSR strain rate",
+                   settings.csr_axial_strain_rate,
+                   Patterns::Double(0.),
+                   "csr: 0 = each level reached by the stress servo (its "
+                   "rate capped by Maximum strain rate); > 0 = each level "
+                   "approached at this axial strain rate [1/s] with the "
+                   "lateral stresses following Stress ratio times the axial "
+                   "one, then equilibrated at the level (a CSR loaded at a "
+                   "set rate)");
       table.number("Confining pressure",
                    settings.confining_pressure,
                    Patterns::Double(0.),

@@ -30,6 +30,10 @@ namespace femxdem::dem
     DEM_REQUIRE(axial_strain_rate > 0. && final_axial_strain > 0.,
                 "axial strain rate and final axial strain must be positive");
     DEM_REQUIRE(max_strain_rate > 0., "maximum strain rate must be positive");
+    DEM_REQUIRE(std::isfinite(csr_axial_strain_rate) &&
+                  csr_axial_strain_rate >= 0.,
+                "CSR strain rate " << csr_axial_strain_rate
+                                   << " 1/s must be >= 0 (0: servo levels)");
     double previous = 0.;
     for (const double e : unload_reload_strains)
       {
@@ -130,6 +134,8 @@ namespace femxdem::dem
       for (const LoadingStage &stage : stages)
         {
           cycled.push_back(stage);
+          if (!stage.stop_at_equilibrium)
+            continue; // a CSR ramp: its level's equilibrium stage cycles
           LoadingStage unload = stage;
           unload.name += " unload";
           for (int c = 0; c < 3; ++c)
@@ -195,6 +201,28 @@ namespace femxdem::dem
         case ElementTest::constant_stress_ratio:
           for (const double level : s.stress_levels)
             {
+              if (s.csr_axial_strain_rate > 0.)
+                {
+                  // At the set rate up to the level, sigma_3 following
+                  // stress_ratio sigma_1; then equilibrated there (below).
+                  LoadingStage ramp = equilibrium_stage(
+                    s,
+                    "csr ramp " + std::to_string(static_cast<long>(level)) +
+                      " Pa");
+                  ramp.stop_at_equilibrium   = false;
+                  ramp.path                  = StressPath::constant_ratio;
+                  ramp.stress_ratio          = s.stress_ratio;
+                  ramp.control.mode[0]       = ComponentControl::stress;
+                  ramp.control.mode[1]       = ComponentControl::stress;
+                  ramp.control.target[2]     = -s.csr_axial_strain_rate;
+                  ramp.stop_stress_component = 2;
+                  ramp.stop_stress           = -level;
+                  // Checked every 10 steps: at a high rate a coarser check
+                  // would overshoot the level (at I = 1e-3 the axial stress
+                  // of a 150-sphere sample rises ~100 kPa per 1000 steps).
+                  ramp.check_interval = 10;
+                  stages.push_back(ramp);
+                }
               LoadingStage stage = equilibrium_stage(
                 s,
                 "csr " + std::to_string(static_cast<long>(level)) + " Pa");

@@ -43,6 +43,13 @@ namespace femxdem::dem
     std::vector<double> stress_levels = {25e3, 50e3, 100e3, 200e3};
     /** sigma_3 / sigma_1 of the CSR test [-]. */
     double stress_ratio = 0.4;
+    /**
+     * CSR test: 0 = each level reached by the stress servo (capped at
+     * max_strain_rate); > 0 = each level approached at this axial strain
+     * rate [1/s] with the lateral stresses held at stress_ratio times the
+     * axial one (StressPath::constant_ratio), then equilibrated at the level.
+     */
+    double csr_axial_strain_rate = 0.;
     /** sigma_3 of the CTT [Pa]. */
     double confining_pressure = 50e3;
     /** p of the TTT [Pa]. */

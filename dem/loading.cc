@@ -48,6 +48,23 @@ namespace femxdem::dem
                     "stage '" << name << "': true triaxial lateral components "
                               << "must be stress-controlled");
       }
+    if (path == StressPath::constant_ratio)
+      {
+        DEM_REQUIRE(stress_ratio > 0. && stress_ratio <= 1.,
+                    "stage '" << name << "': stress ratio " << stress_ratio
+                              << " is outside (0, 1]");
+        for (const int c : {intermediate_component, minor_component})
+          DEM_REQUIRE(c >= 0 && c < 3 &&
+                        control.mode[c] == ComponentControl::stress,
+                      "stage '" << name << "': constant-ratio lateral "
+                                << "components must be stress-controlled "
+                                << "normal components");
+        DEM_REQUIRE(axial_component >= 0 && axial_component < 3 &&
+                      control.mode[axial_component] ==
+                        ComponentControl::strain_rate,
+                    "stage '" << name << "': the constant-ratio axial "
+                              << "component must be strain-rate controlled");
+      }
   }
 
   std::vector<StageResult>
@@ -110,6 +127,29 @@ namespace femxdem::dem
       control.target[stage.intermediate_component] = -sigma2;
       control.target[stage.minor_component]        = -sigma3;
     }
+
+    /** Update the lateral targets of a constant-ratio stage. */
+    void
+    apply_constant_ratio(const LoadingStage    &stage,
+                         const Eigen::Matrix3d &stress,
+                         CellControl           &control)
+    {
+      const double axial = component(stress, stage.axial_component);
+      control.target[stage.intermediate_component] = stage.stress_ratio * axial;
+      control.target[stage.minor_component]        = stage.stress_ratio * axial;
+    }
+
+    /** Update the targets that follow the measured stress (stage.path). */
+    void
+    apply_path(const LoadingStage    &stage,
+               const Eigen::Matrix3d &stress,
+               CellControl           &control)
+    {
+      if (stage.path == StressPath::true_triaxial)
+        apply_true_triaxial(stage, stress, control);
+      else if (stage.path == StressPath::constant_ratio)
+        apply_constant_ratio(stage, stress, control);
+    }
   } // namespace
 
   StageResult
@@ -132,8 +172,7 @@ namespace femxdem::dem
     // had just been set from the measurements that the RVE state still holds:
     // the same control results.
     CellControl control = stage.control;
-    if (stage.path == StressPath::true_triaxial)
-      apply_true_triaxial(stage, rve.measurements().stress, control);
+    apply_path(stage, rve.measurements().stress, control);
     rve.set_control(control);
 
     StageProgress start;
@@ -153,6 +192,19 @@ namespace femxdem::dem
     const Eigen::Matrix3d strain0 = start.strain0;
     const double          q0      = start.q0;
     const double          stress0 = start.stress0;
+    if (stage.path == StressPath::constant_ratio &&
+        stage.stop_stress_component == stage.axial_component)
+      {
+        // Towards the level: compression (the rate's magnitude, negative)
+        // if the level is more compressive than the start, else extension
+        // (the start may already be beyond the level, e.g. a sample
+        // consolidated above the first level of a CSR).
+        const double rate =
+          std::abs(stage.control.target[stage.axial_component]);
+        control.target[stage.axial_component] =
+          stage.stop_stress < stress0 ? -rate : rate;
+        rve.set_control(control);
+      }
     StageResult           result;
     result.steps                     = start.steps;
     std::uint64_t       since_output = start.since_output;
@@ -166,9 +218,9 @@ namespace femxdem::dem
         result.steps += n;
         since_output += n;
         const Measurements &m = rve.measurements();
-        if (stage.path == StressPath::true_triaxial)
+        if (stage.path != StressPath::fixed)
           {
-            apply_true_triaxial(stage, m.stress, control);
+            apply_path(stage, m.stress, control);
             rve.set_control(control);
           }
         if (observer && stage.output_interval > 0 &&

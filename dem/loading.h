@@ -38,7 +38,16 @@ namespace femxdem::dem
      * components are sigma_2 = [(3 - 3b) p - (1 - 2b) sigma_1]/(2 - b) and
      * sigma_3 = [3p - (1 + b) sigma_1]/(2 - b) (as compressions).
      */
-    true_triaxial
+    true_triaxial,
+    /**
+     * Constant stress ratio under a prescribed axial strain rate (a CSR
+     * test loaded at a set rate, paper 2.2.2 with the rate of issue 14):
+     * the servo targets of the two lateral components follow the measured
+     * axial stress, sigma_lateral = stress_ratio sigma_axial. With a stop
+     * stress on the axial component, the axial rate's magnitude is applied
+     * towards it (compression or extension, from the stress at the start).
+     */
+    constant_ratio
   };
 
   /** Why a stage ended. */
@@ -59,6 +68,8 @@ namespace femxdem::dem
     StressPath path = StressPath::fixed;
     /** true_triaxial: mean stress p > 0 (compression) [Pa] and b in [0, 1]. */
     double mean_stress = 0., intermediate_coefficient = 0.;
+    /** constant_ratio: sigma_lateral / sigma_axial in (0, 1] [-]. */
+    double stress_ratio = 0.;
     /** true_triaxial: Voigt index of the axial (sigma_1) component, and of
      *  the components that carry sigma_2 and sigma_3. */
     int axial_component = 2, intermediate_component = 0, minor_component = 1;

@@ -9,7 +9,13 @@ one PNG per sweep.
 Sweeps (the others at their defaults; femxdem-rve from a saved sample):
   rate      inertial number I = eps_dot d_mean sqrt(rho / p) from 1e-5 to
             1e-1 (the axial strain rate eps_dot set from it at the
-            confining pressure); reference: the slowest
+            confining pressure); reference: the slowest. For the CSR this
+            sets only its stress servo's strain-rate cap
+  rate_set  CSR only: the same rates, each stress level approached at the
+            axial strain rate eps_dot (Element test/CSR strain rate) with
+            sigma_3 = 0.4 sigma_1 held on the way, then equilibrated; the
+            curve compared is q(eps_1) over the whole loading and I the
+            mean over the approaches
   safety    Time step safety 0.05 ... 0.95 of the critical time step;
             reference: 0.05
   damping   Local damping 0 ... 0.9; reference: the default 0.7
@@ -58,6 +64,9 @@ SWEEPS = {
     "rate": dict(values=[1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2,
                          1e-1], reference=1e-5, log=True,
                  label="inertial number I (set)"),
+    "rate_set": dict(values=[1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2,
+                             3e-2, 1e-1], reference=1e-5, log=True,
+                     label="inertial number I (CSR strain rate)"),
     "safety": dict(values=[0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 0.95],
                    reference=0.05, log=False,
                    label="Time step safety (fraction of critical)"),
@@ -75,7 +84,7 @@ SWEEPS = {
                        reference=1.0, log=False,
                        label="strain rate / that of I = 1e-3 (safety 0.1)"),
 }
-SMOKE = {"rate": [1e-3, 1e-2], "safety": [0.25, 0.5],
+SMOKE = {"rate": [1e-3, 1e-2], "rate_set": [1e-3, 1e-2], "safety": [0.25, 0.5],
          "damping": [0.5, 0.7], "density": [1, 10], "floor": [1.0, 1.01],
          "floor_fine": [1.0, 1.01]}
 # The rate of the other sweeps: I = 1e-3 (spec 2.5's quasi-static limit).
@@ -89,7 +98,7 @@ def strain_rate(inertial_number):
 def prm_text(sample, test, sweep, value, final_strain, directory,
              bond_strength=5e6):
     numerics, contact = [], []
-    inertial = value if sweep == "rate" else BASE_INERTIAL
+    inertial = value if sweep in ("rate", "rate_set") else BASE_INERTIAL
     rate = strain_rate(inertial)
     if sweep in ("floor", "floor_fine"):
         rate *= value
@@ -115,6 +124,13 @@ def prm_text(sample, test, sweep, value, final_strain, directory,
         # (its default cap is 200 1/s): at most 5x the axial rate.
         if 5 * rate > 200.:
             test_lines.append(f"  set Maximum strain rate = {5 * rate!r}")
+    elif sweep == "rate_set":
+        # Each level approached at the set axial rate, the lateral servo
+        # allowed 5x that rate (at least its default cap).
+        test_lines += ["  set Stress ratio = 0.4",
+                       "  set Stress levels = 50e3, 100e3, 200e3",
+                       f"  set CSR strain rate = {rate!r}",
+                       f"  set Maximum strain rate = {max(200., 5 * rate)!r}"]
     else:
         # CSR is stress-driven (spec: the stress levels); its rate is the
         # strain-rate cap of the servo.
@@ -171,16 +187,21 @@ def run_one(build, work, sample, test, sweep, value, final_strain,
 STAGE, STEP, EPS1, P, Q, E, BN, INERTIAL = 0, 1, 3, 11, 12, 13, 14, 19
 
 
-def measures(directory):
+def measures(directory, whole_loading=False):
     s = read_series(os.path.join(directory, "series.tsv"))
-    # The last stage (CTT: the shearing; CSR: the last stress level).
-    shear = s[s[:, STAGE] == s[:, STAGE].max()]
+    # The last stage (CTT: the shearing; CSR: the last stress level), or
+    # (whole_loading: CSR at a set rate) every row after the initial one.
+    shear = s[s[:, STAGE] >= 1] if whole_loading else \
+        s[s[:, STAGE] == s[:, STAGE].max()]
+    # The mean inertial number: over the shearing, or over the approaches
+    # (odd stages) of a CSR at a set rate.
+    loading = shear[shear[:, STAGE] % 2 == 1] if whole_loading else shear[1:]
     k = int(np.argmax(shear[:, Q]))
     wall = float(open(os.path.join(directory, "wall_time")).read())
     return dict(q_peak=shear[k, Q], eps_at_peak=shear[k, EPS1],
                 e_end=shear[-1, E], B_N_end=shear[-1, BN],
-                inertial_number=float(np.mean(shear[1:, INERTIAL]))
-                if len(shear) > 1 else math.nan,
+                inertial_number=float(np.mean(loading[:, INERTIAL]))
+                if len(loading) > 0 else math.nan,
                 steps=s[-1, STEP] - s[0, STEP], wall_s=wall,
                 curve=(shear[:, EPS1], shear[:, Q]),
                 p_e=(s[:, P], s[:, E]))
@@ -229,6 +250,9 @@ def plot(sweep, test, rows, spec, png):
     else:
         b.plot(x, [100 * r["e_dev"] for r in rows], "o-",
                label="100 Δe at the end")
+        if sweep == "rate_set":
+            b.plot(x, [100 * r["curve_dev"] for r in rows], "s--",
+                   label="q(ε) L2 over the loading vs reference [%]")
     b.plot(x, [100 * r["B_N_dev"] for r in rows], "^:",
            label="100 ΔB_N at the end")
     b.axhline(2, color="grey", lw=0.8)
@@ -274,6 +298,8 @@ def main():
     for t in tests:
         if t not in ("ctt", "csr"):
             sys.exit(f"run_sweeps.py: unknown test '{t}' (ctt, csr)")
+    if "rate_set" in sweeps and tests != ["csr"]:
+        sys.exit("run_sweeps.py: the rate_set sweep is for --tests csr only")
     # The sample: its apps/bvp/samples/*.prm prepared in the work folder.
     sample = os.path.join(work, chosen["file"])
     if not os.path.exists(sample):
@@ -308,7 +334,8 @@ def main():
             rows = []
             for v in values:
                 try:
-                    r = measures(done[(test, sweep, v)])
+                    r = measures(done[(test, sweep, v)],
+                                 whole_loading=sweep == "rate_set")
                 except (OSError, ValueError) as e:
                     print(f"  {test} {sweep} {v:g}: failed ({e})")
                     status = 1

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+
 using namespace femxdem::dem;
 
 namespace
@@ -85,6 +88,61 @@ TEST_F(LoadingStageTest, ConstantStressRatioIncrementReachesEquilibrium)
   EXPECT_NEAR(s(0, 0) / s(2, 2), 0.5, 0.02);
   EXPECT_NEAR(s(1, 1) / s(2, 2), 0.5, 0.02);
   EXPECT_LE(rve.measurements().unbalanced_force_ratio, 1e-3);
+}
+
+// A CSR loaded at a set axial strain rate (StressPath::constant_ratio): the
+// lateral stresses follow 0.5 of the axial one all the way (checked at every
+// output row once the servo has caught up), and the stage stops where the
+// axial stress passes its level. Bad stages are refused by name.
+TEST_F(LoadingStageTest, ConstantRatioAtSetRateFollowsTheAxialStress)
+{
+  PeriodicRve  rve(parameters(), *sample);
+  LoadingStage stage;
+  stage.name            = "csr ramp";
+  stage.control.mode[0] = stage.control.mode[1] = ComponentControl::stress;
+  for (int c = 3; c < 6; ++c)
+    stage.control.mode[c] = ComponentControl::stress;
+  stage.control.target[2]       = -20.; // axial compression rate [1/s]
+  stage.control.max_strain_rate = 200.;
+  stage.path                    = StressPath::constant_ratio;
+  stage.stress_ratio            = 0.5;
+  stage.stop_stress_component   = 2;
+  stage.stop_stress             = -100e3;
+  stage.output_interval         = 500;
+  double            worst       = 0.;
+  int               rows        = 0;
+  const StageResult r = run_stage(rve, stage, [&](const PeriodicRve &v) {
+    const Eigen::Matrix3d &s = v.measurements().stress;
+    if (++rows > 2 && s(2, 2) < -60e3) // past the first lateral unloading
+      worst = std::max({worst,
+                        std::abs(s(0, 0) / s(2, 2) - 0.5),
+                        std::abs(s(1, 1) / s(2, 2) - 0.5)});
+  });
+  EXPECT_EQ(r.end, StageEnd::stress_reached);
+  const Eigen::Matrix3d &s = rve.measurements().stress;
+  EXPECT_LE(s(2, 2), -100e3);
+  EXPECT_GT(s(2, 2), -110e3) << "overshoot of the level";
+  EXPECT_GT(rows, 3);
+  std::cout << "constant ratio: largest |sigma_lat / sigma_ax - 0.5| = "
+            << worst << " over " << rows << " rows\n";
+  EXPECT_LT(worst, 0.03);
+
+  LoadingStage bad = stage;
+  bad.stress_ratio = 1.5;
+  try
+    {
+      run_stage(rve, bad);
+      FAIL() << "accepted a stress ratio of 1.5";
+    }
+  catch (const Error &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("stress ratio 1.5 is outside"),
+                std::string::npos)
+        << e.what();
+    }
+  bad                 = stage;
+  bad.control.mode[2] = ComponentControl::stress; // no axial rate
+  EXPECT_THROW(run_stage(rve, bad), Error);
 }
 
 TEST_F(LoadingStageTest, OedometricIncrementKeepsLateralStrainZero)

@@ -12,7 +12,12 @@ docs/stability.md says:
   - Density scaling 10 against 1: a different run (more than 1 % in
     q_peak; measured +7.0 %) in fewer steps: the scaling reaches the RVE
     (a saved sample used to keep its masses and time step);
-  - Local damping 0.5 against 0.7: a different run (the damping reaches it).
+  - Local damping 0.5 against 0.7: a different run (the damping reaches it);
+  - the CSR at a set rate (rate_set, I = 1e-3 and 1e-2, CSR strain rate):
+    the measured inertial number of the approaches within a factor 1.5 of
+    the set one (measured 1.14e-3 and 8.7e-3: the rate reaches the RVE,
+    where the servo-capped CSR stayed below 6e-4), and the same end state
+    after equilibration (|de| <= 1e-3; measured 7e-5).
     usage: check_sweeps_smoke.py <build dir> <work dir>
 """
 import csv
@@ -28,17 +33,20 @@ script = os.path.join(here, "..", "..", "benchmarks", "stability",
 shutil.rmtree(work, ignore_errors=True)
 subprocess.check_call([sys.executable, script, "--build", build, "--smoke",
                        "--work", work, "--tests", "ctt"])
+subprocess.check_call([sys.executable, script, "--build", build, "--smoke",
+                       "--work", work, "--tests", "csr", "--sweeps",
+                       "rate_set"])
 failures = []
 
 
-def rows(sweep):
-    path = os.path.join(work, f"ctt_{sweep}.tsv")
+def rows(sweep, test="ctt"):
+    path = os.path.join(work, f"{test}_{sweep}.tsv")
     with open(path) as f:
         r = list(csv.DictReader(f, delimiter="\t"))
     if len(r) != 2:
         failures.append(f"{path}: {len(r)} rows, expected 2")
-    if not os.path.getsize(os.path.join(work, f"ctt_{sweep}.png")):
-        failures.append(f"ctt_{sweep}.png is empty")
+    if not os.path.getsize(os.path.join(work, f"{test}_{sweep}.png")):
+        failures.append(f"{test}_{sweep}.png is empty")
     return {float(x["value"]): x for x in r}
 
 
@@ -66,6 +74,15 @@ check(float(d[10]["steps"]) < 0.5 * float(d[1]["steps"]),
 m = rows("damping")
 check(float(m[0.5]["curve_dev"]) > 0,
       f"damping 0.5 vs 0.7: curve {float(m[0.5]['curve_dev']):.2%} (> 0)")
+c = rows("rate_set", "csr")
+for set_i in (1e-3, 1e-2):
+    got = float(c[set_i]["inertial_number"])
+    check(set_i / 1.5 <= got <= 1.5 * set_i,
+          f"CSR at a set rate, I = {set_i:g}: measured I = {got:.3g} "
+          "(within x1.5)")
+check(abs(float(c[1e-2]["e_dev"])) <= 1e-3,
+      f"CSR at I = 1e-2 vs 1e-3: end e {float(c[1e-2]['e_dev']):+.2e} "
+      "(|de| <= 1e-3)")
 if failures:
     print(f"{len(failures)} failed")
     sys.exit(1)
