@@ -217,10 +217,6 @@ namespace femxdem::dem
                   ramp.control.target[2]     = -s.csr_axial_strain_rate;
                   ramp.stop_stress_component = 2;
                   ramp.stop_stress           = -level;
-                  // Checked every 10 steps: at a high rate a coarser check
-                  // would overshoot the level (at I = 1e-3 the axial stress
-                  // of a 150-sphere sample rises ~100 kPa per 1000 steps).
-                  ramp.check_interval = 10;
                   stages.push_back(ramp);
                 }
               LoadingStage stage = equilibrium_stage(
