@@ -350,6 +350,28 @@ r = subprocess.run([sys.executable, by_seed, os.path.join(mixed, "seed_1")], cap
 if r.returncode == 0:
     bad.append("claims_by_seed.py accepted a folder without two seed folders")
 
+# The larger RVE against the seeds (rve_size_effect.py): refused without
+# a seed_1_n4000 folder; with seed 1 copied as the larger RVE, each of its
+# 16 quantities (CTT: 4, CSR 1.0 and 1D: 2, two samples) is seed 1's value,
+# so it lies exactly one (population) standard deviation of the two seeds
+# from their mean, or on it where they agree.
+size_script = os.path.join(os.path.dirname(os.path.abspath(checker)), "rve_size_effect.py")
+r = subprocess.run([sys.executable, size_script, base], capture_output=True, text=True)
+if r.returncode == 0:
+    bad.append("rve_size_effect.py accepted a campaign without seed_1_n4000")
+sized = os.path.join(root, "size_effect")
+shutil.rmtree(sized, ignore_errors=True)
+os.makedirs(sized)
+for name in ("seed_1", "seed_2"):
+    shutil.copytree(os.path.join(base, name), os.path.join(sized, name))
+shutil.copytree(os.path.join(base, "seed_1"), os.path.join(sized, "seed_1_n4000"))
+r = subprocess.run([sys.executable, size_script, sized], capture_output=True, text=True)
+zs = [float(line.rsplit("|", 2)[1]) for line in r.stdout.splitlines()
+      if line.startswith("| I |") or line.startswith("| II |")]
+if r.returncode != 0 or len(zs) != 16 or any(abs(abs(z) - 1) > 0.05 and abs(z) > 0.05 for z in zs):
+    bad.append(f"rve_size_effect.py on seed 1 as the larger RVE: exit {r.returncode}, "
+               f"{len(zs)} rows, z = {zs}")
+
 # The figures of the campaign (Debian's matplotlib): nine PNGs (Figs. 4-12).
 try:
     import matplotlib  # noqa: F401
