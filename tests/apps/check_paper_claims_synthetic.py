@@ -372,6 +372,23 @@ if r.returncode != 0 or len(zs) != 16 or any(abs(abs(z) - 1) > 0.05 and abs(z) >
     bad.append(f"rve_size_effect.py on seed 1 as the larger RVE: exit {r.returncode}, "
                f"{len(zs)} rows, z = {zs}")
 
+# The critical-state windows of one CTT (critical_state_windows.py): the
+# baseline's CTT is at a critical state over its last 3 %, the
+# softening_at_end_II campaign's CTT of sample II is not (its q still falls
+# by more than 5 %); a window beyond the run is left out; an unreadable file
+# is refused.
+cs_script = os.path.join(os.path.dirname(os.path.abspath(checker)), "critical_state_windows.py")
+for folder, sample, verdict in ((base, "I", "yes"), (os.path.join(root, "softening_at_end_II"), "II", "no")):
+    series = os.path.join(folder, "seed_1", f"{sample}_ctt_100000", "series.tsv")
+    r = subprocess.run([sys.executable, cs_script, series], capture_output=True, text=True)
+    rows = [line for line in r.stdout.splitlines() if line.startswith("| 20 % |")]
+    if r.returncode != 0 or len(rows) != 1 or not rows[0].endswith(f"| {verdict} |") \
+            or "| 25 % |" in r.stdout:
+        bad.append(f"critical_state_windows.py on {series}: exit {r.returncode}: {r.stdout[-300:]}")
+r = subprocess.run([sys.executable, cs_script, os.path.join(root, "no_such.tsv")], capture_output=True, text=True)
+if r.returncode == 0:
+    bad.append("critical_state_windows.py accepted a missing series")
+
 # The figures of the campaign (Debian's matplotlib): nine PNGs (Figs. 4-12).
 try:
     import matplotlib  # noqa: F401

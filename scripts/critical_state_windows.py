@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""The critical-state measure of scripts/check_paper_claims.py over windows
+of a long CTT (docs/paper_reproduction.md, section 4, "No critical state by
+20 %"):
+
+    scripts/critical_state_windows.py SERIES.tsv [--ends 0.2,0.25,0.3,0.35,0.4]
+
+For each window of 3 % axial strain ending at one of the given strains
+(from the first row of the shearing, the last stage of the series; a run
+whose last row is within 1e-3 of an end counts as reaching it), the checker's
+changes over the window -- dq/q and de from linear fits, as in
+ctt_critical_state_reached -- and q, e, q/p and B_N at the window's end, as
+a Markdown table; a last column says whether both rules hold (|dq|/q <=
+0.05 and |de| <= 0.005). Ends beyond the series are left out. Exits 1 if the
+series cannot be read or no window lies inside it.
+"""
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from check_paper_claims import CS_DE, CS_DQ, CS_WINDOW, shear_part  # noqa: E402
+from series_io import read_series  # noqa: E402
+
+
+def window(v, p, end):
+    """The checker's dq/q and de over [end - CS_WINDOW, end], and the state
+    at end; None if the shearing does not reach end."""
+    eps = v["epsilon_1"] - v["epsilon_1"][0]
+    # The first shearing row is an output row, not the strain origin: a run
+    # to 40 % ends within a row's strain of 0.4 from here.
+    if eps[-1] < end - 1e-3:
+        return None
+    w = (eps >= end - CS_WINDOW) & (eps <= end + 1e-9)
+    if w.sum() < 3:
+        return None
+    x = eps[w]
+    dq = np.polyfit(x, v["q"][w], 1)[0] * CS_WINDOW / np.mean(v["q"][w])
+    de = np.polyfit(x, v["void_ratio"][w], 1)[0] * CS_WINDOW
+    k = np.nonzero(w)[0][-1]
+    return dict(dq=dq, de=de, q=v["q"][k], e=v["void_ratio"][k],
+                eta=v["q"][k] / p[k], B_N=v["B_N"][k],
+                holds=abs(dq) <= CS_DQ and abs(de) <= CS_DE)
+
+
+def main():
+    args = sys.argv[1:]
+    ends = [0.2, 0.25, 0.3, 0.35, 0.4]
+    if "--ends" in args:
+        i = args.index("--ends")
+        ends = [float(x) for x in args[i + 1].split(",")]
+        del args[i:i + 2]
+    if len(args) != 1:
+        sys.exit(__doc__)
+    try:
+        s = read_series(args[0])
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit(f"critical_state_windows.py: cannot read '{args[0]}': {e}")
+    v = shear_part(s)
+    p = s["p"][s["stage"] == s["stage"].max()]
+    rows = [(end, window(v, p, end)) for end in ends]
+    rows = [(end, r) for end, r in rows if r]
+    if not rows:
+        sys.exit(f"critical_state_windows.py: no window inside '{args[0]}'")
+    print("| window ends at | Δq/q | Δe | q [kPa] | e | q/p | B_N | both rules |")
+    print("|---|---|---|---|---|---|---|---|")
+    for end, r in rows:
+        print(f"| {100 * end:g} % | {r['dq']:+.3f} | {r['de']:+.4f} | "
+              f"{r['q'] / 1e3:.0f} | {r['e']:.3f} | {r['eta']:.2f} | "
+              f"{r['B_N']:.3f} | {'yes' if r['holds'] else 'no'} |")
+
+
+if __name__ == "__main__":
+    main()
