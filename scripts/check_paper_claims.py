@@ -154,6 +154,22 @@ def shear_part(s):
     return {k: s[k][m] for k in ("epsilon_1", "epsilon_d_p", "q", "void_ratio", "B_N", "B_0")}
 
 
+def cs_window(v, end=None):
+    """The critical-state changes of a shearing @p v (shear_part) over the
+    CS_WINDOW of axial strain ending at @p end (default: its last row):
+    (dq/q, de, rows), dq and de from linear fits over the window; None with
+    fewer than 3 rows in it."""
+    eps = v["epsilon_1"]
+    end = eps[-1] if end is None else end
+    w = (eps >= end - CS_WINDOW) & (eps <= end)
+    if w.sum() < 3:
+        return None
+    x = eps[w]
+    dq = np.polyfit(x, v["q"][w], 1)[0] * CS_WINDOW / np.mean(v["q"][w])
+    de = np.polyfit(x, v["void_ratio"][w], 1)[0] * CS_WINDOW
+    return dq, de, w
+
+
 def spearman(x, y):
     rx, ry = np.argsort(np.argsort(x)), np.argsort(np.argsort(y))
     return float(np.corrcoef(rx, ry)[0, 1]) if np.std(rx) > 0 and np.std(ry) > 0 else 0.0
@@ -431,13 +447,11 @@ def shear_claims(seeds):
         def at_cs(d, s=s):
             out = []
             for v in ctt(d, s):
-                w = v["epsilon_1"] >= v["epsilon_1"][-1] - CS_WINDOW
-                if w.sum() < 3:
+                changes = cs_window(v)
+                if changes is None:
                     out.append(None)
                     continue
-                x = v["epsilon_1"][w]
-                dq = np.polyfit(x, v["q"][w], 1)[0] * CS_WINDOW / np.mean(v["q"][w])
-                de = np.polyfit(x, v["void_ratio"][w], 1)[0] * CS_WINDOW
+                dq, de, w = changes
                 out.append((abs(dq) <= CS_DQ and abs(de) <= CS_DE,
                             float(np.mean(v["q"][w])), float(np.mean(v["void_ratio"][w]))))
             return out

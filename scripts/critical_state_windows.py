@@ -21,24 +21,23 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from check_paper_claims import CS_DE, CS_DQ, CS_WINDOW, shear_part  # noqa: E402
+from check_paper_claims import CS_DE, CS_DQ, cs_window, shear_part  # noqa: E402
 from series_io import read_series  # noqa: E402
 
 
 def window(v, p, end):
-    """The checker's dq/q and de over [end - CS_WINDOW, end], and the state
-    at end; None if the shearing does not reach end."""
-    eps = v["epsilon_1"] - v["epsilon_1"][0]
+    """The checker's dq/q and de over the window ending at @p end (from the
+    first shearing row), and the state at its end; None if the shearing
+    does not reach end."""
+    eps0 = v["epsilon_1"][0]
     # The first shearing row is an output row, not the strain origin: a run
     # to 40 % ends within a row's strain of 0.4 from here.
-    if eps[-1] < end - 1e-3:
+    if v["epsilon_1"][-1] - eps0 < end - 1e-3:
         return None
-    w = (eps >= end - CS_WINDOW) & (eps <= end + 1e-9)
-    if w.sum() < 3:
+    changes = cs_window(v, eps0 + end + 1e-9)
+    if changes is None:
         return None
-    x = eps[w]
-    dq = np.polyfit(x, v["q"][w], 1)[0] * CS_WINDOW / np.mean(v["q"][w])
-    de = np.polyfit(x, v["void_ratio"][w], 1)[0] * CS_WINDOW
+    dq, de, w = changes
     k = np.nonzero(w)[0][-1]
     return dict(dq=dq, de=de, q=v["q"][k], e=v["void_ratio"][k],
                 eta=v["q"][k] / p[k], B_N=v["B_N"][k],
