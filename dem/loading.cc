@@ -168,13 +168,6 @@ namespace femxdem::dem
       checkpoints != nullptr && checkpoints->progress.started;
     if (stage.sets_strain_origin && !resumed)
       *strain_origin = rve.state().cell.strain;
-    // A resumed stage was checkpointed right after a check, when the control
-    // had just been set from the measurements that the RVE state still holds:
-    // the same control results.
-    CellControl control = stage.control;
-    apply_path(stage, rve.measurements().stress, control);
-    rve.set_control(control);
-
     StageProgress start;
     if (resumed)
       start = checkpoints->progress;
@@ -192,6 +185,11 @@ namespace femxdem::dem
     const Eigen::Matrix3d strain0 = start.strain0;
     const double          q0      = start.q0;
     const double          stress0 = start.stress0;
+    // A resumed stage was checkpointed right after a check, when the control
+    // had just been set from the measurements that the RVE state still holds:
+    // the same control results.
+    CellControl control = stage.control;
+    apply_path(stage, rve.measurements().stress, control);
     if (stage.path == StressPath::constant_ratio &&
         stage.stop_stress_component == stage.axial_component)
       {
@@ -203,8 +201,8 @@ namespace femxdem::dem
           std::abs(stage.control.target[stage.axial_component]);
         control.target[stage.axial_component] =
           stage.stop_stress < stress0 ? -rate : rate;
-        rve.set_control(control);
       }
+    rve.set_control(control);
     StageResult           result;
     result.steps                     = start.steps;
     std::uint64_t       since_output = start.since_output;
