@@ -487,15 +487,13 @@ namespace femxdem::coupling
     const dem::PeriodicRve                     &start,
     const dem::ElasticModuli                   &moduli,
     const std::optional<dem::StrengthEnvelope> &envelope)
-    : file(file)
-    , out(file + ".part")
+    : out(file)
     , strain0(start.state().cell.strain)
     , stress0_tensor(start.measurements().stress)
     , stress0(dem::to_soil_stress(start.measurements().stress))
     , moduli(moduli)
     , envelope(envelope)
   {
-    AssertThrow(out, ExcMessage("cannot write '" + file + ".part'"));
     const char *columns[] = {"stage (-)",
                              "step (-)",
                              "time (s)",
@@ -521,6 +519,7 @@ namespace femxdem::coupling
                              "epsilon_s_p (-)",
                              "epsilon_d_p (-)",
                              "B_0_axial (-)"};
+    std::ostream &out       = this->out.stream();
     out
       << "# femxdem-rve series: compression positive; strains from the start of the test,\n"
          "# epsilon_1 = axial (z), epsilon_2 = x, epsilon_3 = y; sigma_1 >= sigma_2 >= sigma_3\n"
@@ -615,9 +614,8 @@ namespace femxdem::coupling
     // A full disk shows when the stream's buffer is written: stop then,
     // not after the whole test.
     errno = 0;
-    out << row.str();
-    if (!out)
-      fail();
+    out.stream() << row.str();
+    out.check();
   }
 
   RveSeriesWriter::RveSeriesWriter(
@@ -627,30 +625,24 @@ namespace femxdem::coupling
     const dem::ElasticModuli                   &moduli,
     const std::optional<dem::StrengthEnvelope> &envelope,
     const std::string                          &written)
-    : file(file)
-    , out(file + ".part")
+    : out(file)
     , strain0(strain0)
     , stress0_tensor(start_stress)
     , stress0(dem::to_soil_stress(start_stress))
     , moduli(moduli)
     , envelope(envelope)
   {
-    AssertThrow(out, ExcMessage("cannot write '" + file + ".part'"));
     errno = 0;
-    out << written;
-    if (!out)
-      fail();
-    out << std::setprecision(8);
+    out.stream() << written;
+    out.check();
+    out.stream() << std::setprecision(8);
   }
 
   std::string
   RveSeriesWriter::text_so_far()
   {
-    errno = 0;
     out.flush();
-    if (!out)
-      fail();
-    std::ifstream      in(file + ".part", std::ios::binary);
+    std::ifstream      in(out.partial_path(), std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
@@ -824,26 +816,7 @@ namespace femxdem::coupling
   void
   RveSeriesWriter::close()
   {
-    errno = 0;
-    out.close();
-    if (!out)
-      fail();
-    AssertThrow(std::rename((file + ".part").c_str(), file.c_str()) == 0,
-                ExcMessage("cannot rename '" + file + ".part' to '" + file +
-                           "'"));
-  }
-
-  void
-  RveSeriesWriter::fail()
-  {
-    const std::string reason =
-      errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : "";
-    out.close();
-    std::remove((file + ".part").c_str());
-    AssertThrow(false,
-                ExcMessage("error while writing '" + file + ".part'" + reason +
-                           "; the partial file was removed"));
-    std::abort(); // not reached
+    out.commit();
   }
 
   void

@@ -19,6 +19,7 @@
 #include "dem/elastic_probe.h"
 #include "dem/element_tests.h"
 #include "dem/io/rve_state_hdf5.h"
+#include "dem/io/write_atomically.h"
 #include "dem/loading.h"
 #include "dem/rve.h"
 
@@ -105,11 +106,6 @@ namespace femxdem::coupling
     }
 
   private:
-    /** A write failed (a full disk, a file-size limit): the partial file
-     *  is removed and the error names it and the system's reason. */
-    [[noreturn]] void
-    fail();
-
     static constexpr const char *energy_columns[] = {
       "boundary_work (J)",
       "stored_energy (J)",
@@ -121,8 +117,9 @@ namespace femxdem::coupling
       "dissipated_bond_breakage (J)",
       "dissipated_fire (J)",
       "energy_imbalance (J)"};
-    std::string                          file;
-    std::ofstream                        out;
+    /** <file>.part until close(); a failed write (a full disk, a file-size
+     *  limit) removes it and names it and the system's reason. */
+    dem::AtomicOutputFile                out;
     Eigen::Matrix3d                      strain0;
     Eigen::Matrix3d                      stress0_tensor;
     dem::SoilStress                      stress0;

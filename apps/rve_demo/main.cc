@@ -4,6 +4,7 @@
 // preparation friction, installs bonds (spec 1.8), shears it at constant
 // mean-stress confinement and writes a tab-separated time series.
 #include "dem/conventions.h"
+#include "dem/io/write_atomically.h"
 #include "dem/sample_generation.h"
 
 #include <chrono>
@@ -125,10 +126,8 @@ main(int argc, char **argv)
       control.max_strain_rate               = 5. * rate;
       rve.set_control(control);
 
-      const std::string temporary = output + ".part";
-      std::ofstream     out(temporary);
-      if (!out)
-        throw std::runtime_error("cannot write '" + temporary + "'");
+      AtomicOutputFile file(output);
+      std::ostream    &out = file.stream();
       out << "# 1: axial_strain (-)\n# 2: volumetric_strain (-)\n# 3: p (Pa)\n"
              "# 4: q (Pa)\n# 5: void_ratio (-)\n# 6: B_N (-)\n# 7: B_0 (-)\n"
              "# 8: coordination_number (-)\n# 9: intact_bonds (-)\n"
@@ -157,12 +156,7 @@ main(int argc, char **argv)
                       << -eps(2, 2) << ", p = " << s.p << " Pa, q = " << s.q
                       << " Pa, B_N = " << m.bond_degradation_number << "\n";
         }
-      out.close();
-      if (!out)
-        throw std::runtime_error("error while writing '" + temporary + "'");
-      if (std::rename(temporary.c_str(), output.c_str()) != 0)
-        throw std::runtime_error("cannot rename '" + temporary + "' to '" +
-                                 output + "'");
+      file.commit();
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();

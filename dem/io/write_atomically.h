@@ -7,18 +7,22 @@
  * replaced atomically: the bytes go to PATH.part, which is then renamed
  * over PATH, so a reader or a killed run never sees a half-written file. A
  * failed write (a full disk, a file-size limit) removes the partial file
- * and throws a dem::Error naming it and the system's reason. (fem/ has its
- * own, fem::write_atomically, with deal.II's exceptions: dem/ and fem/ do
- * not include each other.)
+ * and throws a dem::Error naming it and the system's reason. A file that is
+ * written row by row over a run (a time series) is an AtomicOutputFile: the
+ * same .part file and rename, at commit(). (fem/ has its own,
+ * fem::write_atomically, with deal.II's exceptions: dem/ and fem/ do not
+ * include each other.)
  */
 
 #include "dem/assert.h"
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 namespace femxdem::dem
@@ -62,6 +66,90 @@ namespace femxdem::dem
   {
     write_file_atomically(path, text.data(), text.size());
   }
+
+  /**
+   * A text file written as a stream over a run and replaced atomically when
+   * complete: the text goes to PATH.part, commit() renames it over PATH. A
+   * failed write (check() after writing, or commit()) closes and removes the
+   * partial file and throws a dem::Error "error while writing 'PATH.part'
+   * (reason); the partial file was removed". A file never committed stays
+   * PATH.part (a run that stopped: its readers see no PATH).
+   */
+  class AtomicOutputFile
+  {
+  public:
+    explicit AtomicOutputFile(const std::string &path)
+      : path(path)
+      , partial(path + ".part")
+      , out(partial)
+    {
+      DEM_REQUIRE(out, "cannot write '" << partial << "'");
+    }
+
+    /** The stream to write to; call check() after a write. */
+    std::ostream &
+    stream()
+    {
+      return out;
+    }
+
+    /** Throws (removing the partial file) if a write failed; errno is the
+     *  failed write's if it was cleared before it. */
+    void
+    check()
+    {
+      if (!out)
+        fail();
+    }
+
+    /** Flushes the stream to PATH.part (for a reader of the partial file,
+     *  e.g. a checkpoint), then check(). A write that failed before keeps
+     *  its errno. */
+    void
+    flush()
+    {
+      check();
+      errno = 0;
+      out.flush();
+      check();
+    }
+
+    /** Closes PATH.part and renames it over PATH. */
+    void
+    commit()
+    {
+      check();
+      errno = 0;
+      out.close();
+      check();
+      DEM_REQUIRE(std::rename(partial.c_str(), path.c_str()) == 0,
+                  "cannot rename '" << partial << "' to '" << path << "'");
+    }
+
+    const std::string &
+    partial_path() const
+    {
+      return partial;
+    }
+
+  private:
+    [[noreturn]] void
+    fail()
+    {
+      const std::string reason =
+        errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : "";
+      out.close();
+      std::remove(partial.c_str());
+      DEM_REQUIRE(false,
+                  "error while writing '" << partial << "'" << reason
+                                          << "; the partial file was removed");
+      std::abort(); // not reached
+    }
+
+    std::string   path;
+    std::string   partial;
+    std::ofstream out;
+  };
 } // namespace femxdem::dem
 
 #endif
