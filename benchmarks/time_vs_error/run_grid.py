@@ -170,6 +170,23 @@ def grid(case, name):
         return [runs[0]] + runs[3:] + [
             (f"default,tangent={t}", {DEM + "Tangent": t})
             for t in ("sample moduli", "sample secant")]
+    if name == "continue":
+        # Newton iterations that do not start over (Continue trials below)
+        # from the shipped, relaxed default: a trial near the last one runs
+        # only its correction from the last trial's relaxed state (issue 12,
+        # section 3; the unrelaxed runs of the full grid stalled on the
+        # overstress that relaxed while continued trials ran).
+        # The same on the relaxation to a tolerance (a continued trial
+        # starts near equilibrium, so it may relax in fewer steps).
+        relax3 = {**bfgs, "Newton/Residual tolerance": "1e-2",
+                  DEM + "Relaxation tolerance": "1e-3"}
+        return [runs[0]] + runs[3:] + [
+            (f"default,continue={c}", {DEM + "Continue trials below": c})
+            for c in ("0.1", "0.3", "1")] + [
+            ("bfgs,tol=1e-2,relax to 1e-3", relax3)] + [
+            (f"bfgs,tol=1e-2,relax to 1e-3,continue={c}",
+             {**relax3, DEM + "Continue trials below": c})
+            for c in ("0.1", "0.3", "1")]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -528,7 +545,7 @@ def end_time_of(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation", "secant"), default="full")
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation", "secant", "continue"), default="full")
     parser.add_argument("--cases", default="cube")
     parser.add_argument("--work")
     parser.add_argument("--out")
