@@ -2,7 +2,7 @@
 
 #include "coupling/dem_parameters.h"
 #include "coupling/parameter_table.h"
-#include "coupling/rve_snapshot.h"
+#include "coupling/rve_history.h"
 #include "coupling/tensor_conversion.h"
 #include "dem/assert.h"
 #include "dem/contact_list.h"
@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -415,20 +414,15 @@ namespace femxdem::coupling
         , sample(std::move(s))
         , engine(sample->parameters, sample->state)
         , committed_state(sample->state)
-        , history_base(history_base)
+        , history(history_base, p.snapshot_every)
       {
         committed_response = respond(engine);
         trial_response     = committed_response;
         dem_response       = committed_response;
         update_state_variables(committed_state);
-        if (!history_base.empty())
-          {
-            // The file is (re)started at the first commit, not here: a run
-            // resumed from a checkpoint constructs its points afresh and must
-            // keep the rows written before the checkpoint (load()).
-            history_start = history_header + history_row();
-            write_snapshot();
-          }
+        history.start(committed_state,
+                      sample->state.cell.strain,
+                      history_values());
       }
 
       fem::MaterialResponse
@@ -814,9 +808,7 @@ namespace femxdem::coupling
         // The history file and snapshots are trimmed at the first commit
         // after the resume, not here: a resume refused later (another
         // point's record, a rank's cell) must leave every file as it was.
-        history_start.clear();
-        trim_pending = !history_base.empty();
-        trim_at      = n_commits;
+        history.resumed_at(n_commits);
       }
 
       const dem::RveState &
@@ -1015,126 +1007,23 @@ namespace femxdem::coupling
       bool                  elastic         = false;
       bool                  trial_predicted = false;
       std::vector<double>   state_variables;
-      std::string           history_base;
       unsigned int          n_commits = 0;
-      /** Header and first row of a fresh history file, until it is started. */
-      std::string history_start;
-      /** Loaded from a checkpoint at commit trim_at: trim_history() is due
-       *  at the next commit (write_history()). */
-      bool         trim_pending = false;
-      unsigned int trim_at      = 0;
+      RveHistoryWriter      history;
 
-      /** One history row; a particle VTU every Snapshot every commits. */
-      static constexpr const char *history_header =
-        "# RVE history of a Gauss point (femxdem-bvp); soil-mechanics signs "
-        "(compression positive), strains from the sample state\n"
-        "fem_step\tdem_step\ttime[s]\tepsilon_v\tepsilon_s\tp[Pa]\tq[Pa]\t"
-        "void_ratio\tB_N\tB_0\tB_sigma\tcoordination_number\tintact_bonds\t"
-        "broken_bonds\teps_d_p\n";
-
-      /** The history row of the committed state (fem_step = n_commits). */
-      std::string
-      history_row() const
+      RveHistoryValues
+      history_values() const
       {
-        const dem::Measurements &m = committed_state.measurements;
-        const dem::SoilStress    s = dem::to_soil_stress(m.stress);
-        const dem::SoilStrain    e = dem::to_soil_strain(
-          committed_state.cell.strain - sample->state.cell.strain);
-        std::ostringstream out;
-        out << std::setprecision(8) << n_commits << '\t' << committed_state.step
-            << '\t' << committed_state.time << '\t' << e.volumetric << '\t'
-            << e.shear << '\t' << s.p << '\t' << s.q << '\t' << m.void_ratio
-            << '\t' << m.bond_degradation_number << '\t'
-            << m.bond_degradation_stress << '\t' << state_variables[sv_B_sigma]
-            << '\t' << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
-            << m.n_broken_bonds << '\t' << state_variables[sv_eps_d_p] << '\n';
-        return out.str();
+        return {state_variables[sv_B_sigma], state_variables[sv_eps_d_p]};
       }
 
-      /**
-       * Appends the committed state's row to the history file; the first
-       * call of a fresh run starts the file with the header and the sample's
-       * row; the first call after a resume trims it to the checkpoint's
-       * commit first (trim_history()).
-       */
+      /** The committed state's history row (and snapshot). */
       void
       write_history()
       {
-        if (history_base.empty())
-          return;
-        const std::string file = history_base + ".tsv";
-        if (trim_pending)
-          {
-            trim_history(trim_at);
-            trim_pending = false;
-          }
-        if (!history_start.empty())
-          {
-            fem::write_atomically(file, history_start + history_row());
-            history_start.clear();
-            remove_snapshots_after(0); // an earlier run's, in this folder
-          }
-        else
-          std::ofstream(file, std::ios::app) << history_row();
-        write_snapshot();
-      }
-
-      /**
-       * After a resume (state loaded at commit @p last): keeps the header
-       * and the rows up to the checkpoint and drops any written after it (a
-       * run killed past its checkpoint), so that the file ends as in an
-       * uninterrupted run; later rows are appended.
-       */
-      void
-      trim_history(const unsigned int last)
-      {
-        if (history_base.empty())
-          return;
-        const std::string file = history_base + ".tsv";
-        std::string       kept;
-        std::ifstream     in(file);
-        for (std::string line; std::getline(in, line);)
-          if (line.empty() || !std::isdigit(line[0]) ||
-              std::stoul(line) <= last)
-            kept += line + "\n";
-        fem::write_atomically(file, kept.empty() ? history_header : kept);
-        remove_snapshots_after(last); // written after the checkpoint
-      }
-
-      /** Removes this point's snapshots (<base>_NNNN.vtu) of commits after
-       *  @p last: those of an earlier, longer run in the same folder (a
-       *  fresh run) or of a run killed past its checkpoint (a resume). */
-      void
-      remove_snapshots_after(const unsigned int last) const
-      {
-        namespace fs           = std::filesystem;
-        const fs::path    base = history_base;
-        const fs::path    dir  = base.parent_path();
-        const std::string stem = base.filename().string() + "_";
-        std::error_code   ignored;
-        if (!fs::is_directory(dir, ignored))
-          return;
-        for (const auto &entry : fs::directory_iterator(dir, ignored))
-          {
-            const std::string name = entry.path().filename().string();
-            // <stem><4 or more digits>.vtu (int_to_string pads to 4 digits
-            // and does not truncate).
-            const auto index = fem::numbered_file_index(name, stem, {"vtu"});
-            if (index && *index > last)
-              fs::remove(entry.path(), ignored);
-          }
-      }
-
-      /** Particle/bond VTU of the committed state every 'Snapshot every'. */
-      void
-      write_snapshot() const
-      {
-        if (history_base.empty() || parameters.snapshot_every == 0 ||
-            n_commits % parameters.snapshot_every != 0)
-          return;
-        const std::string name =
-          history_base + "_" + Utilities::int_to_string(n_commits, 4) + ".vtu";
-        fem::write_atomically(name, rve_snapshot_vtu(committed_state));
+        history.commit(n_commits,
+                       committed_state,
+                       sample->state.cell.strain,
+                       history_values());
       }
     };
   } // namespace

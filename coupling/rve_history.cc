@@ -1,0 +1,145 @@
+#include "coupling/rve_history.h"
+
+#include "coupling/rve_snapshot.h"
+#include "dem/conventions.h"
+#include "fem/paths.h"
+#include "fem/write_atomically.h"
+
+#include <deal.II/base/utilities.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace femxdem::coupling
+{
+  namespace
+  {
+    constexpr const char *history_header =
+      "# RVE history of a Gauss point (femxdem-bvp); soil-mechanics signs "
+      "(compression positive), strains from the sample state\n"
+      "fem_step\tdem_step\ttime[s]\tepsilon_v\tepsilon_s\tp[Pa]\tq[Pa]\t"
+      "void_ratio\tB_N\tB_0\tB_sigma\tcoordination_number\tintact_bonds\t"
+      "broken_bonds\teps_d_p\n";
+  } // namespace
+
+  RveHistoryWriter::RveHistoryWriter(const std::string &base,
+                                     const unsigned int snapshot_every)
+    : base(base)
+    , snapshot_every(snapshot_every)
+  {}
+
+  void
+  RveHistoryWriter::start(const dem::RveState    &state,
+                          const Eigen::Matrix3d  &strain_origin,
+                          const RveHistoryValues &values)
+  {
+    if (!active())
+      return;
+    start_text = history_header + row(0, state, strain_origin, values);
+    snapshot(0, state);
+  }
+
+  void
+  RveHistoryWriter::commit(const unsigned int      n,
+                           const dem::RveState    &state,
+                           const Eigen::Matrix3d  &strain_origin,
+                           const RveHistoryValues &values)
+  {
+    if (!active())
+      return;
+    const std::string file = base + ".tsv";
+    if (trim_pending)
+      {
+        trim(trim_at);
+        trim_pending = false;
+      }
+    if (!start_text.empty())
+      {
+        fem::write_atomically(file,
+                              start_text +
+                                row(n, state, strain_origin, values));
+        start_text.clear();
+        remove_snapshots_after(0); // an earlier run's, in this folder
+      }
+    else
+      std::ofstream(file, std::ios::app)
+        << row(n, state, strain_origin, values);
+    snapshot(n, state);
+  }
+
+  void
+  RveHistoryWriter::resumed_at(const unsigned int n)
+  {
+    start_text.clear();
+    trim_pending = active();
+    trim_at      = n;
+  }
+
+  std::string
+  RveHistoryWriter::row(const unsigned int      n,
+                        const dem::RveState    &state,
+                        const Eigen::Matrix3d  &strain_origin,
+                        const RveHistoryValues &values)
+  {
+    const dem::Measurements &m = state.measurements;
+    const dem::SoilStress    s = dem::to_soil_stress(m.stress);
+    const dem::SoilStrain    e =
+      dem::to_soil_strain(state.cell.strain - strain_origin);
+    std::ostringstream out;
+    out << std::setprecision(8) << n << '\t' << state.step << '\t' << state.time
+        << '\t' << e.volumetric << '\t' << e.shear << '\t' << s.p << '\t' << s.q
+        << '\t' << m.void_ratio << '\t' << m.bond_degradation_number << '\t'
+        << m.bond_degradation_stress << '\t' << values.B_sigma << '\t'
+        << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
+        << m.n_broken_bonds << '\t' << values.eps_d_p << '\n';
+    return out.str();
+  }
+
+  void
+  RveHistoryWriter::trim(const unsigned int last) const
+  {
+    const std::string file = base + ".tsv";
+    std::string       kept;
+    std::ifstream     in(file);
+    for (std::string line; std::getline(in, line);)
+      if (line.empty() || !std::isdigit(line[0]) || std::stoul(line) <= last)
+        kept += line + "\n";
+    fem::write_atomically(file, kept.empty() ? history_header : kept);
+    remove_snapshots_after(last); // written after the checkpoint
+  }
+
+  void
+  RveHistoryWriter::remove_snapshots_after(const unsigned int last) const
+  {
+    namespace fs           = std::filesystem;
+    const fs::path    path = base;
+    const fs::path    dir  = path.parent_path();
+    const std::string stem = path.filename().string() + "_";
+    std::error_code   ignored;
+    if (!fs::is_directory(dir, ignored))
+      return;
+    for (const auto &entry : fs::directory_iterator(dir, ignored))
+      {
+        const std::string name = entry.path().filename().string();
+        // <stem><4 or more digits>.vtu (int_to_string pads to 4 digits and
+        // does not truncate).
+        const auto index = fem::numbered_file_index(name, stem, {"vtu"});
+        if (index && *index > last)
+          fs::remove(entry.path(), ignored);
+      }
+  }
+
+  void
+  RveHistoryWriter::snapshot(const unsigned int   n,
+                             const dem::RveState &state) const
+  {
+    if (snapshot_every == 0 || n % snapshot_every != 0)
+      return;
+    fem::write_atomically(base + "_" + dealii::Utilities::int_to_string(n, 4) +
+                            ".vtu",
+                          rve_snapshot_vtu(state));
+  }
+} // namespace femxdem::coupling
