@@ -169,4 +169,48 @@ namespace femxdem::coupling
     prm.leave_subsection();
     p.validate();
   }
+
+  const char *const strength_envelope_documentation =
+    "M, p_t, p_c, n of eq. 27: M [-], p_t [Pa], p_c [Pa], n [-], with "
+    "M > 0, 0 <= p_t < p_c, n > 0 (fitted by femxdem-rve-analyze to the "
+    "CTT peaks of a campaign, apps/bvp/samples/fit_library.sh)";
+
+  std::string
+  strength_envelope_text(const dem::StrengthEnvelope &e)
+  {
+    return shortest_decimal(e.M) + ", " + shortest_decimal(e.p_t) + ", " +
+           shortest_decimal(e.p_c) + ", " + shortest_decimal(e.n);
+  }
+
+  dem::StrengthEnvelope
+  parse_strength_envelope(const std::string &text, const std::string &where)
+  {
+    const std::string              entry = where + ": 'Strength envelope'";
+    const std::vector<std::string> values =
+      dealii::Utilities::split_string_list(text);
+    AssertThrow(values.size() == 4,
+                dealii::ExcMessage(entry + " = '" + text +
+                                   "' must be four numbers M, p_t, p_c, n"));
+    std::vector<double> v;
+    for (const std::string &value : values)
+      try
+        {
+          v.push_back(dealii::Utilities::string_to_double(value));
+        }
+      catch (...)
+        {
+          AssertThrow(false,
+                      dealii::ExcMessage(entry + ": '" + value +
+                                         "' is not a number"));
+        }
+    AssertThrow(v[0] > 0. && v[1] >= 0. && v[2] > v[1] && v[3] > 0.,
+                dealii::ExcMessage(entry + " = '" + text +
+                                   "' needs M > 0, 0 <= p_t < p_c, n > 0"));
+    dem::StrengthEnvelope envelope;
+    envelope.M   = v[0];
+    envelope.p_t = v[1];
+    envelope.p_c = v[2];
+    envelope.n   = v[3];
+    return envelope;
+  }
 } // namespace femxdem::coupling

@@ -247,14 +247,13 @@ namespace femxdem::coupling
     prm.leave_subsection();
 
     prm.enter_subsection("Degradation");
-    prm.declare_entry(
-      "Strength envelope",
-      "",
-      Patterns::Anything(),
-      "M, p_t, p_c, n of eq. 27 (e.g. fitted by femxdem-rve-analyze to the "
-      "CTT peaks of a campaign). If given, every series row also has "
-      "eta_f(p) and B_sigma = 2 B_0 / (1 + (eta/eta_f)^2) (eq. 26); empty: "
-      "those columns are left out");
+    prm.declare_entry("Strength envelope",
+                      "",
+                      Patterns::Anything(),
+                      std::string(strength_envelope_documentation) +
+                        ". If given, every series row also has eta_f(p) and "
+                        "B_sigma = 2 B_0 / (1 + (eta/eta_f)^2) (eq. 26); "
+                        "empty: those columns are left out");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
@@ -445,31 +444,7 @@ namespace femxdem::coupling
     prm.leave_subsection();
     if (Utilities::trim(text).empty())
       return std::nullopt;
-    const std::vector<std::string> values = Utilities::split_string_list(text);
-    AssertThrow(values.size() == 4,
-                ExcMessage("Degradation: 'Strength envelope' = '" + text +
-                           "' must be four numbers M, p_t, p_c, n"));
-    std::vector<double> v;
-    for (const std::string &value : values)
-      try
-        {
-          v.push_back(Utilities::string_to_double(value));
-        }
-      catch (...)
-        {
-          AssertThrow(false,
-                      ExcMessage("Degradation: 'Strength envelope': '" + value +
-                                 "' is not a number"));
-        }
-    AssertThrow(v[0] > 0. && v[1] >= 0. && v[2] > v[1] && v[3] > 0.,
-                ExcMessage("Degradation: 'Strength envelope' = '" + text +
-                           "' needs M > 0, 0 <= p_t < p_c, n > 0"));
-    dem::StrengthEnvelope envelope;
-    envelope.M   = v[0];
-    envelope.p_t = v[1];
-    envelope.p_c = v[2];
-    envelope.n   = v[3];
-    return envelope;
+    return parse_strength_envelope(text, "Degradation");
   }
 
   dem::ElementTestSettings

@@ -29,6 +29,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 namespace femxdem::coupling
@@ -122,16 +123,6 @@ namespace femxdem::coupling
                                            {L::hyperbolic, "hyperbolic"}};
       return names;
     }
-
-    /** The eq-27 envelope and eq-28/29 law entries: their defaults are
-     *  placeholders (RveModelParameters::placeholder_entries). */
-    constexpr std::array<const char *, 6> placeholder_names = {
-      {"Envelope M",
-       "Envelope p_t",
-       "Envelope p_c",
-       "Envelope n",
-       "Law parameter a",
-       "Law parameter b"}};
   } // namespace
 
   template <class Table>
@@ -291,20 +282,6 @@ namespace femxdem::coupling
                 snapshot_every,
                 Patterns::Integer(0),
                 "Particle VTU of a history point every N steps; 0: never");
-    table.number("Envelope M",
-                 envelope.M,
-                 Patterns::Double(0),
-                 "Eq. 27 [-] (the default is a placeholder: fit it to "
-                 "the samples, apps/bvp/samples/fit_library.sh)");
-    table.number("Envelope p_t",
-                 envelope.p_t,
-                 Patterns::Double(0),
-                 "Eq. 27 [Pa]");
-    table.number("Envelope p_c",
-                 envelope.p_c,
-                 Patterns::Double(0),
-                 "Eq. 27 [Pa]");
-    table.number("Envelope n", envelope.n, Patterns::Double(0), "Eq. 27 [-]");
     table.choice(
       "Evolution law",
       law,
@@ -331,6 +308,11 @@ namespace femxdem::coupling
       "with several, each Gauss point gets one by a hash of its cell id and "
       "quadrature index (independent of the MPI partition)");
     declare_entries<RveModelParameters>(prm);
+    prm.declare_entry("Strength envelope",
+                      strength_envelope_text(RveModelParameters().envelope),
+                      Patterns::Anything(),
+                      std::string(strength_envelope_documentation) +
+                        "; the default is a placeholder");
     prm.declare_entry(
       "History points",
       "",
@@ -368,6 +350,7 @@ namespace femxdem::coupling
         "dem rve: 'Sample files' is empty: give at least one sample saved by "
         "femxdem-rve (Sample/Save sample)"));
     parse_entries(prm, *this);
+    envelope = parse_strength_envelope(prm.get("Strength envelope"), "dem rve");
     AssertThrow(max_strain_per_step > 0,
                 ExcMessage(
                   "dem rve: Maximum strain per step must be positive"));
@@ -376,20 +359,19 @@ namespace femxdem::coupling
                 ExcMessage("dem rve: 'Relaxation method = FIRE' relaxes "
                            "nothing without 'Relaxation steps', 'Relaxation "
                            "tolerance' or 'Relaxation stress tolerance' > 0"));
-    const RveModelParameters                       defaults;
-    const std::array<std::pair<double, double>, 6> placeholders = {
-      {{envelope.M, defaults.envelope.M},
-       {envelope.p_t, defaults.envelope.p_t},
-       {envelope.p_c, defaults.envelope.p_c},
-       {envelope.n, defaults.envelope.n},
-       {law_a, defaults.law_a},
-       {law_b, defaults.law_b}}};
+    // Compared as numbers (1.20 is the default 1.2).
+    const RveModelParameters     defaults;
+    const dem::StrengthEnvelope &e = envelope, &d = defaults.envelope;
     placeholder_entries.clear();
-    for (std::size_t k = 0; k < placeholders.size(); ++k)
-      if (placeholders[k].first == placeholders[k].second)
-        placeholder_entries.push_back(std::string(placeholder_names[k]) +
-                                      " = " +
-                                      shortest_decimal(placeholders[k].second));
+    if (e.M == d.M && e.p_t == d.p_t && e.p_c == d.p_c && e.n == d.n)
+      placeholder_entries.push_back("Strength envelope = " +
+                                    strength_envelope_text(d));
+    for (const auto &[name, value, default_value] :
+         {std::tuple{"Law parameter a", law_a, defaults.law_a},
+          std::tuple{"Law parameter b", law_b, defaults.law_b}})
+      if (value == default_value)
+        placeholder_entries.push_back(std::string(name) + " = " +
+                                      shortest_decimal(default_value));
     parse_rve_numerics(prm, numerics);
   }
 

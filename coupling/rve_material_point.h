@@ -137,9 +137,10 @@ namespace femxdem::coupling
     };
     EvolutionLaw law   = EvolutionLaw::exponential;
     double       law_a = 30., law_b = 1.;
-    /** The Envelope and Law parameter entries whose value equals (as a
-     *  number) its declared default, a placeholder not fitted to the
-     *  samples: "Envelope M = 1.2", ... (a warning names them). */
+    /** The Strength envelope and Law parameter entries whose value equals
+     *  (as numbers) its declared default, a placeholder not fitted to the
+     *  samples: "Strength envelope = 1.2, 1e5, 1e7, 2", ... (a warning
+     *  names them). */
     std::vector<std::string> placeholder_entries;
     /** Gauss points within history_radius of one of these locations [m]
      *  write their RVE history (series) and particle snapshots. */

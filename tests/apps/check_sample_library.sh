@@ -44,8 +44,11 @@ fit=$(dirname "$script")/fit_library.sh
 FINAL_STRAIN=0.05 bash "$fit" "$(dirname "$(dirname "$rve")")" "$work/lib" 1 "$work/fit" > "$work/fit.txt"
 cat "$work/fit.txt"
 grep -Eq "fitted on 4 CTT runs" "$work/fit.txt"
-for key in "Envelope M" "Envelope p_t" "Law parameter a" "Law parameter b"; do
-  grep -Eq "set $key *= *[0-9][0-9.e+-]*$" "$work/fit.txt" ||
+num='[0-9][0-9.e+-]*'
+grep -Eq "set Strength envelope *= *$num, $num, $num, $num$" "$work/fit.txt" ||
+  { echo "fit_library.sh printed no four numbers for 'Strength envelope'"; exit 1; }
+for key in "Law parameter a" "Law parameter b"; do
+  grep -Eq "set $key *= *$num$" "$work/fit.txt" ||
     { echo "fit_library.sh printed no number for '$key'"; exit 1; }
 done
 /usr/bin/python3 - "$work/fit/analysis/analysis.txt" << 'PY' || exit 1

@@ -2,7 +2,8 @@
 # Fits the eq-27 strength envelope and the eq-28/29 evolution laws of a
 # sample library (make_library.sh) in RVE mode, so that a FEM x DEM case
 # that uses the library compares its B_sigma with a law of its own samples
-# (Envelope M, p_t, p_c, n and Law parameter a, b in 'Material N/dem rve').
+# (Strength envelope = M, p_t, p_c, n and Law parameter a, b in 'Material
+# N/dem rve').
 #   fit_library.sh <build dir> <library prefix> <number of seeds> [output dir]
 # For every seed s (PREFIX_s<s>.h5) it runs drained triaxial tests (CTT) at
 # sigma_3 = 25, 50, 100 and 200 kPa to FINAL_STRAIN (default 0.06) on both
@@ -72,10 +73,7 @@ fi
 cat <<EOF
 # fitted on ${#cases[@]} CTT runs in $(( $(date +%s) - start )) s (envelope R^2 = $(get envelope_r_squared),
 # $law law R^2 = $r2; eq 28 $(get eq28_r_squared), eq 29 $(get eq29_r_squared)); paste into 'Material N/dem rve':
-    set Envelope M       = $(get envelope_M)
-    set Envelope p_t     = $(get envelope_p_t)
-    set Envelope p_c     = $(get envelope_p_c)
-    set Envelope n       = $(get envelope_n)
+    set Strength envelope = $(get envelope_M), $(get envelope_p_t), $(get envelope_p_c), $(get envelope_n)
     set Evolution law    = $law
     set Law parameter a  = $a
     set Law parameter b  = $b
