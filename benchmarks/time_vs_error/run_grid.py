@@ -5,6 +5,7 @@ compares each run with the case's reference run, one TSV row per run.
     benchmarks/time_vs_error/run_grid.py --build build [--grid smoke|full]
         [--cases cube,triaxial_small,...] [--work DIR] [--out results.tsv]
         [--threads N] [--end-time T] [--set SUBSECTION/KEY=VALUE] [--rerun]
+        [--against reference|default] [--only 'LABEL;LABEL']
 
 Every run is femxdem-bvp on a copy of a shipped case (scripts/prm_override.py)
 with Gauss-point data every step, no VTU, no RVE histories, no checkpoints.
@@ -150,6 +151,11 @@ def grid(case, name):
         for e in ("2e-5", "5e-6", "2.5e-6"):
             seq.append((f"default,strain/step={e}",
                         {DEM + "Maximum strain per step": e}))
+        # The chaotic floor of the finest load steps (their load steps 2 %
+        # shorter or longer), to judge their distance from the default.
+        for f in (0.25,):
+            for g in (0.98, 1.02):
+                seq.append((f"default,step x{f},floor_{g}", step(f * g)))
         return coarse + [runs[0]] + runs[3:] + seq
     if name == "stagnation":
         # Acceptance at the noise floor (Newton/Stagnation iterations,
@@ -561,6 +567,13 @@ def main():
                         help="run only these labels of the grid (';' "
                              "separated, as labels hold ','; the reference "
                              "always runs)")
+    parser.add_argument("--against", choices=("reference", "default"),
+                        default="reference",
+                        help="compare every run with the case's reference "
+                             "run (default), or with the grid's 'default' "
+                             "run and run no reference (a case whose "
+                             "reference takes hours: the convergence grid's "
+                             "previous_* columns need none)")
     parser.add_argument("--quick-reference", action="store_true",
                         help="a cheaper reference (see reference_settings)")
     args = parser.parse_args()
@@ -585,9 +598,15 @@ def main():
     rows = []
     for case in cases:
         ref_label = "reference_quick" if QUICK_REFERENCE else "reference"
-        reference = run_case(build, case, ref_label,
-                             {**BASE, **reference_settings(case), **extra},
-                             work, args.threads, args.rerun)
+        if args.against == "default":
+            ref_label = "default"
+            reference = run_case(build, case, ref_label, dict(extra), work,
+                                 args.threads, args.rerun)
+        else:
+            reference = run_case(build, case, ref_label,
+                                 {**BASE, **reference_settings(case),
+                                  **extra},
+                                 work, args.threads, args.rerun)
         end_time = end_time_of(reference)
         directories = {}
         only = set(filter(None, args.only.split(";")))
@@ -597,8 +616,9 @@ def main():
             sys.exit("run_grid.py: --only: not in the grid: " +
                      ", ".join(sorted(only - {r[0] for r in
                                               grid(case, args.grid)})))
-        for label, settings in [(ref_label, reference_settings(case))] + \
-                chosen:
+        first = ([] if args.against == "default" else
+                 [(ref_label, reference_settings(case))])
+        for label, settings in first + chosen:
             base = ({} if label == "default" or label.startswith("default,")
                     else BASE)
             d = run_case(build, case, label, {**base, **settings, **extra},
