@@ -63,6 +63,17 @@ namespace femxdem::apps
         ++n_set; // an include sets the entries of another file
         if (st.include)
           continue; // (not checked for duplicates across files here)
+        // Entries replaced by another are named with their replacement
+        // rather than refused as unknown.
+        const std::string key = st.name.substr(st.name.rfind('/') + 1);
+        for (const char *old :
+             {"Envelope M", "Envelope p_t", "Envelope p_c", "Envelope n"})
+          AssertThrow(key != old,
+                      ExcMessage("parameter file '" + file + "', line " +
+                                 std::to_string(st.line) + ": '" + st.name +
+                                 "' is no longer an entry: the eq-27 "
+                                 "envelope is one entry, 'Strength envelope "
+                                 "= M, p_t, p_c, n' (since 2026-12-17)"));
         const auto [it, inserted] = first_line.emplace(st.name, st.line);
         AssertThrow(inserted,
                     ExcMessage("parameter file '" + file + "', line " +

@@ -56,6 +56,9 @@ CASES = {
     "cube": dict(
         prm="apps/bvp/cases/cube_element/ctt.prm", load="F_z_5", sign=-1,
         step=0.05),
+    # step: the load step the grid was built on (its 'step xf' rows are
+    # f times it); triaxial_small has shipped 0.0125 since the thirteenth
+    # session, so its BASE rows set 0.05 (base_settings()).
     "triaxial_small": dict(
         prm="apps/bvp/cases/triaxial_specimen/small.prm", load="F_z_2",
         sign=-1, step=0.05),
@@ -77,6 +80,23 @@ QUICK_REFERENCE = False
 # shipped defaults change ('old default' is this alone).
 BASE = {DEM + "Relaxation method": "damped", DEM + "Relaxation steps": "0",
         "Newton/Residual tolerance": "1e-3"}
+
+
+def shipped_step(case):
+    """The shipped case's Maximum step."""
+    with open(os.path.join(ROOT, CASES[case]["prm"])) as f:
+        return float(value_of(f.read(), "Time stepping/Maximum step"))
+
+
+def base_settings(case):
+    """BASE, and the grid's load step where the shipped case has another
+    (so that the BASE rows keep their meaning when a shipped step changes;
+    for the others nothing is added, and their cached runs stay valid)."""
+    h = CASES[case]["step"]
+    if shipped_step(case) == h:
+        return dict(BASE)
+    return {**BASE, "Time stepping/Maximum step": repr(h),
+            "Time stepping/Initial step": repr(h)}
 
 
 REFERENCE_STAGNATION = {"Newton/Stagnation iterations": "2",
@@ -133,9 +153,13 @@ def grid(case, name):
     runs = [("default", {}), ("old default", {}), ("bfgs", bfgs)]
     if name == "smoke":
         return runs
-    # The shipped default's own chaotic floor (no BASE under 'default,...').
+    # The shipped default's own chaotic floor (no BASE under 'default,...'):
+    # its own load step, 2-4 % shorter or longer.
+    hs = shipped_step(case)
     for f in (0.96, 0.98, 1.02, 1.04):
-        runs.append((f"default,floor_{f}", step(f)))
+        runs.append((f"default,floor_{f}",
+                     {"Time stepping/Maximum step": repr(hs * f),
+                      "Time stepping/Initial step": repr(hs * f / 2)}))
     if name == "convergence":
         # Each knob refined from the shipped default (issue 14, section 2);
         # every row is compared with the reference and with the row before
@@ -604,7 +628,8 @@ def main():
                                  args.threads, args.rerun)
         else:
             reference = run_case(build, case, ref_label,
-                                 {**BASE, **reference_settings(case),
+                                 {**base_settings(case),
+                                  **reference_settings(case),
                                   **extra},
                                  work, args.threads, args.rerun)
         end_time = end_time_of(reference)
@@ -620,7 +645,7 @@ def main():
                  [(ref_label, reference_settings(case))])
         for label, settings in first + chosen:
             base = ({} if label == "default" or label.startswith("default,")
-                    else BASE)
+                    else base_settings(case))
             d = run_case(build, case, label, {**base, **settings, **extra},
                          work, args.threads, args.rerun)
             directories[label] = d

@@ -41,4 +41,11 @@ if "$bvp" --threads 1 bad_envelope.prm > bad_envelope.log 2>&1; then
 fi
 grep -q "dem rve: 'Strength envelope' = '1, 2, 3' must be four numbers M, p_t, p_c, n" bad_envelope.log ||
   fail "no error naming the bad envelope" bad_envelope.log
+# The four entries of before are named with their replacement.
+write old_envelope "    set Envelope M = 1.2"
+if "$bvp" --threads 1 old_envelope.prm > old_envelope.log 2>&1; then
+  fail "the old entry Envelope M ran" old_envelope.log
+fi
+grep -q "'Material 0/dem rve/Envelope M' is no longer an entry: the eq-27 envelope is one entry, 'Strength envelope = M, p_t, p_c, n'" old_envelope.log ||
+  fail "no error naming the replacement of Envelope M" old_envelope.log
 echo PLACEHOLDER_WARNING_OK
