@@ -18,7 +18,9 @@ trap 'rm -rf "$work"' EXIT
 sed -e "s|../../samples/sample_150.h5|$sample|" -e 's/  set End time = 1/  set End time = 0.2/' \
     -e "s|output/triaxial_small|$work/out|" -e '/History points/d' -e '/Gauss point data/d' \
     -e '/Checkpoint every/d' "$root/apps/bvp/cases/triaxial_specimen/small.prm" > "$work/case.prm"
-printf 'subsection Output\n set Directory = %s/elastic\nend\n' "$work" > "$work/elastic.prm"
+# The baseline: the default elastic box, fixed on one face (a run without a
+# Dirichlet boundary is refused).
+printf 'subsection Boundary conditions\n set Dirichlet boundaries = 4: xyz\nend\nsubsection Output\n set Directory = %s/elastic\nend\n' "$work" > "$work/elastic.prm"
 base=$(/usr/bin/time -f "%M" "$bvp" --threads 1 "$work/elastic.prm" 2>&1 >/dev/null | tail -1)
 echo -e "config\twall[s]\tmaterial[s]\tassembly[s]\tsolve[s]\tparticle_steps_per_s\tmax_rss[KB]"
 for cfg in "1 1 mpirun" "2 1 mpirun" "1 2 plain"; do
