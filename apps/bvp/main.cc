@@ -11,6 +11,7 @@
 #include "apps/output_directory.h"
 #include "apps/parameter_file.h"
 #include "apps/parameter_listing.h"
+#include "coupling/run_statistics.h"
 #include "coupling/rve_material_point.h"
 #include "fem/model_factory.h"
 #include "fem/quasi_static_solver.h"
@@ -24,7 +25,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -165,52 +165,12 @@ namespace
     const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
         .count();
-    const double cpu = Utilities::MPI::sum(process_cpu_seconds() - cpu0, comm);
-    namespace coupling    = femxdem::coupling;
-    const auto  &counters = coupling::rve_counters();
-    const double steps =
-      Utilities::MPI::sum(double(coupling::dem_particle_steps_total()), comm);
-    const double full = Utilities::MPI::sum(double(counters.full), comm);
-    const double continued =
-      Utilities::MPI::sum(double(counters.continued), comm);
-    const double cached = Utilities::MPI::sum(double(counters.cached), comm);
-    const double predicted =
-      Utilities::MPI::sum(double(counters.predicted), comm);
-    const double relaxation =
-      Utilities::MPI::sum(double(counters.relaxation_steps), comm);
-    const double capped =
-      Utilities::MPI::sum(double(counters.relaxation_capped), comm);
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        if (steps > 0)
-          std::cout
-            << "DEM: " << steps << " particle-steps, "
-            << steps / std::max(1e-9, solver.totals().evaluate)
-            << " particle-steps/s over the material evaluations (all ranks and "
-               "threads); RVE evaluations: "
-            << full << " from the committed state, " << continued
-            << " continued, " << cached << " cached, " << predicted
-            << " predicted" << std::endl;
-        // One row of cost figures for benchmarks (this invocation only: a
-        // resumed run counts from the checkpoint).
-        const auto        &t = solver.totals();
-        std::ostringstream row;
-        row << "wall_time(s)\tcpu_time(s)\tsteps\tcuts\tnewton_iterations\t"
-               "failed_iterations\tline_search_steps\tevaluations\t"
-               "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
-               "evaluate(s)\tassemble(s)\tsolve(s)\trve_relaxation_steps\t"
-               "rve_relaxation_capped\trve_predicted\tstagnated_steps\n"
-            << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
-            << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
-            << t.failed_iterations << '\t' << t.line_search_steps << '\t'
-            << t.evaluations << '\t' << steps << '\t' << full << '\t'
-            << continued << '\t' << cached << '\t' << t.evaluate << '\t'
-            << t.assemble << '\t' << t.solve << '\t' << relaxation << '\t'
-            << capped << '\t' << predicted << '\t' << t.stagnated_steps << '\n';
-        fem::write_atomically(parameters.output.directory +
-                                "/run_statistics.tsv",
-                              row.str());
-      }
+    femxdem::coupling::report_run_statistics(solver.totals(),
+                                             wall,
+                                             process_cpu_seconds() - cpu0,
+                                             parameters.output.directory,
+                                             comm,
+                                             std::cout);
     return 0;
   }
 } // namespace
