@@ -5,12 +5,15 @@
 #include "dem/loading.h"
 #include "dem/sample_generation.h"
 
+#include "expect_error.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <iostream>
 
 using namespace femxdem::dem;
+using femxdem::testing::expect_error;
 
 namespace
 {
@@ -129,17 +132,7 @@ TEST_F(LoadingStageTest, ConstantRatioAtSetRateFollowsTheAxialStress)
 
   LoadingStage bad = stage;
   bad.stress_ratio = 1.5;
-  try
-    {
-      run_stage(rve, bad);
-      FAIL() << "accepted a stress ratio of 1.5";
-    }
-  catch (const Error &e)
-    {
-      EXPECT_NE(std::string(e.what()).find("stress ratio 1.5 is outside"),
-                std::string::npos)
-        << e.what();
-    }
+  expect_error([&] { run_stage(rve, bad); }, "stress ratio 1.5 is outside");
   bad                 = stage;
   bad.control.mode[2] = ComponentControl::stress; // no axial rate
   EXPECT_THROW(run_stage(rve, bad), Error);
@@ -197,17 +190,7 @@ TEST_F(LoadingStageTest, InvalidStagesAreRejected)
   stage.mean_stress              = 50e3;
   stage.intermediate_coefficient = 1.5;
   stage.control.mode[0] = stage.control.mode[1] = ComponentControl::stress;
-  try
-    {
-      run_stage(rve, stage);
-      FAIL() << "accepted b = 1.5";
-    }
-  catch (const Error &e)
-    {
-      EXPECT_NE(std::string(e.what()).find("b = 1.5 is outside [0, 1]"),
-                std::string::npos)
-        << e.what();
-    }
+  expect_error([&] { run_stage(rve, stage); }, "b = 1.5 is outside [0, 1]");
   stage.intermediate_coefficient = 0.5;
   stage.control.mode[1]          = ComponentControl::strain_rate;
   EXPECT_THROW(run_stage(rve, stage), Error);
