@@ -2,7 +2,8 @@
 """FEM x DEM run time against error: runs a grid of settings per case,
 compares each run with the case's reference run, one TSV row per run.
 
-    benchmarks/time_vs_error/run_grid.py --build build [--grid smoke|full]
+    benchmarks/time_vs_error/run_grid.py --build build [--grid smoke|full|
+        key|reference-check|convergence|stagnation|secant|continue|fast]
         [--cases cube,triaxial_small,...] [--work DIR] [--out results.tsv]
         [--threads N] [--end-time T] [--set SUBSECTION/KEY=VALUE] [--rerun]
         [--against reference|default] [--only 'LABEL;LABEL']
@@ -59,12 +60,24 @@ CASES = {
     # step: the load step the grid was built on (its 'step xf' rows are
     # f times it); triaxial_small has shipped 0.0125 since the thirteenth
     # session, so its BASE rows set 0.05 (base_settings()).
+    # reference_table: the quasi-static reference's load at t = 0.1 ... 1.0
+    # and its peak, as tabulated in README.md (the tenth session's reference
+    # run, 9,172 s; its folder is not kept): columns table_* compare every
+    # run with it without running it again.
     "triaxial_small": dict(
         prm="apps/bvp/cases/triaxial_specimen/small.prm", load="F_z_2",
-        sign=-1, step=0.05),
+        sign=-1, step=0.05,
+        reference_table=dict(
+            times=(0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0),
+            loads=(125.5, 139.1, 156.2, 156.5, 179.3, 158.5, 141.3, 137.6,
+                   126.6, 118.1),
+            peak=181.9)),
+    # The strip's reference (tenth session; not kept) stopped at t = 0.68:
+    # its peak and its load there.
     "strip_small": dict(
         prm="apps/bvp/cases/strip_footing/small.prm", load="F_z_6", sign=-1,
-        step=0.05),
+        step=0.05,
+        reference_table=dict(times=(0.68,), loads=(2596.,), peak=3816.)),
     "biaxial_small": dict(
         prm="apps/bvp/cases/plane_strain_biaxial/small.prm", load="F_z_5",
         sign=-1, step=0.025),
@@ -217,6 +230,55 @@ def grid(case, name):
             (f"bfgs,tol=1e-2,relax to 1e-3,continue={c}",
              {**relax3, DEM + "Continue trials below": c})
             for c in ("0.1", "0.3", "1")]
+    if name == "fast":
+        # Cheaper settings from the shipped default (issue 12's goal of 5x
+        # less wall time than the old default at <= 1 % peak error): a
+        # looser Newton tolerance, a coarser strain per DEM step, the
+        # elastic prediction, a relaxation that stops on the stress instead
+        # of a fixed count, and a longer FIRE time step; each with the
+        # default's floor rows beside it.
+        tol = {"Newton/Residual tolerance": "3e-2"}
+        coarse = {DEM + "Maximum strain per step": "2e-5"}
+        step = lambda f: {"Time stepping/Maximum step": repr(hs * f),
+                          "Time stepping/Initial step": repr(hs * f / 2)}
+        return [runs[0]] + runs[4:6] + [
+            ("default,tol=3e-2", tol),
+            ("default,tol=3e-2,floor_0.98", {**tol, **step(0.98)}),
+            ("default,tol=3e-2,floor_1.02", {**tol, **step(1.02)}),
+            ("default,tol=5e-2", {"Newton/Residual tolerance": "5e-2"}),
+            ("default,tol=5e-2,floor_0.98",
+             {"Newton/Residual tolerance": "5e-2", **step(0.98)}),
+            ("default,tol=5e-2,floor_1.02",
+             {"Newton/Residual tolerance": "5e-2", **step(1.02)}),
+            ("default,tol=5e-2,floor_0.96",
+             {"Newton/Residual tolerance": "5e-2", **step(0.96)}),
+            ("default,tol=5e-2,floor_1.04",
+             {"Newton/Residual tolerance": "5e-2", **step(1.04)}),
+            ("default,tol=1e-1", {"Newton/Residual tolerance": "1e-1"}),
+            ("default,tol=1e-1,floor_0.98",
+             {"Newton/Residual tolerance": "1e-1", **step(0.98)}),
+            ("default,tol=1e-1,floor_1.02",
+             {"Newton/Residual tolerance": "1e-1", **step(1.02)}),
+            ("default,tol=1e-1,floor_0.96",
+             {"Newton/Residual tolerance": "1e-1", **step(0.96)}),
+            ("default,tol=1e-1,floor_1.04",
+             {"Newton/Residual tolerance": "1e-1", **step(1.04)})] + (
+            # The strip ships a load step of 0.05: the same at 0.0125.
+            [] if hs <= 0.0125 else [
+                (f"default,step x0.25,tol={t}{fl}",
+                 {"Newton/Residual tolerance": t, **step(0.25 * g)})
+                for t in ("3e-2", "1e-1")
+                for fl, g in (("", 1.), (",floor_0.98", 0.98),
+                              (",floor_1.02", 1.02))]) + [
+            ("default,strain/step=2e-5", coarse),
+            ("default,tol=3e-2,strain/step=2e-5", {**tol, **coarse}),
+            ("default,elastic prediction",
+             {DEM + "Elastic prediction": "true"}),
+            ("default,FIRE dt x4", {DEM + "FIRE time step factor": "4"}),
+            ("default,relax 100 + stress 1e-3",
+             {DEM + "Relaxation steps": "100",
+              DEM + "Relaxation stress tolerance": "1e-3",
+              DEM + "Maximum relaxation steps": "500"})]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -545,6 +607,28 @@ def errors(directory, reference, case, end_time, until=None):
     return e
 
 
+def table_errors(directory, case):
+    """Against the case's tabulated reference (CASES reference_table): the
+    signed peak error (max F - peak) / peak, F's peak over the table's time
+    range, and the relative L2 error over the tabulated loads,
+    sqrt(sum (F - F_ref)^2 / sum F_ref^2), F linear between the run's steps
+    (NaN for a table of fewer than three loads); NaN if the case has no
+    table or the run did not reach its last time."""
+    table = CASES[case].get("reference_table")
+    if table is None:
+        return {"table_peak_error": math.nan, "table_curve_error": math.nan}
+    t, F = load_curve(directory, case)
+    times, loads = np.array(table["times"]), np.array(table["loads"])
+    if t[-1] < times[-1] * (1 - 1e-9):
+        return {"table_peak_error": math.nan, "table_curve_error": math.nan}
+    Fi = np.interp(times, t, F)
+    peak = max(np.max(F[t <= times[-1] * (1 + 1e-9)]), Fi[-1])
+    return {"table_peak_error": (peak - table["peak"]) / table["peak"],
+            "table_curve_error": (math.sqrt(np.sum((Fi - loads) ** 2) /
+                                            np.sum(loads ** 2))
+                                  if len(times) >= 3 else math.nan)}
+
+
 STAT_COLUMNS = ("wall_time(s)", "cpu_time(s)", "steps", "cuts",
                 "newton_iterations", "failed_iterations", "line_search_steps",
                 "evaluations", "dem_particle_steps", "rve_full",
@@ -552,7 +636,7 @@ STAT_COLUMNS = ("wall_time(s)", "cpu_time(s)", "steps", "cuts",
                 "stagnated_steps")
 ERROR_COLUMNS = ("completed", "peak", "peak_error", "curve_error", "B_sigma_rms",
                  "B_sigma_max", "eps_d_p_rms", "eps_d_p_max", "stress_rms",
-                 "stress_max")
+                 "stress_max", "table_peak_error", "table_curve_error")
 
 
 def statistics(directory):
@@ -575,7 +659,7 @@ def end_time_of(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation", "secant", "continue"), default="full")
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation", "secant", "continue", "fast"), default="full")
     parser.add_argument("--cases", default="cube")
     parser.add_argument("--work")
     parser.add_argument("--out")
@@ -663,6 +747,7 @@ def main():
             row.update(statistics(d))
             try:
                 row.update(errors(d, reference, case, end_time))
+                row.update(table_errors(d, case))
                 if floor_of is not None:
                     f = errors(d, floor_of, case, end_time)
                     row["floor_peak"] = f["peak_error"]
