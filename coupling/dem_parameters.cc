@@ -97,8 +97,7 @@ namespace femxdem::coupling
     prm.enter_subsection("Contact model");
     prm.declare_entry("Contact law",
                       dem::to_string(defaults.law),
-                      dealii::Patterns::Selection(
-                        "bonded rolling twisting|hertz mindlin"),
+                      dealii::Patterns::Selection(dem::contact_law_names("|")),
                       "The contact law (docs/model.md section 1): the "
                       "paper's bonded law (eqs. 1-16), or Hertz-Mindlin with "
                       "the paper's rolling and twisting resistance and no "

@@ -1,6 +1,7 @@
 #include "dem/contact_parameters.h"
 
 #include "dem/assert.h"
+#include "dem/laws/contact_law.h"
 
 #include <cmath>
 
@@ -54,8 +55,8 @@ namespace femxdem::dem
     require_in("envelope shear", envelope_shear, 0., inf, true);
     require_in("envelope rolling", envelope_rolling, 0., inf, true);
     require_in("envelope twisting", envelope_twisting, 0., inf, true);
-    DEM_REQUIRE(law == ContactLaw::bonded_rolling_twisting ||
-                  law == ContactLaw::hertz_mindlin,
+    DEM_REQUIRE(static_cast<int>(law) >= 0 &&
+                  static_cast<int>(law) < n_contact_laws,
                 "unknown contact law " << static_cast<int>(law));
     require_in("Young modulus", young_modulus, 0., inf, true);
     require_in("Poisson ratio", poisson_ratio, -1., 0.5, true);
@@ -67,21 +68,29 @@ namespace femxdem::dem
   std::string
   to_string(const ContactLaw law)
   {
-    return law == ContactLaw::hertz_mindlin ? "hertz mindlin" :
-                                              "bonded rolling twisting";
+    return law_name(law);
+  }
+
+  std::string
+  contact_law_names(const std::string &separator, const std::string &quote)
+  {
+    std::string names;
+    internal::for_each_law(ContactLawKernels(), [&](auto l) {
+      names += (names.empty() ? "" : separator) + quote +
+               decltype(l)::traits::name + quote;
+    });
+    return names;
   }
 
   ContactLaw
   parse_contact_law(const std::string &name)
   {
-    for (const ContactLaw law :
-         {ContactLaw::bonded_rolling_twisting, ContactLaw::hertz_mindlin})
-      if (name == to_string(law))
-        return law;
+    for (int law = 0; law < n_contact_laws; ++law)
+      if (name == to_string(static_cast<ContactLaw>(law)))
+        return static_cast<ContactLaw>(law);
     DEM_REQUIRE(false,
-                "unknown contact law '" << name
-                                        << "' (known: 'bonded rolling "
-                                           "twisting', 'hertz mindlin')");
+                "unknown contact law '" << name << "' (known: "
+                                        << contact_law_names(", ", "'") << ")");
     return ContactLaw::bonded_rolling_twisting; // not reached
   }
 } // namespace femxdem::dem

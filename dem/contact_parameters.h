@@ -15,7 +15,8 @@
 
 namespace femxdem::dem
 {
-  /** The contact laws (dem/laws/contact_law.h, docs/model.md section 1). */
+  /** The contact laws (dem/laws/law_list.h: their registry, in this
+   *  order; docs/model.md section 1). */
   enum class ContactLaw
   {
     /** The paper's law: linear springs, rolling and twisting, van der Waals,
@@ -29,6 +30,12 @@ namespace femxdem::dem
   /** The .prm name of @p law: "bonded rolling twisting", "hertz mindlin". */
   std::string
   to_string(ContactLaw law);
+
+  /** The names of every law (to_string()), each between @p quote, joined
+   *  by @p separator: "bonded rolling twisting|hertz mindlin". */
+  std::string
+  contact_law_names(const std::string &separator,
+                    const std::string &quote = "");
 
   /** The law named @p name (to_string()); throws dem::Error naming it and
    *  the known names otherwise. */

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 namespace femxdem::dem
 {
@@ -27,8 +28,7 @@ namespace femxdem::dem
     DEM_REQUIRE(max_step_displacement > 0.,
                 "max step displacement " << max_step_displacement
                                          << " must be positive");
-    DEM_REQUIRE(!track_energy ||
-                  contact.law == ContactLaw::bonded_rolling_twisting,
+    DEM_REQUIRE(!track_energy || law_tracks_energy(contact.law),
                 "energy tracking is not available for the contact law '"
                   << to_string(contact.law)
                   << "' (docs/model.md HM6): switch it off");
@@ -236,7 +236,6 @@ namespace femxdem::dem
     const bool               bonds   = current.bonds.n_intact > 0;
     const bool               rolling = c.shape_factor > 0.;
     const bool               vdw     = c.van_der_waals_force > 0.;
-    const bool               hertz   = c.law == ContactLaw::hertz_mindlin;
     // A bonded state under a law without bonds would keep bonds whose forces
     // no kernel computes: refused (a sample with bonds loaded for the
     // Hertz-Mindlin law, say).
@@ -245,8 +244,8 @@ namespace femxdem::dem
                                  << " intact bonds, but the contact law '"
                                  << to_string(c.law)
                                  << "' has no bonds (use an unbonded sample)");
-    feature_index = hertz ? 8 + (rolling ? 2 : 0) + (vdw ? 1 : 0) :
-                            (bonds ? 4 : 0) + (rolling ? 2 : 0) + (vdw ? 1 : 0);
+    feature_index = 8 * static_cast<int>(c.law) + (bonds ? 4 : 0) +
+                    (rolling ? 2 : 0) + (vdw ? 1 : 0);
   }
 
   namespace
@@ -286,7 +285,7 @@ namespace femxdem::dem
         const std::uint32_t  i = key_first(current.pairs.keys[k]);
         const std::uint32_t  j = key_second(current.pairs.keys[k]);
         PairStiffness        s = pair_stiffnesses[k];
-        if (c.law != ContactLaw::bonded_rolling_twisting)
+        if (law_overlap_dependent(c.law))
           s = stiffness_at(c.law, s, time_step_overlap(k));
         double kn = s.normal, ks = s.shear, kr = s.rolling + s.twisting;
         const std::int32_t b = current.pairs.bond[k];
@@ -308,7 +307,7 @@ namespace femxdem::dem
         if (k_tr[i] == 0.)
           {
             PairStiffness s = pair_constants(c, p.radius[i], p.radius[i]);
-            if (c.law != ContactLaw::bonded_rolling_twisting)
+            if (law_overlap_dependent(c.law))
               s = stiffness_at(c.law, s, time_step_overlap_floor * p.radius[i]);
             k_tr[i]               = s.normal;
             k_rot[i] =
@@ -767,17 +766,18 @@ namespace femxdem::dem
     };
 #ifdef FEMXDEM_HAVE_AVX2_LANES
     if (contact_lanes == 4)
-      for (; t + 4 <= lanes_end; t += 4)
-        {
-          lanes::compute_group_avx2<Interaction,
-                                    Features::bonds,
-                                    Features::rolling,
-                                    Features::adhesion>(c,
-                                                        view,
-                                                        t,
-                                                        lane_results);
-          finish_group(4);
-        }
+      {
+        const lanes::GroupKernel group_4 =
+          lanes::compute_group_avx2(law_index<Interaction>,
+                                    (Features::bonds ? 4 : 0) +
+                                      (Features::rolling ? 2 : 0) +
+                                      (Features::adhesion ? 1 : 0));
+        for (; t + 4 <= lanes_end; t += 4)
+          {
+            group_4(c, view, t, lane_results);
+            finish_group(4);
+          }
+      }
 #endif
     for (; t + 2 <= lanes_end; t += 2)
       {
@@ -881,8 +881,7 @@ namespace femxdem::dem
   void
   PeriodicRve::set_energy_tracking(const bool on)
   {
-    DEM_REQUIRE(!on || rve_parameters.contact.law ==
-                         ContactLaw::bonded_rolling_twisting,
+    DEM_REQUIRE(!on || law_tracks_energy(rve_parameters.contact.law),
                 "energy tracking is not available for the contact law '"
                   << to_string(rve_parameters.contact.law)
                   << "' (docs/model.md HM6): switch it off");
@@ -1238,51 +1237,36 @@ namespace femxdem::dem
 
   namespace
   {
-    /** Feature index: bit 2 bonds, bit 1 rolling, bit 0 adhesion, 8 the
-     *  Hertz-Mindlin law (which has no bonds: 8..11). */
+    /** Feature index: 8 x the law's number in the registry (law_list.h)
+     *  + bit 2 bonds (only for a law that has them) + bit 1 rolling + bit 0
+     *  adhesion. */
     template <int index>
-    using FeaturesOf =
-      ContactFeatures<(index & 4) != 0,
-                      (index & 2) != 0,
-                      (index & 1) != 0,
-                      std::conditional_t<(index & 8) != 0,
-                                         lanes::HertzMindlinInteraction,
-                                         lanes::LinearSpringInteraction>>;
+    using FeaturesOf = ContactFeatures<(index & 4) != 0 &&
+                                         ContactLawKernel<index / 8>::has_bonds,
+                                       (index & 2) != 0,
+                                       (index & 1) != 0,
+                                       ContactLawKernel<index / 8>>;
 
-    /** Call @p f with the ContactFeatures of @p index (0..11), chosen once. */
+    template <class Function, int... index>
+    void
+    with_features(const int       i,
+                  const Function &f,
+                  std::integer_sequence<int, index...>)
+    {
+      const bool called =
+        ((i == index ? (f(FeaturesOf<index>()), true) : false) || ...);
+      DEM_REQUIRE(called, "bad feature index " << i);
+    }
+
+    /** Call @p f with the ContactFeatures of @p index (0 .. 8 x the number
+     *  of laws), chosen once. */
     template <class Function>
     void
     with_features(const int index, const Function &f)
     {
-      switch (index)
-        {
-          case 0:
-            return f(FeaturesOf<0>());
-          case 1:
-            return f(FeaturesOf<1>());
-          case 2:
-            return f(FeaturesOf<2>());
-          case 3:
-            return f(FeaturesOf<3>());
-          case 4:
-            return f(FeaturesOf<4>());
-          case 5:
-            return f(FeaturesOf<5>());
-          case 6:
-            return f(FeaturesOf<6>());
-          case 7:
-            return f(FeaturesOf<7>());
-          case 8:
-            return f(FeaturesOf<8>());
-          case 9:
-            return f(FeaturesOf<9>());
-          case 10:
-            return f(FeaturesOf<10>());
-          case 11:
-            return f(FeaturesOf<11>());
-          default:
-            DEM_REQUIRE(false, "bad feature index " << index);
-        }
+      with_features(index,
+                    f,
+                    std::make_integer_sequence<int, 8 * n_contact_laws>());
     }
   } // namespace
 

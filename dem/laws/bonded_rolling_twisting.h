@@ -35,6 +35,7 @@
 
 #include "dem/contact_parameters.h"
 #include "dem/laws/bonded_rolling_twisting_kernel.h"
+#include "dem/laws/law_list.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -105,6 +106,30 @@ namespace femxdem::dem
     k.twisting       = 0.5 * k.shear * k.contact_radius * k.contact_radius;
     return k;
   }
+
+  /** The registry's entry of the bonded law (law_list.h). */
+  template <>
+  struct LawTraits<lanes::LinearSpringInteraction>
+  {
+    static constexpr ContactLaw  id   = ContactLaw::bonded_rolling_twisting;
+    static constexpr const char *name = "bonded rolling twisting";
+    static constexpr bool        tracks_energy = true;
+
+    static PairStiffness
+    constants(const ContactParameters &parameters,
+              const double             radius_1,
+              const double             radius_2)
+    {
+      return pair_stiffness(parameters, radius_1, radius_2);
+    }
+
+    /** Constant springs: the constants themselves. */
+    static PairStiffness
+    at_overlap(const PairStiffness &constants, double)
+    {
+      return constants;
+    }
+  };
 
   /**
    * Bond properties fixed at installation (spec B1-B9, F1-F2; eqs. 11-14).

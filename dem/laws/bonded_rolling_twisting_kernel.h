@@ -425,6 +425,9 @@ namespace femxdem::dem::lanes
    */
   struct LinearSpringInteraction
   {
+    /** The law has cementation bonds (B1-B10). */
+    static constexpr bool has_bonds = true;
+
     /** Constant stiffnesses: the engine uses the PairStiffness values as
      *  they are. */
     static constexpr bool overlap_dependent = false;
@@ -838,18 +841,8 @@ namespace femxdem::dem::lanes
         }
   }
 
-  /** compute_group<4, ...> compiled for AVX2 (contact_lanes_avx2.cc);
-   *  call only where avx2_available(). */
-  template <class Interaction, bool Bonds, bool Rolling, bool Adhesion>
-  void
-  compute_group_avx2(const ContactParameters &parameters,
-                     const BlockView         &v,
-                     std::size_t              t,
-                     ContactResults          &results) noexcept;
-
-  /** Whether this build has the AVX2 kernel and the processor runs it. */
-  bool
-  avx2_available();
+  // compute_group<4, ...> compiled for AVX2: law_list.h
+  // (compute_group_avx2, avx2_available).
 } // namespace femxdem::dem::lanes
 
 #endif

@@ -65,6 +65,30 @@ namespace femxdem::dem
     return k;
   }
 
+  /** The registry's entry of the Hertz-Mindlin law (law_list.h). */
+  template <>
+  struct LawTraits<lanes::HertzMindlinInteraction>
+  {
+    static constexpr ContactLaw  id   = ContactLaw::hertz_mindlin;
+    static constexpr const char *name = "hertz mindlin";
+    /** Its kernel computes no energy terms (HM6). */
+    static constexpr bool tracks_energy = false;
+
+    static PairStiffness
+    constants(const ContactParameters &parameters,
+              const double             radius_1,
+              const double             radius_2)
+    {
+      return hertz_mindlin_constants(parameters, radius_1, radius_2);
+    }
+
+    static PairStiffness
+    at_overlap(const PairStiffness &constants, const double overlap)
+    {
+      return hertz_mindlin_stiffness(constants, overlap);
+    }
+  };
+
   /**
    * The scalar Hertz-Mindlin law with Eigen types
    * (lanes::HertzMindlinInteraction on one lane): new force and history of

@@ -35,6 +35,9 @@ namespace femxdem::dem::lanes
 {
   struct HertzMindlinInteraction
   {
+    /** No cementation bonds. */
+    static constexpr bool has_bonds = false;
+
     /** The stiffnesses grow with the overlap: the engine evaluates them at
      *  the current overlap (stiffness_scale()) for the servo, the network
      *  tangent and the critical time step. */

@@ -1,0 +1,130 @@
+#ifndef femxdem_dem_laws_law_list_h
+#define femxdem_dem_laws_law_list_h
+
+/**
+ * @file
+ * The registry of contact laws: one line, ContactLawKernels, lists every
+ * law's interaction policy (its per-step update on W contacts at a time), in
+ * the order of the enum ContactLaw. Everything the engine does per law is
+ * generated from this list (dem/README.md, "Adding a contact law"):
+ * - PeriodicRve's feature dispatch (rve.cc: law index x 8 + bonds, rolling,
+ *   adhesion) and its four-lane AVX2 kernels (contact_lanes_avx2.cc);
+ * - the law's name, per-pair constants and stiffnesses at an overlap
+ *   (LawTraits, specialised in the law's own header; contact_law.h).
+ *
+ * An interaction policy (lanes::LinearSpringInteraction,
+ * lanes::HertzMindlinInteraction) provides
+ * - static constexpr bool has_bonds: whether the law has cementation bonds
+ *   (the bonded kernels are instantiated only for such laws);
+ * - static constexpr bool overlap_dependent, stiffness_scale(overlap);
+ * - template <int W, bool Rolling, bool Adhesion, bool Energy>
+ *   static ParticleOutcome<W> interact(parameters, constants, kinematics,
+ *   old).
+ *
+ * Plain data only (no Eigen, no non-template inline function): the AVX2
+ * unit includes it (lanes.h).
+ */
+
+#include "dem/laws/bonded_rolling_twisting_kernel.h"
+#include "dem/laws/hertz_mindlin_kernel.h"
+
+#include <cstddef>
+
+namespace femxdem::dem
+{
+  /** A list of interaction policies. */
+  template <class... Interactions>
+  struct InteractionList
+  {
+    static constexpr int size = sizeof...(Interactions);
+  };
+
+  /** Every contact law, in the order of ContactLaw (checked in
+   *  contact_law.h). Adding a law adds its policy here. */
+  using ContactLawKernels = InteractionList<lanes::LinearSpringInteraction,
+                                            lanes::HertzMindlinInteraction>;
+
+  /** The number of contact laws. */
+  constexpr int n_contact_laws = ContactLawKernels::size;
+
+  namespace internal
+  {
+    template <int Index, class List>
+    struct ListElement;
+
+    template <class First, class... Rest>
+    struct ListElement<0, InteractionList<First, Rest...>>
+    {
+      using type = First;
+    };
+
+    template <int Index, class First, class... Rest>
+    struct ListElement<Index, InteractionList<First, Rest...>>
+      : ListElement<Index - 1, InteractionList<Rest...>>
+    {};
+
+    template <class Interaction, class List>
+    struct ListIndex;
+
+    template <class Interaction, class... Rest>
+    struct ListIndex<Interaction, InteractionList<Interaction, Rest...>>
+    {
+      static constexpr int value = 0;
+    };
+
+    template <class Interaction, class First, class... Rest>
+    struct ListIndex<Interaction, InteractionList<First, Rest...>>
+    {
+      static constexpr int value =
+        1 + ListIndex<Interaction, InteractionList<Rest...>>::value;
+    };
+  } // namespace internal
+
+  /** The interaction policy of law number @p Index (0 .. n_contact_laws). */
+  template <int Index>
+  using ContactLawKernel =
+    typename internal::ListElement<Index, ContactLawKernels>::type;
+
+  /** The number of the law whose policy is @p Interaction. */
+  template <class Interaction>
+  constexpr int law_index =
+    internal::ListIndex<Interaction, ContactLawKernels>::value;
+
+  /** A law's name, per-pair constants and stiffnesses, specialised in its
+   *  header for its interaction policy (bonded_rolling_twisting.h,
+   *  hertz_mindlin.h):
+   *  - static constexpr ContactLaw id; static constexpr const char *name
+   *    (its .prm and HDF5 name);
+   *  - static constexpr bool tracks_energy: whether its kernel computes the
+   *    energy terms (docs/energy_balance.md);
+   *  - static PairStiffness constants(parameters, radius_1, radius_2): the
+   *    per-pair constants made when a pair enters the neighbour list;
+   *  - static PairStiffness at_overlap(constants, overlap): the
+   *    stiffnesses at an overlap [m] (the critical time step, the servo,
+   *    the network tangent). */
+  template <class Interaction>
+  struct LawTraits;
+
+  namespace lanes
+  {
+    /** A four-lane group kernel: compute_group<4, ...> for one law and
+     *  feature set, compiled for AVX2. */
+    using GroupKernel = void (*)(const ContactParameters &,
+                                 const BlockView &,
+                                 std::size_t,
+                                 ContactResults &) noexcept;
+
+    /** The AVX2 kernel (contact_lanes_avx2.cc) of law number @p law and
+     *  features @p features (bit 2 bonds, bit 1 rolling, bit 0 adhesion;
+     *  bonds only for a law that has them); call it only where
+     *  avx2_available(). */
+    GroupKernel
+    compute_group_avx2(int law, int features);
+
+    /** Whether this build has the AVX2 kernel and the processor runs it. */
+    bool
+    avx2_available();
+  } // namespace lanes
+} // namespace femxdem::dem
+
+#endif
