@@ -150,12 +150,12 @@ namespace femxdem::dem
                                state.bonds.keys.end()),
                 "RVE bond list is not sorted");
 
-    current            = state;
-    min_radius         = r_min;
-    solid_volume       = volume;
-    mean_diameter      = diameter / n;
-    skin_distance      = rve_parameters.skin_factor * r_min;
-    interaction_range  = 2. * r_max + skin_distance;
+    current           = state;
+    min_radius        = r_min;
+    solid_volume      = volume;
+    mean_diameter     = diameter / n;
+    skin_distance     = rve_parameters.skin_factor * r_min;
+    interaction_range = 2. * r_max + skin_distance;
     require_cell_wide_enough();
     max_displacement_squared = 0.;
     for (const Eigen::Vector3d &d : current.displacement_since_rebuild)
@@ -280,12 +280,13 @@ namespace femxdem::dem
     std::vector<double>     &k_rot = stiffness_rotational;
     k_tr.assign(p.size(), 0.);
     k_rot.assign(p.size(), 0.);
+    const bool overlap_dependent = law_overlap_dependent(c.law);
     for (std::size_t k = 0; k < current.pairs.size(); ++k)
       {
-        const std::uint32_t  i = key_first(current.pairs.keys[k]);
-        const std::uint32_t  j = key_second(current.pairs.keys[k]);
-        PairStiffness        s = pair_stiffnesses[k];
-        if (law_overlap_dependent(c.law))
+        const std::uint32_t i = key_first(current.pairs.keys[k]);
+        const std::uint32_t j = key_second(current.pairs.keys[k]);
+        PairStiffness       s = pair_stiffnesses[k];
+        if (overlap_dependent)
           s = stiffness_at(c.law, s, time_step_overlap(k));
         double kn = s.normal, ks = s.shear, kr = s.rolling + s.twisting;
         const std::int32_t b = current.pairs.bond[k];
@@ -307,9 +308,9 @@ namespace femxdem::dem
         if (k_tr[i] == 0.)
           {
             PairStiffness s = pair_constants(c, p.radius[i], p.radius[i]);
-            if (law_overlap_dependent(c.law))
+            if (overlap_dependent)
               s = stiffness_at(c.law, s, time_step_overlap_floor * p.radius[i]);
-            k_tr[i]               = s.normal;
+            k_tr[i] = s.normal;
             k_rot[i] =
               s.shear * p.radius[i] * p.radius[i] + s.rolling + s.twisting;
           }
@@ -766,18 +767,17 @@ namespace femxdem::dem
     };
 #ifdef FEMXDEM_HAVE_AVX2_LANES
     if (contact_lanes == 4)
-      {
-        const lanes::GroupKernel group_4 =
-          lanes::compute_group_avx2(law_index<Interaction>,
-                                    (Features::bonds ? 4 : 0) +
-                                      (Features::rolling ? 2 : 0) +
-                                      (Features::adhesion ? 1 : 0));
-        for (; t + 4 <= lanes_end; t += 4)
-          {
-            group_4(c, view, t, lane_results);
-            finish_group(4);
-          }
-      }
+      for (; t + 4 <= lanes_end; t += 4)
+        {
+          lanes::compute_group_avx2<Interaction,
+                                    Features::bonds,
+                                    Features::rolling,
+                                    Features::adhesion>(c,
+                                                        view,
+                                                        t,
+                                                        lane_results);
+          finish_group(4);
+        }
 #endif
     for (; t + 2 <= lanes_end; t += 2)
       {
@@ -1238,14 +1238,33 @@ namespace femxdem::dem
   namespace
   {
     /** Feature index: 8 x the law's number in the registry (law_list.h)
-     *  + bit 2 bonds (only for a law that has them) + bit 1 rolling + bit 0
-     *  adhesion. */
+     *  + bit 2 bonds (a law without bonds has no such index) + bit 1
+     *  rolling + bit 0 adhesion. */
     template <int index>
-    using FeaturesOf = ContactFeatures<(index & 4) != 0 &&
-                                         ContactLawKernel<index / 8>::has_bonds,
+    using FeaturesOf = ContactFeatures<(index & 4) != 0,
                                        (index & 2) != 0,
                                        (index & 1) != 0,
                                        ContactLawKernel<index / 8>>;
+
+    /** f(FeaturesOf<index>()). */
+    template <int index, class Function>
+    void
+    call_with_features(const Function &f)
+    {
+      f(FeaturesOf<index>());
+    }
+
+    /** call_with_features<index> if that index names a feature set (bonds
+     *  only for a law that has them), else null: each feature set is
+     *  instantiated once. */
+    template <int index, class Function>
+    constexpr void (*features_call())(const Function &)
+    {
+      if constexpr ((index & 4) == 0 || ContactLawKernel<index / 8>::has_bonds)
+        return &call_with_features<index, Function>;
+      else
+        return nullptr;
+    }
 
     template <class Function, int... index>
     void
@@ -1253,9 +1272,12 @@ namespace femxdem::dem
                   const Function &f,
                   std::integer_sequence<int, index...>)
     {
-      const bool called =
-        ((i == index ? (f(FeaturesOf<index>()), true) : false) || ...);
-      DEM_REQUIRE(called, "bad feature index " << i);
+      using Call                    = void (*)(const Function &);
+      static constexpr Call calls[] = {features_call<index, Function>()...};
+      DEM_REQUIRE(i >= 0 && i < static_cast<int>(sizeof...(index)) &&
+                    calls[i] != nullptr,
+                  "bad feature index " << i);
+      calls[i](f);
     }
 
     /** Call @p f with the ContactFeatures of @p index (0 .. 8 x the number
@@ -1336,14 +1358,14 @@ namespace femxdem::dem
   std::size_t
   PeriodicRve::install_bonds()
   {
-    const ParticleArrays    &p     = current.particles;
-    const ContactParameters &c     = rve_parameters.contact;
+    const ParticleArrays    &p = current.particles;
+    const ContactParameters &c = rve_parameters.contact;
     DEM_REQUIRE(law_has_bonds(c.law),
                 "the contact law '" << to_string(c.law)
                                     << "' has no bonds: none can be "
                                        "installed (Sample/Install bonds = "
                                        "false)");
-    double                   r_max = 0.;
+    double r_max = 0.;
     for (const double r : p.radius)
       r_max = std::max(r_max, r);
     // Largest gap that can be bonded: g_c R_b <= g_c lambda_b R_max.

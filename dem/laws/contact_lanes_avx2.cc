@@ -1,24 +1,22 @@
-// The four-lane (AVX2) kernels of lanes::compute_group, one per contact law
-// of the registry (law_list.h) and feature set. This file is compiled with
-// -mavx2 (and without -mfma, so that nothing is contracted); it includes
-// only the plain-data kernel headers, so it emits no inline function that
-// baseline translation units also emit (meta.avx_confined: every function it
-// defines is named compute_group...). PeriodicRve calls it only when
-// lanes::avx2_available().
+// The four-lane (AVX2) kernels of lanes::compute_group, for every contact
+// law of the registry (law_list.h) and feature set. This file is compiled
+// with -mavx2 (and without -mfma, so that nothing is contracted); it
+// includes only the plain-data kernel headers, so it emits no inline
+// function that baseline translation units also emit (meta.avx_confined:
+// every function it defines is named compute_group...). PeriodicRve calls
+// it only when lanes::avx2_available().
 #include "dem/laws/law_list.h"
 
-#include <utility>
+#include <type_traits>
 
 namespace femxdem::dem::lanes
 {
-  /** compute_group<4, ...> for law @p Interaction with features @p Bonds,
-   *  @p Rolling, @p Adhesion, compiled here for AVX2. */
   template <class Interaction, bool Bonds, bool Rolling, bool Adhesion>
   void
-  compute_group_avx2_kernel(const ContactParameters &parameters,
-                            const BlockView         &v,
-                            const std::size_t        t,
-                            ContactResults          &results) noexcept
+  compute_group_avx2(const ContactParameters &parameters,
+                     const BlockView         &v,
+                     const std::size_t        t,
+                     ContactResults          &results) noexcept
   {
     compute_group<4, Interaction, Bonds, Rolling, Adhesion>(parameters,
                                                             v,
@@ -26,37 +24,40 @@ namespace femxdem::dem::lanes
                                                             results);
   }
 
-  namespace
-  {
-    /** Entry @p K of the table: law K / 8, features K % 8 (bit 2 bonds,
-     *  only for a law that has them; bit 1 rolling, bit 0 adhesion). */
-    template <int K>
-    constexpr GroupKernel entry =
-      &compute_group_avx2_kernel<ContactLawKernel<K / 8>,
-                                 (K & 4) != 0 &&
-                                   ContactLawKernel<K / 8>::has_bonds,
-                                 (K & 2) != 0,
-                                 (K & 1) != 0>;
+  // Explicit instantiations, every feature set of every law (PeriodicRve
+  // calls them directly), with bonds only for a law that has them (more
+  // code here would make the compiler emit helpers out of line, which
+  // meta.avx_confined refuses).
+#define FEMXDEM_INSTANTIATE(I, B, R, A)                                   \
+  template void compute_group_avx2<I, B, R, A>(const ContactParameters &, \
+                                               const BlockView &,         \
+                                               std::size_t,               \
+                                               ContactResults &) noexcept;
+#define FEMXDEM_INSTANTIATE_WITHOUT_BONDS(I)  \
+  FEMXDEM_INSTANTIATE(I, false, false, false) \
+  FEMXDEM_INSTANTIATE(I, false, false, true)  \
+  FEMXDEM_INSTANTIATE(I, false, true, false)  \
+  FEMXDEM_INSTANTIATE(I, false, true, true)
+#define FEMXDEM_INSTANTIATE_WITH_BONDS(I)    \
+  FEMXDEM_INSTANTIATE_WITHOUT_BONDS(I)       \
+  FEMXDEM_INSTANTIATE(I, true, false, false) \
+  FEMXDEM_INSTANTIATE(I, true, false, true)  \
+  FEMXDEM_INSTANTIATE(I, true, true, false)  \
+  FEMXDEM_INSTANTIATE(I, true, true, true)
 
-    struct Table
-    {
-      GroupKernel kernel[8 * n_contact_laws];
-    };
+  FEMXDEM_INSTANTIATE_WITH_BONDS(LinearSpringInteraction)
+  static_assert(LinearSpringInteraction::has_bonds);
+  FEMXDEM_INSTANTIATE_WITHOUT_BONDS(HertzMindlinInteraction)
+  static_assert(!HertzMindlinInteraction::has_bonds);
+#undef FEMXDEM_INSTANTIATE_WITH_BONDS
+#undef FEMXDEM_INSTANTIATE_WITHOUT_BONDS
+#undef FEMXDEM_INSTANTIATE
 
-    template <int... K>
-    constexpr Table
-    make_table(std::integer_sequence<int, K...>)
-    {
-      return Table{{entry<K>...}};
-    }
-
-    constexpr Table table =
-      make_table(std::make_integer_sequence<int, 8 * n_contact_laws>());
-  } // namespace
-
-  GroupKernel
-  compute_group_avx2(const int law, const int features)
-  {
-    return table.kernel[8 * law + features];
-  }
+  // A law added to the registry and not above is a compile error here, not
+  // a missing kernel at link time or a silently older one.
+  static_assert(std::is_same_v<ContactLawKernels,
+                               InteractionList<LinearSpringInteraction,
+                                               HertzMindlinInteraction>>,
+                "instantiate every law of ContactLawKernels (law_list.h) "
+                "in contact_lanes_avx2.cc");
 } // namespace femxdem::dem::lanes

@@ -8,7 +8,8 @@
  * the order of the enum ContactLaw. Everything the engine does per law is
  * generated from this list (dem/README.md, "Adding a contact law"):
  * - PeriodicRve's feature dispatch (rve.cc: law index x 8 + bonds, rolling,
- *   adhesion) and its four-lane AVX2 kernels (contact_lanes_avx2.cc);
+ *   adhesion) and its four-lane AVX2 kernels (contact_lanes_avx2.cc, whose
+ *   explicit instantiations a static_assert checks against this list);
  * - the law's name, per-pair constants and stiffnesses at an overlap
  *   (LawTraits, specialised in the law's own header; contact_law.h).
  *
@@ -107,19 +108,16 @@ namespace femxdem::dem
 
   namespace lanes
   {
-    /** A four-lane group kernel: compute_group<4, ...> for one law and
-     *  feature set, compiled for AVX2. */
-    using GroupKernel = void (*)(const ContactParameters &,
-                                 const BlockView &,
-                                 std::size_t,
-                                 ContactResults &) noexcept;
-
-    /** The AVX2 kernel (contact_lanes_avx2.cc) of law number @p law and
-     *  features @p features (bit 2 bonds, bit 1 rolling, bit 0 adhesion;
-     *  bonds only for a law that has them); call it only where
-     *  avx2_available(). */
-    GroupKernel
-    compute_group_avx2(int law, int features);
+    /** compute_group<4, ...> for law @p Interaction with the features
+     *  @p Bonds, @p Rolling, @p Adhesion, compiled for AVX2
+     *  (contact_lanes_avx2.cc, instantiated there for every law of
+     *  ContactLawKernels); call it only where avx2_available(). */
+    template <class Interaction, bool Bonds, bool Rolling, bool Adhesion>
+    void
+    compute_group_avx2(const ContactParameters &parameters,
+                       const BlockView         &v,
+                       std::size_t              t,
+                       ContactResults          &results) noexcept;
 
     /** Whether this build has the AVX2 kernel and the processor runs it. */
     bool
