@@ -5,24 +5,29 @@
 // velocities (uniform in [-v, v] per component, seed 7) and run at a fixed
 // cell with the energy balance on.
 //
-// Two starts:
+// Three starts:
 // - default: the packing compacted with friction (unbalanced-force ratio
 //   1e-2), so that it rearranges once friction is gone (contacts open and
 //   close all the time);
 // - --equilibrate r: compacted once more without friction, with damping,
 //   to an unbalanced-force ratio r, so that small velocities only make it
-//   vibrate about an equilibrium (a fixed contact set).
+//   vibrate about an equilibrium (its weakest contacts still open and
+//   close: the last column counts the events);
+// - --fcc: an FCC lattice of 108 equal spheres, all 648 nearest-neighbour
+//   pairs overlapping by 1e-8 m, a contact set that stays fixed.
 //
 // Writes one row every N/200 steps: step, stored U_n and kinetic energy K_n
 // [J] as the engine keeps them (K_n = (K_{n-1/2} + K_{n+1/2})/2), the
 // imbalance relative to the first step's U + K and to its K, and the drift
 // of the leapfrog invariant U_n + 1/2 sum m v_{n-1/2} . v_{n+1/2} relative to
-// the first step's K. For linear springs with a fixed contact set leapfrog
-// conserves that invariant exactly (the derivation is in
+// the first step's K, the number of touching contacts and the contact
+// events so far (the sum over steps of |change of that number|; the run
+// goes one step at a time). For linear springs with a fixed contact set
+// leapfrog conserves that invariant exactly (the derivation is in
 // docs/energy_balance.md), so its drift is round-off plus the springs'
 // geometric nonlinearity; contacts that open or close break it.
 //   femxdem-energy-conservation N_steps [--safety s] [--speed v]
-//                               [--equilibrate r] [--fixed-step]
+//                               [--equilibrate r] [--fixed-step] [--fcc]
 //                               > conservation.tsv
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
@@ -44,7 +49,7 @@ namespace
                  "femxdem-energy-conservation: %s\n"
                  "usage: femxdem-energy-conservation N_steps [--safety s in "
                  "(0, 1], default 0.5] [--speed v > 0 m/s, default 0.1] "
-                 "[--equilibrate r > 0] [--fixed-step]\n",
+                 "[--equilibrate r > 0] [--fixed-step] [--fcc]\n",
                  why);
     return 1;
   }
@@ -73,7 +78,7 @@ main(int argc, char **argv)
   if (*end != '\0' || n < 200)
     return usage("N_steps must be an integer >= 200");
   double safety = 0.5, speed = 0.1, equilibrate = 0.;
-  bool   fixed_step = false;
+  bool   fixed_step = false, fcc = false;
   for (int a = 2; a < argc; ++a)
     {
       const std::string option = argv[a];
@@ -92,6 +97,8 @@ main(int argc, char **argv)
         equilibrate = value();
       else if (option == "--fixed-step")
         fixed_step = true;
+      else if (option == "--fcc")
+        fcc = true;
       else
         return usage(("unknown option " + option).c_str());
     }
@@ -99,38 +106,72 @@ main(int argc, char **argv)
     return usage("bad option value");
 
   RveParameters parameters;
-  GasParameters gas;
-  gas.n_particles = 200;
-  gas.seed        = 3;
-  PeriodicRve prepare(parameters, generate_periodic_gas(gas, parameters));
-  if (!compact_isotropically(prepare, 50e3, 1000., 0.02, 1e-2, 300000)
-         .converged)
+  RveState      start;
+  if (fcc)
     {
-      std::fprintf(stderr, "femxdem-energy-conservation: compaction failed\n");
-      return 1;
+      // 3 x 3 x 3 FCC cells of equal spheres (108, R = 10 um), every
+      // nearest-neighbour pair overlapping by 1e-8 m: 12 contacts per
+      // sphere, none near opening at the speeds used here (amplitudes of
+      // about 1e-11 m), and a lattice that is stable under central forces.
+      parameters.contact.friction_coefficient = 0.;
+      parameters.contact.van_der_waals_force  = 0.;
+      parameters.contact.shape_factor         = 0.;
+      const double                 radius     = 10e-6;
+      const double                 c = std::sqrt(2.) * (2. * radius - 1e-8);
+      const int                    n = 3;
+      std::vector<Eigen::Vector3d> x;
+      const double                 basis[4][3] = {{0., 0., 0.},
+                                                  {0.5, 0.5, 0.},
+                                                  {0.5, 0., 0.5},
+                                                  {0., 0.5, 0.5}};
+      for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < n; ++i)
+            for (const auto &b : basis)
+              x.emplace_back((i + b[0] + 0.25) * c,
+                             (j + b[1] + 0.25) * c,
+                             (k + b[2] + 0.25) * c);
+      start = make_rve_state(n * c * Eigen::Matrix3d::Identity(),
+                             x,
+                             std::vector<double>(x.size(), radius),
+                             parameters);
     }
-  parameters.contact.friction_coefficient = 0.;
-  parameters.contact.van_der_waals_force  = 0.;
-  parameters.contact.shape_factor         = 0.;
-  if (equilibrate > 0.)
+  else
     {
-      PeriodicRve frictionless(parameters, prepare.state());
-      if (!compact_isotropically(frictionless,
-                                 50e3,
-                                 1000.,
-                                 0.02,
-                                 equilibrate,
-                                 5000000)
+      GasParameters gas;
+      gas.n_particles = 200;
+      gas.seed        = 3;
+      PeriodicRve prepare(parameters, generate_periodic_gas(gas, parameters));
+      if (!compact_isotropically(prepare, 50e3, 1000., 0.02, 1e-2, 300000)
              .converged)
         {
           std::fprintf(stderr,
-                       "femxdem-energy-conservation: the frictionless "
-                       "equilibrium was not reached\n");
+                       "femxdem-energy-conservation: compaction failed\n");
           return 1;
         }
-      prepare.set_state(frictionless.state());
+      parameters.contact.friction_coefficient = 0.;
+      parameters.contact.van_der_waals_force  = 0.;
+      parameters.contact.shape_factor         = 0.;
+      if (equilibrate > 0.)
+        {
+          PeriodicRve frictionless(parameters, prepare.state());
+          if (!compact_isotropically(frictionless,
+                                     50e3,
+                                     1000.,
+                                     0.02,
+                                     equilibrate,
+                                     5000000)
+                 .converged)
+            {
+              std::fprintf(stderr,
+                           "femxdem-energy-conservation: the frictionless "
+                           "equilibrium was not reached\n");
+              return 1;
+            }
+          prepare.set_state(frictionless.state());
+        }
+      start = prepare.state();
     }
-  RveState start                   = prepare.state();
   parameters.contact.local_damping = 0.;
   parameters.time_step_safety      = safety;
   parameters.track_energy          = true;
@@ -166,26 +207,39 @@ main(int argc, char **argv)
               total,
               k0);
   std::printf("step\tstored[J]\tkinetic[J]\trelative_imbalance\timbalance_"
-              "over_K0\tinvariant_drift_over_K0\n");
+              "over_K0\tinvariant_drift_over_K0\ttouching_contacts\tcontact_"
+              "events\n");
+  // Contact events: the sum over steps of |change of the number of touching
+  // contacts| (a lower bound of the contacts that opened or closed).
+  std::uint64_t       events   = 0;
+  std::uint64_t       touching = rve.state().measurements.n_touching_contacts;
+  const std::uint64_t every    = n / 200;
   for (std::uint64_t k = 1;;)
     {
-      const EnergyAccounts &e = rve.state().energy;
-      const double          invariant =
-        e.elastic + velocity_product(rve.state().particles, before);
-      std::printf("%llu\t%.12e\t%.12e\t%.6e\t%.6e\t%.6e\n",
-                  static_cast<unsigned long long>(k),
-                  e.elastic,
-                  e.kinetic,
-                  e.imbalance() / total,
-                  e.imbalance() / k0,
-                  (invariant - invariant_0) / k0);
+      if ((k - 1) % every == 0 || k >= n)
+        {
+          const EnergyAccounts &e = rve.state().energy;
+          const double          invariant =
+            e.elastic + velocity_product(rve.state().particles, before);
+          std::printf("%llu\t%.12e\t%.12e\t%.6e\t%.6e\t%.6e\t%llu\t%llu\n",
+                      static_cast<unsigned long long>(k),
+                      e.elastic,
+                      e.kinetic,
+                      e.imbalance() / total,
+                      e.imbalance() / k0,
+                      (invariant - invariant_0) / k0,
+                      static_cast<unsigned long long>(touching),
+                      static_cast<unsigned long long>(events));
+        }
       if (k >= n)
         break;
-      // Run to one step before the next row, keep v_{n-1/2}, then the row's
-      // step (its force evaluation is at x_n, its velocities v_{n+1/2}).
-      rve.run(n / 200 - 1);
+      // One step at a time: keep v_{n-1/2}, then the step (its force
+      // evaluation is at x_n, its velocities v_{n+1/2}).
       before = rve.state().particles.velocity;
       rve.run(1);
-      k += n / 200;
+      ++k;
+      const std::uint64_t now = rve.state().measurements.n_touching_contacts;
+      events += now > touching ? now - touching : touching - now;
+      touching = now;
     }
 }

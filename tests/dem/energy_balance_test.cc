@@ -44,10 +44,10 @@ namespace
     CellControl c;
     c.mode.fill(ComponentControl::strain_rate);
     c.target.fill(0.);
-    c.mode[0]   = ComponentControl::stress;
-    c.mode[1]   = ComponentControl::stress;
-    c.target[0] = -50e3;
-    c.target[1] = -50e3;
+    c.mode[0]         = ComponentControl::stress;
+    c.mode[1]         = ComponentControl::stress;
+    c.target[0]       = -50e3;
+    c.target[1]       = -50e3;
     c.target[2]       = -1e-5 / dt;
     c.max_strain_rate = 1e-5 / dt;
     return c;
@@ -77,13 +77,13 @@ TEST(EnergyBalance, ConservedWithoutDampingAndFriction)
   for (const auto &[safety, bound] :
        {std::pair{0.5, 2e-3}, std::pair{0.125, 1.5e-4}})
     {
-      RveParameters parameters                = prepare;
-      parameters.contact.friction_coefficient = 0.;
-      parameters.contact.van_der_waals_force  = 0.;
-      parameters.contact.shape_factor         = 0.;
-      parameters.contact.local_damping        = 0.;
-      parameters.time_step_safety             = safety;
-      parameters.track_energy                 = true;
+      RveParameters parameters                     = prepare;
+      parameters.contact.friction_coefficient      = 0.;
+      parameters.contact.van_der_waals_force       = 0.;
+      parameters.contact.shape_factor              = 0.;
+      parameters.contact.local_damping             = 0.;
+      parameters.time_step_safety                  = safety;
+      parameters.track_energy                      = true;
       RveState                               start = packed;
       std::mt19937                           rng(7);
       std::uniform_real_distribution<double> u(-1., 1.);
@@ -113,16 +113,17 @@ TEST(EnergyBalance, ConservedWithoutDampingAndFriction)
     }
 }
 
-// The same gas without contacts that open or close: the packing is first
-// brought to a frictionless equilibrium (unbalanced-force ratio 1e-5, with
-// damping), then given velocities of 1e-3 m/s, so that it only vibrates
-// about that equilibrium. The balance error is then leapfrog's own: bounded
-// (no drift: the worst over 2*10^5 steps is at most 1.5x the worst over the
-// first 2*10^4, and its mean over the last tenth is within 0.2 of that
-// worst of its mean over the first tenth) and second order in dt (the worst
-// falls >= 3x when dt halves). Measured (2026-12-17): 6.1e-3 / 6.4e-3 of the
-// kinetic energy at safety 0.5, 1.5e-3 / 1.5e-3 at 0.25
-// (docs/energy_balance.md).
+// The same gas near a fixed contact set: the packing is first brought to a
+// frictionless equilibrium (unbalanced-force ratio 1e-5, with damping), then
+// given velocities of 1e-3 m/s, so that it only vibrates about that
+// equilibrium (its weakest contacts still open and close, about 0.25 events
+// per step: the next test has a truly fixed set). The balance error is then
+// leapfrog's own: bounded (no drift: the worst over 2*10^5 steps is at
+// most 1.5x the worst over the first 2*10^4, and its mean over the last tenth
+// is within 0.2 of that worst of its mean over the first tenth) and second
+// order in dt (the worst falls >= 3x when dt halves). Measured
+// (2026-12-17): 6.1e-3 / 6.4e-3 of the kinetic energy at safety 0.5, 1.5e-3
+// / 1.5e-3 at 0.25 (docs/energy_balance.md).
 TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
 {
   RveParameters parameters                = RveParameters();
@@ -187,6 +188,91 @@ TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
   EXPECT_GT(worst_at[0], 3. * worst_at[1]) << "not second order in dt";
 }
 
+// Leapfrog's own invariant, conserved to round-off where the contact set is
+// truly fixed: an FCC lattice of 108 equal frictionless spheres, every
+// nearest-neighbour pair overlapping by 1e-8 m (12 contacts each), given
+// velocities of 1e-3 m/s (amplitudes of about 1e-11 m, so no contact opens).
+// For linear springs leapfrog conserves U_n + 1/2 sum m v_{n-1/2} . v_{n+1/2}
+// exactly (docs/energy_balance.md); what is left is the round-off of the
+// stored energy (a prestress 7e5 times the kinetic energy) and the springs'
+// geometric nonlinearity. Measured (2026-12-18, femxdem-energy-conservation
+// --fcc): 1.9e-7 of K_0 over 2*10^5 steps, 2.0e-7 over 10^6, about 1e-22 J
+// at every speed up to 1e-3 m/s (2.7e-13 of the stored energy), while the
+// instantaneous balance oscillates by 2.2e-2 of K_0. In the compacted
+// packing of the test above weak contacts open and close (about 0.25 events
+// per step) and the invariant drifts by 1.6e-3 of K_0.
+TEST(EnergyBalance, LeapfrogInvariantIsConservedToRoundOffOnAFixedContactSet)
+{
+  RveParameters p                     = RveParameters();
+  p.contact.friction_coefficient      = 0.;
+  p.contact.van_der_waals_force       = 0.;
+  p.contact.shape_factor              = 0.;
+  p.contact.local_damping             = 0.;
+  p.track_energy                      = true;
+  const double                 radius = 10e-6;
+  const double                 c      = std::sqrt(2.) * (2. * radius - 1e-8);
+  const int                    n      = 3;
+  std::vector<Eigen::Vector3d> x;
+  const double                 basis[4][3] = {{0., 0., 0.},
+                                              {0.5, 0.5, 0.},
+                                              {0.5, 0., 0.5},
+                                              {0., 0.5, 0.5}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto &b : basis)
+          x.emplace_back((i + b[0] + 0.25) * c,
+                         (j + b[1] + 0.25) * c,
+                         (k + b[2] + 0.25) * c);
+  RveState     start = make_rve_state(n * c * Eigen::Matrix3d::Identity(),
+                                  x,
+                                  std::vector<double>(x.size(), radius),
+                                  p);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  for (auto &v : start.particles.velocity)
+    v = 1e-3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+  PeriodicRve rve(p, start);
+  rve.set_control(
+    CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()));
+  const auto product = [](const ParticleArrays               &a,
+                          const std::vector<Eigen::Vector3d> &before) {
+    double sum = 0.;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      sum += 0.5 * a.mass[i] * before[i].dot(a.velocity[i]);
+    return sum;
+  };
+  std::vector<Eigen::Vector3d> before = rve.state().particles.velocity;
+  rve.run(1);
+  const double invariant_0 =
+    rve.state().energy.elastic + product(rve.state().particles, before);
+  const double k0     = rve.state().energy.kinetic;
+  const double stored = rve.state().energy.elastic;
+  ASSERT_EQ(rve.state().measurements.n_touching_contacts, 648u);
+  double worst = 0., worst_balance = 0.;
+  for (int block = 0; block < 100; ++block)
+    {
+      rve.run(999);
+      before = rve.state().particles.velocity;
+      rve.run(1);
+      ASSERT_EQ(rve.state().measurements.n_touching_contacts, 648u)
+        << "a contact opened: the set is not fixed";
+      const double invariant =
+        rve.state().energy.elastic + product(rve.state().particles, before);
+      worst = std::max(worst, std::abs(invariant - invariant_0));
+      worst_balance =
+        std::max(worst_balance, std::abs(rve.state().energy.imbalance()));
+    }
+  std::cout << "10^5 steps: |invariant drift| at most " << worst
+            << " J = " << worst / k0 << " of K_0 = " << worst / stored
+            << " of the stored energy; |imbalance| at most "
+            << worst_balance / k0 << " of K_0\n";
+  // Round-off: within 1e-12 of the stored energy (measured 2.7e-13 over
+  // 10^6 steps), four orders below the instantaneous balance error.
+  EXPECT_LT(worst, 1e-12 * stored);
+  EXPECT_LT(worst, 1e-4 * worst_balance);
+}
+
 // A bonded packing compressed along z to 1 % at constant lateral stress:
 // bonds break, contacts slide, roll and twist. The boundary work equals the
 // change of stored and kinetic energy plus every dissipation to 1 % (the
@@ -194,8 +280,8 @@ TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
 // damping; every term is active.
 TEST(EnergyBalance, BondedTriaxialBalancesToOnePercent)
 {
-  RveParameters   parameters;
-  const RveState  start = packing(parameters, 200, true);
+  RveParameters  parameters;
+  const RveState start = packing(parameters, 200, true);
   for (const double damping : {0.7, 0.})
     {
       RveParameters p         = parameters;
@@ -217,8 +303,9 @@ TEST(EnergyBalance, BondedTriaxialBalancesToOnePercent)
       else
         EXPECT_EQ(e.damping, 0.);
       EXPECT_EQ(e.fire, 0.);
-      std::cout << "damping " << damping << ": imbalance / work = "
-                << e.imbalance() / e.boundary_work << "\n";
+      std::cout << "damping " << damping
+                << ": imbalance / work = " << e.imbalance() / e.boundary_work
+                << "\n";
       EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.boundary_work)
         << "damping " << damping << ": work " << e.boundary_work
         << " J, stored " << e.elastic - e.initial_elastic << " J, kinetic "
@@ -256,7 +343,7 @@ TEST(EnergyBalance, SimpleShearWithSpinBalances)
 TEST(EnergyBalance, FireLossesAreCounted)
 {
   RveParameters  parameters;
-  const RveState start = packing(parameters, 200, true);
+  const RveState start    = packing(parameters, 200, true);
   parameters.track_energy = true;
   PeriodicRve rve(parameters, start);
   rve.set_control(triaxial(rve.state().time_step));
@@ -295,10 +382,10 @@ TEST(EnergyBalance, TrackingChangesNoTrajectoryAndIsSaved)
                   "agrees with the wide ones to round-off only";
 #endif
   RveParameters  parameters;
-  const RveState start = packing(parameters, 150, true);
+  const RveState start   = packing(parameters, 150, true);
   RveParameters  tracked = parameters;
   tracked.track_energy   = true;
-  PeriodicRve on(tracked, start), off(parameters, start);
+  PeriodicRve       on(tracked, start), off(parameters, start);
   const CellControl control = triaxial(start.time_step);
   on.set_control(control);
   off.set_control(control);
@@ -314,9 +401,9 @@ TEST(EnergyBalance, TrackingChangesNoTrajectoryAndIsSaved)
 
   std::vector<char> bytes;
   append_rve_state_bytes(on.state(), bytes);
-  const RveState saved = on.state();
-  std::size_t position = 0;
-  PeriodicRve copy(tracked, read_rve_state_bytes(bytes, position));
+  const RveState saved    = on.state();
+  std::size_t    position = 0;
+  PeriodicRve    copy(tracked, read_rve_state_bytes(bytes, position));
   copy.set_control(control);
   ASSERT_TRUE(copy.state() == on.state());
   on.run(500);
@@ -326,8 +413,8 @@ TEST(EnergyBalance, TrackingChangesNoTrajectoryAndIsSaved)
   // Version 01: the same image without the accounts and with the old magic.
   std::vector<char> old(bytes.begin(),
                         bytes.end() - energy_accounts_image_size());
-  old[7]   = '1';
-  position = 0;
+  old[7]              = '1';
+  position            = 0;
   const RveState read = read_rve_state_bytes(old, position);
   EXPECT_EQ(position, old.size());
   EXPECT_FALSE(read.energy.started);
