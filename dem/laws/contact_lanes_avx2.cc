@@ -33,28 +33,33 @@ namespace femxdem::dem::lanes
                                                const BlockView &,         \
                                                std::size_t,               \
                                                ContactResults &) noexcept;
-#define FEMXDEM_INSTANTIATE_WITHOUT_BONDS(I)  \
+#define FEMXDEM_INSTANTIATE_FEATURES(I)       \
   FEMXDEM_INSTANTIATE(I, false, false, false) \
   FEMXDEM_INSTANTIATE(I, false, false, true)  \
   FEMXDEM_INSTANTIATE(I, false, true, false)  \
   FEMXDEM_INSTANTIATE(I, false, true, true)
-#define FEMXDEM_INSTANTIATE_WITH_BONDS(I)    \
-  FEMXDEM_INSTANTIATE_WITHOUT_BONDS(I)       \
-  FEMXDEM_INSTANTIATE(I, true, false, false) \
-  FEMXDEM_INSTANTIATE(I, true, false, true)  \
-  FEMXDEM_INSTANTIATE(I, true, true, false)  \
+#define FEMXDEM_INSTANTIATE_WITHOUT_BONDS(I)                      \
+  static_assert(!I::has_bonds,                                    \
+                #I " has bonds: FEMXDEM_INSTANTIATE_WITH_BONDS"); \
+  FEMXDEM_INSTANTIATE_FEATURES(I)
+#define FEMXDEM_INSTANTIATE_WITH_BONDS(I)                             \
+  static_assert(I::has_bonds, #I " has no bonds: ..._WITHOUT_BONDS"); \
+  FEMXDEM_INSTANTIATE_FEATURES(I)                                     \
+  FEMXDEM_INSTANTIATE(I, true, false, false)                          \
+  FEMXDEM_INSTANTIATE(I, true, false, true)                           \
+  FEMXDEM_INSTANTIATE(I, true, true, false)                           \
   FEMXDEM_INSTANTIATE(I, true, true, true)
 
   FEMXDEM_INSTANTIATE_WITH_BONDS(LinearSpringInteraction)
-  static_assert(LinearSpringInteraction::has_bonds);
   FEMXDEM_INSTANTIATE_WITHOUT_BONDS(HertzMindlinInteraction)
-  static_assert(!HertzMindlinInteraction::has_bonds);
 #undef FEMXDEM_INSTANTIATE_WITH_BONDS
 #undef FEMXDEM_INSTANTIATE_WITHOUT_BONDS
+#undef FEMXDEM_INSTANTIATE_FEATURES
 #undef FEMXDEM_INSTANTIATE
 
-  // A law added to the registry and not above is a compile error here, not
-  // a missing kernel at link time or a silently older one.
+  // A law added to the registry is a compile error here until this list
+  // names it; a law named here but not instantiated above is a link error
+  // (never a silently older kernel).
   static_assert(std::is_same_v<ContactLawKernels,
                                InteractionList<LinearSpringInteraction,
                                                HertzMindlinInteraction>>,

@@ -5,8 +5,9 @@
  * @file
  * The registry of contact laws: one line, ContactLawKernels, lists every
  * law's interaction policy (its per-step update on W contacts at a time), in
- * the order of the enum ContactLaw. Everything the engine does per law is
- * generated from this list (dem/README.md, "Adding a contact law"):
+ * the order of the enum ContactLaw. What the engine does per law is
+ * generated from this list or checked against it at compile time
+ * (dem/README.md, "Adding a contact law"):
  * - PeriodicRve's feature dispatch (rve.cc: law index x 8 + bonds, rolling,
  *   adhesion) and its four-lane AVX2 kernels (contact_lanes_avx2.cc, whose
  *   explicit instantiations a static_assert checks against this list);
@@ -64,32 +65,13 @@ namespace femxdem::dem
       : ListElement<Index - 1, InteractionList<Rest...>>
     {};
 
-    template <class Interaction, class List>
-    struct ListIndex;
-
-    template <class Interaction, class... Rest>
-    struct ListIndex<Interaction, InteractionList<Interaction, Rest...>>
-    {
-      static constexpr int value = 0;
-    };
-
-    template <class Interaction, class First, class... Rest>
-    struct ListIndex<Interaction, InteractionList<First, Rest...>>
-    {
-      static constexpr int value =
-        1 + ListIndex<Interaction, InteractionList<Rest...>>::value;
-    };
   } // namespace internal
 
-  /** The interaction policy of law number @p Index (0 .. n_contact_laws). */
+  /** The interaction policy of law number @p Index (0 .. n_contact_laws - 1).
+   */
   template <int Index>
   using ContactLawKernel =
     typename internal::ListElement<Index, ContactLawKernels>::type;
-
-  /** The number of the law whose policy is @p Interaction. */
-  template <class Interaction>
-  constexpr int law_index =
-    internal::ListIndex<Interaction, ContactLawKernels>::value;
 
   /** A law's name, per-pair constants and stiffnesses, specialised in its
    *  header for its interaction policy (bonded_rolling_twisting.h,
