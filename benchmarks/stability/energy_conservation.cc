@@ -117,21 +117,21 @@ main(int argc, char **argv)
       parameters.contact.van_der_waals_force  = 0.;
       parameters.contact.shape_factor         = 0.;
       const double                 radius     = 10e-6;
-      const double                 c = std::sqrt(2.) * (2. * radius - 1e-8);
-      const int                    n = 3;
+      const double                 c     = std::sqrt(2.) * (2. * radius - 1e-8);
+      const int                    cells = 3;
       std::vector<Eigen::Vector3d> x;
       const double                 basis[4][3] = {{0., 0., 0.},
                                                   {0.5, 0.5, 0.},
                                                   {0.5, 0., 0.5},
                                                   {0., 0.5, 0.5}};
-      for (int k = 0; k < n; ++k)
-        for (int j = 0; j < n; ++j)
-          for (int i = 0; i < n; ++i)
+      for (int k = 0; k < cells; ++k)
+        for (int j = 0; j < cells; ++j)
+          for (int i = 0; i < cells; ++i)
             for (const auto &b : basis)
               x.emplace_back((i + b[0] + 0.25) * c,
                              (j + b[1] + 0.25) * c,
                              (k + b[2] + 0.25) * c);
-      start = make_rve_state(n * c * Eigen::Matrix3d::Identity(),
+      start = make_rve_state(cells * c * Eigen::Matrix3d::Identity(),
                              x,
                              std::vector<double>(x.size(), radius),
                              parameters);
@@ -196,13 +196,13 @@ main(int argc, char **argv)
                              velocity_product(rve.state().particles, before);
   const double total = rve.state().energy.elastic + rve.state().energy.kinetic;
   const double k0    = rve.state().energy.kinetic;
-  std::printf("# time step %.6e s (safety %.3f%s), speed %.3g m/s, "
-              "equilibrated to %.3g, stored + kinetic %.10e J, kinetic %.10e "
-              "J\n",
+  std::printf("# time step %.6e s (safety %.3f%s), speed %.3g m/s, %s%.3g, "
+              "stored + kinetic %.10e J, kinetic %.10e J\n",
               rve.state().time_step,
               safety,
               fixed_step ? ", fixed" : "",
               speed,
+              fcc ? "FCC lattice (--equilibrate ignored) " : "equilibrated to ",
               equilibrate,
               total,
               k0);

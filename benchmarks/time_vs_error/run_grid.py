@@ -263,7 +263,9 @@ def grid(case, name):
              {"Newton/Residual tolerance": "1e-1", **step(0.96)}),
             ("default,tol=1e-1,floor_1.04",
              {"Newton/Residual tolerance": "1e-1", **step(1.04)})] + (
-            # The strip ships a load step of 0.05: the same at 0.0125.
+            # A case that ships a coarser step than 0.0125 (the strip's
+            # 0.05): the same at a quarter of its shipped step ('step xf'
+            # here is f times the shipped step, not the CASES step).
             [] if hs <= 0.0125 else [
                 (f"default,step x0.25,tol={t}{fl}",
                  {"Newton/Residual tolerance": t, **step(0.25 * g)})
@@ -746,8 +748,12 @@ def main():
                                          for k, v in settings.items())}
             row.update(statistics(d))
             try:
-                row.update(errors(d, reference, case, end_time))
+                # Against the tabulated reference: needs no reference run.
                 row.update(table_errors(d, case))
+            except (OSError, ValueError, IndexError) as e:
+                print(f"  {label}: no table errors ({e})")
+            try:
+                row.update(errors(d, reference, case, end_time))
                 if floor_of is not None:
                     f = errors(d, floor_of, case, end_time)
                     row["floor_peak"] = f["peak_error"]
@@ -761,7 +767,8 @@ def main():
                     row["previous_curve"] = f["curve_error"]
             except (OSError, ValueError, IndexError) as e:
                 print(f"  {label}: no error measures ({e})")
-                row.update({c: math.nan for c in ERROR_COLUMNS})
+                row.update({c: math.nan for c in ERROR_COLUMNS
+                            if not c.startswith("table_")})
                 row["completed"] = 0
             rows.append(row)
     columns = ("case", "label") + STAT_COLUMNS + ERROR_COLUMNS + (

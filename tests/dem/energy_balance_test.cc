@@ -198,9 +198,10 @@ TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
 // geometric nonlinearity. Measured (2026-12-18, femxdem-energy-conservation
 // --fcc): 1.9e-7 of K_0 over 2*10^5 steps, 2.0e-7 over 10^6, about 1e-22 J
 // at every speed up to 1e-3 m/s (2.7e-13 of the stored energy), while the
-// instantaneous balance oscillates by 2.2e-2 of K_0. In the compacted
-// packing of the test above weak contacts open and close (about 0.25 events
-// per step) and the invariant drifts by 1.6e-3 of K_0.
+// instantaneous balance oscillates by up to about 2e-2 of K_0. In a
+// compacted packing near its frictionless equilibrium weak contacts open
+// and close (the benchmark's --equilibrate 1e-6 run: 49,706 events in
+// 2*10^5 steps) and the invariant moves by up to 1.7e-3 of K_0.
 TEST(EnergyBalance, LeapfrogInvariantIsConservedToRoundOffOnAFixedContactSet)
 {
   RveParameters p                     = RveParameters();
