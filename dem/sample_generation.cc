@@ -17,6 +17,36 @@ namespace femxdem::dem
   }
 
   RveState
+  fcc_lattice(const int            cells,
+              const double         radius,
+              const double         overlap,
+              const RveParameters &parameters)
+  {
+    DEM_REQUIRE(cells >= 1, "FCC cells " << cells << " must be >= 1");
+    DEM_REQUIRE(radius > 0. && overlap >= 0. && overlap < radius,
+                "FCC radius " << radius << " m and overlap " << overlap
+                              << " m: need radius > 0, 0 <= overlap < radius");
+    // Nearest neighbours are c / sqrt(2) apart.
+    const double                 c = std::sqrt(2.) * (2. * radius - overlap);
+    const double                 basis[4][3] = {{0., 0., 0.},
+                                                {0.5, 0.5, 0.},
+                                                {0.5, 0., 0.5},
+                                                {0., 0.5, 0.5}};
+    std::vector<Eigen::Vector3d> x;
+    for (int k = 0; k < cells; ++k)
+      for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i)
+          for (const auto &b : basis)
+            x.emplace_back((i + b[0] + 0.25) * c,
+                           (j + b[1] + 0.25) * c,
+                           (k + b[2] + 0.25) * c);
+    return make_rve_state(cells * c * Eigen::Matrix3d::Identity(),
+                          x,
+                          std::vector<double>(x.size(), radius),
+                          parameters);
+  }
+
+  RveState
   generate_periodic_gas(const GasParameters &gas,
                         const RveParameters &parameters)
   {
@@ -139,7 +169,7 @@ namespace femxdem::dem
         r_max = std::max(r_max, r);
       }
     // As PeriodicRve: interaction range = largest diameter + skin.
-    const double range   = 2. * r_max + parameters.skin_factor * r_min;
+    const double range = 2. * r_max + parameters.skin_factor * r_min;
     // A loose packing (solid fraction 0.5, e = 1): compaction makes a sample
     // denser than this, and so its cell narrower, so a cell too narrow even
     // here cannot work (a denser fraction would refuse samples that can).

@@ -74,6 +74,19 @@ namespace femxdem::dem
   generate_periodic_gas(const GasParameters &gas,
                         const RveParameters &parameters);
 
+  /**
+   * An FCC lattice of @p cells^3 cubic cells (4 cells^3 equal spheres of
+   * radius @p radius [m]) in a cubic periodic cell, every nearest-neighbour
+   * pair overlapping by @p overlap [m] (12 contacts per sphere), at rest: a
+   * contact set that small motions do not change (the energy-conservation
+   * test and benchmark, docs/energy_balance.md).
+   */
+  RveState
+  fcc_lattice(int                  cells,
+              double               radius,
+              double               overlap,
+              const RveParameters &parameters);
+
   /** Steps between the equilibrium checks of a compaction. */
   inline constexpr std::uint64_t compaction_check_interval = 200;
 

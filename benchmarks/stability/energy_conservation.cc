@@ -116,25 +116,7 @@ main(int argc, char **argv)
       parameters.contact.friction_coefficient = 0.;
       parameters.contact.van_der_waals_force  = 0.;
       parameters.contact.shape_factor         = 0.;
-      const double                 radius     = 10e-6;
-      const double                 c     = std::sqrt(2.) * (2. * radius - 1e-8);
-      const int                    cells = 3;
-      std::vector<Eigen::Vector3d> x;
-      const double                 basis[4][3] = {{0., 0., 0.},
-                                                  {0.5, 0.5, 0.},
-                                                  {0.5, 0., 0.5},
-                                                  {0., 0.5, 0.5}};
-      for (int k = 0; k < cells; ++k)
-        for (int j = 0; j < cells; ++j)
-          for (int i = 0; i < cells; ++i)
-            for (const auto &b : basis)
-              x.emplace_back((i + b[0] + 0.25) * c,
-                             (j + b[1] + 0.25) * c,
-                             (k + b[2] + 0.25) * c);
-      start = make_rve_state(cells * c * Eigen::Matrix3d::Identity(),
-                             x,
-                             std::vector<double>(x.size(), radius),
-                             parameters);
+      start = fcc_lattice(3, 10e-6, 1e-8, parameters);
     }
   else
     {

@@ -204,32 +204,14 @@ TEST(EnergyBalance, FixedContactSetErrorIsBoundedAndSecondOrder)
 // 2*10^5 steps) and the invariant moves by up to 1.7e-3 of K_0.
 TEST(EnergyBalance, LeapfrogInvariantIsConservedToRoundOffOnAFixedContactSet)
 {
-  RveParameters p                     = RveParameters();
-  p.contact.friction_coefficient      = 0.;
-  p.contact.van_der_waals_force       = 0.;
-  p.contact.shape_factor              = 0.;
-  p.contact.local_damping             = 0.;
-  p.track_energy                      = true;
-  const double                 radius = 10e-6;
-  const double                 c      = std::sqrt(2.) * (2. * radius - 1e-8);
-  const int                    n      = 3;
-  std::vector<Eigen::Vector3d> x;
-  const double                 basis[4][3] = {{0., 0., 0.},
-                                              {0.5, 0.5, 0.},
-                                              {0.5, 0., 0.5},
-                                              {0., 0.5, 0.5}};
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto &b : basis)
-          x.emplace_back((i + b[0] + 0.25) * c,
-                         (j + b[1] + 0.25) * c,
-                         (k + b[2] + 0.25) * c);
-  RveState     start = make_rve_state(n * c * Eigen::Matrix3d::Identity(),
-                                  x,
-                                  std::vector<double>(x.size(), radius),
-                                  p);
-  std::mt19937 rng(7);
+  RveParameters p                              = RveParameters();
+  p.contact.friction_coefficient               = 0.;
+  p.contact.van_der_waals_force                = 0.;
+  p.contact.shape_factor                       = 0.;
+  p.contact.local_damping                      = 0.;
+  p.track_energy                               = true;
+  RveState                               start = fcc_lattice(3, 10e-6, 1e-8, p);
+  std::mt19937                           rng(7);
   std::uniform_real_distribution<double> u(-1., 1.);
   for (auto &v : start.particles.velocity)
     v = 1e-3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
