@@ -241,28 +241,16 @@ def grid(case, name):
         coarse = {DEM + "Maximum strain per step": "2e-5"}
         step = lambda f: {"Time stepping/Maximum step": repr(hs * f),
                           "Time stepping/Initial step": repr(hs * f / 2)}
-        return [runs[0]] + runs[4:6] + [
-            ("default,tol=3e-2", tol),
-            ("default,tol=3e-2,floor_0.98", {**tol, **step(0.98)}),
-            ("default,tol=3e-2,floor_1.02", {**tol, **step(1.02)}),
-            ("default,tol=5e-2", {"Newton/Residual tolerance": "5e-2"}),
-            ("default,tol=5e-2,floor_0.98",
-             {"Newton/Residual tolerance": "5e-2", **step(0.98)}),
-            ("default,tol=5e-2,floor_1.02",
-             {"Newton/Residual tolerance": "5e-2", **step(1.02)}),
-            ("default,tol=5e-2,floor_0.96",
-             {"Newton/Residual tolerance": "5e-2", **step(0.96)}),
-            ("default,tol=5e-2,floor_1.04",
-             {"Newton/Residual tolerance": "5e-2", **step(1.04)}),
-            ("default,tol=1e-1", {"Newton/Residual tolerance": "1e-1"}),
-            ("default,tol=1e-1,floor_0.98",
-             {"Newton/Residual tolerance": "1e-1", **step(0.98)}),
-            ("default,tol=1e-1,floor_1.02",
-             {"Newton/Residual tolerance": "1e-1", **step(1.02)}),
-            ("default,tol=1e-1,floor_0.96",
-             {"Newton/Residual tolerance": "1e-1", **step(0.96)}),
-            ("default,tol=1e-1,floor_1.04",
-             {"Newton/Residual tolerance": "1e-1", **step(1.04)})] + (
+        # Each tolerance, then its floor rows (load steps x f).
+        tolerances = []
+        for t, floors in (("3e-2", (0.98, 1.02)),
+                          ("5e-2", (0.98, 1.02, 0.96, 1.04)),
+                          ("1e-1", (0.98, 1.02, 0.96, 1.04))):
+            tol_t = {"Newton/Residual tolerance": t}
+            tolerances.append((f"default,tol={t}", tol_t))
+            tolerances += [(f"default,tol={t},floor_{f}", {**tol_t, **step(f)})
+                           for f in floors]
+        return [runs[0]] + runs[4:6] + tolerances + (
             # A case that ships a coarser step than 0.0125 (the strip's
             # 0.05): the same at a quarter of its shipped step ('step xf'
             # here is f times the shipped step, not the CASES step).
