@@ -3,6 +3,8 @@
 #include "coupling/dem_parameters.h"
 #include "coupling/parameter_table.h"
 #include "coupling/rve_history.h"
+#include "coupling/rve_state_variables.h"
+#include "coupling/rve_tangent.h"
 #include "coupling/tensor_conversion.h"
 #include "dem/assert.h"
 #include "dem/contact_list.h"
@@ -65,39 +67,6 @@ namespace femxdem::coupling
     }
     static_assert(voigt_orders_agree(),
                   "dem/conventions.h and fem/voigt.h differ in Voigt order");
-  } // namespace
-
-  namespace
-  {
-    /** The state variables of a 'dem rve' point, addressed by name; their
-     *  order is that of RveModel::state_variable_names(). */
-    enum StateVariable : unsigned int
-    {
-      sv_B_N,
-      sv_B_0,
-      sv_B_sigma,
-      sv_eps_d_p,
-      sv_void_ratio,
-      sv_coordination_number,
-      sv_intact_bond_fraction,
-      sv_fabric_anisotropy,
-      sv_B_sigma_law,
-      sv_B_sigma_error,
-      sv_dem_steps,
-      n_state_variables
-    };
-    constexpr std::array<const char *, n_state_variables>
-      state_variable_names_in_order = {{"B_N",
-                                        "B_0",
-                                        "B_sigma",
-                                        "eps_d_p",
-                                        "void_ratio",
-                                        "coordination_number",
-                                        "intact_bond_fraction",
-                                        "fabric_anisotropy",
-                                        "B_sigma_law",
-                                        "B_sigma_error",
-                                        "dem_steps"}};
   } // namespace
 
   namespace
@@ -490,10 +459,26 @@ namespace femxdem::coupling
             if (network_tangent_per_step())
               trial_response.tangent = committed_response.tangent;
             if (parameters.tangent == RveModelParameters::Tangent::probe)
-              trial_response.tangent = probe_tangent();
+              {
+                std::uint64_t probed = 0;
+                trial_response.tangent =
+                  probe_tangent(engine,
+                                parameters.probe_strain,
+                                parameters.probe_steps,
+                                sample->parameters.time_step,
+                                probed);
+                dem_particle_steps() += probed;
+              }
             if (parameters.tangent ==
                 RveModelParameters::Tangent::sample_secant)
-              trial_response.tangent = secant_tangent(grad_u);
+              trial_response.tangent =
+                secant_tangent(sample_stiffness(),
+                               symmetrize(grad_u - committed_grad_u),
+                               trial_response.stress -
+                                 committed_response.stress,
+                               committed_response.stress,
+                               committed_response.tangent,
+                               parameters.secant_minimum);
           }
         catch (const std::exception &e)
           {
@@ -822,12 +807,11 @@ namespace femxdem::coupling
         if (parameters.tangent == RveModelParameters::Tangent::sample_moduli ||
             parameters.tangent == RveModelParameters::Tangent::sample_secant)
           r.tangent = sample_stiffness();
-        else if (parameters.tangent ==
-                 RveModelParameters::Tangent::relaxed_network)
-          r.tangent =
-            to_symmetric_tensor(dem::relaxed_contact_stiffness_tensor(rve));
         else
-          r.tangent = to_symmetric_tensor(dem::contact_stiffness_tensor(rve));
+          r.tangent =
+            network_tangent(rve,
+                            parameters.tangent ==
+                              RveModelParameters::Tangent::relaxed_network);
         return r;
       }
 
@@ -836,129 +820,14 @@ namespace femxdem::coupling
       SymmetricTensor<4, 3>
       sample_stiffness() const
       {
-        return fem::isotropic_stiffness(sample->moduli.bulk,
-                                        sample->moduli.shear);
-      }
-
-      /**
-       * Tangent = sample secant for the trial at grad_u: the sample's
-       * isotropic C softened along the direction n of the increment from the
-       * committed state only, C_s = C - (1 - a) (C : n) (x) (C : n) / (n : C
-       * : n), a = (dsigma : deps) / (deps : C : deps) clamped to [Secant
-       * minimum, 1]. C_s : n = a C : n, so deps : C_s : deps is the
-       * increment's work; a strain orthogonal to n in C's metric keeps the
-       * elastic stiffness, as an elastic-plastic point unloads; C_s stays
-       * symmetric positive definite. An increment whose elastic stress
-       * |C : deps| is below 1e-3 |sigma_n| says more of the DEM's noise than
-       * of its stiffness: the committed tangent stays. At the commit the
-       * trial's tangent becomes the committed one (the last step's secant),
-       * used by the next step's predictor and K_0.
-       */
-      SymmetricTensor<4, 3>
-      secant_tangent(const Tensor<2, 3> &grad_u) const
-      {
-        const SymmetricTensor<4, 3> C = sample_stiffness();
-        const SymmetricTensor<2, 3> d_eps =
-          symmetrize(grad_u - committed_grad_u);
-        const SymmetricTensor<2, 3> d_sigma =
-          trial_response.stress - committed_response.stress;
-        const SymmetricTensor<2, 3> m    = C * d_eps;
-        const double                work = d_eps * m;
-        if (!(work > 0) ||
-            !(m.norm() > 1e-3 * committed_response.stress.norm()))
-          return committed_response.tangent;
-        const double a =
-          std::clamp((d_sigma * d_eps) / work, parameters.secant_minimum, 1.);
-        return C - ((1 - a) / work) * outer_product(m, m);
-      }
-
-      /** Six probes of the trial state in engine: C e_kl = d sigma / d eps_kl.
-       */
-      SymmetricTensor<4, 3>
-      probe_tangent()
-      {
-        const dem::RveState   trial = engine.state();
-        const double          h     = parameters.probe_strain;
-        const double          dt    = sample->parameters.time_step;
-        SymmetricTensor<4, 3> C;
-        for (const auto &c : fem::voigt_pairs)
-          {
-            SymmetricTensor<2, 3> stress[2];
-            for (int side = 0; side < 2; ++side)
-              {
-                Eigen::Matrix3d E = Eigen::Matrix3d::Zero();
-                E(c[0], c[1]) += 0.5 * h;
-                E(c[1], c[0]) += 0.5 * h;
-                if (side == 1)
-                  E = -E;
-                engine.set_state(trial);
-                engine.set_control(dem::CellControl::velocity_gradient_control(
-                  E / (parameters.probe_steps * dt)));
-                engine.run(parameters.probe_steps);
-                dem_particle_steps() +=
-                  parameters.probe_steps * trial.particles.size();
-                stress[side] =
-                  to_symmetric_tensor(engine.measurements().stress);
-              }
-            // d sigma / d eps_kl with eps_kl = eps_lk = h/2 (engineering h for
-            // shear).
-            const SymmetricTensor<2, 3> column =
-              (stress[0] - stress[1]) / (c[0] == c[1] ? 2 * h : 2 * h);
-            for (unsigned int i = 0; i < 3; ++i)
-              for (unsigned int j = i; j < 3; ++j)
-                C[i][j][c[0]][c[1]] = column[i][j] * (c[0] == c[1] ? 1.0 : 0.5);
-          }
-        engine.set_state(trial);
-        // Major symmetry (the Newton solver uses CG).
-        SymmetricTensor<4, 3> S;
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = i; j < 3; ++j)
-            for (unsigned int k = 0; k < 3; ++k)
-              for (unsigned int l = k; l < 3; ++l)
-                S[i][j][k][l] = 0.5 * (C[i][j][k][l] + C[k][l][i][j]);
-        return S;
+        return coupling::sample_stiffness(sample->moduli.bulk,
+                                          sample->moduli.shear);
       }
 
       void
       update_state_variables(const dem::RveState &s)
       {
-        const dem::Measurements &m    = s.measurements;
-        const dem::SoilStress    soil = dem::to_soil_stress(m.stress);
-        // NaN where eq. 26 is undefined (p <= 0 or B_0 outside [0, 1]).
-        const double b_sigma =
-          dem::stress_path_independent_degradation(m.bond_degradation_stress,
-                                                   soil.p,
-                                                   soil.q,
-                                                   parameters.envelope);
-        const dem::PlasticStrains eps_p =
-          dem::plastic_strains(s.cell.strain - sample->state.cell.strain,
-                               m.stress,
-                               sample->stress0,
-                               sample->moduli);
-        const double law =
-          parameters.law == RveModelParameters::EvolutionLaw::exponential ?
-            dem::exponential_degradation(eps_p.equivalent,
-                                         parameters.law_a,
-                                         parameters.law_b) :
-            dem::hyperbolic_degradation(eps_p.equivalent,
-                                        parameters.law_a,
-                                        parameters.law_b);
-        state_variables.assign(n_state_variables, 0.);
-        std::vector<double> &v    = state_variables;
-        v[sv_B_N]                 = m.bond_degradation_number;
-        v[sv_B_0]                 = m.bond_degradation_stress;
-        v[sv_B_sigma]             = b_sigma;
-        v[sv_eps_d_p]             = eps_p.equivalent;
-        v[sv_void_ratio]          = m.void_ratio;
-        v[sv_coordination_number] = m.coordination_number;
-        v[sv_intact_bond_fraction] =
-          sample->n_bonds0 ?
-            double(s.bonds.n_intact) / double(sample->n_bonds0) :
-            0.0;
-        v[sv_fabric_anisotropy] = dem::fabric_anisotropy(dem::fabric_tensor(s));
-        v[sv_B_sigma_law]       = law;
-        v[sv_B_sigma_error]     = law - b_sigma;
-        v[sv_dem_steps]         = double(s.step - sample->state.step);
+        state_variables = rve_state_variables(s, *sample, parameters);
       }
 
       const RveModelParameters        &parameters;
@@ -1087,8 +956,7 @@ namespace femxdem::coupling
   std::vector<std::string>
   RveModel::state_variable_names() const
   {
-    return {state_variable_names_in_order.begin(),
-            state_variable_names_in_order.end()};
+    return {rve_state_variable_names.begin(), rve_state_variable_names.end()};
   }
 
   double

@@ -5,6 +5,7 @@
 // Gauss points of a uniformly strained element carry the same stress.
 // The sample file comes from FEMXDEM_SAMPLE (made by a ctest fixture).
 #include "coupling/rve_material_point.h"
+#include "coupling/rve_tangent.h"
 #include "coupling/tensor_conversion.h"
 #include "dem/degradation_fits.h"
 #include "dem/loading.h"
@@ -630,6 +631,48 @@ TEST(RvePoint, FireWithoutRelaxationIsRefused)
   const std::uint64_t n_p = m->samples()[0]->state.particles.size();
   EXPECT_EQ(coupling::dem_particle_steps_total() - before, (50 + 100) * n_p);
   EXPECT_TRUE(std::isfinite(r.stress.norm()));
+}
+
+// coupling::secant_tangent as a pure function: a softening increment
+// (negative work) is clamped to the minimum factor, C_s : n = a_min C : n;
+// a stiffer-than-elastic one to C itself; an increment whose elastic stress
+// is below 1e-3 |sigma_n|, or with no work, keeps the committed tangent.
+TEST(RveTangent, SecantIsClampedAndKeepsTheCommittedTangentBelowTheNoise)
+{
+  const SymmetricTensor<4, 3> C = fem::isotropic_stiffness(3e8, 1.5e8);
+  SymmetricTensor<2, 3>       de, sigma_n;
+  de[2][2]      = -1e-3;
+  de[0][0]      = 3e-4;
+  sigma_n[0][0] = sigma_n[1][1] = sigma_n[2][2] = -1e5;
+  const SymmetricTensor<4, 3> committed         = 0.5 * C;
+  const SymmetricTensor<2, 3> m                 = C * de;
+  const double                work              = de * m;
+  // Softening: d_sigma against the elastic stress.
+  const auto soft =
+    coupling::secant_tangent(C, de, -0.1 * m, sigma_n, committed, 0.05);
+  EXPECT_LT((soft * de - 0.05 * m).norm(), 1e-12 * m.norm());
+  EXPECT_NEAR(de * (soft * de), 0.05 * work, 1e-12 * work);
+  // Stiffer than elastic: clamped to 1, C itself.
+  const auto stiff =
+    coupling::secant_tangent(C, de, 2. * m, sigma_n, committed, 0.05);
+  EXPECT_LT((stiff - C).norm(), 1e-12 * C.norm());
+  // A secant inside the clamp: a = 0.4.
+  const auto mid =
+    coupling::secant_tangent(C, de, 0.4 * m, sigma_n, committed, 0.05);
+  EXPECT_LT((mid * de - 0.4 * m).norm(), 1e-12 * m.norm());
+  // Below the noise: |C : de| = 1e-4 |sigma_n| keeps the committed tangent.
+  const SymmetricTensor<2, 3> tiny = (1e-4 * sigma_n.norm() / m.norm()) * de;
+  EXPECT_EQ(
+    coupling::secant_tangent(C, tiny, C * tiny, sigma_n, committed, 0.05),
+    committed);
+  // No increment (no work): the committed tangent.
+  EXPECT_EQ(coupling::secant_tangent(C,
+                                     SymmetricTensor<2, 3>(),
+                                     m,
+                                     sigma_n,
+                                     committed,
+                                     0.05),
+            committed);
 }
 
 // Tangent = sample secant: the sample's C softened along the increment from
