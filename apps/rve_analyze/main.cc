@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -38,7 +39,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <sys/stat.h>
 #include <utility>
 #include <vector>
 
@@ -284,8 +284,6 @@ main(int argc, char **argv)
           "the eq. 27 envelope has 4 parameters: give at least 4 --ctt "
           "series, got " +
           std::to_string(ctt.size()));
-      mkdir(output.c_str(), 0755);
-
       std::vector<Series> all;
       std::vector<double> peak_p, peak_q;
       for (const std::string &f : ctt)
@@ -346,6 +344,16 @@ main(int argc, char **argv)
                                            envelope_fit.parameters[2],
                                            envelope_fit.parameters[3]};
 
+      // The folder is made once every input has been read and fitted, so
+      // that a refused input leaves nothing behind.
+      {
+        std::error_code ec;
+        std::filesystem::create_directories(output, ec);
+        if (ec || !std::filesystem::is_directory(output))
+          throw std::runtime_error(
+            "--output '" + output + "': cannot create the directory (" +
+            (ec ? ec.message() : std::string("not a directory")) + ")");
+      }
       std::vector<double>               eps_all, bsigma_all, b0_all;
       std::vector<dem::DegradationPath> b0_paths, bsigma_paths;
       for (std::size_t i = 0; i < all.size(); ++i)

@@ -6,7 +6,9 @@ analysis must recover the law and find B_sigma less path-dependent than B_0.
 Also: the 'no peak' check by the last tenth of the strain; --predict (a
 path left out of the fits is predicted exactly for B_sigma and not for B_0,
 a path of another law not at all, the fit unchanged); --b0-column (B_0 from
-another column: its law recovered; a missing column refused by name).
+another column: its law recovered; a missing column refused by name);
+--output (a folder that cannot be made refused by name, none left by a
+refused input, missing parents made).
 Usage: check_rve_analyze.py <femxdem-rve-analyze> <work dir>"""
 import math
 import os
@@ -252,6 +254,29 @@ checks_predict.append(("without it the consolidation rows count (rms > 0.05)", w
 for name, good in checks_predict:
     print(f"{name}: {'ok' if good else 'FAIL'}")
     ok &= good
+
+# --output: a folder that cannot be made (below a regular file) is refused
+# naming the entry, and a refused input (a series with no peak) leaves no
+# output folder behind; parents of a new folder are made.
+blocked = os.path.join(work, "a_file")
+open(blocked, "w").write("not a folder\n")
+r = subprocess.run([app, "--output", os.path.join(blocked, "out"), "--ctt", *ctt],
+                   capture_output=True, text=True)
+good = r.returncode != 0 and "--output '" in r.stderr and "cannot create the directory" in r.stderr
+print(f"--output below a file refused by name: {'ok' if good else 'FAIL'} ({r.stderr.strip()[:160]})")
+ok &= good
+refused = os.path.join(work, "refused_out")
+r = subprocess.run([app, "--output", refused, "--ctt", *ctt[:3], write("ctt_rising.tsv", [(1e5, q, 0., 0.)
+                    for q in (1e4, 2e4, 3e4, 4e4, 5e4, 6e4, 7e4, 8e4, 9e4, 1e5)])],
+                   capture_output=True, text=True)
+good = r.returncode != 0 and not os.path.exists(refused)
+print(f"a refused input leaves no output folder: {'ok' if good else 'FAIL'} ({r.stderr.strip()[:120]})")
+ok &= good
+nested = os.path.join(work, "new_parent", "child")
+r = subprocess.run([app, "--output", nested, "--ctt", *ctt], capture_output=True, text=True)
+good = r.returncode == 0 and os.path.exists(os.path.join(nested, "analysis.txt"))
+print(f"--output with a missing parent is made: {'ok' if good else 'FAIL'} ({r.stderr.strip()[:120]})")
+ok &= good
 
 # The Figure 10-12 plot script reads the analysis directory.
 try:
