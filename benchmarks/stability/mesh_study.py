@@ -3,6 +3,7 @@
 (issue 14, section 2; docs/stability.md "Mesh refinement").
 
     benchmarks/stability/mesh_study.py --build build [--work DIR] [--meshes 2,1,4;3,1,6;4,1,8]
+        [--step-factors 1,0.98,1.02] [--threads 2]
 
 Runs apps/bvp/cases/plane_strain_biaxial/small.prm (the dense sample-II
 library; make it first: apps/bvp/samples/make_library.sh build/apps/femxdem-rve
@@ -16,6 +17,11 @@ cells being equal) whose eps_d^p exceeds half the largest, and that fraction
 times the width W (an equivalent band width w = f W for a band across the
 specimen), and w / h_x. A band whose width follows the mesh has w / h_x
 constant; a material length would keep w constant.
+
+--step-factors runs each mesh again with its load step (Initial and Maximum
+step) times each factor: runs that differ only in their step sequence, whose
+spread is the chaotic floor that a mesh effect must exceed to be seen
+(column step_factor; 1 is the case's own step).
 """
 import argparse
 import glob
@@ -41,21 +47,35 @@ SETTINGS = {DEM + "Relaxation method": "FIRE", DEM + "Relaxation steps": "300",
             DEM + "History points": ""}
 
 
-def run(build, work, mesh):
+def case_step():
+    """The case's own load step (Time stepping/Maximum step)."""
+    for line in open(CASE):
+        words = line.split()
+        if words[:3] == ["set", "Maximum", "step"]:
+            return float(words[-1])
+    sys.exit(f"mesh_study.py: no Maximum step in {CASE}")
+
+
+def run(build, work, mesh, factor=1.0, threads=2):
     name = "m" + "".join(mesh.replace(" ", "").split(","))
+    if factor != 1.0:
+        name += f"_x{factor:g}"
     directory = os.path.join(work, name)
     stats = os.path.join(directory, "run_statistics.tsv")
     if not os.path.exists(stats):
-        text = override(open(CASE).read(),
-                        {**SETTINGS, "Mesh/Subdivisions": mesh,
-                         "Output/Directory": directory},
-                        os.path.dirname(CASE))
+        settings = {**SETTINGS, "Mesh/Subdivisions": mesh,
+                    "Output/Directory": directory}
+        if factor != 1.0:
+            step = f"{case_step() * factor:.10g}"
+            settings["Time stepping/Initial step"] = step
+            settings["Time stepping/Maximum step"] = step
+        text = override(open(CASE).read(), settings, os.path.dirname(CASE))
         prm = os.path.join(work, name + ".prm")
         open(prm, "w").write(text)
         start = time.time()
         with open(os.path.join(work, name + ".log"), "w") as log:
             code = subprocess.call([os.path.join(build, "apps", "femxdem-bvp"),
-                                    "--threads", "2", prm], stdout=log,
+                                    "--threads", str(threads), prm], stdout=log,
                                    stderr=subprocess.STDOUT)
         print(f"  {name}: exit {code}, {time.time() - start:.1f} s", flush=True)
         if code != 0:
@@ -68,7 +88,7 @@ def table(path):
     return rows[0], [[float(v) for v in r] for r in rows[1:]]
 
 
-def measures(name, directory, mesh):
+def measures(name, directory, mesh, factor=1.0):
     nx, ny, nz = (int(v) for v in mesh.split(","))
     head, rows = table(os.path.join(directory, "load_displacement.tsv"))
     t = numpy.array([r[head.index("time")] for r in rows])
@@ -81,7 +101,8 @@ def measures(name, directory, mesh):
         e = numpy.array(g["eps_d_p"])
     band = float(numpy.mean(e > 0.5 * e.max()))
     h = WIDTH / nx
-    return {"mesh": mesh.replace(" ", ""), "cells": nx * ny * nz,
+    return {"mesh": mesh.replace(" ", ""), "step_factor": factor,
+            "cells": nx * ny * nz,
             "rves": nx * ny * nz * 8, "h_x[m]": h,
             "wall_time[s]": stat["wall_time(s)"],
             "newton_iterations": stat["newton_iterations"],
@@ -97,7 +118,17 @@ def main():
     p.add_argument("--work", default=None)
     p.add_argument("--meshes", default="2,1,4;3,1,6;4,1,8")
     p.add_argument("--out", default=None)
+    p.add_argument("--step-factors", default="1",
+                   help="load-step factors per mesh, comma separated (floor runs)")
+    p.add_argument("--threads", type=int, default=2)
     a = p.parse_args()
+    try:
+        factors = [float(v) for v in a.step_factors.split(",")]
+    except ValueError:
+        sys.exit(f"mesh_study.py: --step-factors '{a.step_factors}' is not a "
+                 "comma-separated list of numbers")
+    if not factors or min(factors) <= 0:
+        sys.exit(f"mesh_study.py: --step-factors '{a.step_factors}' must be positive")
     build = os.path.abspath(a.build)
     work = os.path.abspath(a.work or os.path.join(build, "mesh_study"))
     os.makedirs(work, exist_ok=True)
@@ -107,10 +138,12 @@ def main():
                      "with apps/bvp/samples/make_library.sh (see --help)")
     rows = []
     for mesh in a.meshes.split(";"):
-        r = run(build, work, mesh)
-        if r is None:
-            sys.exit(f"mesh_study.py: the run on mesh {mesh} failed (its log is in {work})")
-        rows.append(measures(r[0], r[1], mesh))
+        for factor in factors:
+            r = run(build, work, mesh, factor, a.threads)
+            if r is None:
+                sys.exit(f"mesh_study.py: the run on mesh {mesh} (step x {factor:g}) "
+                         f"failed (its log is in {work})")
+            rows.append(measures(r[0], r[1], mesh, factor))
     out = a.out or os.path.join(work, "mesh_study.tsv")
     cols = list(rows[0])
     with open(out + ".tmp", "w") as f:
