@@ -115,21 +115,8 @@ namespace femxdem::dem
             properties.size() == other.properties.size()))
         return false;
       for (std::size_t b = 0; b < properties.size(); ++b)
-        {
-          const BondProperties &p = properties[b], &q = other.properties[b];
-          if (p.normal_stiffness != q.normal_stiffness ||
-              p.shear_stiffness != q.shear_stiffness ||
-              p.rolling_stiffness != q.rolling_stiffness ||
-              p.twisting_stiffness != q.twisting_stiffness ||
-              p.radius != q.radius || p.thickness != q.thickness ||
-              p.compressive_capacity != q.compressive_capacity ||
-              p.tensile_capacity != q.tensile_capacity ||
-              p.inverse_capacity_range != q.inverse_capacity_range ||
-              p.shear_factor != q.shear_factor ||
-              p.rolling_factor != q.rolling_factor ||
-              p.twisting_factor != q.twisting_factor)
-            return false;
-        }
+        if (!fields_equal(properties[b], other.properties[b]))
+          return false;
       return true;
     }
   };

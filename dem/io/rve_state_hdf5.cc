@@ -11,6 +11,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace femxdem::dem
@@ -337,41 +339,65 @@ namespace femxdem::dem
       f("n_broken_bonds", m.n_broken_bonds);
     }
 
-    constexpr int bond_property_count = 12;
+    constexpr int bond_property_count =
+      std::tuple_size_v<decltype(BondProperties::fields())>;
 
+    /** The fields of @p b in order (bonds/properties, one row). */
     void
     pack(const BondProperties &b, double *out)
     {
-      const double values[bond_property_count] = {b.normal_stiffness,
-                                                  b.shear_stiffness,
-                                                  b.rolling_stiffness,
-                                                  b.twisting_stiffness,
-                                                  b.radius,
-                                                  b.thickness,
-                                                  b.compressive_capacity,
-                                                  b.tensile_capacity,
-                                                  b.inverse_capacity_range,
-                                                  b.shear_factor,
-                                                  b.rolling_factor,
-                                                  b.twisting_factor};
-      std::memcpy(out, values, sizeof(values));
+      for_each_field<BondProperties>(
+        [&](const auto &f) { *out++ = b.*(f.member); });
     }
 
     BondProperties
     unpack(const double *in)
     {
-      return {in[0],
-              in[1],
-              in[2],
-              in[3],
-              in[4],
-              in[5],
-              in[6],
-              in[7],
-              in[8],
-              in[9],
-              in[10],
-              in[11]};
+      BondProperties b;
+      for_each_field<BondProperties>(
+        [&](const auto &f) { b.*(f.member) = *in++; });
+      return b;
+    }
+
+    /** One dataset per field of S (a history struct), named by it: the
+     *  field's values over @p items. */
+    template <class S>
+    void
+    write_fields(const Writer         &w,
+                 const hid_t           group,
+                 const std::vector<S> &items)
+    {
+      for_each_field<S>([&](const auto &f) {
+        using T = typename std::decay_t<decltype(f)>::type;
+        std::vector<T> column(items.size());
+        for (std::size_t k = 0; k < items.size(); ++k)
+          column[k] = items[k].*(f.member);
+        if constexpr (std::is_same_v<T, double>)
+          w.doubles(group, f.name, column);
+        else
+          w.vectors(group, f.name, column);
+      });
+    }
+
+    /** write_fields() read back into @p items (resized to @p n). */
+    template <class S>
+    void
+    read_fields(const Reader     &r,
+                const hid_t       group,
+                const std::size_t n,
+                std::vector<S>   &items)
+    {
+      items.resize(n);
+      for_each_field<S>([&](const auto &f) {
+        using T = typename std::decay_t<decltype(f)>::type;
+        std::vector<T> column;
+        if constexpr (std::is_same_v<T, double>)
+          r.doubles(group, f.name, n, column);
+        else
+          r.vectors(group, f.name, n, column);
+        for (std::size_t k = 0; k < n; ++k)
+          items[k].*(f.member) = column[k];
+      });
     }
   } // namespace
 
@@ -430,20 +456,10 @@ namespace femxdem::dem
         Handle                       g(group("pairs"), H5Gclose);
         const PairList              &pl = s.pairs;
         const std::size_t            m  = pl.size();
-        std::vector<Eigen::Vector3d> shear(m), rolling(m);
-        std::vector<double>          twisting(m);
-        for (std::size_t k = 0; k < m; ++k)
-          {
-            shear[k]    = pl.history[k].shear_force;
-            rolling[k]  = pl.history[k].rolling_moment;
-            twisting[k] = pl.history[k].twisting_moment;
-          }
         w.dataset(g, "keys", H5T_NATIVE_UINT64, pl.keys.data(), m, 1);
         w.vectors(g, "image_shift", pl.image_shift);
         w.vectors(g, "normal", pl.normal);
-        w.vectors(g, "shear_force", shear);
-        w.vectors(g, "rolling_moment", rolling);
-        w.doubles(g, "twisting_moment", twisting);
+        write_fields(w, g, pl.history);
         w.dataset(g, "bond", H5T_NATIVE_INT32, pl.bond.data(), m, 1);
         w.vectors(g, "force", pl.force);
         w.dataset(g, "active", H5T_NATIVE_UINT8, s.pair_active.data(), m, 1);
@@ -452,17 +468,9 @@ namespace femxdem::dem
         Handle              g(group("bonds"), H5Gclose);
         const BondList     &bl = s.bonds;
         const std::size_t   n  = bl.size();
-        std::vector<double> properties(n * bond_property_count),
-          normal_force(n), twisting(n);
-        std::vector<Eigen::Vector3d> shear(n), rolling(n);
+        std::vector<double> properties(n * bond_property_count);
         for (std::size_t b = 0; b < n; ++b)
-          {
-            pack(bl.properties[b], &properties[b * bond_property_count]);
-            normal_force[b] = bl.history[b].normal_force;
-            shear[b]        = bl.history[b].shear_force;
-            rolling[b]      = bl.history[b].rolling_moment;
-            twisting[b]     = bl.history[b].twisting_moment;
-          }
+          pack(bl.properties[b], &properties[b * bond_property_count]);
         w.dataset(g, "keys", H5T_NATIVE_UINT64, bl.keys.data(), n, 1);
         w.dataset(g,
                   "properties",
@@ -470,17 +478,10 @@ namespace femxdem::dem
                   properties.data(),
                   n,
                   bond_property_count);
-        w.string_attribute(
-          g,
-          "properties_columns",
-          "normal_stiffness shear_stiffness rolling_stiffness "
-          "twisting_stiffness radius thickness compressive_capacity "
-          "tensile_capacity inverse_capacity_range shear_factor "
-          "rolling_factor twisting_factor");
-        w.doubles(g, "normal_force", normal_force);
-        w.vectors(g, "shear_force", shear);
-        w.vectors(g, "rolling_moment", rolling);
-        w.doubles(g, "twisting_moment", twisting);
+        w.string_attribute(g,
+                           "properties_columns",
+                           field_names<BondProperties>());
+        write_fields(w, g, bl.history);
         w.dataset(g, "intact", H5T_NATIVE_UINT8, bl.intact.data(), n, 1);
         const std::uint64_t n_intact = bl.n_intact;
         w.attribute(g, "n_intact", H5T_NATIVE_UINT64, &n_intact);
@@ -635,14 +636,7 @@ namespace femxdem::dem
       r.dataset(g, "keys", H5T_NATIVE_UINT64, pl.keys.data(), m, 1);
       r.vectors(g, "image_shift", m, pl.image_shift);
       r.vectors(g, "normal", m, pl.normal);
-      std::vector<Eigen::Vector3d> shear, rolling;
-      std::vector<double>          twisting;
-      r.vectors(g, "shear_force", m, shear);
-      r.vectors(g, "rolling_moment", m, rolling);
-      r.doubles(g, "twisting_moment", m, twisting);
-      pl.history.resize(m);
-      for (std::size_t k = 0; k < m; ++k)
-        pl.history[k] = {shear[k], rolling[k], twisting[k]};
+      read_fields(r, g, m, pl.history);
       pl.bond.resize(m);
       r.dataset(g, "bond", H5T_NATIVE_INT32, pl.bond.data(), m, 1);
       r.vectors(g, "force", m, pl.force);
@@ -662,19 +656,10 @@ namespace femxdem::dem
                 properties.data(),
                 n,
                 bond_property_count);
-      std::vector<double>          normal_force, twisting;
-      std::vector<Eigen::Vector3d> shear, rolling;
-      r.doubles(g, "normal_force", n, normal_force);
-      r.vectors(g, "shear_force", n, shear);
-      r.vectors(g, "rolling_moment", n, rolling);
-      r.doubles(g, "twisting_moment", n, twisting);
+      read_fields(r, g, n, bl.history);
       bl.properties.resize(n);
-      bl.history.resize(n);
       for (std::size_t b = 0; b < n; ++b)
-        {
-          bl.properties[b] = unpack(&properties[b * bond_property_count]);
-          bl.history[b] = {normal_force[b], shear[b], rolling[b], twisting[b]};
-        }
+        bl.properties[b] = unpack(&properties[b * bond_property_count]);
       bl.intact.resize(n);
       r.dataset(g, "intact", H5T_NATIVE_UINT8, bl.intact.data(), n, 1);
       std::uint64_t n_intact = 0;

@@ -34,6 +34,7 @@
  */
 
 #include "dem/contact_parameters.h"
+#include "dem/field_list.h"
 #include "dem/laws/bonded_rolling_twisting_kernel.h"
 #include "dem/laws/law_list.h"
 
@@ -160,6 +161,27 @@ namespace femxdem::dem
     double shear_factor;
     double rolling_factor;
     double twisting_factor;
+
+    /** Its fields in order (dem/field_list.h): the HDF5 image's
+     *  bonds/properties columns and BondList::operator==. */
+    static constexpr auto
+    fields()
+    {
+      using B = BondProperties;
+      return std::make_tuple(
+        field("normal_stiffness", &B::normal_stiffness),
+        field("shear_stiffness", &B::shear_stiffness),
+        field("rolling_stiffness", &B::rolling_stiffness),
+        field("twisting_stiffness", &B::twisting_stiffness),
+        field("radius", &B::radius),
+        field("thickness", &B::thickness),
+        field("compressive_capacity", &B::compressive_capacity),
+        field("tensile_capacity", &B::tensile_capacity),
+        field("inverse_capacity_range", &B::inverse_capacity_range),
+        field("shear_factor", &B::shear_factor),
+        field("rolling_factor", &B::rolling_factor),
+        field("twisting_factor", &B::twisting_factor));
+    }
   };
 
   /** Series compliances of the bond (spec B5-B7) for one particle side [m/N].
@@ -238,12 +260,21 @@ namespace femxdem::dem
       Eigen::Vector3d::Zero();   ///< M_r^p on 2 [N m]
     double twisting_moment = 0.; ///< M_t^p on 2 about n [N m]
 
+    /** Its fields in order (dem/field_list.h): compared, and written to the
+     *  HDF5 image as pairs/<name>. */
+    static constexpr auto
+    fields()
+    {
+      using H = ParticleContactHistory;
+      return std::make_tuple(field("shear_force", &H::shear_force),
+                             field("rolling_moment", &H::rolling_moment),
+                             field("twisting_moment", &H::twisting_moment));
+    }
+
     bool
     operator==(const ParticleContactHistory &other) const
     {
-      return shear_force == other.shear_force &&
-             rolling_moment == other.rolling_moment &&
-             twisting_moment == other.twisting_moment;
+      return fields_equal(*this, other);
     }
   };
 
@@ -256,15 +287,28 @@ namespace femxdem::dem
       Eigen::Vector3d::Zero();   ///< M_r^b on 2 [N m]
     double twisting_moment = 0.; ///< M_t^b on 2 about n [N m]
 
+    /** Its fields in order (dem/field_list.h): compared, and written to the
+     *  HDF5 image as bonds/<name>. */
+    static constexpr auto
+    fields()
+    {
+      using H = BondHistory;
+      return std::make_tuple(field("normal_force", &H::normal_force),
+                             field("shear_force", &H::shear_force),
+                             field("rolling_moment", &H::rolling_moment),
+                             field("twisting_moment", &H::twisting_moment));
+    }
+
     bool
     operator==(const BondHistory &other) const
     {
-      return normal_force == other.normal_force &&
-             shear_force == other.shear_force &&
-             rolling_moment == other.rolling_moment &&
-             twisting_moment == other.twisting_moment;
+      return fields_equal(*this, other);
     }
   };
+  static_assert(fields_cover<BondProperties>() &&
+                  fields_cover<ParticleContactHistory>() &&
+                  fields_cover<BondHistory>(),
+                "a member of a law's pair data is missing from its fields()");
 
   /**
    * Kinematics of one contact over one step (spec K1-K7).

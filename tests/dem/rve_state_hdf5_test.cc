@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <type_traits>
 
 using namespace femxdem::dem;
 
@@ -71,6 +72,69 @@ TEST(RveStateHdf5, RoundTripIsBitExactAndContinuesIdentically)
   rve.run(2000);
   reloaded.run(2000);
   EXPECT_TRUE(reloaded.state() == rve.state());
+}
+
+// The field lists of the pair data (dem/field_list.h): a change in any one
+// listed field makes the states differ (operator== iterates the list), and
+// every history field is written as its own dataset, pairs/<name> or
+// bonds/<name>, and read back, so a field that the list names is compared
+// and saved everywhere.
+namespace
+{
+  template <class S>
+  void
+  expect_each_field_compared(const S &value, const char *what)
+  {
+    for_each_field<S>([&](const auto &f) {
+      S changed = value;
+      using T   = typename std::decay_t<decltype(f)>::type;
+      if constexpr (std::is_same_v<T, double>)
+        changed.*(f.member) += 1.;
+      else
+        (changed.*(f.member))[1] += 1.;
+      EXPECT_FALSE(changed == value) << what << "." << f.name;
+      EXPECT_FALSE(value == changed) << what << "." << f.name;
+    });
+  }
+} // namespace
+
+TEST(RveStateHdf5, EveryListedFieldIsComparedAndSavedByName)
+{
+  RveParameters parameters;
+  parameters.contact.bond_compressive_strength = 25e6;
+  const PeriodicRve rve = sheared_bonded_sample(parameters);
+  const RveState   &s   = rve.state();
+  ASSERT_GT(s.pairs.size(), 0u);
+  ASSERT_GT(s.bonds.size(), 0u);
+  expect_each_field_compared(s.pairs.history[0], "ParticleContactHistory");
+  expect_each_field_compared(s.bonds.history[0], "BondHistory");
+  // BondProperties has no operator== of its own: BondList's compares it.
+  for_each_field<BondProperties>([&](const auto &f) {
+    RveState changed = s;
+    changed.bonds.properties[0].*(f.member) *= 2.;
+    EXPECT_FALSE(changed.bonds == s.bonds) << "BondProperties." << f.name;
+  });
+  EXPECT_EQ(field_names<BondProperties>(),
+            "normal_stiffness shear_stiffness rolling_stiffness "
+            "twisting_stiffness radius thickness compressive_capacity "
+            "tensile_capacity inverse_capacity_range shear_factor "
+            "rolling_factor twisting_factor");
+
+  const std::string path = ::testing::TempDir() + "fields.h5";
+  write_rve_state_hdf5(path, s, parameters.contact, {});
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const auto has = [&](const std::string &name) {
+    return H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0;
+  };
+  for_each_field<ParticleContactHistory>([&](const auto &f) {
+    EXPECT_TRUE(has(std::string("pairs/") + f.name)) << f.name;
+  });
+  for_each_field<BondHistory>([&](const auto &f) {
+    EXPECT_TRUE(has(std::string("bonds/") + f.name)) << f.name;
+  });
+  H5Fclose(file);
+  EXPECT_TRUE(read_rve_state_hdf5(path).state == s);
 }
 
 // The energy accounts (docs/energy_balance.md) are saved in a group
