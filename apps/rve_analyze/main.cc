@@ -344,8 +344,9 @@ main(int argc, char **argv)
                                            envelope_fit.parameters[2],
                                            envelope_fit.parameters[3]};
 
-      // The folder is made once every input has been read and fitted, so
-      // that a refused input leaves nothing behind.
+      // The folder is made once every series is read and checked and the
+      // envelope fitted, so that such a refused input leaves nothing behind
+      // (a missing column or a failed degradation fit is found later).
       {
         std::error_code ec;
         std::filesystem::create_directories(output, ec);

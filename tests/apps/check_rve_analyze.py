@@ -258,6 +258,12 @@ for name, good in checks_predict:
 # --output: a folder that cannot be made (below a regular file) is refused
 # naming the entry, and a refused input (a series with no peak) leaves no
 # output folder behind; parents of a new folder are made.
+import shutil  # noqa: E402
+for stale in ("a_file", "refused_out", "new_parent"):
+    path = os.path.join(work, stale)
+    shutil.rmtree(path, ignore_errors=True)
+    if os.path.isfile(path):
+        os.remove(path)
 blocked = os.path.join(work, "a_file")
 open(blocked, "w").write("not a folder\n")
 r = subprocess.run([app, "--output", os.path.join(blocked, "out"), "--ctt", *ctt],
@@ -266,10 +272,13 @@ good = r.returncode != 0 and "--output '" in r.stderr and "cannot create the dir
 print(f"--output below a file refused by name: {'ok' if good else 'FAIL'} ({r.stderr.strip()[:160]})")
 ok &= good
 refused = os.path.join(work, "refused_out")
-r = subprocess.run([app, "--output", refused, "--ctt", *ctt[:3], write("ctt_rising.tsv", [(1e5, q, 0., 0.)
-                    for q in (1e4, 2e4, 3e4, 4e4, 5e4, 6e4, 7e4, 8e4, 9e4, 1e5)])],
+# A CTT at sigma_3 = 100 kPa (p = sigma_3 + q/3) whose q still rises at its
+# end: refused as "shows no peak", after the series are read.
+rising = write("ctt_rising.tsv", ctt_rows([0.001 * k for k in range(1, 101)], 0.2))
+r = subprocess.run([app, "--output", refused, "--ctt", *ctt[:3], rising],
                    capture_output=True, text=True)
-good = r.returncode != 0 and not os.path.exists(refused)
+good = (r.returncode != 0 and "shows no peak" in r.stderr
+        and not os.path.exists(refused))
 print(f"a refused input leaves no output folder: {'ok' if good else 'FAIL'} ({r.stderr.strip()[:120]})")
 ok &= good
 nested = os.path.join(work, "new_parent", "child")

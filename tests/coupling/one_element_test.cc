@@ -636,7 +636,7 @@ TEST(RvePoint, FireWithoutRelaxationIsRefused)
 // coupling::secant_tangent as a pure function: a softening increment
 // (negative work) is clamped to the minimum factor, C_s : n = a_min C : n;
 // a stiffer-than-elastic one to C itself; an increment whose elastic stress
-// is below 1e-3 |sigma_n|, or with no work, keeps the committed tangent.
+// is below 1e-3 |sigma_n| (or none) keeps the committed tangent.
 TEST(RveTangent, SecantIsClampedAndKeepsTheCommittedTangentBelowTheNoise)
 {
   const SymmetricTensor<4, 3> C = fem::isotropic_stiffness(3e8, 1.5e8);
@@ -665,7 +665,8 @@ TEST(RveTangent, SecantIsClampedAndKeepsTheCommittedTangentBelowTheNoise)
   EXPECT_EQ(
     coupling::secant_tangent(C, tiny, C * tiny, sigma_n, committed, 0.05),
     committed);
-  // No increment (no work): the committed tangent.
+  // No increment: the committed tangent (through the noise test; work <= 0
+  // cannot occur for a nonzero increment with C positive definite).
   EXPECT_EQ(coupling::secant_tangent(C,
                                      SymmetricTensor<2, 3>(),
                                      m,

@@ -111,7 +111,8 @@ TEST(RveStateHdf5, EveryListedFieldIsComparedAndSavedByName)
   // BondProperties has no operator== of its own: BondList's compares it.
   for_each_field<BondProperties>([&](const auto &f) {
     RveState changed = s;
-    changed.bonds.properties[0].*(f.member) *= 2.;
+    double  &v       = changed.bonds.properties[0].*(f.member);
+    v                = v != 0. ? 2. * v : 1.; // a change at any magnitude
     EXPECT_FALSE(changed.bonds == s.bonds) << "BondProperties." << f.name;
   });
   EXPECT_EQ(field_names<BondProperties>(),
