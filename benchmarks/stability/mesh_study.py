@@ -47,13 +47,13 @@ SETTINGS = {DEM + "Relaxation method": "FIRE", DEM + "Relaxation steps": "300",
             DEM + "History points": ""}
 
 
-def case_step():
-    """The case's own load step (Time stepping/Maximum step)."""
+def case_step(which):
+    """The case's own Time stepping/<which> step (Initial or Maximum)."""
     for line in open(CASE):
         words = line.split()
-        if words[:3] == ["set", "Maximum", "step"]:
+        if words[:3] == ["set", which, "step"]:
             return float(words[-1])
-    sys.exit(f"mesh_study.py: no Maximum step in {CASE}")
+    sys.exit(f"mesh_study.py: no {which} step in {CASE}")
 
 
 def run(build, work, mesh, factor=1.0, threads=2):
@@ -66,9 +66,8 @@ def run(build, work, mesh, factor=1.0, threads=2):
         settings = {**SETTINGS, "Mesh/Subdivisions": mesh,
                     "Output/Directory": directory}
         if factor != 1.0:
-            step = f"{case_step() * factor:.10g}"
-            settings["Time stepping/Initial step"] = step
-            settings["Time stepping/Maximum step"] = step
+            for which in ("Initial", "Maximum"):
+                settings[f"Time stepping/{which} step"] = f"{case_step(which) * factor:.10g}"
         text = override(open(CASE).read(), settings, os.path.dirname(CASE))
         prm = os.path.join(work, name + ".prm")
         open(prm, "w").write(text)
