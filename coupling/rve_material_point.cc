@@ -11,6 +11,7 @@
 #include "dem/conventions.h"
 #include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
+#include "fem/models/linear_elastic.h"
 #include "fem/paths.h"
 #include "fem/quasi_static_solver.h"
 #include "fem/voigt.h"
@@ -818,8 +819,8 @@ namespace femxdem::coupling
       SymmetricTensor<4, 3>
       sample_stiffness() const
       {
-        return coupling::sample_stiffness(sample->moduli.bulk,
-                                          sample->moduli.shear);
+        return fem::isotropic_stiffness(sample->moduli.bulk,
+                                        sample->moduli.shear);
       }
 
       void

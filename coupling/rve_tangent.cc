@@ -2,7 +2,6 @@
 
 #include "coupling/tensor_conversion.h"
 #include "dem/contact_network.h"
-#include "fem/models/linear_elastic.h"
 #include "fem/voigt.h"
 
 #include <algorithm>
@@ -10,12 +9,6 @@
 namespace femxdem::coupling
 {
   using namespace dealii;
-
-  SymmetricTensor<4, 3>
-  sample_stiffness(const double bulk, const double shear)
-  {
-    return fem::isotropic_stiffness(bulk, shear);
-  }
 
   SymmetricTensor<4, 3>
   network_tangent(const dem::PeriodicRve &rve, const bool relaxed)

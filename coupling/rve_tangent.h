@@ -8,7 +8,7 @@
  * - relaxed network: the elastic stiffness of the current contact network
  *   with the particles relaxed to equilibrium (dem/contact_network.h);
  * - contact stiffness: its affine (Voigt) bound;
- * - sample moduli: the sample's isotropic K, G;
+ * - sample moduli: the sample's isotropic K, G (fem::isotropic_stiffness);
  * - sample secant: those moduli softened along the increment by its work
  *   secant (docs/newton.md);
  * - probe: central differences of six strain probes of the trial state.
@@ -24,11 +24,6 @@
 
 namespace femxdem::coupling
 {
-  /** Isotropic stiffness of bulk modulus @p bulk and shear modulus
-   *  @p shear [Pa]. */
-  dealii::SymmetricTensor<4, 3>
-  sample_stiffness(double bulk, double shear);
-
   /** The network tangent of @p rve's current state: the relaxed network's
    *  stiffness if @p relaxed, else the contact stiffness (affine bound). */
   dealii::SymmetricTensor<4, 3>
