@@ -1,13 +1,12 @@
 #include "coupling/run_statistics.h"
 
 #include "coupling/rve_material_point.h"
+#include "fem/tsv_series.h"
 #include "fem/write_atomically.h"
 
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
-#include <iomanip>
-#include <sstream>
 
 namespace femxdem::coupling
 {
@@ -39,19 +38,33 @@ namespace femxdem::coupling
           << full << " from the committed state, " << continued
           << " continued, " << cached << " cached, " << predicted
           << " predicted" << std::endl;
-    std::ostringstream row;
-    row << "wall_time(s)\tcpu_time(s)\tsteps\tcuts\tnewton_iterations\t"
-           "failed_iterations\tline_search_steps\tevaluations\t"
-           "dem_particle_steps\trve_full\trve_continued\trve_cached\t"
-           "evaluate(s)\tassemble(s)\tsolve(s)\trve_relaxation_steps\t"
-           "rve_relaxation_capped\trve_predicted\tstagnated_steps\n"
-        << std::setprecision(8) << wall << '\t' << cpu << '\t' << t.steps
-        << '\t' << t.cuts << '\t' << t.newton_iterations << '\t'
-        << t.failed_iterations << '\t' << t.line_search_steps << '\t'
-        << t.evaluations << '\t' << steps << '\t' << full << '\t' << continued
-        << '\t' << cached << '\t' << t.evaluate << '\t' << t.assemble << '\t'
-        << t.solve << '\t' << relaxation << '\t' << capped << '\t' << predicted
-        << '\t' << t.stagnated_steps << '\n';
-    fem::write_atomically(directory + "/run_statistics.tsv", row.str());
+    const std::vector<fem::SeriesColumn> columns = {
+      {"wall_time", "s"},
+      {"cpu_time", "s"},
+      {"steps", "-"},
+      {"cuts", "-"},
+      {"newton_iterations", "-"},
+      {"failed_iterations", "-"},
+      {"line_search_steps", "-"},
+      {"evaluations", "-"},
+      {"dem_particle_steps", "-"},
+      {"rve_full", "-"},
+      {"rve_continued", "-"},
+      {"rve_cached", "-"},
+      {"evaluate", "s"},
+      {"assemble", "s"},
+      {"solve", "s"},
+      {"rve_relaxation_steps", "-"},
+      {"rve_relaxation_capped", "-"},
+      {"rve_predicted", "-"},
+      {"stagnated_steps", "-"}};
+    fem::SeriesRow row(columns, 8);
+    row << wall << cpu << t.steps << t.cuts << t.newton_iterations
+        << t.failed_iterations << t.line_search_steps << t.evaluations << steps
+        << full << continued << cached << t.evaluate << t.assemble << t.solve
+        << relaxation << capped << predicted << t.stagnated_steps;
+    fem::write_atomically(directory + "/run_statistics.tsv",
+                          fem::series_header(columns) + "\n" + row.str() +
+                            "\n");
   }
 } // namespace femxdem::coupling

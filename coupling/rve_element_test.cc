@@ -457,6 +457,57 @@ namespace femxdem::coupling
     return settings;
   }
 
+  namespace
+  {
+    /** The columns of a series (fem/tsv_series.h), with eta_f and B_sigma
+     *  when there is an @p envelope and the energies when @p energy is
+     *  tracked. */
+    std::vector<fem::SeriesColumn>
+    series_columns(const bool envelope, const bool energy)
+    {
+      std::vector<fem::SeriesColumn> c = {{"stage", "-"},
+                                          {"step", "-"},
+                                          {"time", "s"},
+                                          {"epsilon_1", "-"},
+                                          {"epsilon_2", "-"},
+                                          {"epsilon_3", "-"},
+                                          {"epsilon_v", "-"},
+                                          {"epsilon_s", "-"},
+                                          {"sigma_1", "Pa"},
+                                          {"sigma_2", "Pa"},
+                                          {"sigma_3", "Pa"},
+                                          {"p", "Pa"},
+                                          {"q", "Pa"},
+                                          {"void_ratio", "-"},
+                                          {"B_N", "-"},
+                                          {"B_0", "-"},
+                                          {"coordination_number", "-"},
+                                          {"intact_bonds", "-"},
+                                          {"broken_bonds", "-"},
+                                          {"inertial_number", "-"},
+                                          {"unbalanced_force_ratio", "-"},
+                                          {"epsilon_v_p", "-"},
+                                          {"epsilon_s_p", "-"},
+                                          {"epsilon_d_p", "-"},
+                                          {"B_0_axial", "-"}};
+      if (envelope)
+        c.insert(c.end(), {{"eta_f", "-"}, {"B_sigma", "-"}});
+      if (energy)
+        for (const char *name : {"boundary_work",
+                                 "stored_energy",
+                                 "kinetic_energy",
+                                 "dissipated_sliding",
+                                 "dissipated_rolling",
+                                 "dissipated_twisting",
+                                 "dissipated_damping",
+                                 "dissipated_bond_breakage",
+                                 "dissipated_fire",
+                                 "energy_imbalance"})
+          c.push_back({name, "J"});
+      return c;
+    }
+  } // namespace
+
   RveSeriesWriter::RveSeriesWriter(
     const std::string                          &file,
     const dem::PeriodicRve                     &start,
@@ -469,32 +520,9 @@ namespace femxdem::coupling
     , moduli(moduli)
     , envelope(envelope)
   {
-    const char *columns[] = {"stage (-)",
-                             "step (-)",
-                             "time (s)",
-                             "epsilon_1 (-)",
-                             "epsilon_2 (-)",
-                             "epsilon_3 (-)",
-                             "epsilon_v (-)",
-                             "epsilon_s (-)",
-                             "sigma_1 (Pa)",
-                             "sigma_2 (Pa)",
-                             "sigma_3 (Pa)",
-                             "p (Pa)",
-                             "q (Pa)",
-                             "void_ratio (-)",
-                             "B_N (-)",
-                             "B_0 (-)",
-                             "coordination_number (-)",
-                             "intact_bonds (-)",
-                             "broken_bonds (-)",
-                             "inertial_number (-)",
-                             "unbalanced_force_ratio (-)",
-                             "epsilon_v_p (-)",
-                             "epsilon_s_p (-)",
-                             "epsilon_d_p (-)",
-                             "B_0_axial (-)"};
-    std::ostream &out       = this->out.stream();
+    columns =
+      series_columns(envelope.has_value(), start.parameters().track_energy);
+    std::ostream &out = this->out.stream();
     out
       << "# femxdem-rve series: compression positive; strains from the start of the test,\n"
          "# epsilon_1 = axial (z), epsilon_2 = x, epsilon_3 = y; sigma_1 >= sigma_2 >= sigma_3\n"
@@ -504,26 +532,15 @@ namespace femxdem::coupling
       << " Pa, q0 = " << stress0.q << " Pa\n"
       << "# B_0 = tr sigma^(d) / tr sigma (eq. 25, AMBIG-7); B_0_axial the same "
          "of the zz (axial) components\n";
-    int k = 1;
-    for (const char *c : columns)
-      out << "# " << k++ << ": " << c << "\n";
     if (envelope)
-      {
-        out << "# " << k << ": eta_f (-)\n# " << k + 1
-            << ": B_sigma (-)\n# eq. 27 envelope M = " << envelope->M
-            << ", p_t = " << envelope->p_t << " Pa, p_c = " << envelope->p_c
-            << " Pa, n = " << envelope->n << "\n";
-        k += 2;
-      }
+      out << "# eq. 27 envelope M = " << envelope->M
+          << ", p_t = " << envelope->p_t << " Pa, p_c = " << envelope->p_c
+          << " Pa, n = " << envelope->n << "\n";
     if (start.parameters().track_energy)
-      {
-        for (const char *c : energy_columns)
-          out << "# " << k++ << ": " << c << "\n";
-        out << "# energies from the first step of the test (the stored "
-               "and kinetic ones as they are; the others from 0); nan "
-               "before it\n";
-      }
-    out << std::setprecision(8);
+      out << "# energies from the first step of the test (the stored "
+             "and kinetic ones as they are; the others from 0); nan "
+             "before it\n";
+    out << fem::series_header(columns) << "\n";
   }
 
   void
@@ -531,33 +548,32 @@ namespace femxdem::coupling
   {
     // The row is formatted first and written at once, so that errno is
     // the write's when it fails (the arithmetic may set it too).
-    std::ostringstream row;
-    row << std::setprecision(8); // as out (constructor)
+    if (columns.empty()) // a resumed series
+      columns =
+        series_columns(envelope.has_value(), rve.parameters().track_energy);
+    fem::SeriesRow           row(columns, 8);
     const dem::Measurements &m      = rve.measurements();
     const Eigen::Matrix3d    eps    = rve.state().cell.strain - strain0;
     const dem::SoilStress    s      = dem::to_soil_stress(m.stress);
     const dem::SoilStrain    strain = dem::to_soil_strain(eps);
-    row << stage << '\t' << rve.state().step << '\t' << rve.state().time << '\t'
-        << -eps(2, 2) << '\t' << -eps(0, 0) << '\t' << -eps(1, 1) << '\t'
-        << strain.volumetric << '\t' << strain.shear << '\t' << s.principal[0]
-        << '\t' << s.principal[1] << '\t' << s.principal[2] << '\t' << s.p
-        << '\t' << s.q << '\t' << m.void_ratio << '\t'
-        << m.bond_degradation_number << '\t' << m.bond_degradation_stress
-        << '\t' << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
-        << m.n_broken_bonds << '\t' << m.inertial_number << '\t'
+    row << stage << rve.state().step << rve.state().time << -eps(2, 2)
+        << -eps(0, 0) << -eps(1, 1) << strain.volumetric << strain.shear
+        << s.principal[0] << s.principal[1] << s.principal[2] << s.p << s.q
+        << m.void_ratio << m.bond_degradation_number
+        << m.bond_degradation_stress << m.coordination_number
+        << m.n_intact_bonds << m.n_broken_bonds << m.inertial_number
         << m.unbalanced_force_ratio;
     const dem::PlasticStrains plastic =
       dem::plastic_strains(eps, m.stress, stress0, moduli);
-    row << '\t' << plastic.volumetric << '\t' << plastic.shear << '\t'
-        << plastic.equivalent << '\t' << dem::axial_bond_degradation_stress(m);
+    row << plastic.volumetric << plastic.shear << plastic.equivalent
+        << dem::axial_bond_degradation_stress(m);
     if (envelope)
       {
         // nan where eta_f or B_sigma is undefined (p <= 0, B_0 outside
         // [0, 1]: dem/degradation_fits.h).
         const double nan = std::numeric_limits<double>::quiet_NaN();
         row
-          << '\t' << (s.p > 0. ? envelope->failure_stress_ratio(s.p) : nan)
-          << '\t'
+          << (s.p > 0. ? envelope->failure_stress_ratio(s.p) : nan)
           << dem::stress_path_independent_degradation(m.bond_degradation_stress,
                                                       s.p,
                                                       s.q,
@@ -571,7 +587,7 @@ namespace femxdem::coupling
         const double nan             = std::numeric_limits<double>::quiet_NaN();
         if (!e.started)
           for (int c = 0; c < 10; ++c)
-            row << '\t' << nan;
+            row << nan;
         else
           for (const double v : {e.boundary_work,
                                  e.elastic,
@@ -583,13 +599,12 @@ namespace femxdem::coupling
                                  e.breakage,
                                  e.fire,
                                  e.imbalance()})
-            row << '\t' << v;
+            row << v;
       }
-    row << '\n';
     // A full disk shows when the stream's buffer is written: stop then,
     // not after the whole test.
     errno = 0;
-    out.stream() << row.str();
+    out.stream() << row.str() << '\n';
     out.check();
   }
 
@@ -610,7 +625,6 @@ namespace femxdem::coupling
     errno = 0;
     out.stream() << written;
     out.check();
-    out.stream() << std::setprecision(8);
   }
 
   std::string

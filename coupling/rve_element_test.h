@@ -22,6 +22,7 @@
 #include "dem/io/write_atomically.h"
 #include "dem/loading.h"
 #include "dem/rve.h"
+#include "fem/tsv_series.h"
 
 #include <fstream>
 #include <optional>
@@ -106,17 +107,9 @@ namespace femxdem::coupling
     }
 
   private:
-    static constexpr const char *energy_columns[] = {
-      "boundary_work (J)",
-      "stored_energy (J)",
-      "kinetic_energy (J)",
-      "dissipated_sliding (J)",
-      "dissipated_rolling (J)",
-      "dissipated_twisting (J)",
-      "dissipated_damping (J)",
-      "dissipated_bond_breakage (J)",
-      "dissipated_fire (J)",
-      "energy_imbalance (J)"};
+    /** The columns of the series (fem/tsv_series.h): set by the first
+     *  constructor, or at the first row of a resumed series. */
+    std::vector<fem::SeriesColumn> columns;
     /** <file>.part until close(); a failed write (a full disk, a file-size
      *  limit) removes it and names it and the system's reason. */
     dem::AtomicOutputFile                out;

@@ -3,6 +3,7 @@
 #include "coupling/rve_snapshot.h"
 #include "dem/conventions.h"
 #include "fem/paths.h"
+#include "fem/tsv_series.h"
 #include "fem/write_atomically.h"
 
 #include <deal.II/base/utilities.h>
@@ -10,19 +11,37 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
-#include <sstream>
 
 namespace femxdem::coupling
 {
   namespace
   {
-    constexpr const char *history_header =
+    const std::vector<fem::SeriesColumn> &
+    history_columns()
+    {
+      static const std::vector<fem::SeriesColumn> columns = {
+        {"fem_step", "-"},
+        {"dem_step", "-"},
+        {"time", "s"},
+        {"epsilon_v", "-"},
+        {"epsilon_s", "-"},
+        {"p", "Pa"},
+        {"q", "Pa"},
+        {"void_ratio", "-"},
+        {"B_N", "-"},
+        {"B_0", "-"},
+        {"B_sigma", "-"},
+        {"coordination_number", "-"},
+        {"intact_bonds", "-"},
+        {"broken_bonds", "-"},
+        {"eps_d_p", "-"}};
+      return columns;
+    }
+
+    const std::string history_header =
       "# RVE history of a Gauss point (femxdem-bvp); soil-mechanics signs "
-      "(compression positive), strains from the sample state\n"
-      "fem_step\tdem_step\ttime[s]\tepsilon_v\tepsilon_s\tp[Pa]\tq[Pa]\t"
-      "void_ratio\tB_N\tB_0\tB_sigma\tcoordination_number\tintact_bonds\t"
-      "broken_bonds\teps_d_p\n";
+      "(compression positive), strains from the sample state\n" +
+      fem::series_header(history_columns()) + "\n";
   } // namespace
 
   RveHistoryWriter::RveHistoryWriter(const std::string &base,
@@ -88,14 +107,12 @@ namespace femxdem::coupling
     const dem::SoilStress    s = dem::to_soil_stress(m.stress);
     const dem::SoilStrain    e =
       dem::to_soil_strain(state.cell.strain - strain_origin);
-    std::ostringstream out;
-    out << std::setprecision(8) << n << '\t' << state.step << '\t' << state.time
-        << '\t' << e.volumetric << '\t' << e.shear << '\t' << s.p << '\t' << s.q
-        << '\t' << m.void_ratio << '\t' << m.bond_degradation_number << '\t'
-        << m.bond_degradation_stress << '\t' << values.B_sigma << '\t'
-        << m.coordination_number << '\t' << m.n_intact_bonds << '\t'
-        << m.n_broken_bonds << '\t' << values.eps_d_p << '\n';
-    return out.str();
+    fem::SeriesRow out(history_columns(), 8);
+    out << n << state.step << state.time << e.volumetric << e.shear << s.p
+        << s.q << m.void_ratio << m.bond_degradation_number
+        << m.bond_degradation_stress << values.B_sigma << m.coordination_number
+        << m.n_intact_bonds << m.n_broken_bonds << values.eps_d_p;
+    return out.str() + "\n";
   }
 
   void

@@ -120,6 +120,15 @@ namespace femxdem::fem
     virtual std::vector<std::string>
     state_variable_names() const = 0;
 
+    /** Their units, in the same order: SI symbols, "-" for a pure number
+     *  (the headings of summary.tsv, fem/tsv_series.h). By default all
+     *  "-". */
+    virtual std::vector<std::string>
+    state_variable_units() const
+    {
+      return std::vector<std::string>(state_variable_names().size(), "-");
+    }
+
     /** Relative cost of one evaluate() of its points (1 for a closed-form
      *  law); sets the cell weights of the MPI partition. */
     virtual double

@@ -164,6 +164,12 @@ namespace femxdem::fem
         return inner->state_variable_names();
       }
 
+      std::vector<std::string>
+      state_variable_units() const override
+      {
+        return inner->state_variable_units();
+      }
+
       double
       cost_per_point() const override
       {

@@ -5,6 +5,7 @@
 #include "fem/mesh.h"
 #include "fem/paths.h"
 #include "fem/point_statistics.h"
+#include "fem/tsv_series.h"
 #include "fem/voigt.h"
 #include "fem/write_atomically.h"
 
@@ -251,12 +252,25 @@ namespace femxdem::fem
 
     // State variable names: union in material id order (missing ones are 0).
     state_names.clear();
+    state_units.clear();
     for (const auto &m : models)
       if (m)
-        for (const auto &n : m->state_variable_names())
-          if (std::find(state_names.begin(), state_names.end(), n) ==
-              state_names.end())
-            state_names.push_back(n);
+        {
+          const auto names = m->state_variable_names();
+          const auto units = m->state_variable_units();
+          AssertThrow(units.size() == names.size(),
+                      ExcMessage("a model gives " +
+                                 std::to_string(units.size()) + " units for " +
+                                 std::to_string(names.size()) +
+                                 " state variables"));
+          for (std::size_t k = 0; k < names.size(); ++k)
+            if (std::find(state_names.begin(), state_names.end(), names[k]) ==
+                state_names.end())
+              {
+                state_names.push_back(names[k]);
+                state_units.push_back(units[k]);
+              }
+        }
 
     loaded_boundaries = parameters.boundary.loaded_boundaries();
     current_time      = 0;
@@ -1045,28 +1059,37 @@ namespace femxdem::fem
     const auto records = boundary_records();
     if (root)
       {
+        std::vector<SeriesColumn> columns = {{"step", "-"}, {"time", "s"}};
+        for (const auto &r : records)
+          for (const char *q : {"u", "F"})
+            for (const char c : {'x', 'y', 'z'})
+              columns.push_back({std::string(q) + '_' + c + '_' +
+                                   std::to_string(int(r.boundary_id)),
+                                 q[0] == 'u' ? "m" : "N"});
+        const std::vector<SeriesColumn> step_columns = {
+          {"step", "-"},
+          {"time", "s"},
+          {"dt", "s"},
+          {"newton_iterations", "-"},
+          {"line_search_steps", "-"},
+          {"linear_iterations", "-"},
+          {"residual", "N"},
+          {"evaluate", "s"},
+          {"assemble", "s"},
+          {"solve", "s"}};
         if (series_rows.empty())
           {
-            std::ostringstream h;
-            h << "step\ttime";
-            for (const auto &r : records)
-              for (const char *q : {"u", "F"})
-                for (const char c : {'x', 'y', 'z'})
-                  h << '\t' << q << '_' << c << '_' << int(r.boundary_id)
-                    << (q[0] == 'u' ? "[m]" : "[N]");
-            series_rows.push_back(h.str());
-            step_rows.push_back(
-              "step\ttime\tdt\tnewton_iterations\tline_search_steps\t"
-              "linear_iterations\tresidual\tevaluate[s]\tassemble[s]\tsolve[s]");
+            series_rows.push_back(series_header(columns));
+            step_rows.push_back(series_header(step_columns));
           }
-        std::ostringstream s;
-        s << std::setprecision(12) << step_number << '\t' << current_time;
+        SeriesRow s(columns, 12);
+        s << step_number << current_time;
         for (const auto &r : records)
           {
             for (unsigned int d = 0; d < 3; ++d)
-              s << '\t' << r.mean_displacement[d];
+              s << r.mean_displacement[d];
             for (unsigned int d = 0; d < 3; ++d)
-              s << '\t' << r.force[d];
+              s << r.force[d];
           }
         series_rows.push_back(s.str());
         std::string text;
@@ -1075,16 +1098,15 @@ namespace femxdem::fem
         write_atomically(dir + "/load_displacement.tsv", text);
         if (step_number > 0)
           {
-            std::ostringstream st;
-            st << std::setprecision(6) << step_number << '\t' << current_time
-               << '\t' << last_step.dt << '\t' << last_step.newton_iterations
-               << '\t' << last_step.line_search_steps << '\t'
-               << last_step.linear_iterations << '\t'
+            SeriesRow st(step_columns, 6);
+            st << step_number << current_time << last_step.dt
+               << last_step.newton_iterations << last_step.line_search_steps
+               << last_step.linear_iterations
                << (last_step.residual_norms.empty() ?
                      0.0 :
                      last_step.residual_norms.back())
-               << '\t' << last_step.evaluate_seconds << '\t'
-               << last_step.assemble_seconds << '\t' << last_step.solve_seconds;
+               << last_step.evaluate_seconds << last_step.assemble_seconds
+               << last_step.solve_seconds;
             step_rows.push_back(st.str());
             text.clear();
             for (const auto &row : step_rows)
@@ -1281,24 +1303,27 @@ namespace femxdem::fem
     const std::string &dir = out.directory;
     if (!out.summary_variables.empty())
       {
-        if (summary_rows.empty())
+        std::vector<SeriesColumn> columns = {{"step", "-"}, {"time", "s"}};
+        for (const auto &v : out.summary_variables)
           {
-            std::string h = "step\ttime";
-            for (const auto &v : out.summary_variables)
-              {
-                AssertThrow(
-                  std::find(state_names.begin(), state_names.end(), v) !=
-                    state_names.end(),
-                  ExcMessage(
-                    "Output/Summary variables: '" + v +
-                    "' is not a state variable of the materials in use"));
-                h += "\t" + v + "_rms\t" + v + "_max_abs\t" + v + "_max_x\t" +
-                     v + "_max_y\t" + v + "_max_z";
-              }
-            summary_rows.push_back(h);
+            const auto it =
+              std::find(state_names.begin(), state_names.end(), v);
+            AssertThrow(it != state_names.end(),
+                        ExcMessage(
+                          "Output/Summary variables: '" + v +
+                          "' is not a state variable of the materials in use"));
+            const std::string &unit = state_units[it - state_names.begin()];
+            columns.insert(columns.end(),
+                           {{v + "_rms", unit},
+                            {v + "_max_abs", unit},
+                            {v + "_max_x", "m"},
+                            {v + "_max_y", "m"},
+                            {v + "_max_z", "m"}});
           }
-        std::ostringstream row;
-        row << std::setprecision(10) << step_number << '\t' << current_time;
+        if (summary_rows.empty())
+          summary_rows.push_back(series_header(columns));
+        SeriesRow row(columns, 10);
+        row << step_number << current_time;
         for (const auto &v : out.summary_variables)
           {
             const std::size_t c =
@@ -1308,10 +1333,9 @@ namespace femxdem::fem
             DefinedStatistics stats;
             for (std::size_t i = 0; i < n; ++i)
               stats.add(table[i * width + c], i);
-            row << '\t' << stats.rms() << '\t' << stats.max_abs();
+            row << stats.rms() << stats.max_abs();
             for (unsigned int d = 0; d < 3; ++d)
-              row << '\t'
-                  << (stats.n_defined() ?
+              row << (stats.n_defined() ?
                         table[stats.max_abs_index() * width + d] :
                         std::numeric_limits<double>::quiet_NaN());
           }

@@ -307,6 +307,8 @@ namespace femxdem::fem
     std::unique_ptr<tbb::affinity_partitioner> affinity =
       std::make_unique<tbb::affinity_partitioner>();
     std::vector<std::string> state_names;
+    /** Their units (ConstitutiveModel::state_variable_units()). */
+    std::vector<std::string> state_units;
 
     double       current_time    = 0;
     unsigned int step_number     = 0;

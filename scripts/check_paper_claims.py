@@ -27,7 +27,7 @@ import sys
 
 import numpy as np
 
-from series_io import read_series
+from series_io import read_array, read_series
 
 # Thresholds (docs/paper_reproduction.md, "The claims and their rules").
 E_COINCIDE = 0.02        # |de| of "fairly coincident" compression curves
@@ -574,7 +574,7 @@ def bsigma_claims(seeds):
             a = d["analysis"][("analysis", s)]
             vals = []
             for f in glob.glob(os.path.join(a["_dir"], "*_bsigma.tsv")):
-                t = np.loadtxt(f, comments="#", ndmin=2)
+                t = read_array(f)
                 if t.size:
                     vals.append(t[:, 4])
             v = np.concatenate(vals) if vals else np.array([])
@@ -601,7 +601,7 @@ def bsigma_claims(seeds):
             a = d["analysis"][("analysis", s)]
             tables = []
             for f in sorted(glob.glob(os.path.join(a["_dir"], "*_bsigma.tsv"))):
-                t = np.loadtxt(f, comments="#", ndmin=2)
+                t = read_array(f)
                 if t.shape[0] == 0 or t.shape[1] < 6:
                     continue
                 if re.search(r"_(ctt|ttt)_", os.path.basename(f)):

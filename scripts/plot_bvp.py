@@ -17,12 +17,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from series_io import read_columns  # noqa: E402
+
+
 def read_tsv(path):
-    with open(path) as f:
-        rows = [l.rstrip("\n").split("\t") for l in f if l.strip() and not l.startswith("#")]
-    header = rows[0]
-    data = [[float(v) for v in r] for r in rows[1:]]
-    return header, {h: [r[i] for r in data] for i, h in enumerate(header)}
+    """Bare column names (the headings without units) and the columns."""
+    d = read_columns(path)
+    return list(d), d
 
 
 def main(argv):
@@ -36,16 +38,16 @@ def main(argv):
         print("plot_bvp.py: '%s' does not exist" % series, file=sys.stderr)
         return 1
     header, d = read_tsv(series)
-    ids = sorted({h.split("_")[2].split("[")[0] for h in header if h.startswith("F_")}, key=int)
+    ids = sorted({h.split("_")[2] for h in header if h.startswith("F_")}, key=int)
     if "--boundary" in argv:
         ids = [argv[argv.index("--boundary") + 1]]
     else:
         # the boundary that moves most along the component (the loaded one)
-        ids = [max(ids, key=lambda i: max(abs(v) for v in d["u_%s_%s[m]" % (component, i)]))]
+        ids = [max(ids, key=lambda i: max(abs(v) for v in d["u_%s_%s" % (component, i)]))]
     fig, ax = plt.subplots(figsize=(5, 4))
     for i in ids:
-        ax.plot([-u for u in d["u_%s_%s[m]" % (component, i)]],
-                [-f for f in d["F_%s_%s[N]" % (component, i)]], "o-", ms=3, label="boundary %s" % i)
+        ax.plot([-u for u in d["u_%s_%s" % (component, i)]],
+                [-f for f in d["F_%s_%s" % (component, i)]], "o-", ms=3, label="boundary %s" % i)
     ax.set_xlabel("-u_%s [m]" % component)
     ax.set_ylabel("-F_%s [N]" % component)
     ax.legend()

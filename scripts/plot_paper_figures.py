@@ -30,7 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from check_paper_claims import parse_analysis, seed_folders, shearing as shear_rows, stage_ends  # noqa: E402
-from series_io import read_series  # noqa: E402
+from series_io import read_array, read_series  # noqa: E402
 
 CTT = ("25000", "50000", "100000", "200000", "400000")
 COMP = ("1d", "csr_1.0", "csr_0.7", "csr_0.4")
@@ -184,7 +184,7 @@ def main():
     def fig12(ax, d, k, sample, panel):
         col = 3 if panel == "B_0" else 4
         for c, f in enumerate(sorted(glob.glob(os.path.join(d, f"analysis_{sample}", "*_bsigma.tsv")))):
-            t = np.loadtxt(f, comments="#", ndmin=2)
+            t = read_array(f)
             if t.size:
                 name = re.sub(r".*_(ctt_\d+|csr_[\d.]+|1d|ttt_b[\d.]+)_series_bsigma\.tsv$", r"\1", f)
                 ax.plot(100 * t[:, 0], t[:, col], ".", ms=1.5, color=COLOURS[c % len(COLOURS)],

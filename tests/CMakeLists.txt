@@ -44,6 +44,10 @@ add_test(NAME meta.compare_series
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_series.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_series.py ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.series)
 set_tests_properties(meta.compare_series PROPERTIES LABELS meta)
+add_test(NAME meta.series_io
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_series_io.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/series_io_work)
+set_tests_properties(meta.series_io PROPERTIES LABELS meta)
 # Skipped in FEMXDEM_NATIVE builds, where all code may use the host's AVX.
 if(NOT FEMXDEM_NATIVE)
   add_test(NAME meta.avx_confined
@@ -176,7 +180,8 @@ function(femxdem_add_fem_test name)
     set_tests_properties(fem.${name}.np${ranks} PROPERTIES LABELS fem PROCESSORS ${ranks})
   endforeach()
 endfunction()
-femxdem_add_fem_test(fem_material_test fem/material_test.cc fem/point_statistics_test.cc)
+femxdem_add_fem_test(fem_material_test fem/material_test.cc fem/point_statistics_test.cc
+                     fem/tsv_series_test.cc)
 femxdem_add_fem_test(fem_solver_test fem/solver_test.cc)
 # CellAverages.UndefinedValuesAreLeftOut reads the VTU back (zlib blocks).
 find_package(ZLIB REQUIRED)

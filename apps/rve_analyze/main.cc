@@ -27,6 +27,7 @@
 #include "apps/command_line.h"
 #include "dem/degradation_fits.h"
 #include "dem/io/write_atomically.h"
+#include "fem/tsv_series.h"
 
 #include <algorithm>
 #include <cmath>
@@ -71,9 +72,17 @@ namespace
       throw std::runtime_error("cannot open series '" + file + "'");
     Series s;
     s.name = file;
+    // The header row "name (unit)<TAB>..." (fem/tsv_series.h), or, in a
+    // series written before it, comment lines "# N: name (unit)".
     std::vector<std::string> names;
     std::string              line;
     std::size_t              line_number = 0;
+    const auto               name_of     = [](const std::string &heading) {
+      std::istringstream words(heading);
+      std::string        name;
+      words >> name;
+      return name;
+    };
     while (std::getline(in, line))
       {
         ++line_number;
@@ -81,16 +90,26 @@ namespace
           continue;
         if (line[0] == '#')
           {
-            // "# N: name (unit)"
             const std::size_t colon = line.find(':');
             if (line.size() > 2 && std::isdigit(line[2]) &&
                 colon != std::string::npos)
               {
-                std::istringstream words(line.substr(colon + 1));
-                std::string        name;
-                words >> name;
-                names.push_back(name);
-                s.columns[name];
+                names.push_back(name_of(line.substr(colon + 1)));
+                s.columns[names.back()];
+              }
+            continue;
+          }
+        // The header row: before the first row, starting with a name.
+        if (s.rows == 0 && std::isalpha(static_cast<unsigned char>(line[0])) &&
+            line.compare(0, 3, "nan") != 0 && line.compare(0, 3, "inf") != 0)
+          {
+            names.clear();
+            s.columns.clear();
+            std::istringstream cells(line);
+            for (std::string cell; std::getline(cells, cell, '\t');)
+              {
+                names.push_back(name_of(cell));
+                s.columns[names.back()];
               }
             continue;
           }
@@ -363,14 +382,18 @@ main(int argc, char **argv)
           dem::DegradationPath b0_path, bs_path;
           const std::string    file =
             output + "/" + base_name(s.name) + "_bsigma.tsv";
+          const std::vector<femxdem::fem::SeriesColumn> columns = {
+            {"epsilon_d_p", "-"},
+            {"eta", "-"},
+            {"eta_f", "-"},
+            {"B_0", "-"},
+            {"B_sigma", "-"},
+            {"stage", "-"}};
           std::ostringstream out;
-          out << "# B_sigma (eq. 26) of " << s.name
-              << "\n# 1: epsilon_d_p (-)\n# 2: eta (-)\n"
-              << "# 3: eta_f (-)\n# 4: B_0 (-)\n# 5: B_sigma (-)\n"
-              << "# 6: stage (-)\n"
+          out << "# B_sigma (eq. 26) of " << s.name << "\n"
               << (b0_column == "B_0" ? "" :
                                        "# B_0 from column " + b0_column + "\n")
-              << std::setprecision(8);
+              << femxdem::fem::series_header(columns) << "\n";
           const bool has_stage = s.columns.count("stage") > 0;
           // --loading-rows: which rows count in the fits and predictions.
           std::vector<char> counts(s.rows, 1);
@@ -408,9 +431,10 @@ main(int argc, char **argv)
               const double eta   = s.column("q")[k] / p;
               const double eta_f = envelope.failure_stress_ratio(p);
               const double eps   = s.column("epsilon_d_p")[k];
-              out << eps << '\t' << eta << '\t' << eta_f << '\t' << b0 << '\t'
-                  << bs << '\t' << (has_stage ? s.column("stage")[k] : 0.)
-                  << '\n';
+              femxdem::fem::SeriesRow row(columns, 8);
+              row << eps << eta << eta_f << b0 << bs
+                  << (has_stage ? s.column("stage")[k] : 0.);
+              out << row.str() << '\n';
               if (!counts[k])
                 continue;
               b0_path.plastic_strain.push_back(eps);

@@ -6,6 +6,7 @@
 #include "dem/conventions.h"
 #include "dem/io/write_atomically.h"
 #include "dem/sample_generation.h"
+#include "fem/tsv_series.h"
 
 #include <chrono>
 #include <cstdio>
@@ -128,10 +129,19 @@ main(int argc, char **argv)
 
       AtomicOutputFile file(output);
       std::ostream    &out = file.stream();
-      out << "# 1: axial_strain (-)\n# 2: volumetric_strain (-)\n# 3: p (Pa)\n"
-             "# 4: q (Pa)\n# 5: void_ratio (-)\n# 6: B_N (-)\n# 7: B_0 (-)\n"
-             "# 8: coordination_number (-)\n# 9: intact_bonds (-)\n"
-             "# 10: unbalanced_force_ratio (-)\n# 11: inertial_number (-)\n";
+      const std::vector<femxdem::fem::SeriesColumn> columns = {
+        {"axial_strain", "-"},
+        {"volumetric_strain", "-"},
+        {"p", "Pa"},
+        {"q", "Pa"},
+        {"void_ratio", "-"},
+        {"B_N", "-"},
+        {"B_0", "-"},
+        {"coordination_number", "-"},
+        {"intact_bonds", "-"},
+        {"unbalanced_force_ratio", "-"},
+        {"inertial_number", "-"}};
+      out << femxdem::fem::series_header(columns) << '\n';
       const double dt = rve.state().time_step;
       const auto   chunk =
         static_cast<std::uint64_t>(std::max(1.0, 1e-4 / (rate * dt)));
@@ -145,12 +155,12 @@ main(int argc, char **argv)
           const SoilStress      s   = to_soil_stress(m.stress);
           const Eigen::Matrix3d eps = rve.state().cell.strain - strain_at_start;
           const SoilStrain      strain = to_soil_strain(eps);
-          out << -eps(2, 2) << '\t' << strain.volumetric << '\t' << s.p << '\t'
-              << s.q << '\t' << m.void_ratio << '\t'
-              << m.bond_degradation_number << '\t' << m.bond_degradation_stress
-              << '\t' << m.coordination_number << '\t' << m.n_intact_bonds
-              << '\t' << m.unbalanced_force_ratio << '\t' << m.inertial_number
-              << '\n';
+          femxdem::fem::SeriesRow row(columns, 6); // the stream default
+          row << -eps(2, 2) << strain.volumetric << s.p << s.q << m.void_ratio
+              << m.bond_degradation_number << m.bond_degradation_stress
+              << m.coordination_number << m.n_intact_bonds
+              << m.unbalanced_force_ratio << m.inertial_number;
+          out << row.str() << '\n';
           if (!quiet && ++lines % 50 == 0)
             std::cout << "step " << rve.state().step << ": axial strain "
                       << -eps(2, 2) << ", p = " << s.p << " Pa, q = " << s.q

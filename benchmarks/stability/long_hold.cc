@@ -38,8 +38,10 @@ main(int argc, char **argv)
       CellControl::velocity_gradient_control(Eigen::Matrix3d::Zero()) :
       CellControl::isotropic_stress(-p0, 1.));
   const double v0 = rve.state().cell.volume();
-  std::printf("step\tsigma_xx[Pa]\tsigma_yy[Pa]\tsigma_zz[Pa]\tkinetic[J]\t"
-              "unbalanced\tvolume_strain\tintact_bonds\n");
+  // The header row of docs/outputs.md: "name (unit)".
+  std::printf("step (-)\tsigma_xx (Pa)\tsigma_yy (Pa)\tsigma_zz (Pa)\t"
+              "kinetic (J)\tunbalanced (-)\tvolume_strain (-)\t"
+              "intact_bonds (-)\n");
   for (std::uint64_t k = 0;; k += n / 200)
     {
       const Measurements &m = rve.measurements();

@@ -36,6 +36,7 @@ import numpy
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from prm_override import override  # noqa: E402
+from series_io import column_name  # noqa: E402
 
 CASE = os.path.join(ROOT, "apps/bvp/cases/plane_strain_biaxial/small.prm")
 WIDTH = 0.04
@@ -83,15 +84,17 @@ def run(build, work, mesh, factor=1.0, threads=2):
 
 
 def table(path):
+    """Bare column names (series_io.column_name: any femxdem-bvp's headings)
+    and the rows as floats."""
     rows = [l.rstrip("\n").split("\t") for l in open(path) if not l.startswith("#")]
-    return rows[0], [[float(v) for v in r] for r in rows[1:]]
+    return [column_name(h) for h in rows[0]], [[float(v) for v in r] for r in rows[1:]]
 
 
 def measures(name, directory, mesh, factor=1.0):
     nx, ny, nz = (int(v) for v in mesh.split(","))
     head, rows = table(os.path.join(directory, "load_displacement.tsv"))
     t = numpy.array([r[head.index("time")] for r in rows])
-    f = -numpy.array([r[head.index("F_z_5[N]")] for r in rows])
+    f = -numpy.array([r[head.index("F_z_5")] for r in rows])
     k = int(numpy.argmax(f))
     shead, srows = table(os.path.join(directory, "run_statistics.tsv"))
     stat = dict(zip(shead, srows[0]))
@@ -103,7 +106,7 @@ def measures(name, directory, mesh, factor=1.0):
     return {"mesh": mesh.replace(" ", ""), "step_factor": factor,
             "cells": nx * ny * nz,
             "rves": nx * ny * nz * 8, "h_x[m]": h,
-            "wall_time[s]": stat["wall_time(s)"],
+            "wall_time[s]": stat["wall_time"],
             "newton_iterations": stat["newton_iterations"],
             "peak[N]": f[k], "t_peak": t[k], "end[N]": f[-1],
             "drop": 1 - f[-1] / f[k], "max_eps_d_p": float(e.max()),

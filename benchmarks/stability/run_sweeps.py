@@ -150,8 +150,12 @@ def prm_text(sample, test, sweep, value, final_strain, directory,
 
 
 def read_series(path):
-    rows = [line.split() for line in open(path)
+    """The rows of a femxdem-rve series as an array (columns by position:
+    the '#' comments and the header row skipped)."""
+    rows = [line.split("\t") for line in open(path)
             if line.strip() and not line.startswith("#")]
+    if rows and not rows[0][0][:1].isdigit():
+        rows = rows[1:]  # the header row (docs/outputs.md)
     if not rows:
         raise ValueError(f"{path}: no rows")
     return np.array([[float(x) for x in r] for r in rows])

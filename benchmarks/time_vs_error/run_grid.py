@@ -47,6 +47,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from prm_override import override, value_of  # noqa: E402
+from series_io import column_name  # noqa: E402
 
 DEM = "Material 0/dem rve/"
 
@@ -503,7 +504,7 @@ def read_tsv(path):
 def load_curve(directory, case):
     header, rows = read_tsv(os.path.join(directory, "load_displacement.tsv"))
     spec = CASES[case]
-    names = [h.split("[")[0] for h in header]
+    names = [column_name(h) for h in header]
     j = names.index(spec["load"])
     t = np.array([r[1] for r in rows])
     return t, spec["sign"] * np.array([r[j] for r in rows])
@@ -635,8 +636,12 @@ def statistics(directory):
         return {c: math.nan for c in STAT_COLUMNS}
     header, rows = read_tsv(path)
     # Columns a run of an older femxdem-bvp did not write stay nan.
+    # This TSV keeps run_statistics.tsv's older headings ("wall_time(s)"):
+    # a column is matched by its name, whatever the run wrote.
     stats = {c: math.nan for c in STAT_COLUMNS}
-    stats.update(zip(header, rows[0]))
+    ours = {column_name(c): c for c in STAT_COLUMNS}
+    stats.update((ours[column_name(h)], v) for h, v in zip(header, rows[0])
+                 if column_name(h) in ours)
     return stats
 
 

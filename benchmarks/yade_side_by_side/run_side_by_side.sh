@@ -71,17 +71,18 @@ run_femxdem() {
   "$BUILD/apps/femxdem-bvp" --threads 2 "$dir/case.prm" > "$dir/run.log" 2>&1 ||
     { tail "$dir/run.log" >&2; exit 1; }
   local e; e=$(now)
-  $PY - "$dir" "$label" "$(echo "$e - $s" | bc -l)" >> results.tsv <<'PYEOF'
-import csv, sys
+  SCRIPTS="$ROOT/scripts" $PY - "$dir" "$label" "$(echo "$e - $s" | bc -l)" >> results.tsv <<'PYEOF'
+import os, sys
 d, label, wall = sys.argv[1], sys.argv[2], float(sys.argv[3])
-st = next(csv.DictReader(open(d + "/run_statistics.tsv"), delimiter="\t"))
-rows = list(csv.DictReader((l for l in open(d + "/load_displacement.tsv")
-                            if not l.startswith("#")), delimiter="\t"))
-ev = float(st["rve_full"]) + float(st["rve_continued"])
-ps = float(st["dem_particle_steps"])
-print(f"femxdem\t{label}\t{wall:.2f}\t{float(st['wall_time(s)']):.2f}\t"
-      f"{st['newton_iterations']}\t{ev:.0f}\t{ps:.0f}\t{ps / (wall * 2):.4g}\t"
-      f"{float(rows[-1]['F_z_5[N]']):.6g}")
+sys.path.insert(0, os.environ["SCRIPTS"])
+from series_io import read_columns
+st = {k: v[0] for k, v in read_columns(d + "/run_statistics.tsv").items()}
+load = read_columns(d + "/load_displacement.tsv")
+ev = st["rve_full"] + st["rve_continued"]
+ps = st["dem_particle_steps"]
+print(f"femxdem\t{label}\t{wall:.2f}\t{st['wall_time']:.2f}\t"
+      f"{st['newton_iterations']:.0f}\t{ev:.0f}\t{ps:.0f}\t{ps / (wall * 2):.4g}\t"
+      f"{load['F_z_5'][-1]:.6g}")
 PYEOF
 }
 run_femxdem "same as YADE (full Newton, contact stiffness, displacement 1e-2)"

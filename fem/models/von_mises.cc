@@ -183,4 +183,10 @@ namespace femxdem::fem
   {
     return {"equivalent_plastic_strain", "yield_stress"};
   }
+
+  std::vector<std::string>
+  VonMisesModel::state_variable_units() const
+  {
+    return {"-", "Pa"};
+  }
 } // namespace femxdem::fem

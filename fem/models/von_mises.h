@@ -63,6 +63,10 @@ namespace femxdem::fem
     std::vector<std::string>
     state_variable_names() const override;
 
+    /** "-", "Pa" */
+    std::vector<std::string>
+    state_variable_units() const override;
+
   private:
     VonMisesParameters parameters;
   };

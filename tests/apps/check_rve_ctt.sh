@@ -19,7 +19,9 @@ cp "$prm" case.prm
 "$app" case.prm > log1
 [[ -f series.tsv && -f sample.h5 ]] || { echo "missing output"; cat log1; exit 1; }
 [[ ! -f series.tsv.part ]] || { echo "temporary file left behind"; exit 1; }
-grep -q '^# 13: q (Pa)' series.tsv || { echo "header missing q"; exit 1; }
+# The header row (docs/outputs.md), column k its k-th heading.
+heading() { awk -F'\t' -v k="$2" '!/^#/ {print $k; exit}' "$1"; }
+[[ "$(heading series.tsv 13)" == "q (Pa)" ]] || { echo "header missing q"; exit 1; }
 mv series.tsv series_generated.tsv
 sed -e 's/set Source *= generate/set Source = hdf5\n  set Input file = sample.h5/' \
     -e 's/set Save sample *= sample.h5/set Save sample =/' case.prm > from_sample.prm
@@ -45,11 +47,11 @@ cat from_sample.prm > with_envelope.prm
 printf 'subsection Degradation\n  set Strength envelope = 1.2, 1e5, 1e7, 2\nend\n' >> with_envelope.prm
 mv series.tsv series_plain.tsv
 "$app" with_envelope.prm > log3
-grep -q '^# 26: eta_f (-)' series.tsv && grep -q '^# 27: B_sigma (-)' series.tsv \
+[[ "$(heading series.tsv 26)" == "eta_f (-)" && "$(heading series.tsv 27)" == "B_sigma (-)" ]] \
   || { echo "envelope columns missing"; exit 1; }
 /usr/bin/python3 - series_plain.tsv series.tsv <<'PY'
 import math, sys
-rows = lambda f: [l.split() for l in open(f) if not l.startswith('#')]
+rows = lambda f: [l.rstrip("\n").split("\t") for l in open(f) if not l.startswith('#')][1:]  # after the header row
 plain, full = rows(sys.argv[1]), rows(sys.argv[2])
 assert len(plain) == len(full) > 2, (len(plain), len(full))
 for a, b in zip(plain, full):

@@ -31,9 +31,9 @@ subsection Output
 end
 PRM
 "$rve" "$work/ctt.prm" > "$work/log.txt"
-awk '
-  /^# [0-9]+: / { name = $3; col[name] = $2 + 0; next }
+awk -F'\t' '
   /^#/ { next }
+  !header { header = 1; for (i = 1; i <= NF; i++) { name = $i; sub(/ \(.*$/, "", name); col[name] = i }; next }
   $1 == 0 {
     # Row 0, before the first step: the energy columns are nan.
     if ($(col["energy_imbalance"]) != "nan") { print "row 0: energy_imbalance = " $(col["energy_imbalance"]) ", not nan"; exit 1 }

@@ -1,21 +1,27 @@
 #!/usr/bin/python3
 """compare_series.py RUN REFERENCE [--rtol R]: a whole RVE series (the
-whitespace-separated rows of femxdem-rve / femxdem-rve-demo, '#' lines are
-the header) against its reference: the same number of rows (at least one)
-and of columns in every row, and every value within R (default 1e-6) times
-the largest magnitude of its column in the reference; NaN only against NaN.
-Exit 1 naming the first differing cell; an empty or missing reference
-fails."""
+rows of femxdem-rve / femxdem-rve-demo, read by scripts/series_io.py: '#'
+comment lines, the header row, or the numbered comment lines of an older
+series) against its reference: the same column names, the same number of
+rows (at least one) and of columns in every row, and every value within R
+(default 1e-6) times the largest magnitude of its column in the reference;
+NaN only against NaN. Exit 1 naming the first differing cell; an empty or
+missing reference fails."""
 import math
+import os
 import sys
 
 from tolerance_option import pop_float_option
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from series_io import read_table  # noqa: E402
+
+names = {}
+
 
 def rows(path):
-    with open(path) as f:
-        return [line.split() for line in f
-                if line.strip() and not line.startswith("#")]
+    names[path], table = read_table(path)
+    return table
 
 
 def main(argv):
@@ -30,6 +36,9 @@ def main(argv):
         return 1
     if len(run) != len(ref):
         print(f"{len(run)} rows, the reference {len(ref)}")
+        return 1
+    if names[args[0]] != names[args[1]]:
+        print(f"columns {names[args[0]]}, the reference {names[args[1]]}")
         return 1
     width = len(ref[0])
     for k, (a, b) in enumerate(zip(run, ref)):

@@ -33,14 +33,14 @@ assert tsv, "no history file"
 for t in tsv:
     rows = [l for l in open(t) if l[0].isdigit()]
     assert len(rows) == n_steps + 1, (t, len(rows), n_steps)
-    assert open(t).readlines()[1].startswith("fem_step\tdem_step"), (t, "header")
+    assert open(t).readlines()[1].startswith("fem_step (-)\tdem_step (-)\ttime (s)"), (t, "header")
     vtus = sorted(glob.glob(t[:-4] + "_*.vtu"))
     assert len(vtus) == n_steps // 2 + 1, (t, len(vtus), n_steps)
 piece = ET.parse(vtus[0]).getroot().find("UnstructuredGrid/Piece")
 n_points, n_cells = int(piece.get("NumberOfPoints")), int(piece.get("NumberOfCells"))
 assert n_points == n_particles and n_cells > n_points, (n_points, n_particles, n_cells)  # particles + bonds
 summary = open("out/summary.tsv").readline().split("\t")
-assert "B_sigma_error_rms" in summary
+assert "B_sigma_error_rms (-)" in summary and "B_sigma_error_max_x (m)" in summary, summary
 files = sorted(glob.glob("out/gauss_points_*.h5"))
 assert len(files) == n_steps + 1, (len(files), n_steps)
 f = h5py.File(files[-1], "r")

@@ -24,7 +24,7 @@ import csv, sys
 def force(d):
     rows = list(csv.DictReader(open(d + "/load_displacement.tsv"), delimiter="\t"))
     assert len(rows) >= 3, (d, len(rows))
-    return {round(float(r["time"]), 9): float(r["F_z_5[N]"]) for r in rows}
+    return {round(float(r["time (s)"]), 9): float(r["F_z_5 (N)"]) for r in rows}
 ref = force(sys.argv[1])
 for other in sys.argv[2:]:
     f = force(other)
@@ -38,7 +38,7 @@ for other in sys.argv[2:]:
 # (observed 41 and 49 against 33).
 def newton(d):
     rows = list(csv.DictReader(open(d + "/steps.tsv"), delimiter="\t"))
-    return [int(r["newton_iterations"]) for r in rows]
+    return [int(r["newton_iterations (-)"]) for r in rows]
 counts = {d: newton(d) for d in sys.argv[1:]}
 for d, c in counts.items():
     print(f"{d}: {sum(c)} Newton iterations, per step {c}")

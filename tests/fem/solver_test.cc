@@ -811,11 +811,19 @@ namespace
       names.push_back("marker");
       return names;
     }
+    /** A unit other than "-", so that summary.tsv's headings show it. */
+    std::vector<std::string>
+    state_variable_units() const override
+    {
+      auto units = inner->state_variable_units();
+      units.push_back("Pa");
+      return units;
+    }
   };
 } // namespace
 
 // summary.tsv leaves the points where a variable is undefined (NaN) out of
-// its RMS and largest value, on any number of ranks (docs/output.md): 40 of
+// its RMS and largest value, on any number of ranks (docs/outputs.md): 40 of
 // the 64 points carry NaN; the row must hold the RMS, the largest value and
 // its position over the other 24. Seen failing with every point added (the
 // NaN made the RMS NaN).
@@ -863,9 +871,11 @@ TEST(Summary, UndefinedValuesAreLeftOut)
   std::ifstream file("fem_test_output/summary.tsv");
   std::string   header, line, last;
   ASSERT_TRUE(std::getline(file, header));
+  // The header row of docs/outputs.md: "name (unit)", the variable's own
+  // unit for its RMS and largest value, metres for where that is.
   EXPECT_EQ(header,
-            "step\ttime\tmarker_rms\tmarker_max_abs\tmarker_max_x\t"
-            "marker_max_y\tmarker_max_z");
+            "step (-)\ttime (s)\tmarker_rms (Pa)\tmarker_max_abs (Pa)\t"
+            "marker_max_x (m)\tmarker_max_y (m)\tmarker_max_z (m)");
   while (std::getline(file, line))
     last = line;
   std::istringstream  row(last);
