@@ -1,9 +1,11 @@
 #include "coupling/dem_parameters.h"
 
-#include "coupling/parameter_table.h"
+#include "fem/parameter_table.h"
 
 namespace femxdem::coupling
 {
+  using fem::shortest_decimal;
+
   using dealii::ParameterHandler;
   using dealii::Patterns::Double;
 

@@ -4,12 +4,12 @@
 #include "coupling/rve_element_test.h"
 
 #include "coupling/dem_parameters.h"
-#include "coupling/parameter_table.h"
 #include "dem/conventions.h"
 #include "dem/degradation_fits.h"
 #include "dem/io/packing_text.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "dem/io/write_atomically.h"
+#include "fem/parameter_table.h"
 
 #include <deal.II/base/utilities.h>
 
@@ -27,6 +27,10 @@
 
 namespace femxdem::coupling
 {
+  using fem::ChoiceNames;
+  using fem::declare_entries;
+  using fem::parse_entries;
+
   using namespace dealii;
 
   namespace

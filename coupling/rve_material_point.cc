@@ -1,7 +1,6 @@
 #include "coupling/rve_material_point.h"
 
 #include "coupling/dem_parameters.h"
-#include "coupling/parameter_table.h"
 #include "coupling/rve_history.h"
 #include "coupling/rve_state_variables.h"
 #include "coupling/rve_tangent.h"
@@ -12,6 +11,7 @@
 #include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "fem/models/linear_elastic.h"
+#include "fem/parameter_table.h"
 #include "fem/paths.h"
 #include "fem/quasi_static_solver.h"
 #include "fem/voigt.h"
@@ -35,6 +35,11 @@
 
 namespace femxdem::coupling
 {
+  using fem::ChoiceNames;
+  using fem::declare_entries;
+  using fem::parse_entries;
+  using fem::shortest_decimal;
+
   using namespace dealii;
 
   std::atomic<std::uint64_t> &

@@ -152,7 +152,7 @@ namespace femxdem::coupling
     double bulk_modulus = 0., shear_modulus = 0.;
 
     /** The .prm entries with a fixed type, one table for declaration and
-     *  parsing (coupling/parameter_table.h): the defaults above are the
+     *  parsing (fem/parameter_table.h): the defaults above are the
      *  only defaults. Sample files and History points are read by
      *  parse_parameters. */
     template <class Table>

@@ -1,5 +1,7 @@
 #include "fem/parameters.h"
 
+#include "fem/parameter_table.h"
+
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/lac/vector.h>
@@ -128,171 +130,147 @@ namespace femxdem::fem
     }
   } // namespace
 
+  template <class Table>
+  void
+  MeshParameters::entries(Table &t)
+  {
+    t.text("Type",
+           type,
+           Patterns::Selection("box|cylinder|file"),
+           "box: boundary ids 0..5 = x-, x+, y-, y+, z-, z+; cylinder (axis z, "
+           "base at z = 0): 0 = hull, 1 = bottom, 2 = top; file: Gmsh .msh "
+           "with physical ids");
+    t.point("Lower corner",
+            lower,
+            Patterns::List(Patterns::Double(), 3, 3),
+            "[m]");
+    t.point("Upper corner",
+            upper,
+            Patterns::List(Patterns::Double(), 3, 3),
+            "[m]");
+    t.counts("Subdivisions",
+             subdivisions,
+             Patterns::List(Patterns::Integer(1), 3, 3),
+             "Coarse cells per direction of a box");
+    t.number("Radius", radius, Patterns::Double(0), "Cylinder radius [m]");
+    t.number("Height", height, Patterns::Double(0), "Cylinder height [m]");
+    t.count("Cylinder layers",
+            cylinder_layers,
+            Patterns::Integer(1),
+            "Coarse cells along the axis");
+    t.text("File",
+           file,
+           Patterns::Anything(),
+           "Gmsh .msh file (relative to the .prm)");
+    t.count("Global refinements",
+            global_refinements,
+            Patterns::Integer(0, 8),
+            "");
+    t.number("Distortion",
+             distortion,
+             Patterns::Double(0, 0.4),
+             "Random interior vertex shift, fraction of the local cell size");
+    t.count("Distortion seed", distortion_seed, Patterns::Integer(0), "");
+    t.text("Material regions",
+           material_regions,
+           Patterns::Anything(),
+           "id: x0, y0, z0, x1, y1, z1; ...  coarse cells whose centre lies in "
+           "the box get material id 'id' (applied before refinement)");
+    t.text(
+      "Boundary regions",
+      boundary_regions,
+      Patterns::Anything(),
+      "id: x0, y0, z0, x1, y1, z1; ...  coarse boundary faces whose centre "
+      "lies in the box get boundary id 'id' (applied before refinement)");
+  }
+
   void
   MeshParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Mesh");
-    prm.declare_entry(
-      "Type",
-      "box",
-      Patterns::Selection("box|cylinder|file"),
-      "box: boundary ids 0..5 = x-, x+, y-, y+, z-, z+; cylinder (axis z, base at "
-      "z = 0): 0 = hull, 1 = bottom, 2 = top; file: Gmsh .msh with physical ids");
-    prm.declare_entry("Lower corner",
-                      "0, 0, 0",
-                      Patterns::List(Patterns::Double(), 3, 3),
-                      "[m]");
-    prm.declare_entry("Upper corner",
-                      "1, 1, 1",
-                      Patterns::List(Patterns::Double(), 3, 3),
-                      "[m]");
-    prm.declare_entry("Subdivisions",
-                      "1, 1, 1",
-                      Patterns::List(Patterns::Integer(1), 3, 3),
-                      "Coarse cells per direction of a box");
-    prm.declare_entry("Radius",
-                      "0.5",
-                      Patterns::Double(0),
-                      "Cylinder radius [m]");
-    prm.declare_entry("Height",
-                      "1",
-                      Patterns::Double(0),
-                      "Cylinder height [m]");
-    prm.declare_entry("Cylinder layers",
-                      "1",
-                      Patterns::Integer(1),
-                      "Coarse cells along the axis");
-    prm.declare_entry("File",
-                      "",
-                      Patterns::Anything(),
-                      "Gmsh .msh file (relative to the .prm)");
-    prm.declare_entry("Global refinements", "0", Patterns::Integer(0, 8));
-    prm.declare_entry(
-      "Distortion",
-      "0",
-      Patterns::Double(0, 0.4),
-      "Random interior vertex shift, fraction of the local cell size");
-    prm.declare_entry("Distortion seed", "1", Patterns::Integer(0));
-    prm.declare_entry(
-      "Material regions",
-      "",
-      Patterns::Anything(),
-      "id: x0, y0, z0, x1, y1, z1; ...  coarse cells whose centre lies in the box "
-      "get material id 'id' (applied before refinement)");
-    prm.declare_entry(
-      "Boundary regions",
-      "",
-      Patterns::Anything(),
-      "id: x0, y0, z0, x1, y1, z1; ...  coarse boundary faces whose centre lies in "
-      "the box get boundary id 'id' (applied before refinement)");
-    prm.leave_subsection();
+    declare_section<MeshParameters>(prm, "Mesh");
   }
 
   void
   MeshParameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Mesh");
-    type          = prm.get("Type");
-    const auto lo = Utilities::string_to_double(
-      Utilities::split_string_list(prm.get("Lower corner")));
-    const auto hi = Utilities::string_to_double(
-      Utilities::split_string_list(prm.get("Upper corner")));
+    parse_section(prm, "Mesh", *this);
     for (unsigned int d = 0; d < 3; ++d)
-      {
-        lower[d] = lo[d];
-        upper[d] = hi[d];
-        AssertThrow(
-          hi[d] > lo[d],
-          ExcMessage(
-            "Mesh: Upper corner must exceed Lower corner in every direction"));
-      }
-    const auto s = Utilities::string_to_int(
-      Utilities::split_string_list(prm.get("Subdivisions")));
-    subdivisions.assign(s.begin(), s.end());
-    radius             = prm.get_double("Radius");
-    height             = prm.get_double("Height");
-    cylinder_layers    = prm.get_integer("Cylinder layers");
-    file               = prm.get("File");
-    global_refinements = prm.get_integer("Global refinements");
-    distortion         = prm.get_double("Distortion");
-    distortion_seed    = prm.get_integer("Distortion seed");
-    material_regions   = prm.get("Material regions");
-    boundary_regions   = prm.get("Boundary regions");
+      AssertThrow(
+        upper[d] > lower[d],
+        ExcMessage(
+          "Mesh: Upper corner must exceed Lower corner in every direction"));
     check_region_list("Material regions", material_regions);
     check_region_list("Boundary regions", boundary_regions);
     AssertThrow(type != "file" || !file.empty(),
                 ExcMessage(
                   "Mesh: Type = file needs 'File' (a Gmsh .msh file)"));
-    prm.leave_subsection();
+  }
+
+  template <class Table>
+  void
+  DiscretisationParameters::entries(Table &t)
+  {
+    t.count("Polynomial degree",
+            degree,
+            Patterns::Integer(1, 2),
+            "FE_Q degree: 1 or 2");
+    t.count("Quadrature order",
+            quadrature_order,
+            Patterns::Integer(1, 4),
+            "Gauss points per direction (each costs one material point; Q1 "
+            "with 1 point has hourglass modes)");
   }
 
   void
   DiscretisationParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Discretisation");
-    prm.declare_entry("Polynomial degree",
-                      "1",
-                      Patterns::Integer(1, 2),
-                      "FE_Q degree: 1 or 2");
-    prm.declare_entry(
-      "Quadrature order",
-      "2",
-      Patterns::Integer(1, 4),
-      "Gauss points per direction (each costs one material point; Q1 with 1 "
-      "point has hourglass modes)");
-    prm.leave_subsection();
+    declare_section<DiscretisationParameters>(prm, "Discretisation");
   }
 
   void
   DiscretisationParameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Discretisation");
-    degree           = prm.get_integer("Polynomial degree");
-    quadrature_order = prm.get_integer("Quadrature order");
-    prm.leave_subsection();
+    parse_section(prm, "Discretisation", *this);
+  }
+
+  template <class Table>
+  void
+  TimeSteppingParameters::entries(Table &t)
+  {
+    t.number("End time",
+             end_time,
+             Patterns::Double(0),
+             "Pseudo-time at the end [s]");
+    t.number("Initial step", initial_step, Patterns::Double(0), "");
+    t.number("Minimum step",
+             minimum_step,
+             Patterns::Double(0),
+             "Cutting below this aborts");
+    t.number("Maximum step", maximum_step, Patterns::Double(0), "");
+    t.number("Growth factor",
+             growth_factor,
+             Patterns::Double(1),
+             "After an easy step");
+    t.number("Cut factor",
+             cut_factor,
+             Patterns::Double(0, 1),
+             "After a failed step");
+    t.count("Easy iterations",
+            easy_iterations,
+            Patterns::Integer(1),
+            "A step converged in at most this many Newton iterations is easy");
   }
 
   void
   TimeSteppingParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Time stepping");
-    prm.declare_entry("End time",
-                      "1",
-                      Patterns::Double(0),
-                      "Pseudo-time at the end [s]");
-    prm.declare_entry("Initial step", "0.1", Patterns::Double(0));
-    prm.declare_entry("Minimum step",
-                      "1e-6",
-                      Patterns::Double(0),
-                      "Cutting below this aborts");
-    prm.declare_entry("Maximum step", "1", Patterns::Double(0));
-    prm.declare_entry("Growth factor",
-                      "1.5",
-                      Patterns::Double(1),
-                      "After an easy step");
-    prm.declare_entry("Cut factor",
-                      "0.5",
-                      Patterns::Double(0, 1),
-                      "After a failed step");
-    prm.declare_entry(
-      "Easy iterations",
-      "4",
-      Patterns::Integer(1),
-      "A step converged in at most this many Newton iterations is easy");
-    prm.leave_subsection();
+    declare_section<TimeSteppingParameters>(prm, "Time stepping");
   }
 
   void
   TimeSteppingParameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Time stepping");
-    end_time        = prm.get_double("End time");
-    initial_step    = prm.get_double("Initial step");
-    minimum_step    = prm.get_double("Minimum step");
-    maximum_step    = prm.get_double("Maximum step");
-    growth_factor   = prm.get_double("Growth factor");
-    cut_factor      = prm.get_double("Cut factor");
-    easy_iterations = prm.get_integer("Easy iterations");
+    parse_section(prm, "Time stepping", *this);
     AssertThrow(end_time > 0,
                 ExcMessage("Time stepping: End time must be positive"));
     AssertThrow(
@@ -302,60 +280,59 @@ namespace femxdem::fem
         "Time stepping: need 0 < Minimum step <= Initial step <= Maximum step"));
     AssertThrow(cut_factor > 0 && cut_factor < 1,
                 ExcMessage("Time stepping: Cut factor must lie in (0, 1)"));
-    prm.leave_subsection();
   }
 
+  template <class Table>
   void
-  NewtonParameters::declare_parameters(ParameterHandler &prm)
+  NewtonParameters::entries(Table &t)
   {
-    prm.enter_subsection("Newton");
-    prm.declare_entry("Maximum iterations", "15", Patterns::Integer(1));
-    prm.declare_entry(
-      "Residual tolerance",
-      "1e-8",
-      Patterns::Double(0),
-      "|R_free| <= tol * |f_int| (all dofs) ends the iteration");
-    prm.declare_entry("Absolute tolerance",
-                      "1e-10",
-                      Patterns::Double(0),
-                      "[N]");
-    prm.declare_entry("Line search",
-                      "true",
-                      Patterns::Bool(),
-                      "Backtracking on |R|");
-    prm.declare_entry("Maximum line search steps", "5", Patterns::Integer(0));
-    prm.declare_entry(
-      "Variant",
-      "full",
-      Patterns::Selection("full|modified|BFGS"),
-      "full: tangent every iteration; modified: tangent once per step; "
-      "BFGS: tangent once per step, its inverse improved by a BFGS update "
-      "after every iteration (Matthies & Strang 1979, docs/newton.md)");
-    prm.declare_entry(
+    t.count("Maximum iterations", max_iterations, Patterns::Integer(1), "");
+    t.number("Residual tolerance",
+             residual_tolerance,
+             Patterns::Double(0),
+             "|R_free| <= tol * |f_int| (all dofs) ends the iteration");
+    t.number("Absolute tolerance",
+             absolute_tolerance,
+             Patterns::Double(0),
+             "[N]");
+    t.flag("Line search", line_search, "Backtracking on |R|");
+    t.count("Maximum line search steps",
+            max_line_search,
+            Patterns::Integer(0),
+            "");
+    t.text("Variant",
+           variant,
+           Patterns::Selection("full|modified|BFGS"),
+           "full: tangent every iteration; modified: tangent once per step; "
+           "BFGS: tangent once per step, its inverse improved by a BFGS update "
+           "after every iteration (Matthies & Strang 1979, docs/newton.md)");
+    t.number(
       "BFGS minimum curvature",
-      "1e-2",
+      bfgs_minimum_curvature,
       Patterns::Double(0),
       "BFGS keeps a pair (s, y) of its iterations only if y.s >= this * "
       "s.K_0 s, i.e. the secant stiffness it learns along s is at least this "
       "fraction of the step's matrix K_0; a pair below it says more of the "
       "material's noise than of its stiffness and would blow the update up "
-      "(docs/newton.md) [-]");
-    prm.declare_entry(
+      "(docs/newton.md) [-]",
+      "1e-2");
+    t.text(
       "Convergence criterion",
-      "residual",
+      criterion,
       Patterns::Selection("residual|displacement"),
       "residual: |R_free| <= max(Residual tolerance * |f|, Absolute "
       "tolerance); displacement: |du| <= Displacement tolerance * |u - u_n| "
       "for the last correction du and the step's increment u - u_n, after at "
       "least one correction (the criterion of YADE's FEMxDEM msFEM3D.solve, "
       "with dof-vector norms)");
-    prm.declare_entry("Displacement tolerance",
-                      "1e-2",
-                      Patterns::Double(0),
-                      "For Convergence criterion = displacement [-]");
-    prm.declare_entry(
+    t.number("Displacement tolerance",
+             displacement_tolerance,
+             Patterns::Double(0),
+             "For Convergence criterion = displacement [-]",
+             "1e-2");
+    t.count(
       "Stagnation iterations",
-      "0",
+      stagnation_iterations,
       Patterns::Integer(0),
       "Acceptance at the noise floor of a material with a noisy response "
       "(DEM RVEs; docs/newton.md), residual criterion only: m > 0 accepts a "
@@ -363,123 +340,101 @@ namespace femxdem::fem
       "line-search tries) is above 0.9 times the smallest before them (they "
       "no longer reduce the residual), if |R| <= Stagnation tolerance * |f|. "
       "0 = off");
-    prm.declare_entry("Stagnation tolerance",
-                      "0.1",
-                      Patterns::Double(0),
-                      "Largest |R| / |f| a stagnated step is accepted at "
-                      "(Stagnation iterations > 0) [-]");
-    prm.leave_subsection();
+    t.number("Stagnation tolerance",
+             stagnation_tolerance,
+             Patterns::Double(0),
+             "Largest |R| / |f| a stagnated step is accepted at "
+             "(Stagnation iterations > 0) [-]");
+  }
+
+  void
+  NewtonParameters::declare_parameters(ParameterHandler &prm)
+  {
+    declare_section<NewtonParameters>(prm, "Newton");
   }
 
   void
   NewtonParameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Newton");
-    max_iterations     = prm.get_integer("Maximum iterations");
-    residual_tolerance = prm.get_double("Residual tolerance");
-    absolute_tolerance = prm.get_double("Absolute tolerance");
-    line_search        = prm.get_bool("Line search");
-    max_line_search    = prm.get_integer("Maximum line search steps");
-    variant            = prm.get("Variant");
-    bfgs_minimum_curvature = prm.get_double("BFGS minimum curvature");
-    criterion              = prm.get("Convergence criterion");
-    displacement_tolerance = prm.get_double("Displacement tolerance");
-    stagnation_iterations  = prm.get_integer("Stagnation iterations");
-    stagnation_tolerance   = prm.get_double("Stagnation tolerance");
+    parse_section(prm, "Newton", *this);
     AssertThrow(stagnation_iterations == 0 || criterion == "residual",
                 ExcMessage("Newton: 'Stagnation iterations' = " +
                            std::to_string(stagnation_iterations) +
                            " needs 'Convergence criterion = residual' (it "
                            "watches the residual), not '" +
                            criterion + "'"));
-    prm.leave_subsection();
+  }
+
+  template <class Table>
+  void
+  LinearSolverParameters::entries(Table &t)
+  {
+    t.text(
+      "Type",
+      type,
+      Patterns::Selection("CG|GMRES|direct"),
+      "CG or GMRES with hypre BoomerAMG, or direct (MUMPS) for small meshes");
+    t.number("Tolerance", tolerance, Patterns::Double(0), "Relative to |rhs|");
+    t.count("Maximum iterations", max_iterations, Patterns::Integer(1), "");
+    t.number("AMG strong threshold", amg_threshold, Patterns::Double(0, 1), "");
   }
 
   void
   LinearSolverParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Linear solver");
-    prm.declare_entry(
-      "Type",
-      "CG",
-      Patterns::Selection("CG|GMRES|direct"),
-      "CG or GMRES with hypre BoomerAMG, or direct (MUMPS) for small meshes");
-    prm.declare_entry("Tolerance",
-                      "1e-10",
-                      Patterns::Double(0),
-                      "Relative to |rhs|");
-    prm.declare_entry("Maximum iterations", "2000", Patterns::Integer(1));
-    prm.declare_entry("AMG strong threshold", "0.5", Patterns::Double(0, 1));
-    prm.leave_subsection();
+    declare_section<LinearSolverParameters>(prm, "Linear solver");
   }
 
   void
   LinearSolverParameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Linear solver");
-    type           = prm.get("Type");
-    tolerance      = prm.get_double("Tolerance");
-    max_iterations = prm.get_integer("Maximum iterations");
-    amg_threshold  = prm.get_double("AMG strong threshold");
-    prm.leave_subsection();
+    parse_section(prm, "Linear solver", *this);
+  }
+
+  template <class Table>
+  void
+  OutputParameters::entries(Table &t)
+  {
+    t.text("Directory", directory, Patterns::Anything(), "");
+    t.count("Every",
+            every,
+            Patterns::Integer(0),
+            "Field output every N steps (0: last)");
+    t.flag("VTU", vtu, "VTU/PVTU + solution.pvd");
+    t.flag("HDF5", hdf5, "HDF5 + solution.xdmf (nodal fields)");
+    t.count("Verbosity",
+            verbosity,
+            Patterns::Integer(0, 2),
+            "2: Newton iterations too");
+    t.flag("Gauss point data",
+           gauss_point_data,
+           "gauss_points_NNNN.h5 with every Gauss point's position, "
+           "stress and state variables at each field output");
+    t.words("Summary variables",
+            summary_variables,
+            Patterns::Anything(),
+            "State variables (comma separated) whose RMS, max |.| "
+            "and its location go to summary.tsv every step");
+    t.count("Checkpoint every",
+            checkpoint_every,
+            Patterns::Integer(0),
+            "Write <Directory>/checkpoint every N steps (HDF5, "
+            "atomic; femxdem-bvp --resume continues from it); 0: "
+            "never (a --max-steps stop always writes one)");
   }
 
   void
   OutputParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Output");
-    prm.declare_entry("Directory", "output", Patterns::Anything());
-    prm.declare_entry("Every",
-                      "1",
-                      Patterns::Integer(0),
-                      "Field output every N steps (0: last)");
-    prm.declare_entry("VTU",
-                      "true",
-                      Patterns::Bool(),
-                      "VTU/PVTU + solution.pvd");
-    prm.declare_entry("HDF5",
-                      "false",
-                      Patterns::Bool(),
-                      "HDF5 + solution.xdmf (nodal fields)");
-    prm.declare_entry("Verbosity",
-                      "1",
-                      Patterns::Integer(0, 2),
-                      "2: Newton iterations too");
-    prm.declare_entry("Gauss point data",
-                      "false",
-                      Patterns::Bool(),
-                      "gauss_points_NNNN.h5 with every Gauss point's position, "
-                      "stress and state variables at each field output");
-    prm.declare_entry("Summary variables",
-                      "",
-                      Patterns::Anything(),
-                      "State variables (comma separated) whose RMS, max |.| "
-                      "and its location go to summary.tsv every step");
-    prm.declare_entry("Checkpoint every",
-                      "0",
-                      Patterns::Integer(0),
-                      "Write <Directory>/checkpoint every N steps (HDF5, "
-                      "atomic; femxdem-bvp --resume continues from it); 0: "
-                      "never (a --max-steps stop always writes one)");
-    prm.leave_subsection();
+    declare_section<OutputParameters>(prm, "Output");
   }
 
   void
   OutputParameters::parse_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Output");
-    directory        = prm.get("Directory");
-    every            = prm.get_integer("Every");
-    vtu              = prm.get_bool("VTU");
-    hdf5             = prm.get_bool("HDF5");
-    verbosity        = prm.get_integer("Verbosity");
-    checkpoint_every = prm.get_integer("Checkpoint every");
-    gauss_point_data = prm.get_bool("Gauss point data");
-    summary_variables =
-      Utilities::split_string_list(prm.get("Summary variables"));
+    parse_section(prm, "Output", *this);
     AssertThrow(!directory.empty(),
                 ExcMessage("Output: Directory must not be empty"));
-    prm.leave_subsection();
   }
 
   void

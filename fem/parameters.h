@@ -49,6 +49,12 @@ namespace femxdem::fem
      * get the id */
     std::string boundary_regions;
 
+    /** The section's entries, one table (fem/parameter_table.h): declared
+     *  with the member defaults above, parsed into the members. */
+    template <class Table>
+    void
+    entries(Table &t);
+
     static void
     declare_parameters(ParameterHandler &prm);
     void
@@ -59,6 +65,12 @@ namespace femxdem::fem
   {
     unsigned int degree           = 1;
     unsigned int quadrature_order = 2;
+
+    /** The section's entries, one table (fem/parameter_table.h): declared
+     *  with the member defaults above, parsed into the members. */
+    template <class Table>
+    void
+    entries(Table &t);
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -72,6 +84,12 @@ namespace femxdem::fem
            maximum_step        = 1;
     double       growth_factor = 1.5, cut_factor = 0.5;
     unsigned int easy_iterations = 4;
+
+    /** The section's entries, one table (fem/parameter_table.h): declared
+     *  with the member defaults above, parsed into the members. */
+    template <class Table>
+    void
+    entries(Table &t);
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -105,6 +123,12 @@ namespace femxdem::fem
     unsigned int stagnation_iterations = 0;
     double       stagnation_tolerance  = 0.1;
 
+    /** The section's entries, one table (fem/parameter_table.h): declared
+     *  with the member defaults above, parsed into the members. */
+    template <class Table>
+    void
+    entries(Table &t);
+
     static void
     declare_parameters(ParameterHandler &prm);
     void
@@ -118,6 +142,12 @@ namespace femxdem::fem
     double       tolerance = 1e-10; ///< relative to the right-hand side norm
     unsigned int max_iterations = 2000;
     double       amg_threshold  = 0.5;
+
+    /** The section's entries, one table (fem/parameter_table.h): declared
+     *  with the member defaults above, parsed into the members. */
+    template <class Table>
+    void
+    entries(Table &t);
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -139,6 +169,12 @@ namespace femxdem::fem
     /** State variables whose RMS, max |.| and location are written per step
      *  to <directory>/summary.tsv. */
     std::vector<std::string> summary_variables;
+
+    /** The section's entries, one table (fem/parameter_table.h): declared
+     *  with the member defaults above, parsed into the members. */
+    template <class Table>
+    void
+    entries(Table &t);
 
     static void
     declare_parameters(ParameterHandler &prm);

@@ -181,7 +181,7 @@ function(femxdem_add_fem_test name)
   endforeach()
 endfunction()
 femxdem_add_fem_test(fem_material_test fem/material_test.cc fem/point_statistics_test.cc
-                     fem/tsv_series_test.cc)
+                     fem/tsv_series_test.cc fem/parameter_table_test.cc)
 femxdem_add_fem_test(fem_solver_test fem/solver_test.cc)
 # CellAverages.UndefinedValuesAreLeftOut reads the VTU back (zlib blocks).
 find_package(ZLIB REQUIRED)

@@ -1,22 +1,30 @@
 #include "fem/models/linear_elastic.h"
 
+#include "fem/parameter_table.h"
+
 namespace femxdem::fem
 {
+  template <class Table>
+  void
+  ElasticParameters::entries(Table &t)
+  {
+    t.number("Young's modulus", youngs_modulus, Patterns::Double(), "E [Pa]");
+    t.number("Poisson's ratio",
+             poisson_ratio,
+             Patterns::Double(),
+             "nu [-], in (-1, 0.5)");
+  }
+
   void
   ElasticParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.declare_entry("Young's modulus", "1e8", Patterns::Double(), "E [Pa]");
-    prm.declare_entry("Poisson's ratio",
-                      "0.25",
-                      Patterns::Double(),
-                      "nu [-], in (-1, 0.5)");
+    declare_entries<ElasticParameters>(prm);
   }
 
   void
   ElasticParameters::parse_parameters(ParameterHandler &prm)
   {
-    youngs_modulus = prm.get_double("Young's modulus");
-    poisson_ratio  = prm.get_double("Poisson's ratio");
+    parse_entries(prm, *this);
     AssertThrow(youngs_modulus > 0,
                 ExcMessage(
                   "Young's modulus = " + std::to_string(youngs_modulus) +

@@ -33,6 +33,12 @@ namespace femxdem::fem
              ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
     }
 
+    /** "Young's modulus" and "Poisson's ratio", one table
+     *  (fem/parameter_table.h; the defaults above). */
+    template <class Table>
+    void
+    entries(Table &t);
+
     /** Declares "Young's modulus" and "Poisson's ratio" in the current
      * subsection. */
     static void

@@ -1,37 +1,43 @@
 #include "fem/models/von_mises.h"
 
+#include "fem/parameter_table.h"
+
 #include <cmath>
 #include <cstring>
 
 namespace femxdem::fem
 {
+  template <class Table>
+  void
+  VonMisesParameters::entries(Table &t)
+  {
+    t.number("Yield stress",
+             yield_stress,
+             Patterns::Double(),
+             "sigma_y0 [Pa], in terms of q");
+    t.number(
+      "Hardening modulus",
+      hardening_modulus,
+      Patterns::Double(),
+      "H [Pa]: d sigma_y / d alpha; negative for softening (needs 3G + H > 0)");
+    t.number("Residual yield stress",
+             residual_yield_stress,
+             Patterns::Double(),
+             "sigma_res [Pa]: floor of the yield stress under softening");
+  }
+
   void
   VonMisesParameters::declare_parameters(ParameterHandler &prm)
   {
     ElasticParameters::declare_parameters(prm);
-    prm.declare_entry("Yield stress",
-                      "1e5",
-                      Patterns::Double(),
-                      "sigma_y0 [Pa], in terms of q");
-    prm.declare_entry(
-      "Hardening modulus",
-      "0",
-      Patterns::Double(),
-      "H [Pa]: d sigma_y / d alpha; negative for softening (needs 3G + H > 0)");
-    prm.declare_entry(
-      "Residual yield stress",
-      "0",
-      Patterns::Double(),
-      "sigma_res [Pa]: floor of the yield stress under softening");
+    declare_entries<VonMisesParameters>(prm);
   }
 
   void
   VonMisesParameters::parse_parameters(ParameterHandler &prm)
   {
     elastic.parse_parameters(prm);
-    yield_stress          = prm.get_double("Yield stress");
-    hardening_modulus     = prm.get_double("Hardening modulus");
-    residual_yield_stress = prm.get_double("Residual yield stress");
+    parse_entries(prm, *this);
     validate();
   }
 

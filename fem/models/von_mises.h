@@ -28,6 +28,12 @@ namespace femxdem::fem
     double            hardening_modulus = 0.0; ///< H [Pa], negative: softening
     double            residual_yield_stress = 0.0; ///< sigma_res [Pa]
 
+    /** The three entries above (the elastic ones are ElasticParameters'),
+     *  one table (fem/parameter_table.h; the defaults above). */
+    template <class Table>
+    void
+    entries(Table &t);
+
     static void
     declare_parameters(ParameterHandler &prm);
     void

@@ -1,11 +1,14 @@
-#ifndef femxdem_coupling_parameter_table_h
-#define femxdem_coupling_parameter_table_h
+#ifndef femxdem_fem_parameter_table_h
+#define femxdem_fem_parameter_table_h
 
 /**
  * @file
  * One table per parameter struct declares, documents and parses its
  * ParameterHandler entries, with the struct's default member values as the
- * only defaults (issue 16, "thin drivers").
+ * only defaults (issue 16, "thin drivers"): femxdem-bvp's sections
+ * (fem/parameters.h), the 'dem rve' material (coupling/rve_material_point.h)
+ * and femxdem-rve's entries (coupling/rve_element_test.cc). In fem/ so that
+ * fem/ and coupling/ share it; it knows only deal.II.
  *
  * A struct lists its entries once, in a member template
  *
@@ -23,11 +26,13 @@
  * .cc that defines S::entries). A number's default is written as the
  * shortest %g form that reads back to the same double (integers below 1e4 as
  * integers, exponents without '+' or leading zeros, an integer mantissa where
- * that is shorter: 1e-5, 1e5, 0.005, 30, 15e-6).
+ * that is shorter: 1e-5, 1e5, 0.005, 30, 15e-6), unless the entry gives its
+ * spelling (checked to read back to the same double: "1e-2" for 0.01).
  */
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
@@ -37,7 +42,7 @@
 #include <utility>
 #include <vector>
 
-namespace femxdem::coupling
+namespace femxdem::fem
 {
   /** @p value as the shortest decimal that reads back to it (see above). */
   inline std::string
@@ -113,13 +118,25 @@ namespace femxdem::coupling
         : prm(prm)
       {}
 
+      /** @p spelling, if given, is how the default is written (checked to
+       *  read back to @p value: a spelling, not a second default). */
       void
       number(const char                          *name,
              const double                        &value,
              const dealii::Patterns::PatternBase &pattern,
-             const char                          *doc)
+             const char                          *doc,
+             const char                          *spelling = nullptr)
       {
-        prm.declare_entry(name, shortest_decimal(value), pattern, doc);
+        AssertThrow(spelling == nullptr ||
+                      std::strtod(spelling, nullptr) == value,
+                    dealii::ExcMessage(std::string(name) + ": the default is " +
+                                       shortest_decimal(value) + ", not " +
+                                       (spelling ? spelling : "")));
+        prm.declare_entry(name,
+                          spelling ? std::string(spelling) :
+                                     shortest_decimal(value),
+                          pattern,
+                          doc);
       }
 
       template <class Integer>
@@ -182,6 +199,56 @@ namespace femxdem::coupling
                           doc);
       }
 
+      /** A point, as "x, y, z". */
+      template <int dim>
+      void
+      point(const char                          *name,
+            const dealii::Point<dim>            &value,
+            const dealii::Patterns::PatternBase &pattern,
+            const char                          *doc)
+      {
+        std::string list;
+        for (unsigned int d = 0; d < dim; ++d)
+          list += (d == 0 ? "" : ", ") + shortest_decimal(value[d]);
+        prm.declare_entry(name, list, pattern, doc);
+      }
+
+      /** A comma-separated list of counts. */
+      void
+      counts(const char                          *name,
+             const std::vector<unsigned int>     &values,
+             const dealii::Patterns::PatternBase &pattern,
+             const char                          *doc)
+      {
+        std::string list;
+        for (const unsigned int v : values)
+          list += (list.empty() ? "" : ", ") + std::to_string(v);
+        prm.declare_entry(name, list, pattern, doc);
+      }
+
+      /** A string (a word of a Selection, a path, an expression). */
+      void
+      text(const char                          *name,
+           const std::string                   &value,
+           const dealii::Patterns::PatternBase &pattern,
+           const char                          *doc)
+      {
+        prm.declare_entry(name, value, pattern, doc);
+      }
+
+      /** A comma-separated list of words. */
+      void
+      words(const char                          *name,
+            const std::vector<std::string>      &values,
+            const dealii::Patterns::PatternBase &pattern,
+            const char                          *doc)
+      {
+        std::string list;
+        for (const std::string &v : values)
+          list += (list.empty() ? "" : ", ") + v;
+        prm.declare_entry(name, list, pattern, doc);
+      }
+
     private:
       dealii::ParameterHandler &prm;
     };
@@ -198,7 +265,8 @@ namespace femxdem::coupling
       number(const char *name,
              double     &value,
              const dealii::Patterns::PatternBase &,
-             const char *)
+             const char *,
+             const char * = nullptr)
       {
         value = prm.get_double(name);
       }
@@ -263,6 +331,52 @@ namespace femxdem::coupling
                                        choice_pattern(names)));
       }
 
+      template <int dim>
+      void
+      point(const char         *name,
+            dealii::Point<dim> &value,
+            const dealii::Patterns::PatternBase &,
+            const char *)
+      {
+        const std::vector<double> v = dealii::Utilities::string_to_double(
+          dealii::Utilities::split_string_list(prm.get(name)));
+        AssertThrow(v.size() == dim,
+                    dealii::ExcMessage(std::string(name) + ": expected " +
+                                       std::to_string(dim) + " numbers"));
+        for (unsigned int d = 0; d < dim; ++d)
+          value[d] = v[d];
+      }
+
+      void
+      counts(const char                *name,
+             std::vector<unsigned int> &values,
+             const dealii::Patterns::PatternBase &,
+             const char *)
+      {
+        values.clear();
+        for (const int v : dealii::Utilities::string_to_int(
+               dealii::Utilities::split_string_list(prm.get(name))))
+          values.push_back(static_cast<unsigned int>(v));
+      }
+
+      void
+      text(const char  *name,
+           std::string &value,
+           const dealii::Patterns::PatternBase &,
+           const char *)
+      {
+        value = prm.get(name);
+      }
+
+      void
+      words(const char               *name,
+            std::vector<std::string> &values,
+            const dealii::Patterns::PatternBase &,
+            const char *)
+      {
+        values = dealii::Utilities::split_string_list(prm.get(name));
+      }
+
     private:
       dealii::ParameterHandler &prm;
     };
@@ -308,6 +422,28 @@ namespace femxdem::coupling
   {
     parse_entries(prm, s, [](auto &table, Struct &t) { t.entries(table); });
   }
-} // namespace femxdem::coupling
+
+  /** declare_entries<Struct> inside the subsection @p section. */
+  template <class Struct>
+  void
+  declare_section(dealii::ParameterHandler &prm, const std::string &section)
+  {
+    prm.enter_subsection(section);
+    declare_entries<Struct>(prm);
+    prm.leave_subsection();
+  }
+
+  /** parse_entries of @p s inside the subsection @p section. */
+  template <class Struct>
+  void
+  parse_section(dealii::ParameterHandler &prm,
+                const std::string        &section,
+                Struct                   &s)
+  {
+    prm.enter_subsection(section);
+    parse_entries(prm, s);
+    prm.leave_subsection();
+  }
+} // namespace femxdem::fem
 
 #endif
