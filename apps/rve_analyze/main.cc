@@ -77,11 +77,13 @@ namespace
     std::vector<std::string> names;
     std::string              line;
     std::size_t              line_number = 0;
-    const auto               name_of     = [](const std::string &heading) {
+    // A column's name: its heading without the unit ("p (Pa)", "p[Pa]",
+    // "p(Pa)" -> "p"), as scripts/series_io.py's column_name.
+    const auto name_of = [](const std::string &heading) {
       std::istringstream words(heading);
       std::string        name;
       words >> name;
-      return name;
+      return name.substr(0, name.find_first_of("[("));
     };
     while (std::getline(in, line))
       {

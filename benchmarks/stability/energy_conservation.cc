@@ -188,9 +188,10 @@ main(int argc, char **argv)
               equilibrate,
               total,
               k0);
-  std::printf("step\tstored[J]\tkinetic[J]\trelative_imbalance\timbalance_"
-              "over_K0\tinvariant_drift_over_K0\ttouching_contacts\tcontact_"
-              "events\n");
+  // The header row of docs/outputs.md: "name (unit)".
+  std::printf("step (-)\tstored (J)\tkinetic (J)\trelative_imbalance (-)\t"
+              "imbalance_over_K0 (-)\tinvariant_drift_over_K0 (-)\t"
+              "touching_contacts (-)\tcontact_events (-)\n");
   // Contact events: the sum over steps of |change of the number of touching
   // contacts| (a lower bound of the contacts that opened or closed).
   std::uint64_t       events   = 0;

@@ -10,6 +10,7 @@ another column: its law recovered; a missing column refused by name);
 --output (a folder that cannot be made refused by name, none left by a
 refused input, missing parents made).
 Usage: check_rve_analyze.py <femxdem-rve-analyze> <work dir>"""
+import glob
 import math
 import os
 import subprocess
@@ -286,6 +287,37 @@ r = subprocess.run([app, "--output", nested, "--ctt", *ctt], capture_output=True
 good = r.returncode == 0 and os.path.exists(os.path.join(nested, "analysis.txt"))
 print(f"--output with a missing parent is made: {'ok' if good else 'FAIL'} ({r.stderr.strip()[:120]})")
 ok &= good
+
+# The same series in the header-row layout of docs/outputs.md ('name (unit)'
+# cells, as femxdem-rve writes them now) and with femxdem-bvp's older
+# 'name[unit]' headings: read by column name, the same analysis.
+for layout, heading in (("header_row", "{} ({})"), ("brackets", "{}[{}]")):
+    files = []
+    for c in ctt + [os.path.join(work, "csr.tsv")]:
+        rows_c = [l for l in open(c) if not l.startswith("#")]
+        name = os.path.join(work, f"{layout}_{os.path.basename(c)}")
+        with open(name, "w") as f:
+            f.write("# the same rows, another header layout\n")
+            f.write("\t".join(heading.format(n, u) for n, u in
+                              (("p", "Pa"), ("q", "Pa"), ("B_0", "-"), ("epsilon_d_p", "-"))) + "\n")
+            f.writelines(rows_c)
+        files.append(name)
+    other_out = os.path.join(work, f"analysis_{layout}")
+    r = subprocess.run([app, "--output", other_out, "--ctt", *files[:-1], "--paths", files[-1]],
+                       capture_output=True, text=True)
+    same = r.returncode == 0 and all(
+        line.split("=", 1)[1].strip() == result.get(line.split("=", 1)[0].strip())
+        for line in open(os.path.join(other_out, "analysis.txt"))
+        if "=" in line and not line.startswith("#") and line.split("=", 1)[0].strip().startswith(("eq28", "envelope")))
+    print(f"{layout} layout read by column name, same fits: {'ok' if same else 'FAIL'} "
+          f"({(r.stderr or '').strip()[:160]})")
+    ok &= same
+    if r.returncode == 0:
+        table = glob.glob(os.path.join(other_out, f"*{layout}_csr_bsigma.tsv"))
+        bsigma = [l for l in open(table[0]) if not l.startswith("#")] if table else ["(no table)"]
+        good = bsigma[0].startswith("epsilon_d_p (-)\teta (-)\teta_f (-)\tB_0 (-)\tB_sigma (-)\tstage (-)")
+        print(f"B_sigma table with its header row: {'ok' if good else 'FAIL'} ({bsigma[0].strip()[:80]})")
+        ok &= good
 
 # The Figure 10-12 plot script reads the analysis directory.
 try:

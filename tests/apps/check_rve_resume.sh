@@ -46,7 +46,7 @@ for test in ctt ttt; do
     || fail "$test: not resumed from checkpoint $second in stage $stage_second: $(head -1 part3_$test.log)"
   cmp full_$test/series.tsv part_$test/series.tsv || fail "$test: resumed series differs"
   [[ ! -e part_$test/checkpoint ]] || fail "$test: checkpoints left after the resumed run"
-  echo "$test: resumed twice, series identical ($(grep -vc '^#' full_$test/series.tsv) rows)"
+  echo "$test: resumed twice, series identical ($(( $(grep -vc '^#' full_$test/series.tsv) - 1 )) rows after the header row)"
 done
 # Refusals.
 set +e
