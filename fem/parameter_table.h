@@ -89,6 +89,17 @@ namespace femxdem::fem
 
   namespace internal
   {
+    /** The texts of @p values, by @p text, joined by ", ". */
+    template <class Values, class Text>
+    std::string
+    joined(const Values &values, const Text &text)
+    {
+      std::string list;
+      for (const auto &v : values)
+        list += (list.empty() ? "" : ", ") + text(v);
+      return list;
+    }
+
     template <class Enum>
     std::string
     choice_pattern(const ChoiceNames<Enum> &names)
@@ -156,10 +167,7 @@ namespace femxdem::fem
               const dealii::Patterns::PatternBase &pattern,
               const char                          *doc)
       {
-        std::string list;
-        for (const double v : values)
-          list += (list.empty() ? "" : ", ") + shortest_decimal(v);
-        prm.declare_entry(name, list, pattern, doc);
+        prm.declare_entry(name, joined(values, shortest_decimal), pattern, doc);
       }
 
       void
@@ -207,10 +215,13 @@ namespace femxdem::fem
             const dealii::Patterns::PatternBase &pattern,
             const char                          *doc)
       {
-        std::string list;
+        std::vector<double> coordinates(dim);
         for (unsigned int d = 0; d < dim; ++d)
-          list += (d == 0 ? "" : ", ") + shortest_decimal(value[d]);
-        prm.declare_entry(name, list, pattern, doc);
+          coordinates[d] = value[d];
+        prm.declare_entry(name,
+                          joined(coordinates, shortest_decimal),
+                          pattern,
+                          doc);
       }
 
       /** A comma-separated list of counts. */
@@ -220,10 +231,13 @@ namespace femxdem::fem
              const dealii::Patterns::PatternBase &pattern,
              const char                          *doc)
       {
-        std::string list;
-        for (const unsigned int v : values)
-          list += (list.empty() ? "" : ", ") + std::to_string(v);
-        prm.declare_entry(name, list, pattern, doc);
+        prm.declare_entry(name,
+                          joined(values,
+                                 [](const unsigned int v) {
+                                   return std::to_string(v);
+                                 }),
+                          pattern,
+                          doc);
       }
 
       /** A string (a word of a Selection, a path, an expression). */
@@ -243,10 +257,11 @@ namespace femxdem::fem
             const dealii::Patterns::PatternBase &pattern,
             const char                          *doc)
       {
-        std::string list;
-        for (const std::string &v : values)
-          list += (list.empty() ? "" : ", ") + v;
-        prm.declare_entry(name, list, pattern, doc);
+        prm.declare_entry(name,
+                          joined(values,
+                                 [](const std::string &v) { return v; }),
+                          pattern,
+                          doc);
       }
 
     private:
