@@ -1303,7 +1303,10 @@ namespace femxdem::fem
     const std::string &dir = out.directory;
     if (!out.summary_variables.empty())
       {
+        // Each variable's index among the state variables (its column in
+        // the table is 9 + that), and its five columns.
         std::vector<SeriesColumn> columns = {{"step", "-"}, {"time", "s"}};
+        std::vector<std::size_t>  index;
         for (const auto &v : out.summary_variables)
           {
             const auto it =
@@ -1312,7 +1315,8 @@ namespace femxdem::fem
                         ExcMessage(
                           "Output/Summary variables: '" + v +
                           "' is not a state variable of the materials in use"));
-            const std::string &unit = state_units[it - state_names.begin()];
+            index.push_back(it - state_names.begin());
+            const std::string &unit = state_units[index.back()];
             columns.insert(columns.end(),
                            {{v + "_rms", unit},
                             {v + "_max_abs", unit},
@@ -1324,11 +1328,9 @@ namespace femxdem::fem
           summary_rows.push_back(series_header(columns));
         SeriesRow row(columns, 10);
         row << step_number << current_time;
-        for (const auto &v : out.summary_variables)
+        for (const std::size_t k : index)
           {
-            const std::size_t c =
-              9 + (std::find(state_names.begin(), state_names.end(), v) -
-                   state_names.begin());
+            const std::size_t c = 9 + k;
             // Points where the value is undefined (NaN) are left out.
             DefinedStatistics stats;
             for (std::size_t i = 0; i < n; ++i)
