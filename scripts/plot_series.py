@@ -4,6 +4,8 @@ q - axial strain, void ratio - axial strain, e - log p, and the degradation
 variables B_N, B_0 against the equivalent plastic strain eps_d^p.
 
 Usage: /usr/bin/python3 scripts/plot_series.py series.tsv [out.png] [more series.tsv ...]
+A series given as LABEL=path.tsv is labelled LABEL in the legends (by
+default, the name of the series' folder).
 Uses Debian's python3-matplotlib / python3-numpy (run with /usr/bin/python3).
 """
 import sys
@@ -22,9 +24,12 @@ def main():
     inputs = [a for a in sys.argv[1:] if a.endswith(".tsv")]
     output = next((a for a in sys.argv[1:] if a.endswith(".png")), "series.png")
     fig, ax = plt.subplots(2, 2, figsize=(10, 8))
-    for path in inputs:
+    for given in inputs:
+        label, sep, path = given.partition("=")
+        if not sep:
+            path = given
+            label = path.rsplit("/", 2)[-2] if "/" in path else path
         s = read_series(path)
-        label = path.rsplit("/", 2)[-2] if "/" in path else path
         ax[0, 0].plot(100 * s["epsilon_1"], s["q"] / 1e3, label=label)
         ax[0, 1].plot(100 * s["epsilon_1"], s["void_ratio"], label=label)
         ax[1, 0].semilogx(s["p"] / 1e3, s["void_ratio"], label=label)

@@ -3,11 +3,15 @@
 (docs/paper_reproduction.md, section 4, "A larger RVE"):
 
     scripts/rve_size_effect.py CAMPAIGN_DIR [N]
+    scripts/rve_size_effect.py CAMPAIGN_DIR --series S_CASE=FILE [--label L]
 
 Reads seed_1_n<N> (N = 4000 by default; the runs that scripts/paper_campaign.py
 --large N made: CTT 100 kPa, CSR 1.0 and 1D of samples I and II) and the
 seed_<k> folders of the same cases, and prints a Markdown table, one row
-per sample, case and quantity:
+per sample, case and quantity. With --series, the larger RVE is the one
+series FILE of the run S_CASE (e.g. I_ctt_100000=benchmarks/paper_sample/
+output_ctt_100kPa_I/series.tsv, the 42,180-sphere CTT), labelled L in the
+table. The quantities:
   - CTT: peak q, q and e at the end of shearing, B_N at the end;
   - CSR 1.0 and 1D: e and B_N at the last stress level (equilibrium);
 with the mean and standard deviation over the seeds, the larger RVE's
@@ -34,7 +38,11 @@ def quantities(case, s):
     """name -> value of one run's series @p s."""
     if case.startswith("ctt"):
         sh = shear_part(s)
-        return {"peak q [kPa]": sh["q"].max() / 1e3,
+        k = int(np.argmax(sh["q"]))
+        return {"peak q [kPa]": sh["q"][k] / 1e3,
+                "axial strain at the peak [%]":
+                    100 * (sh["epsilon_1"][k] - sh["epsilon_1"][0]),
+                "e at the peak": sh["void_ratio"][k],
                 "q at the end [kPa]": sh["q"][-1] / 1e3,
                 "e at the end": sh["void_ratio"][-1],
                 "B_N at the end": sh["B_N"][-1]}
@@ -48,20 +56,57 @@ def run(folder, sample, case):
     return quantities(case, read_series(path)) if os.path.exists(path) else None
 
 
+def one_series(spec):
+    """(sample, case, path) of --series S_CASE=FILE."""
+    name, sep, path = spec.partition("=")
+    sample, _, case = name.partition("_")
+    if not sep or sample not in ("I", "II") or case not in CASES:
+        sys.exit(f"rve_size_effect.py: --series '{spec}' is not S_CASE=FILE "
+                 f"with S I or II and CASE one of {', '.join(CASES)}")
+    if not os.path.isfile(path):
+        sys.exit(f"rve_size_effect.py: --series: no file '{path}'")
+    return sample, case, path
+
+
 def main():
-    if len(sys.argv) not in (2, 3):
+    args = sys.argv[1:]
+    series, label = None, None
+    for flag in ("--series", "--label"):
+        if flag in args:
+            i = args.index(flag)
+            if i + 1 >= len(args):
+                sys.exit(f"rve_size_effect.py: {flag} needs a value")
+            value = args[i + 1]
+            del args[i:i + 2]
+            if flag == "--series":
+                series = one_series(value)
+            else:
+                label = value
+    if len(args) not in (1, 2) or (series and len(args) != 1):
         sys.exit(__doc__)
-    root = sys.argv[1]
-    n = int(sys.argv[2]) if len(sys.argv) == 3 else 4000
+    root = args[0]
+    n = int(args[1]) if len(args) == 2 else 4000
     large = os.path.join(root, f"seed_1_n{n}")
     seeds = seed_folders(root)
-    if not os.path.isdir(large) or not seeds:
+    if not seeds or (series is None and not os.path.isdir(large)):
         sys.exit(f"rve_size_effect.py: '{root}' needs seed_1_n{n} and seed_<k> "
                  "folders")
+    if label is None:
+        label = f"{n} spheres" if series is None else "the series"
+
+    def larger(sample, case):
+        if series is None:
+            return run(large, sample, case)
+        if (sample, case) != series[:2]:
+            return None
+        return quantities(case, read_series(series[2]))
+
     rows, finished = [], 0
     for sample in ("I", "II"):
         for case in CASES:
-            big = run(large, sample, case)
+            if series and (sample, case) != series[:2]:
+                continue
+            big = larger(sample, case)
             small = [r for r in (run(d, sample, case) for d in seeds) if r]
             if big is None or not small:
                 rows.append(f"| {sample} | {case} | (not run) | | | |")
@@ -75,10 +120,12 @@ def main():
                 rows.append(f"| {sample} | {case} | {name} | {v.mean():.4g} ± {sd:.2g} "
                             f"({len(v)} seeds) | {value:.4g} | {z:+.1f} |")
     if not finished:
-        sys.exit(f"rve_size_effect.py: no finished run in {large}")
-    print(f"{n} spheres (seed 1) against 1,000 spheres ({len(seeds)} seeds):\n")
+        sys.exit("rve_size_effect.py: no finished run in "
+                 f"{large if series is None else series[2]}")
+    what = f"{label} (seed 1)" if series is None else label
+    print(f"{what} against 1,000 spheres ({len(seeds)} seeds):\n")
     print("| sample | case | quantity | 1,000 spheres: mean ± sd | "
-          f"{n} spheres | difference / sd |")
+          f"{label} | difference / sd |")
     print("|---|---|---|---|---|---|")
     print("\n".join(rows))
 

@@ -352,9 +352,11 @@ if r.returncode == 0:
 
 # The larger RVE against the seeds (rve_size_effect.py): refused without
 # a seed_1_n4000 folder; with seed 1 copied as the larger RVE, each of its
-# 16 quantities (CTT: 4, CSR 1.0 and 1D: 2, two samples) is seed 1's value,
+# 20 quantities (CTT: 6, CSR 1.0 and 1D: 2, two samples) is seed 1's value,
 # so it lies exactly one (population) standard deviation of the two seeds
-# from their mean, or on it where they agree.
+# from their mean, or on it where they agree. The same of seed 1's CTT of
+# sample I given as one series (--series, 6 rows); a --series that names
+# no case, or no file, is refused.
 size_script = os.path.join(os.path.dirname(os.path.abspath(checker)), "rve_size_effect.py")
 r = subprocess.run([sys.executable, size_script, base], capture_output=True, text=True)
 if r.returncode == 0:
@@ -368,9 +370,22 @@ shutil.copytree(os.path.join(base, "seed_1"), os.path.join(sized, "seed_1_n4000"
 r = subprocess.run([sys.executable, size_script, sized], capture_output=True, text=True)
 zs = [float(line.rsplit("|", 2)[1]) for line in r.stdout.splitlines()
       if line.startswith("| I |") or line.startswith("| II |")]
-if r.returncode != 0 or len(zs) != 16 or any(abs(abs(z) - 1) > 0.05 and abs(z) > 0.05 for z in zs):
+if r.returncode != 0 or len(zs) != 20 or any(abs(abs(z) - 1) > 0.05 and abs(z) > 0.05 for z in zs):
     bad.append(f"rve_size_effect.py on seed 1 as the larger RVE: exit {r.returncode}, "
                f"{len(zs)} rows, z = {zs}")
+one = os.path.join(base, "seed_1", "I_ctt_100000", "series.tsv")
+r = subprocess.run([sys.executable, size_script, base, "--series", "I_ctt_100000=" + one,
+                    "--label", "one series"], capture_output=True, text=True)
+zs = [float(line.rsplit("|", 2)[1]) for line in r.stdout.splitlines() if line.startswith("| I |")]
+if r.returncode != 0 or len(zs) != 6 or "| one series |" not in r.stdout \
+        or any(abs(abs(z) - 1) > 0.05 and abs(z) > 0.05 for z in zs):
+    bad.append(f"rve_size_effect.py --series on seed 1's CTT: exit {r.returncode}, "
+               f"{len(zs)} rows, z = {zs}")
+for spec in ("I_ctt=" + one, "I_ctt_100000=" + os.path.join(root, "no_such.tsv")):
+    r = subprocess.run([sys.executable, size_script, base, "--series", spec],
+                       capture_output=True, text=True)
+    if r.returncode == 0 or "--series" not in r.stderr:
+        bad.append(f"rve_size_effect.py accepted --series '{spec}'")
 
 # The critical-state windows of one CTT (critical_state_windows.py): the
 # baseline's CTT is at a critical state over its last 3 %, the
