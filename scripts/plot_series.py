@@ -5,9 +5,12 @@ variables B_N, B_0 against the equivalent plastic strain eps_d^p.
 
 Usage: /usr/bin/python3 scripts/plot_series.py series.tsv [out.png] [more series.tsv ...]
 A series given as LABEL=path.tsv is labelled LABEL in the legends (by
-default, the name of the series' folder).
+default, the name of the series' folder); an argument that is itself an
+existing file is read as a path, even if it holds "=". A series that cannot
+be read stops the script with its name (exit 1).
 Uses Debian's python3-matplotlib / python3-numpy (run with /usr/bin/python3).
 """
+import os
 import sys
 
 import matplotlib
@@ -26,10 +29,13 @@ def main():
     fig, ax = plt.subplots(2, 2, figsize=(10, 8))
     for given in inputs:
         label, sep, path = given.partition("=")
-        if not sep:
+        if not sep or os.path.isfile(given):
             path = given
             label = path.rsplit("/", 2)[-2] if "/" in path else path
-        s = read_series(path)
+        try:
+            s = read_series(path)
+        except (OSError, ValueError, KeyError) as e:
+            sys.exit(f"plot_series.py: cannot read '{path}': {e}")
         ax[0, 0].plot(100 * s["epsilon_1"], s["q"] / 1e3, label=label)
         ax[0, 1].plot(100 * s["epsilon_1"], s["void_ratio"], label=label)
         ax[1, 0].semilogx(s["p"] / 1e3, s["void_ratio"], label=label)
@@ -46,8 +52,6 @@ def main():
     ax[0, 0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(output + ".part.png", dpi=110)
-    import os
-
     os.replace(output + ".part.png", output)
     print(f"wrote {output}")
 

@@ -354,9 +354,8 @@ if r.returncode == 0:
 # a seed_1_n4000 folder; with seed 1 copied as the larger RVE, each of its
 # 20 quantities (CTT: 6, CSR 1.0 and 1D: 2, two samples) is seed 1's value,
 # so it lies exactly one (population) standard deviation of the two seeds
-# from their mean, or on it where they agree. The same of seed 1's CTT of
-# sample I given as one series (--series, 6 rows); a --series that names
-# no case, or no file, is refused.
+# from their mean, or on it where they agree. A --series that names no
+# case, no file, or a compression as a CTT is refused.
 size_script = os.path.join(os.path.dirname(os.path.abspath(checker)), "rve_size_effect.py")
 r = subprocess.run([sys.executable, size_script, base], capture_output=True, text=True)
 if r.returncode == 0:
@@ -373,15 +372,30 @@ zs = [float(line.rsplit("|", 2)[1]) for line in r.stdout.splitlines()
 if r.returncode != 0 or len(zs) != 20 or any(abs(abs(z) - 1) > 0.05 and abs(z) > 0.05 for z in zs):
     bad.append(f"rve_size_effect.py on seed 1 as the larger RVE: exit {r.returncode}, "
                f"{len(zs)} rows, z = {zs}")
-one = os.path.join(base, "seed_1", "I_ctt_100000", "series.tsv")
+# --series with seed 2's CTT of sample I: the value column is that file's
+# own peak q, peak strain (from the end of the stage before the shearing)
+# and e at the peak, computed here from the series; the seeds differ in e,
+# so seed 1's file in its place fails.
+sys.path.insert(0, os.path.dirname(os.path.abspath(checker)))
+from series_io import read_series  # noqa: E402
+one = os.path.join(base, "seed_2", "I_ctt_100000", "series.tsv")
+s2 = read_series(one)
+shear = s2["stage"] == s2["stage"].max()
+k = int(np.argmax(np.where(shear, s2["q"], -np.inf)))
+first = int(np.nonzero(shear)[0][0])
+want = {"peak q [kPa]": s2["q"][k] / 1e3,
+        "axial strain at the peak [%]": 100 * (s2["epsilon_1"][k] - s2["epsilon_1"][first - 1]),
+        "e at the peak": s2["void_ratio"][k]}
 r = subprocess.run([sys.executable, size_script, base, "--series", "I_ctt_100000=" + one,
                     "--label", "one series"], capture_output=True, text=True)
-zs = [float(line.rsplit("|", 2)[1]) for line in r.stdout.splitlines() if line.startswith("| I |")]
-if r.returncode != 0 or len(zs) != 6 or "| one series |" not in r.stdout \
-        or any(abs(abs(z) - 1) > 0.05 and abs(z) > 0.05 for z in zs):
-    bad.append(f"rve_size_effect.py --series on seed 1's CTT: exit {r.returncode}, "
-               f"{len(zs)} rows, z = {zs}")
-for spec in ("I_ctt=" + one, "I_ctt_100000=" + os.path.join(root, "no_such.tsv")):
+cells = {line.split("|")[3].strip(): float(line.split("|")[5]) for line in r.stdout.splitlines()
+         if line.startswith("| I |")}
+if r.returncode != 0 or len(cells) != 6 or "| one series |" not in r.stdout \
+        or any(abs(cells.get(name, math.nan) - v) > 1e-3 * abs(v) for name, v in want.items()):
+    bad.append(f"rve_size_effect.py --series on seed 2's CTT: exit {r.returncode}, "
+               f"cells {cells}, want {want}")
+for spec in ("I_ctt=" + one, "I_ctt_100000=" + os.path.join(root, "no_such.tsv"),
+             "I_ctt_100000=" + os.path.join(base, "seed_1", "I_1d", "series.tsv")):
     r = subprocess.run([sys.executable, size_script, base, "--series", spec],
                        capture_output=True, text=True)
     if r.returncode == 0 or "--series" not in r.stderr:
