@@ -3,7 +3,8 @@
 compares each run with the case's reference run, one TSV row per run.
 
     benchmarks/time_vs_error/run_grid.py --build build [--grid smoke|full|
-        key|reference-check|convergence|stagnation|secant|continue|fast]
+        key|reference-check|reference-knobs|convergence|stagnation|secant|
+        continue|fast]
         [--cases cube,triaxial_small,...] [--work DIR] [--out results.tsv]
         [--threads N] [--end-time T] [--set SUBSECTION/KEY=VALUE] [--rerun]
         [--against reference|default] [--only 'LABEL;LABEL']
@@ -270,6 +271,52 @@ def grid(case, name):
              {DEM + "Relaxation steps": "100",
               DEM + "Relaxation stress tolerance": "1e-3",
               DEM + "Maximum relaxation steps": "500"})]
+    if name == "reference-knobs":
+        # The shipped default with one knob of the reference at a time
+        # (the inverse of 'reference-check'): which of them moves the cheap
+        # answer to the reference's (the strip's peak, seventeenth session);
+        # each relaxation knob with a floor row (load step x 0.98).
+        ref = reference_settings(case)
+        hs2 = hs / 2
+        half = {"Time stepping/Maximum step": repr(hs2),
+                "Time stepping/Initial step": repr(hs2 / 2)}
+        relax = {DEM + "Relaxation method": "damped",
+                 DEM + "Relaxation steps": "0",
+                 DEM + "Relaxation tolerance":
+                     ref[DEM + "Relaxation tolerance"],
+                 DEM + "Maximum relaxation steps":
+                     ref[DEM + "Maximum relaxation steps"]}
+        fire = {DEM + "Relaxation steps": "0",
+                DEM + "Relaxation tolerance":
+                    ref[DEM + "Relaxation tolerance"],
+                DEM + "Maximum relaxation steps":
+                    ref[DEM + "Maximum relaxation steps"]}
+        floor = lambda f: {"Time stepping/Maximum step": repr(hs * f),
+                           "Time stepping/Initial step": repr(hs * f / 2)}
+        fire600 = {DEM + "Relaxation steps": "600"}
+        return [runs[0], runs[4],
+                ("default,ref relaxation", relax),
+                ("default,ref relaxation,floor_0.98", {**relax, **floor(0.98)}),
+                ("default,FIRE to 1e-3", fire),
+                ("default,FIRE to 1e-3,floor_0.98", {**fire, **floor(0.98)}),
+                ("default,600 FIRE steps", fire600),
+                ("default,ref strain/step",
+                 {DEM + "Maximum strain per step":
+                      ref[DEM + "Maximum strain per step"]}),
+                ("default,ref tol",
+                 {"Newton/Residual tolerance":
+                      ref["Newton/Residual tolerance"],
+                  "Newton/Maximum iterations": "60"}),
+                ("default,ref tangent", {DEM + "Tangent": ref[DEM + "Tangent"]}),
+                ("default,half step", half)] + [
+                # More floor rows of the two relaxations nearest the
+                # reference, and of the default (added after the first rows).
+                (f"{label},floor_{f}", {**settings, **floor(f)})
+                for label, settings in (("default,ref relaxation", relax),
+                                        ("default,600 FIRE steps", fire600),
+                                        ("default", {}))
+                for f in ((1.02, 0.96, 1.04) if label != "default,600 FIRE steps"
+                          else (0.98, 1.02, 0.96, 1.04))]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -654,7 +701,7 @@ def end_time_of(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "convergence", "stagnation", "secant", "continue", "fast"), default="full")
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "reference-knobs", "convergence", "stagnation", "secant", "continue", "fast"), default="full")
     parser.add_argument("--cases", default="cube")
     parser.add_argument("--work")
     parser.add_argument("--out")
