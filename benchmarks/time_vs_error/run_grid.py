@@ -272,11 +272,18 @@ def grid(case, name):
               DEM + "Relaxation stress tolerance": "1e-3",
               DEM + "Maximum relaxation steps": "500"})]
     if name == "reference-knobs":
-        # The shipped default with one knob of the reference at a time
-        # (the inverse of 'reference-check'): which of them moves the cheap
-        # answer to the reference's (the strip's peak, seventeenth session);
-        # each relaxation knob with a floor row (load step x 0.98).
+        # The strip as shipped until 2026-12-18 (300 FIRE steps per
+        # increment, set explicitly: the shipped case now relaxes as its
+        # reference does) with one knob of the reference at a time (the
+        # inverse of 'reference-check'): which of them moves the cheap
+        # answer to the reference's (the strip's peak, seventeenth
+        # session), with floor rows (load step x 0.96 ... 1.04) for the
+        # 300 FIRE steps, the reference's relaxation and 600 FIRE steps.
         ref = reference_settings(case)
+        fire300 = {DEM + "Relaxation method": "FIRE",
+                   DEM + "Relaxation steps": "300",
+                   DEM + "Relaxation tolerance": "0",
+                   DEM + "Maximum relaxation steps": "1000"}
         hs2 = hs / 2
         half = {"Time stepping/Maximum step": repr(hs2),
                 "Time stepping/Initial step": repr(hs2 / 2)}
@@ -294,29 +301,29 @@ def grid(case, name):
         floor = lambda f: {"Time stepping/Maximum step": repr(hs * f),
                            "Time stepping/Initial step": repr(hs * f / 2)}
         fire600 = {DEM + "Relaxation steps": "600"}
-        return [runs[0], runs[4],
-                ("default,ref relaxation", relax),
-                ("default,ref relaxation,floor_0.98", {**relax, **floor(0.98)}),
-                ("default,FIRE to 1e-3", fire),
-                ("default,FIRE to 1e-3,floor_0.98", {**fire, **floor(0.98)}),
-                ("default,600 FIRE steps", fire600),
-                ("default,ref strain/step",
-                 {DEM + "Maximum strain per step":
-                      ref[DEM + "Maximum strain per step"]}),
-                ("default,ref tol",
-                 {"Newton/Residual tolerance":
-                      ref["Newton/Residual tolerance"],
-                  "Newton/Maximum iterations": "60"}),
-                ("default,ref tangent", {DEM + "Tangent": ref[DEM + "Tangent"]}),
-                ("default,half step", half)] + [
-                # More floor rows of the two relaxations nearest the
-                # reference, and of the default (added after the first rows).
-                (f"{label},floor_{f}", {**settings, **floor(f)})
-                for label, settings in (("default,ref relaxation", relax),
-                                        ("default,600 FIRE steps", fire600),
-                                        ("default", {}))
-                for f in ((1.02, 0.96, 1.04) if label != "default,600 FIRE steps"
-                          else (0.98, 1.02, 0.96, 1.04))]
+        knobs = [("default,300 FIRE steps", {}),
+                 ("default,300 FIRE steps,floor_0.98", floor(0.98)),
+                 ("default,ref relaxation", relax),
+                 ("default,ref relaxation,floor_0.98", {**relax, **floor(0.98)}),
+                 ("default,FIRE to 1e-3", fire),
+                 ("default,FIRE to 1e-3,floor_0.98", {**fire, **floor(0.98)}),
+                 ("default,600 FIRE steps", fire600),
+                 ("default,ref strain/step",
+                  {DEM + "Maximum strain per step":
+                       ref[DEM + "Maximum strain per step"]}),
+                 ("default,ref tol",
+                  {"Newton/Residual tolerance":
+                       ref["Newton/Residual tolerance"],
+                   "Newton/Maximum iterations": "60"}),
+                 ("default,ref tangent", {DEM + "Tangent": ref[DEM + "Tangent"]}),
+                 ("default,half step", half)] + [
+                 (f"{label},floor_{f}", {**settings, **floor(f)})
+                 for label, settings in (("default,ref relaxation", relax),
+                                         ("default,600 FIRE steps", fire600),
+                                         ("default,300 FIRE steps", {}))
+                 for f in ((1.02, 0.96, 1.04) if label != "default,600 FIRE steps"
+                           else (0.98, 1.02, 0.96, 1.04))]
+        return [(label, {**fire300, **settings}) for label, settings in knobs]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
