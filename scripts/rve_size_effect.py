@@ -120,8 +120,6 @@ def main():
     def larger(sample, case):
         if series is None:
             return run(large, sample, case)
-        if (sample, case) != series[:2]:
-            return None
         return quantities(case, read_series(series[2]))
 
     rows, finished = [], 0

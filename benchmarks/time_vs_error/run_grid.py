@@ -293,11 +293,9 @@ def grid(case, name):
                      ref[DEM + "Relaxation tolerance"],
                  DEM + "Maximum relaxation steps":
                      ref[DEM + "Maximum relaxation steps"]}
-        fire = {DEM + "Relaxation steps": "0",
-                DEM + "Relaxation tolerance":
-                    ref[DEM + "Relaxation tolerance"],
-                DEM + "Maximum relaxation steps":
-                    ref[DEM + "Maximum relaxation steps"]}
+        # The same tolerance and cap with the base's FIRE method.
+        fire = {k: v for k, v in relax.items()
+                if k != DEM + "Relaxation method"}
         floor = lambda f: {"Time stepping/Maximum step": repr(hs * f),
                            "Time stepping/Initial step": repr(hs * f / 2)}
         fire600 = {DEM + "Relaxation steps": "600"}
