@@ -1353,34 +1353,26 @@ namespace femxdem::fem
                                  Utilities::int_to_string(step_number, 4) +
                                  ".h5";
         // A failed write (a full disk) removes its temporary file.
-        try
-          {
-            hdf5_io::File f(name + ".tmp", true);
-            auto          column = [&](const std::size_t c) {
-              std::vector<double> v(n);
-              for (std::size_t i = 0; i < n; ++i)
-                v[i] = table[i * width + c];
-              return v;
-            };
-            const char *position[3] = {"x", "y", "z"};
-            for (unsigned int c = 0; c < 3; ++c)
-              hdf5_io::write(f, position[c], column(c));
-            for (unsigned int c = 0; c < 6; ++c)
-              hdf5_io::write(f,
-                             std::string("stress_") + voigt_names[c],
-                             column(3 + c));
-            for (unsigned int k = 0; k < state_names.size(); ++k)
-              hdf5_io::write(f, state_names[k], column(9 + k));
-            hdf5_io::write(f, "time", std::vector<double>{current_time});
-            f.close();
-            std::filesystem::rename(name + ".tmp", name);
-          }
-        catch (...)
-          {
-            std::error_code ignored;
-            std::filesystem::remove(name + ".tmp", ignored);
-            throw;
-          }
+        replace_atomically(name, [&](const std::string &part) {
+          hdf5_io::File f(part, true);
+          auto          column = [&](const std::size_t c) {
+            std::vector<double> v(n);
+            for (std::size_t i = 0; i < n; ++i)
+              v[i] = table[i * width + c];
+            return v;
+          };
+          const char *position[3] = {"x", "y", "z"};
+          for (unsigned int c = 0; c < 3; ++c)
+            hdf5_io::write(f, position[c], column(c));
+          for (unsigned int c = 0; c < 6; ++c)
+            hdf5_io::write(f,
+                           std::string("stress_") + voigt_names[c],
+                           column(3 + c));
+          for (unsigned int k = 0; k < state_names.size(); ++k)
+            hdf5_io::write(f, state_names[k], column(9 + k));
+          hdf5_io::write(f, "time", std::vector<double>{current_time});
+          f.close();
+        });
       }
   }
 

@@ -4,7 +4,7 @@
 # Conventions), seen in the system calls of a 1-step run with every output
 # on (strace): parameters.prm, load_displacement.tsv, steps.tsv,
 # summary.tsv, run_statistics.tsv, solution.pvd and gauss_points_NNNN.h5
-# each go to NAME.tmp and are renamed to NAME; the checkpoint is written
+# each go to NAME.part and are renamed to NAME; the checkpoint is written
 # into checkpoint.tmp/ and the directory renamed. The VTU/PVTU files and the
 # HDF5/XDMF fields (written by deal.II) are opened under their own names:
 # listed as such, so that a change either way fails until the README is
@@ -43,15 +43,15 @@ bad = []
 for name in atomic:
     if "out/" + name in opened:
         bad.append(f"{name} is written under its own name")
-    if "out/" + name + ".tmp" not in opened or renamed.get("out/" + name + ".tmp") != "out/" + name:
-        bad.append(f"{name} is not written to {name}.tmp and renamed")
+    if "out/" + name + ".part" not in opened or renamed.get("out/" + name + ".part") != "out/" + name:
+        bad.append(f"{name} is not written to {name}.part and renamed")
 for name in direct:
     if "out/" + name not in opened:
         bad.append(f"{name} is not written under its own name (README.md says it is)")
 if renamed.get("out/checkpoint.tmp") != "out/checkpoint" or \
         not any(f.startswith("out/checkpoint.tmp/") for f in opened):
     bad.append("the checkpoint is not written into checkpoint.tmp/ and renamed")
-known = {"out/" + n for n in atomic + direct} | {"out/" + n + ".tmp" for n in atomic}
+known = {"out/" + n for n in atomic + direct} | {"out/" + n + ".part" for n in atomic}
 others = sorted(set(f for f in opened if f not in known and not f.startswith("out/checkpoint.tmp/")
                     and f != "out/.femxdem_write_probe"  # the start-up write probe
                     and not re.search(r"\.locktest\.\d+$", f)))  # deal.II's HDF5 lock probe

@@ -45,8 +45,8 @@ TEST(PointStatistics, NoDefinedValueGivesNaN)
 
 // femxdem-bvp's tables (load_displacement.tsv, steps.tsv, summary.tsv,
 // solution.pvd, RVE histories) go through write_atomically: the text is
-// written to PATH.tmp and renamed over PATH, so PATH always holds a whole
-// earlier or a whole new text. A write that cannot complete (here PATH.tmp
+// written to PATH.part and renamed over PATH, so PATH always holds a whole
+// earlier or a whole new text. A write that cannot complete (here PATH.part
 // is a directory) throws naming the file and leaves PATH as it was.
 TEST(WriteAtomically, ReplacesWholeOrNotAtAll)
 {
@@ -63,10 +63,10 @@ TEST(WriteAtomically, ReplacesWholeOrNotAtAll)
   };
   femxdem::fem::write_atomically(path, "a\t1\n");
   EXPECT_EQ(read(), "a\t1\n");
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(fs::exists(path + ".part"));
   femxdem::fem::write_atomically(path, "a\t2\n");
   EXPECT_EQ(read(), "a\t2\n");
-  fs::create_directory(path + ".tmp");
+  fs::create_directory(path + ".part");
   try
     {
       femxdem::fem::write_atomically(path, "a\t3\n");
@@ -74,7 +74,7 @@ TEST(WriteAtomically, ReplacesWholeOrNotAtAll)
     }
   catch (const std::exception &e)
     {
-      EXPECT_NE(std::string(e.what()).find("table.tsv.tmp"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("table.tsv.part"), std::string::npos)
         << e.what();
     }
   EXPECT_EQ(read(), "a\t2\n");
@@ -111,7 +111,7 @@ TEST(WriteAtomically, FullDiskNamesTheFileAndLeavesNoTemporary)
     {
       table_error = e.what();
     }
-  const std::string h5 = (d / "points.h5.tmp").string();
+  const std::string h5 = (d / "points.h5.part").string();
   try
     {
       femxdem::fem::hdf5_io::File f(h5, true);
@@ -125,14 +125,14 @@ TEST(WriteAtomically, FullDiskNamesTheFileAndLeavesNoTemporary)
   setrlimit(RLIMIT_FSIZE, &old_limit);
   std::signal(SIGXFSZ, old_handler);
 
-  EXPECT_NE(table_error.find("table.tsv.tmp"), std::string::npos)
+  EXPECT_NE(table_error.find("table.tsv.part"), std::string::npos)
     << table_error;
   EXPECT_NE(table_error.find("File too large"), std::string::npos)
     << table_error;
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(fs::exists(path + ".part"));
   std::ifstream     in(path);
   const std::string kept((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(kept, "a\t1\n");
-  EXPECT_NE(hdf5_error.find("points.h5.tmp"), std::string::npos) << hdf5_error;
+  EXPECT_NE(hdf5_error.find("points.h5.part"), std::string::npos) << hdf5_error;
   fs::remove_all(d);
 }
