@@ -1,8 +1,8 @@
 #include "coupling/run_statistics.h"
 
 #include "coupling/rve_material_point.h"
+#include "fem/output_files.h"
 #include "fem/tsv_series.h"
-#include "fem/write_atomically.h"
 
 #include <deal.II/base/mpi.h>
 

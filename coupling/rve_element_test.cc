@@ -9,6 +9,7 @@
 #include "dem/io/packing_text.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "dem/io/write_atomically.h"
+#include "fem/output_files.h"
 #include "fem/parameter_table.h"
 
 #include <deal.II/base/utilities.h>
@@ -705,7 +706,7 @@ namespace femxdem::coupling
                             const RveModeCheckpoint &c)
   {
     namespace fs = std::filesystem;
-    fs::create_directories(directory);
+    fem::make_output_directory(directory, "the checkpoint folder");
     dem::write_file_atomically(checkpoint_file(directory, c.number, "series"),
                                c.series_text);
     const dem::StageProgress          &p = c.progress;

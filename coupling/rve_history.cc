@@ -2,9 +2,9 @@
 
 #include "coupling/rve_snapshot.h"
 #include "dem/conventions.h"
+#include "fem/output_files.h"
 #include "fem/paths.h"
 #include "fem/tsv_series.h"
-#include "fem/write_atomically.h"
 
 #include <deal.II/base/utilities.h>
 

@@ -11,11 +11,11 @@
 #include "dem/io/rve_state_bytes.h"
 #include "dem/io/rve_state_hdf5.h"
 #include "fem/models/linear_elastic.h"
+#include "fem/output_files.h"
 #include "fem/parameter_table.h"
 #include "fem/paths.h"
 #include "fem/quasi_static_solver.h"
 #include "fem/voigt.h"
-#include "fem/write_atomically.h"
 
 #include <deal.II/base/utilities.h>
 
@@ -944,8 +944,8 @@ namespace femxdem::coupling
     for (const auto &x : model_parameters.history_points)
       if (x.distance(info.position) <= model_parameters.history_radius)
         {
-          std::filesystem::create_directories(
-            model_parameters.history_directory);
+          fem::make_output_directory(model_parameters.history_directory,
+                                     "the RVE histories' folder");
           std::ostringstream name;
           name << model_parameters.history_directory << "/rve_" << std::hex
                << info.cell_key << std::dec << "_" << info.q_point;

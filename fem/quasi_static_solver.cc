@@ -3,11 +3,11 @@
 #include "fem/exception_text.h"
 #include "fem/hdf5_io.h"
 #include "fem/mesh.h"
+#include "fem/output_files.h"
 #include "fem/paths.h"
 #include "fem/point_statistics.h"
 #include "fem/tsv_series.h"
 #include "fem/voigt.h"
-#include "fem/write_atomically.h"
 
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/utilities.h>
@@ -1052,7 +1052,7 @@ namespace femxdem::fem
     const std::string &dir = parameters.output.directory;
     const bool root = Utilities::MPI::this_mpi_process(mpi_communicator) == 0;
     if (root)
-      std::filesystem::create_directories(dir);
+      make_output_directory(dir, "Output/Directory");
     MPI_Barrier(mpi_communicator);
 
     // Time series: load-displacement per loaded boundary, and step statistics.

@@ -17,7 +17,7 @@
  * reader finds a column by name whatever its unit (scripts/series_io.py,
  * femxdem-rve-analyze). Rows are formatted here; where the text goes (a
  * file replaced atomically, a stream renamed at its end) is the writer's
- * business (fem/write_atomically.h, dem/io/write_atomically.h).
+ * business (fem/output_files.h, dem/io/write_atomically.h).
  */
 
 #include <iomanip>

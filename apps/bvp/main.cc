@@ -8,14 +8,13 @@
 //   femxdem-bvp --print-parameters all.prm
 #include "apps/command_line.h"
 #include "apps/error_message.h"
-#include "apps/output_directory.h"
 #include "apps/parameter_file.h"
 #include "apps/parameter_listing.h"
 #include "coupling/run_statistics.h"
 #include "coupling/rve_material_point.h"
 #include "fem/model_factory.h"
+#include "fem/output_files.h"
 #include "fem/quasi_static_solver.h"
-#include "fem/write_atomically.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
@@ -97,8 +96,8 @@ namespace
     fem::ProblemParameters parameters;
     parameters.parse_parameters(prm);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
-      femxdem::apps::ensure_writable_directory(parameters.output.directory,
-                                               "Output/Directory");
+      femxdem::fem::ensure_writable_directory(parameters.output.directory,
+                                              "Output/Directory");
     const std::string directory = femxdem::apps::folder_of(file);
     fem::ModelContext context;
     context.input_directory  = directory;
@@ -137,7 +136,8 @@ namespace
                            "checkpoint.previous; --resume continues a run)"
                         << std::endl;
           }
-        std::filesystem::create_directories(parameters.output.directory);
+        fem::make_output_directory(parameters.output.directory,
+                                   "Output/Directory");
       }
     const auto write_parameters = [&]() {
       if (Utilities::MPI::this_mpi_process(comm) == 0)

@@ -9,13 +9,13 @@
 //   femxdem-rve --print-parameters all.prm
 #include "apps/command_line.h"
 #include "apps/error_message.h"
-#include "apps/output_directory.h"
 #include "apps/parameter_file.h"
 #include "apps/parameter_listing.h"
 #include <deal.II/base/parameter_handler.h>
 
 #include "coupling/dem_parameters.h"
 #include "coupling/rve_element_test.h"
+#include "fem/output_files.h"
 
 #include <iostream>
 #include <string>
@@ -54,12 +54,12 @@ namespace
     prm.leave_subsection();
     // The output folder, and the folders of the samples to save, must take
     // files before the (possibly long) preparation starts.
-    femxdem::apps::ensure_writable_directory(directory, "Output/Directory");
+    femxdem::fem::ensure_writable_directory(directory, "Output/Directory");
     prm.enter_subsection("Sample");
     for (const char *key : {"Save sample", "Save unbonded sample"})
       if (!prm.get(key).empty())
-        femxdem::apps::ensure_writable_parent(prm.get(key),
-                                              std::string("Sample/") + key);
+        femxdem::fem::ensure_writable_parent(prm.get(key),
+                                             std::string("Sample/") + key);
     prm.leave_subsection();
 
     femxdem::coupling::RveModeRunOptions options;

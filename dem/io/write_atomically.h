@@ -9,9 +9,11 @@
  * failed write (a full disk, a file-size limit) removes the partial file
  * and throws a dem::Error naming it and the system's reason. A file that is
  * written row by row over a run (a time series) is an AtomicOutputFile: the
- * same .part file and rename, at commit(). (fem/ has its own,
- * fem::write_atomically, with deal.II's exceptions: dem/ and fem/ do not
- * include each other.)
+ * same .part file and rename, at commit(). The FEM side's writer
+ * (fem/output_files.h, deal.II's exceptions) keeps the same temporary name and
+ * contract: dem/ and fem/ do not include each other, so each side has one
+ * (docs/outputs.md); tests/coupling/output_files_test.cc runs both through the
+ * same cases.
  */
 
 #include "dem/assert.h"

@@ -3,12 +3,10 @@
 #include "dem/io/write_atomically.h"
 
 #include "expect_error.h"
+#include "tests/file_size_limit.h"
 
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,23 +69,15 @@ TEST(AtomicOutputFile, FailedWriteRemovesThePartialFile)
   const fs::path d    = fresh_directory("femxdem_atomic_full");
   const fs::path path = d / "series.tsv";
   // A file-size limit of 1 KiB makes the write of 64 KiB fail (EFBIG), as
-  // a full disk would; the signal it raises is ignored, as femxdem-rve's
-  // reliability test does with ulimit -f.
-  struct rlimit saved;
-  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
-  const auto    previous = std::signal(SIGXFSZ, SIG_IGN);
-  struct rlimit small    = saved;
-  small.rlim_cur         = 1024;
-  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  // a full disk would.
   {
-    AtomicOutputFile file(path.string());
+    const femxdem::testing::FileSizeLimit limit(1024);
+    AtomicOutputFile                      file(path.string());
     file.stream() << std::string(1 << 16, 'x');
     expect_error([&] { file.flush(); },
                  "error while writing '" + path.string() +
                    ".part' (File too large); the partial file was removed");
   }
-  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &saved), 0);
-  std::signal(SIGXFSZ, previous);
   EXPECT_FALSE(fs::exists(d / "series.tsv.part"));
   EXPECT_FALSE(fs::exists(path));
 }

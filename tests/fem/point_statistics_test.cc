@@ -2,14 +2,12 @@
 // cell averages and the per-step summary leave those points out.
 #include "fem/hdf5_io.h"
 #include "fem/point_statistics.h"
-#include "fem/write_atomically.h"
+#include "tests/file_size_limit.h"
 
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
 
 #include <cmath>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -43,78 +41,23 @@ TEST(PointStatistics, NoDefinedValueGivesNaN)
   EXPECT_TRUE(std::isnan(s.max_abs()));
 }
 
-// femxdem-bvp's tables (load_displacement.tsv, steps.tsv, summary.tsv,
-// solution.pvd, RVE histories) go through write_atomically: the text is
-// written to PATH.part and renamed over PATH, so PATH always holds a whole
-// earlier or a whole new text. A write that cannot complete (here PATH.part
-// is a directory) throws naming the file and leaves PATH as it was.
-TEST(WriteAtomically, ReplacesWholeOrNotAtAll)
-{
-  namespace fs     = std::filesystem;
-  // One folder per process: the fem tests also run on 2 MPI ranks.
-  const fs::path d = fs::temp_directory_path() /
-                     ("femxdem_write_atomically_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  const std::string path = (d / "table.tsv").string();
-  const auto        read = [&] {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  femxdem::fem::write_atomically(path, "a\t1\n");
-  EXPECT_EQ(read(), "a\t1\n");
-  EXPECT_FALSE(fs::exists(path + ".part"));
-  femxdem::fem::write_atomically(path, "a\t2\n");
-  EXPECT_EQ(read(), "a\t2\n");
-  fs::create_directory(path + ".part");
-  try
-    {
-      femxdem::fem::write_atomically(path, "a\t3\n");
-      FAIL() << "a write to a directory was accepted";
-    }
-  catch (const std::exception &e)
-    {
-      EXPECT_NE(std::string(e.what()).find("table.tsv.part"), std::string::npos)
-        << e.what();
-    }
-  EXPECT_EQ(read(), "a\t2\n");
-  fs::remove_all(d);
-}
-
 // A full disk (here a file-size limit, with SIGXFSZ ignored so that the write
-// fails instead of killing the process): write_atomically and the HDF5
-// writer of the Gauss-point and checkpoint files throw naming the file and
-// the system's reason, the table keeps its earlier text and no temporary
-// file is left (issue 13).
-TEST(WriteAtomically, FullDiskNamesTheFileAndLeavesNoTemporary)
+// fails instead of killing the process): the HDF5 writer of the Gauss-point
+// and checkpoint files throws naming the file (issue 13). The text writers'
+// full-disk case is coupling.output_files (both sides' writers).
+TEST(Hdf5Io, FullDiskNamesTheFile)
 {
   namespace fs     = std::filesystem;
   const fs::path d = fs::temp_directory_path() /
                      ("femxdem_full_disk_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
-  const std::string path = (d / "table.tsv").string();
-  femxdem::fem::write_atomically(path, "a\t1\n");
-
-  rlimit old_limit;
-  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old_limit), 0);
-  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-  rlimit     small       = old_limit;
-  small.rlim_cur         = 4096;
-  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
-  std::string table_error, hdf5_error;
-  try
-    {
-      femxdem::fem::write_atomically(path, std::string(100000, 'x'));
-    }
-  catch (const std::exception &e)
-    {
-      table_error = e.what();
-    }
+  std::string       hdf5_error;
   const std::string h5 = (d / "points.h5.part").string();
   try
     {
-      femxdem::fem::hdf5_io::File f(h5, true);
+      const femxdem::testing::FileSizeLimit limit(4096);
+      femxdem::fem::hdf5_io::File           f(h5, true);
       femxdem::fem::hdf5_io::write(f, "x", std::vector<double>(100000, 1.));
       f.close();
     }
@@ -122,17 +65,6 @@ TEST(WriteAtomically, FullDiskNamesTheFileAndLeavesNoTemporary)
     {
       hdf5_error = e.what();
     }
-  setrlimit(RLIMIT_FSIZE, &old_limit);
-  std::signal(SIGXFSZ, old_handler);
-
-  EXPECT_NE(table_error.find("table.tsv.part"), std::string::npos)
-    << table_error;
-  EXPECT_NE(table_error.find("File too large"), std::string::npos)
-    << table_error;
-  EXPECT_FALSE(fs::exists(path + ".part"));
-  std::ifstream     in(path);
-  const std::string kept((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_EQ(kept, "a\t1\n");
   EXPECT_NE(hdf5_error.find("points.h5.part"), std::string::npos) << hdf5_error;
   fs::remove_all(d);
 }
