@@ -61,6 +61,131 @@ namespace femxdem::coupling
                    "Solid fraction of the gas [-]");
     };
 
+    /** Where femxdem-rve's sample comes from (Sample/Source). */
+    enum class SampleSource
+    {
+      generate,
+      hdf5,
+      text
+    };
+
+    /** Subsection Sample of femxdem-rve: the sample's source and its
+     *  preparation. The defaults are these members' and those of
+     *  dem::GasParameters and dem::PreparationSettings. */
+    struct SampleSettings
+    {
+      SampleSource             source = SampleSource::generate;
+      std::string              input_file;
+      dem::GasParameters       gas;
+      double                   preparation_friction = 0.5;
+      dem::PreparationSettings preparation;
+      double                   target_void_ratio          = 0.;
+      double                   void_ratio_tolerance       = 0.005;
+      std::vector<double>      preparation_friction_range = {0., 1.};
+      std::string              save_unbonded_sample;
+      bool                     install_bonds = true;
+      std::string              save_sample;
+    };
+
+    const auto sample_entries = [](auto &table, auto &s) {
+      table.choice(
+        "Source",
+        s.source,
+        ChoiceNames<SampleSource>{{SampleSource::generate, "generate"},
+                                  {SampleSource::hdf5, "hdf5"},
+                                  {SampleSource::text, "text"}},
+        "generate: periodic gas + compaction + bonds; hdf5: a sample saved "
+        "by femxdem-rve (used as is); text: a packing 'cell ...' + 'x y z r' "
+        "lines, compacted and bonded like a generated one");
+      table.text("Input file",
+                 s.input_file,
+                 Patterns::Anything(),
+                 "Sample file for Source = hdf5|text");
+      gas_entries(table, s.gas);
+      table.number(
+        "Preparation friction",
+        s.preparation_friction,
+        Patterns::Double(0.),
+        "Friction during compaction (higher = looser; spec 4.3) [-]");
+      table.number("Preparation pressure",
+                   s.preparation.preparation_pressure,
+                   Patterns::Double(0.),
+                   "Isotropic compaction stress before bonding [Pa]",
+                   "10000");
+      table.number("Target void ratio",
+                   s.target_void_ratio,
+                   Patterns::Double(0.),
+                   "If > 0: choose the preparation friction in "
+                   "'Preparation friction range' "
+                   "(regula falsi) so that e after K0 preconsolidation is "
+                   "this value (paper: 0.945); 0 = use 'Preparation "
+                   "friction'. Small RVEs may jump over it (then an error "
+                   "names the closest e)");
+      table.number("Void ratio tolerance",
+                   s.void_ratio_tolerance,
+                   Patterns::Double(0.),
+                   "Tolerance of 'Target void ratio' [-]");
+      table.numbers("Preparation friction range",
+                    s.preparation_friction_range,
+                    Patterns::List(Patterns::Double(0.), 2, 2, ","),
+                    "Bracket [low, high] of the preparation friction "
+                    "searched for 'Target void ratio' (e must be below the "
+                    "target at low and above it at high) [-]");
+      table.number("K0 vertical stress",
+                   s.preparation.k0_vertical_stress,
+                   Patterns::Double(0.),
+                   "K0 preconsolidation after the isotropic compaction: "
+                   "sigma_zz servo-controlled to this value with zero "
+                   "lateral strain (paper 2.2.1: 12.5 kPa) [Pa]; 0 = skip",
+                   "12500");
+      table.text("Save unbonded sample",
+                 s.save_unbonded_sample,
+                 Patterns::Anything(),
+                 "HDF5 file for the prepared sample before bond "
+                 "installation, so that samples I and II can be bonded "
+                 "from the same packing (empty: none)");
+      table.flag("Install bonds",
+                 s.install_bonds,
+                 "Bond pairs with gap < g_c R_b after preparation");
+      table.text("Save sample",
+                 s.save_sample,
+                 Patterns::Anything(),
+                 "HDF5 file to save the prepared sample to (empty: none)");
+    };
+
+    /** Subsection Output of femxdem-rve; the defaults are these members'. */
+    struct OutputSettings
+    {
+      std::string   directory        = "output";
+      bool          test_mode        = false;
+      std::uint64_t checkpoint_every = 0;
+      bool          energy_balance   = false;
+    };
+
+    const auto output_entries = [](auto &table, auto &o) {
+      table.text("Directory",
+                 o.directory,
+                 Patterns::Anything(),
+                 "Output directory (created)");
+      table.flag("Test mode", o.test_mode, "No timings in the screen output");
+      table.count("Checkpoint every",
+                  o.checkpoint_every,
+                  Patterns::Integer(0),
+                  "DEM steps between checkpoints of the element test "
+                  "(in <Directory>/checkpoint; femxdem-rve --resume "
+                  "continues from the newest, exactly as if never "
+                  "stopped); 0 = none. Removed when the run ends");
+      table.flag(
+        "Energy balance",
+        o.energy_balance,
+        "Keep the energy balance of the element test (from its first step, "
+        "after the preparation and the elastic probes) and write its terms to "
+        "every series row [J]: boundary work, stored (contact and bond "
+        "springs), kinetic, dissipated by sliding, rolling, twisting, local "
+        "damping, bond breakage and FIRE, and the imbalance "
+        "(docs/energy_balance.md). Off: the engine does none of that work");
+    };
+
     const ChoiceNames<dem::ElementTest> &
     element_test_names()
     {
@@ -179,66 +304,7 @@ namespace femxdem::coupling
     femxdem::coupling::declare_contact_parameters(prm);
     femxdem::coupling::declare_rve_numerics(prm);
     prm.enter_subsection("Sample");
-    prm.declare_entry(
-      "Source",
-      "generate",
-      Patterns::Selection("generate|hdf5|text"),
-      "generate: periodic gas + compaction + bonds; hdf5: a sample saved "
-      "by femxdem-rve (used as is); text: a packing 'cell ...' + 'x y z r' "
-      "lines, compacted and bonded like a generated one");
-    prm.declare_entry("Input file",
-                      "",
-                      Patterns::Anything(),
-                      "Sample file for Source = hdf5|text");
-    declare_entries<dem::GasParameters>(prm, gas_entries);
-    prm.declare_entry(
-      "Preparation friction",
-      "0.5",
-      Patterns::Double(0.),
-      "Friction during compaction (higher = looser; spec 4.3) [-]");
-    prm.declare_entry("Preparation pressure",
-                      "10000",
-                      Patterns::Double(0.),
-                      "Isotropic compaction stress before bonding [Pa]");
-    prm.declare_entry("Target void ratio",
-                      "0",
-                      Patterns::Double(0.),
-                      "If > 0: choose the preparation friction in "
-                      "'Preparation friction range' "
-                      "(regula falsi) so that e after K0 preconsolidation is "
-                      "this value (paper: 0.945); 0 = use 'Preparation "
-                      "friction'. Small RVEs may jump over it (then an error "
-                      "names the closest e)");
-    prm.declare_entry("Void ratio tolerance",
-                      "0.005",
-                      Patterns::Double(0.),
-                      "Tolerance of 'Target void ratio' [-]");
-    prm.declare_entry("Preparation friction range",
-                      "0, 1",
-                      Patterns::List(Patterns::Double(0.), 2, 2, ","),
-                      "Bracket [low, high] of the preparation friction "
-                      "searched for 'Target void ratio' (e must be below the "
-                      "target at low and above it at high) [-]");
-    prm.declare_entry("K0 vertical stress",
-                      "12500",
-                      Patterns::Double(0.),
-                      "K0 preconsolidation after the isotropic compaction: "
-                      "sigma_zz servo-controlled to this value with zero "
-                      "lateral strain (paper 2.2.1: 12.5 kPa) [Pa]; 0 = skip");
-    prm.declare_entry("Save unbonded sample",
-                      "",
-                      Patterns::Anything(),
-                      "HDF5 file for the prepared sample before bond "
-                      "installation, so that samples I and II can be bonded "
-                      "from the same packing (empty: none)");
-    prm.declare_entry("Install bonds",
-                      "true",
-                      Patterns::Bool(),
-                      "Bond pairs with gap < g_c R_b after preparation");
-    prm.declare_entry("Save sample",
-                      "",
-                      Patterns::Anything(),
-                      "HDF5 file to save the prepared sample to (empty: none)");
+    declare_entries<SampleSettings>(prm, sample_entries);
     prm.leave_subsection();
 
     prm.enter_subsection("Element test");
@@ -262,31 +328,7 @@ namespace femxdem::coupling
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
-    prm.declare_entry("Directory",
-                      "output",
-                      Patterns::Anything(),
-                      "Output directory (created)");
-    prm.declare_entry("Test mode",
-                      "false",
-                      Patterns::Bool(),
-                      "No timings in the screen output");
-    prm.declare_entry("Checkpoint every",
-                      "0",
-                      Patterns::Integer(0),
-                      "DEM steps between checkpoints of the element test "
-                      "(in <Directory>/checkpoint; femxdem-rve --resume "
-                      "continues from the newest, exactly as if never "
-                      "stopped); 0 = none. Removed when the run ends");
-    prm.declare_entry(
-      "Energy balance",
-      "false",
-      Patterns::Bool(),
-      "Keep the energy balance of the element test (from its first step, "
-      "after the preparation and the elastic probes) and write its terms to "
-      "every series row [J]: boundary work, stored (contact and bond "
-      "springs), kinetic, dissipated by sliding, rolling, twisting, local "
-      "damping, bond breakage and FIRE, and the imbalance "
-      "(docs/energy_balance.md). Off: the engine does none of that work");
+    declare_entries<OutputSettings>(prm, output_entries);
     prm.leave_subsection();
   }
 
@@ -297,9 +339,13 @@ namespace femxdem::coupling
                           const bool                report_progress)
   {
     prm.enter_subsection("Sample");
-    const std::string source = prm.get("Source");
-    const std::string input  = prm.get("Input file");
-    if (source == "hdf5")
+    SampleSettings sample;
+    parse_entries(prm, sample, sample_entries);
+    // The source's word, and the entries as written, go into the saved
+    // samples' metadata.
+    const std::string  source = prm.get("Source");
+    const std::string &input  = sample.input_file;
+    if (sample.source == SampleSource::hdf5)
       {
         AssertThrow(!input.empty(),
                     ExcMessage(
@@ -307,7 +353,7 @@ namespace femxdem::coupling
         const dem::RveStateFileContents c = dem::read_rve_state_hdf5(input);
         dem::PeriodicRve                rve(parameters, c.state);
         std::size_t                     installed = 0;
-        if (c.state.bonds.size() == 0 && prm.get_bool("Install bonds"))
+        if (c.state.bonds.size() == 0 && sample.install_bonds)
           installed = rve.install_bonds();
         log << "sample: " << c.state.particles.size() << " particles from "
             << input << ", " << rve.state().bonds.n_intact << " intact bonds"
@@ -316,7 +362,7 @@ namespace femxdem::coupling
         return rve;
       }
     dem::RveState state;
-    if (source == "text")
+    if (sample.source == SampleSource::text)
       {
         AssertThrow(!input.empty(),
                     ExcMessage(
@@ -326,16 +372,12 @@ namespace femxdem::coupling
       }
     else
       {
-        dem::GasParameters gas;
-        parse_entries(prm, gas, gas_entries);
-        state = dem::generate_periodic_gas(gas, parameters);
+        state = dem::generate_periodic_gas(sample.gas, parameters);
       }
-    dem::PreparationSettings preparation;
-    preparation.preparation_pressure = prm.get_double("Preparation pressure");
-    preparation.k0_vertical_stress   = prm.get_double("K0 vertical stress");
+    dem::PreparationSettings &preparation = sample.preparation;
     if (report_progress)
       preparation.progress = progress_reporter(log);
-    const double target_e = prm.get_double("Target void ratio");
+    const double target_e = sample.target_void_ratio;
     // Always (also in Test mode): one line per preparation of the search.
     preparation.preparation_done =
       [&log, target_e](const double mu, const double e, const std::uint64_t n) {
@@ -343,10 +385,8 @@ namespace femxdem::coupling
             << " after " << n << " steps (target " << target_e << ")"
             << std::endl;
       };
-    const std::vector<std::string> range =
-      Utilities::split_string_list(prm.get("Preparation friction range"));
-    const double friction_low  = Utilities::string_to_double(range[0]);
-    const double friction_high = Utilities::string_to_double(range[1]);
+    const double friction_low  = sample.preparation_friction_range[0];
+    const double friction_high = sample.preparation_friction_range[1];
     AssertThrow(target_e <= 0. || friction_high > friction_low,
                 ExcMessage("Sample: 'Preparation friction range' = " +
                            prm.get("Preparation friction range") +
@@ -357,14 +397,13 @@ namespace femxdem::coupling
                                           parameters,
                                           preparation,
                                           target_e,
-                                          prm.get_double(
-                                            "Void ratio tolerance"),
+                                          sample.void_ratio_tolerance,
                                           friction_low,
                                           friction_high) :
         dem::prepare_sample(state,
                             parameters,
                             preparation,
-                            prm.get_double("Preparation friction"));
+                            sample.preparation_friction);
     const auto to_text = [](const double x) {
       std::ostringstream s;
       s << x;
@@ -400,7 +439,7 @@ namespace femxdem::coupling
     std::ostringstream scaling_text;
     scaling_text << std::setprecision(17) << parameters.density_scaling;
     const std::string scaling       = scaling_text.str();
-    const std::string save_unbonded = prm.get("Save unbonded sample");
+    const std::string &save_unbonded = sample.save_unbonded_sample;
     if (!save_unbonded.empty())
       {
         dem::write_rve_state_hdf5(save_unbonded,
@@ -413,13 +452,13 @@ namespace femxdem::coupling
         log << "unbonded sample saved to " << save_unbonded << "\n";
       }
     std::size_t bonds = 0;
-    if (prm.get_bool("Install bonds"))
+    if (sample.install_bonds)
       bonds = rve.install_bonds();
     log << "sample: " << rve.state().particles.size()
         << " particles, e = " << rve.measurements().void_ratio
         << ", Z = " << rve.measurements().coordination_number << ", " << bonds
         << " bonds after " << prepared.steps << " preparation steps\n";
-    const std::string save = prm.get("Save sample");
+    const std::string &save = sample.save_sample;
     if (!save.empty())
       {
         std::ostringstream seed;
@@ -819,12 +858,14 @@ namespace femxdem::coupling
                        const RveModeRunOptions &options,
                        std::ostream            &log)
   {
+    OutputSettings output;
     prm.enter_subsection("Output");
-    const std::string   directory        = prm.get("Directory");
-    const bool          test_mode        = prm.get_bool("Test mode");
-    const bool          energy_balance   = prm.get_bool("Energy balance");
-    const std::uint64_t checkpoint_every = prm.get_integer("Checkpoint every");
+    parse_entries(prm, output, output_entries);
     prm.leave_subsection();
+    const std::string             &directory        = output.directory;
+    const bool                     test_mode        = output.test_mode;
+    const bool                     energy_balance   = output.energy_balance;
+    const std::uint64_t            checkpoint_every = output.checkpoint_every;
     const dem::ElementTestSettings settings = parse_element_test_settings(prm);
     const std::vector<dem::LoadingStage> stages =
       dem::make_element_test(settings);
