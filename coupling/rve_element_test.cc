@@ -745,7 +745,8 @@ namespace femxdem::coupling
                             const RveModeCheckpoint &c)
   {
     namespace fs = std::filesystem;
-    fem::make_output_directory(directory, "the checkpoint folder");
+    fem::make_output_directory(directory,
+                               "Output/Directory (its checkpoint folder)");
     dem::write_file_atomically(checkpoint_file(directory, c.number, "series"),
                                c.series_text);
     const dem::StageProgress          &p = c.progress;

@@ -944,8 +944,9 @@ namespace femxdem::coupling
     for (const auto &x : model_parameters.history_points)
       if (x.distance(info.position) <= model_parameters.history_radius)
         {
-          fem::make_output_directory(model_parameters.history_directory,
-                                     "the RVE histories' folder");
+          fem::make_output_directory(
+            model_parameters.history_directory,
+            "Output/Directory (its rve_history folder)");
           std::ostringstream name;
           name << model_parameters.history_directory << "/rve_" << std::hex
                << info.cell_key << std::dec << "_" << info.q_point;

@@ -27,6 +27,7 @@
 
 #include "fem/exception_text.h"
 #include "fem/hdf5_io.h"
+#include "fem/output_files.h"
 
 #include <cmath>
 #include <filesystem>
@@ -177,7 +178,7 @@ namespace femxdem::fem
     if (rank == 0)
       {
         std::filesystem::remove_all(tmp);
-        std::filesystem::create_directories(tmp);
+        make_output_directory(tmp, "Output/Directory (its checkpoint folder)");
       }
     MPI_Barrier(mpi_communicator);
 

@@ -14,8 +14,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace femxdem::fem::hdf5_io
@@ -93,10 +95,15 @@ namespace femxdem::fem::hdf5_io
       if (!out)
         {
           const std::string reason = system_error_text();
-          std::remove(name.c_str());
+          // A partial file only, never a directory of that name.
+          std::error_code ignored;
+          const bool      removed =
+            std::filesystem::is_regular_file(name, ignored) &&
+            std::filesystem::remove(name, ignored);
           AssertThrow(false,
-                      ExcMessage("cannot write '" + name + "'" + reason +
-                                 "; the partial file was removed"));
+                      ExcMessage(
+                        "cannot write '" + name + "'" + reason +
+                        (removed ? "; the partial file was removed" : "")));
         }
     }
     /** Without close() (an error on the way), nothing reaches the disk. */

@@ -7,9 +7,11 @@
  * - files replaced atomically: the bytes go to PATH.part, which is then
  *   renamed over PATH, so a reader (or a killed run) never sees a
  *   half-written file in place of a complete one (replace_atomically(),
- *   write_atomically()): what fem/ and the material point write
- *   (femxdem-bvp's series, fields, Gauss-point files, RVE histories, run
- *   statistics, parameters.prm);
+ *   write_atomically()): what fem/ and the material point write whole
+ *   (femxdem-bvp's load, step, summary and run-statistics tables,
+ *   solution.pvd, the Gauss-point HDF5 files, parameters.prm, the first
+ *   text, trims and snapshots of the RVE histories, whose later rows are
+ *   appended in place);
  * - output folders made, and checked to take files, with an error that
  *   names the entry that gave them (make_output_directory(),
  *   ensure_writable_directory(), ensure_writable_parent()): for every
@@ -149,6 +151,7 @@ namespace femxdem::fem
     make_output_directory(dir, what);
     const std::string probe = dir + "/.femxdem_write_probe";
     bool              ok    = false;
+    errno                   = 0;
     {
       std::ofstream out(probe);
       out << "probe\n";
@@ -157,11 +160,13 @@ namespace femxdem::fem
     }
     const int       error = errno;
     std::error_code ec;
-    fs::remove(probe, ec);
+    if (fs::is_regular_file(probe, ec))
+      fs::remove(probe, ec);
     AssertThrow(ok,
-                dealii::ExcMessage(what + " = '" + dir +
-                                   "': cannot write files there (" +
-                                   std::strerror(error) + ")"));
+                dealii::ExcMessage(
+                  what + " = '" + dir + "': cannot write files there (" +
+                  (error != 0 ? std::strerror(error) : "unknown reason") +
+                  ")"));
   }
 
   /** ensure_writable_directory() for the folder of the file @p path. */

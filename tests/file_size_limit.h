@@ -8,6 +8,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <csignal>
 #include <stdexcept>
 
@@ -20,11 +21,18 @@ namespace femxdem::testing
     {
       if (getrlimit(RLIMIT_FSIZE, &saved) != 0)
         throw std::runtime_error("getrlimit(RLIMIT_FSIZE) failed");
-      previous       = std::signal(SIGXFSZ, SIG_IGN);
+      previous = std::signal(SIGXFSZ, SIG_IGN);
+      if (previous == SIG_ERR)
+        throw std::runtime_error("cannot ignore SIGXFSZ");
       rlimit small   = saved;
-      small.rlim_cur = bytes;
+      small.rlim_cur = saved.rlim_max == RLIM_INFINITY ?
+                         bytes :
+                         std::min<rlim_t>(bytes, saved.rlim_max);
       if (setrlimit(RLIMIT_FSIZE, &small) != 0)
-        throw std::runtime_error("setrlimit(RLIMIT_FSIZE) failed");
+        {
+          std::signal(SIGXFSZ, previous);
+          throw std::runtime_error("setrlimit(RLIMIT_FSIZE) failed");
+        }
     }
 
     ~FileSizeLimit()

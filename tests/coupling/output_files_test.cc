@@ -6,6 +6,7 @@
 // directory of that name) and leaves PATH as it was.
 #include "dem/io/write_atomically.h"
 #include "fem/exception_text.h"
+#include "fem/hdf5_io.h"
 #include "fem/output_files.h"
 #include "tests/file_size_limit.h"
 
@@ -104,6 +105,53 @@ TEST(OutputFiles, BothWritersReplaceWholeOrNotAtAll)
     }
 }
 
+// PATH itself a directory (not empty): the rename fails, is named with the
+// system's reason, and neither the .part file nor anything of the directory
+// is left changed.
+TEST(OutputFiles, BothWritersNameAFailedRename)
+{
+  for (const auto &w : writers())
+    {
+      SCOPED_TRACE(w.name);
+      const fs::path    d    = fresh_folder("rename");
+      const std::string path = (d / "table.tsv").string();
+      fs::create_directories(path);
+      femxdem::fem::write_atomically(path + "/inside", "kept");
+      const std::string error = thrown([&] { w.write(path, "a\t1\n"); });
+      EXPECT_NE(error.find("cannot rename"), std::string::npos) << error;
+      EXPECT_NE(error.find("Is a directory"), std::string::npos) << error;
+      EXPECT_FALSE(fs::exists(path + ".part"));
+      EXPECT_EQ(contents(path + "/inside"), "kept");
+      fs::remove_all(d);
+    }
+}
+
+// The Gauss-point files' way (fem/quasi_static_solver.cc): an HDF5 file made
+// under the temporary name. A directory in the way is refused, named, and
+// not removed (the HDF5 writer removes a partial file only).
+TEST(OutputFiles, AnHdf5FileMadeUnderTheTemporaryNameLeavesADirectoryAlone)
+{
+  const fs::path    d    = fresh_folder("hdf5");
+  const std::string path = (d / "gauss_points_0001.h5").string();
+  const auto        make = [&] {
+    femxdem::fem::replace_atomically(path, [](const std::string &part) {
+      femxdem::fem::hdf5_io::File f(part, true);
+      femxdem::fem::hdf5_io::write(f, "x", std::vector<double>{1., 2.});
+      f.close();
+    });
+  };
+  make();
+  EXPECT_TRUE(fs::is_regular_file(path));
+  EXPECT_FALSE(fs::exists(path + ".part"));
+  fs::create_directory(path + ".part");
+  const std::string error = thrown(make);
+  EXPECT_NE(error.find("gauss_points_0001.h5.part"), std::string::npos)
+    << error;
+  EXPECT_TRUE(fs::is_directory(path + ".part"));
+  EXPECT_TRUE(fs::is_regular_file(path));
+  fs::remove_all(d);
+}
+
 // A full disk (tests/file_size_limit.h).
 TEST(OutputFiles, BothWritersNameAFullDiskAndLeaveNoPartialFile)
 {
@@ -171,6 +219,18 @@ TEST(OutputFiles, OutputFoldersNameTheirEntry)
                        "': cannot create the directory ("),
             std::string::npos)
     << error;
+  // A folder that takes no file (here a full disk): the probe write fails,
+  // is named, and no probe file is left.
+  const std::string full_error = thrown([&] {
+    const femxdem::testing::FileSizeLimit limit(0);
+    femxdem::fem::ensure_writable_directory((d / "a").string(),
+                                            "Output/Directory");
+  });
+  EXPECT_NE(full_error.find("Output/Directory = '" + (d / "a").string() +
+                            "': cannot write files there (File too large)"),
+            std::string::npos)
+    << full_error;
+  EXPECT_FALSE(fs::exists(d / "a" / ".femxdem_write_probe"));
   const std::string parent_error = thrown([&] {
     femxdem::fem::ensure_writable_parent((d / "a").string(),
                                          "Sample/Save sample");

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -66,5 +65,6 @@ TEST(Hdf5Io, FullDiskNamesTheFile)
       hdf5_error = e.what();
     }
   EXPECT_NE(hdf5_error.find("points.h5.part"), std::string::npos) << hdf5_error;
+  EXPECT_FALSE(fs::exists(h5));
   fs::remove_all(d);
 }
