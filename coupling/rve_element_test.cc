@@ -332,6 +332,26 @@ namespace femxdem::coupling
     prm.leave_subsection();
   }
 
+  void
+  check_rve_mode_outputs_writable(ParameterHandler &prm)
+  {
+    OutputSettings output;
+    prm.enter_subsection("Output");
+    parse_entries(prm, output, output_entries);
+    prm.leave_subsection();
+    fem::ensure_writable_directory(output.directory, "Output/Directory");
+    SampleSettings sample;
+    prm.enter_subsection("Sample");
+    parse_entries(prm, sample, sample_entries);
+    prm.leave_subsection();
+    for (const auto &[path, key] :
+         {std::pair(sample.save_sample, "Sample/Save sample"),
+          std::pair(sample.save_unbonded_sample,
+                    "Sample/Save unbonded sample")})
+      if (!path.empty())
+        fem::ensure_writable_parent(path, key);
+  }
+
   dem::PeriodicRve
   prepare_rve_mode_sample(ParameterHandler         &prm,
                           const dem::RveParameters &parameters,
@@ -438,7 +458,7 @@ namespace femxdem::coupling
     // Recorded so that a FEM x DEM run with another value can say so.
     std::ostringstream scaling_text;
     scaling_text << std::setprecision(17) << parameters.density_scaling;
-    const std::string scaling       = scaling_text.str();
+    const std::string  scaling       = scaling_text.str();
     const std::string &save_unbonded = sample.save_unbonded_sample;
     if (!save_unbonded.empty())
       {

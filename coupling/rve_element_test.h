@@ -35,6 +35,12 @@ namespace femxdem::coupling
   void
   declare_rve_mode_parameters(dealii::ParameterHandler &prm);
 
+  /** Checks that Output/Directory and the folders of Sample/Save sample and
+   *  Save unbonded sample (if given) take files, before the (possibly long)
+   *  preparation starts; throws naming the entry. */
+  void
+  check_rve_mode_outputs_writable(dealii::ParameterHandler &prm);
+
   /**
    * The sample of subsection Sample, prepared for @p parameters: generated
    * (periodic gas), read from a text packing, or loaded from a saved HDF5

@@ -15,7 +15,6 @@
 
 #include "coupling/dem_parameters.h"
 #include "coupling/rve_element_test.h"
-#include "fem/output_files.h"
 
 #include <iostream>
 #include <string>
@@ -49,18 +48,7 @@ namespace
     parameters.contact = femxdem::coupling::parse_contact_parameters(prm);
     femxdem::coupling::parse_rve_numerics(prm, parameters);
 
-    prm.enter_subsection("Output");
-    const std::string directory = prm.get("Directory");
-    prm.leave_subsection();
-    // The output folder, and the folders of the samples to save, must take
-    // files before the (possibly long) preparation starts.
-    femxdem::fem::ensure_writable_directory(directory, "Output/Directory");
-    prm.enter_subsection("Sample");
-    for (const char *key : {"Save sample", "Save unbonded sample"})
-      if (!prm.get(key).empty())
-        femxdem::fem::ensure_writable_parent(prm.get(key),
-                                             std::string("Sample/") + key);
-    prm.leave_subsection();
+    femxdem::coupling::check_rve_mode_outputs_writable(prm);
 
     femxdem::coupling::RveModeRunOptions options;
     options.parameter_file        = parameter_file;
