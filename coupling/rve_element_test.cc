@@ -481,6 +481,12 @@ namespace femxdem::coupling
     const std::string &save = sample.save_sample;
     if (!save.empty())
       {
+        // The friction the sample was prepared with: the entry as written,
+        // or the one the target void ratio search chose.
+        std::ostringstream chosen;
+        chosen << std::setprecision(17) << prepared.preparation_friction;
+        const std::string preparation_friction =
+          target_e > 0. ? chosen.str() : prm.get("Preparation friction");
         std::ostringstream seed;
         seed << prm.get("Seed");
         dem::write_rve_state_hdf5(
@@ -490,7 +496,7 @@ namespace femxdem::coupling
           {{"source", source},
            {"seed", seed.str()},
            {"preparation_pressure", prm.get("Preparation pressure")},
-           {"preparation_friction", prm.get("Preparation friction")},
+           {"preparation_friction", preparation_friction},
            {"K0", std::to_string(k0)},
            {"density_scaling", scaling}});
         log << "sample saved to " << save << "\n";

@@ -1398,7 +1398,11 @@ namespace femxdem::fem
     unsigned int                removed = 0;
     for (const auto &entry : fs::directory_iterator(directory))
       {
-        const std::string name = entry.path().filename().string();
+        // A file of the solver's, or one it left half-written (NAME.part,
+        // a killed run's).
+        std::string name = entry.path().filename().string();
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, ".part") == 0)
+          name.erase(name.size() - 5);
         if (entry.is_regular_file() &&
             (series.count(name) ||
              numbered(name, "solution_", {"vtu", "pvtu", "h5"}) ||
