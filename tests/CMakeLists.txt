@@ -262,12 +262,13 @@ add_test(NAME app.rve.energy_balance
 set_tests_properties(app.rve.energy_balance PROPERTIES LABELS "app;stability"
                      FIXTURES_REQUIRED dem_sample PASS_REGULAR_EXPRESSION ENERGY_BALANCED)
 # The FEM side's and the DEM side's atomic writers keep one contract
-# (fem/output_files.h, dem/io/write_atomically.h).
+# (fem/output_files.h, dem/io/write_atomically.h); label fem too, as the
+# only test of fem/output_files.h's text writer.
 add_executable(coupling_output_files_test coupling/output_files_test.cc fem/fem_test_main.cc)
 target_link_libraries(coupling_output_files_test femxdem_coupling GTest::gtest)
 deal_ii_setup_target(coupling_output_files_test)
 add_test(NAME coupling.output_files COMMAND coupling_output_files_test)
-set_tests_properties(coupling.output_files PROPERTIES LABELS coupling)
+set_tests_properties(coupling.output_files PROPERTIES LABELS "coupling;fem")
 add_executable(coupling_one_element_test coupling/one_element_test.cc fem/fem_test_main.cc)
 target_link_libraries(coupling_one_element_test femxdem_coupling GTest::gtest)
 deal_ii_setup_target(coupling_one_element_test)
