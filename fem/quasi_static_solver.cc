@@ -1398,15 +1398,21 @@ namespace femxdem::fem
     unsigned int                removed = 0;
     for (const auto &entry : fs::directory_iterator(directory))
       {
-        // A file of the solver's, or one it left half-written (NAME.part,
-        // a killed run's).
+        // A file of the solver's, or one it left half-written by a killed
+        // run (NAME.part, only of the files written through
+        // replace_atomically(): not deal.II's fields).
         std::string name = entry.path().filename().string();
-        if (name.size() > 5 && name.compare(name.size() - 5, 5, ".part") == 0)
+        const bool  partial =
+          name.size() > 5 && name.compare(name.size() - 5, 5, ".part") == 0;
+        if (partial)
           name.erase(name.size() - 5);
-        if (entry.is_regular_file() &&
-            (series.count(name) ||
-             numbered(name, "solution_", {"vtu", "pvtu", "h5"}) ||
-             numbered(name, "gauss_points_", {"h5"})))
+        const bool ours =
+          partial ? (series.count(name) > 0 && name != "solution.xdmf") ||
+                      numbered(name, "gauss_points_", {"h5"}) :
+                    series.count(name) > 0 ||
+                      numbered(name, "solution_", {"vtu", "pvtu", "h5"}) ||
+                      numbered(name, "gauss_points_", {"h5"});
+        if (entry.is_regular_file() && ours)
           removed += fs::remove(entry.path());
       }
     // The earlier run's checkpoint is kept aside, not deleted (a run started

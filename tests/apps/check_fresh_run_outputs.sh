@@ -5,7 +5,9 @@
 # gauss_points_0003/0004), the earlier checkpoint moved to
 # checkpoint.previous, a load table of its own steps only, and other files
 # (also solution_2024.csv) alone, and the half-written files a killed run
-# left (steps.tsv.part, gauss_points_0004.h5.part) gone; an input refused
+# left of files it writes through a temporary name and this run does not
+# write (summary.tsv.part, gauss_points_0004.h5.part) gone, while
+# solution.xdmf.part and notes.txt.part stay; an input refused
 # before the run leaves
 # the earlier outputs untouched; a --resume keeps them.
 #   check_fresh_run_outputs.sh <femxdem-bvp> <valid.prm>
@@ -26,9 +28,10 @@ fail() { echo "FAIL: $*"; ls "$work/out"; exit 1; }
   [ -f "$work/out/checkpoint/manifest.h5" ] || fail "the long run wrote no step-4 outputs"
 echo "notes" > "$work/out/notes.txt"
 echo "data" > "$work/out/solution_2024.csv"
-echo "half" > "$work/out/steps.tsv.part"
+echo "half" > "$work/out/summary.tsv.part"
 echo "half" > "$work/out/gauss_points_0004.h5.part"
 echo "mine" > "$work/out/notes.txt.part"
+echo "mine" > "$work/out/solution.xdmf.part"
 # A refused input changes nothing: neither the file names nor any file's
 # contents (parameters.prm of the earlier run included).
 snapshot() { (cd "$work/out" && find . -type f -print0 | sort -z | xargs -0 md5sum); }
@@ -38,11 +41,12 @@ if "$bvp" "$work/bad.prm" > "$work/bad.log" 2>&1; then fail "bad input accepted"
 "$bvp" "$work/short.prm" > "$work/short.log" 2>&1 || { cat "$work/short.log"; fail "short run"; }
 grep -q "removed [0-9]* outputs of an earlier run" "$work/short.log" || fail "no removal message"
 for f in solution_0003.pvtu solution_0003.0.vtu solution_0004.pvtu gauss_points_0003.h5 gauss_points_0004.h5 checkpoint \
-         steps.tsv.part gauss_points_0004.h5.part; do
+         summary.tsv.part gauss_points_0004.h5.part; do
   [ ! -e "$work/out/$f" ] || fail "$f of the earlier run is still there"
 done
 [ -f "$work/out/solution_0002.pvtu" ] && [ -f "$work/out/gauss_points_0002.h5" ] || fail "the short run's own files are missing"
-[ -f "$work/out/notes.txt" ] && [ -f "$work/out/solution_2024.csv" ] && [ -f "$work/out/notes.txt.part" ] ||
+[ -f "$work/out/notes.txt" ] && [ -f "$work/out/solution_2024.csv" ] && [ -f "$work/out/notes.txt.part" ] &&
+  [ -f "$work/out/solution.xdmf.part" ] ||
   fail "a file of the user's was removed"
 [ -f "$work/out/checkpoint.previous/manifest.h5" ] || fail "the earlier checkpoint was not kept aside"
 rows=$(grep -v '^#' "$work/out/load_displacement.tsv" | tail -n +2 | wc -l)

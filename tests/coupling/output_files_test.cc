@@ -145,8 +145,9 @@ TEST(OutputFiles, AnHdf5FileMadeUnderTheTemporaryNameLeavesADirectoryAlone)
   EXPECT_FALSE(fs::exists(path + ".part"));
   fs::create_directory(path + ".part");
   const std::string error = thrown(make);
-  EXPECT_NE(error.find("gauss_points_0001.h5.part"), std::string::npos)
+  EXPECT_NE(error.find("cannot write '" + path + ".part'"), std::string::npos)
     << error;
+  EXPECT_EQ(error.find("partial file was removed"), std::string::npos) << error;
   EXPECT_TRUE(fs::is_directory(path + ".part"));
   EXPECT_TRUE(fs::is_regular_file(path));
   fs::remove_all(d);
@@ -231,6 +232,15 @@ TEST(OutputFiles, OutputFoldersNameTheirEntry)
             std::string::npos)
     << full_error;
   EXPECT_FALSE(fs::exists(d / "a" / ".femxdem_write_probe"));
+  // A directory where the probe file goes: refused, and left alone.
+  fs::create_directories(d / "c" / ".femxdem_write_probe");
+  const std::string probe_error = thrown([&] {
+    femxdem::fem::ensure_writable_directory((d / "c").string(),
+                                            "Output/Directory");
+  });
+  EXPECT_NE(probe_error.find("cannot write files there"), std::string::npos)
+    << probe_error;
+  EXPECT_TRUE(fs::is_directory(d / "c" / ".femxdem_write_probe"));
   const std::string parent_error = thrown([&] {
     femxdem::fem::ensure_writable_parent((d / "a").string(),
                                          "Sample/Save sample");
