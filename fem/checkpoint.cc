@@ -175,12 +175,28 @@ namespace femxdem::fem
     const unsigned int rank =
       Utilities::MPI::this_mpi_process(mpi_communicator);
     const std::string tmp = directory + ".tmp";
+    // Rank 0 makes the folder; every rank learns whether it could (the
+    // reduction is also the barrier before the other ranks write into it),
+    // so that no rank waits for a rank that failed.
+    std::string folder_failure;
     if (rank == 0)
-      {
-        std::filesystem::remove_all(tmp);
-        make_output_directory(tmp, "Output/Directory (its checkpoint folder)");
-      }
-    MPI_Barrier(mpi_communicator);
+      try
+        {
+          std::filesystem::remove_all(tmp);
+          make_output_directory(tmp,
+                                "Output/Directory (its checkpoint folder)");
+        }
+      catch (const std::exception &e)
+        {
+          folder_failure = exception_text(e);
+        }
+    AssertThrow(Utilities::MPI::max(folder_failure.empty() ? 0 : 1,
+                                    mpi_communicator) == 0,
+                ExcMessage("checkpoint '" + directory +
+                           "' could not be written: " +
+                           (folder_failure.empty() ?
+                              std::string("rank 0 could not make its folder") :
+                              folder_failure)));
 
     // This rank's cells and points.
     std::vector<std::uint64_t>           cell_keys, point_keys, offsets{0};
