@@ -8,16 +8,16 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include "fem/output_files.h"
+
 #include <hdf5.h>
 
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <string>
-#include <system_error>
 #include <vector>
 
 namespace femxdem::fem::hdf5_io
@@ -95,11 +95,7 @@ namespace femxdem::fem::hdf5_io
       if (!out)
         {
           const std::string reason = system_error_text();
-          // A partial file only, never a directory of that name.
-          std::error_code ignored;
-          const bool      removed =
-            std::filesystem::is_regular_file(name, ignored) &&
-            std::filesystem::remove(name, ignored);
+          const bool        removed = remove_partial_file(name);
           AssertThrow(false,
                       ExcMessage(
                         "cannot write '" + name + "'" + reason +

@@ -38,12 +38,26 @@
 
 namespace femxdem::fem
 {
+  /** The suffix of the name under which an output is written before it is
+   *  renamed. */
+  inline constexpr const char *partial_suffix = ".part";
+
   /** The name PATH.part under which an output is written before it is
    *  renamed over PATH. */
   inline std::string
   partial_path(const std::string &path)
   {
-    return path + ".part";
+    return path + partial_suffix;
+  }
+
+  /** Removes @p path if it is a regular file (a partial output), never a
+   *  directory of that name; whether it removed one. */
+  inline bool
+  remove_partial_file(const std::string &path)
+  {
+    std::error_code ignored;
+    return std::filesystem::is_regular_file(path, ignored) &&
+           std::filesystem::remove(path, ignored);
   }
 
   namespace internal
@@ -75,27 +89,21 @@ namespace femxdem::fem
   void
   replace_atomically(const std::string &path, Writer &&write)
   {
-    namespace fs                  = std::filesystem;
-    const std::string part        = partial_path(path);
-    const auto        remove_part = [&]() {
-      std::error_code ignored;
-      if (fs::is_regular_file(part, ignored))
-        fs::remove(part, ignored);
-    };
+    const std::string part = partial_path(path);
     try
       {
         write(part);
       }
     catch (...)
       {
-        remove_part();
+        remove_partial_file(part);
         throw;
       }
     std::error_code renamed;
-    fs::rename(part, path, renamed);
+    std::filesystem::rename(part, path, renamed);
     if (renamed)
       {
-        remove_part();
+        remove_partial_file(part);
         errno = renamed.value();
         internal::output_failed("cannot rename", path);
       }
@@ -146,7 +154,6 @@ namespace femxdem::fem
   ensure_writable_directory(const std::string &directory,
                             const std::string &what)
   {
-    namespace fs          = std::filesystem;
     const std::string dir = directory.empty() ? "." : directory;
     make_output_directory(dir, what);
     const std::string probe = dir + "/.femxdem_write_probe";
@@ -158,10 +165,8 @@ namespace femxdem::fem
       out.close();
       ok = !out.fail();
     }
-    const int       error = errno;
-    std::error_code ec;
-    if (fs::is_regular_file(probe, ec))
-      fs::remove(probe, ec);
+    const int error = errno;
+    remove_partial_file(probe);
     AssertThrow(ok,
                 dealii::ExcMessage(
                   what + " = '" + dir + "': cannot write files there (" +

@@ -1401,11 +1401,13 @@ namespace femxdem::fem
         // A file of the solver's, or one it left half-written by a killed
         // run (NAME.part, only of the files written through
         // replace_atomically(): not deal.II's fields).
-        std::string name = entry.path().filename().string();
-        const bool  partial =
-          name.size() > 5 && name.compare(name.size() - 5, 5, ".part") == 0;
+        std::string       name = entry.path().filename().string();
+        const std::size_t n    = std::strlen(partial_suffix);
+        const bool        partial =
+          name.size() > n &&
+          name.compare(name.size() - n, n, partial_suffix) == 0;
         if (partial)
-          name.erase(name.size() - 5);
+          name.erase(name.size() - n);
         const bool ours =
           partial ? (series.count(name) > 0 && name != "solution.xdmf") ||
                       numbered(name, "gauss_points_", {"h5"}) :
