@@ -147,6 +147,12 @@ add_test(NAME app.localisation_map
 set_tests_properties(app.localisation_map PROPERTIES PASS_REGULAR_EXPRESSION "LOCALISATION_MAP_OK"
                      LABELS app)
 
+# benchmarks/stability/band_profile.py measures a synthetic zone (label app).
+add_test(NAME app.band_profile
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_band_profile.py)
+set_tests_properties(app.band_profile PROPERTIES PASS_REGULAR_EXPRESSION "BAND_PROFILE_OK"
+                     LABELS app)
+
 # The paper-claims checker reports every claim, 'not-run' when its inputs are missing.
 add_test(NAME app.check_paper_claims.empty
          COMMAND bash -c "set -o pipefail && mkdir -p empty_campaign && ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_paper_claims.py empty_campaign > empty_campaign/claims.txt && test $(grep -c '^claim=' empty_campaign/claims.txt) -ge 50 && ! grep '^claim=' empty_campaign/claims.txt | grep -v 'verdict=not-run' && echo ALL_NOT_RUN"

@@ -1,0 +1,179 @@
+#!/usr/bin/python3
+"""Where the plane-strain biaxial case localises, measured from the
+Gauss-point files of mesh_study.py's runs (issue 14, section 2;
+docs/stability.md "Mesh refinement", "The softening zone's width").
+
+    benchmarks/stability/band_profile.py RUN_DIR [RUN_DIR ...] [--out rows.tsv]
+        [--png maps.png]
+
+Each RUN_DIR is one femxdem-bvp run of
+apps/bvp/cases/plane_strain_biaxial/small.prm (W = 0.04 m wide in x,
+H = 0.08 m high in z, one cell in y) with Gauss-point output
+(gauss_points_*.h5; mesh_study.py writes one every 4 steps and the last).
+The cells are equal and each has 2 x 2 x 2 Gauss points, so every point
+stands for the same volume and means over points are volume means.
+
+Per run it writes one row:
+- the mesh (cells in x and z, from the points' coordinates), h_z = H / n_z;
+- t_peak (the peak of the platen load F_z_5) and t_ref, the time of the
+  last Gauss-point file at or before the peak;
+- zone_width[m]: the full width at half maximum, in z, of the profile of
+  eps_d_p averaged over x and y at the end (its minimum subtracted; linear
+  interpolation between point rows; nan where the profile is flat), and
+  zone_width/h_z;
+- post_zone_width[m]: the same for the post-peak increment
+  eps_d_p(end) - eps_d_p(t_ref), where the softening happens;
+- zone_centre[m]: the height of the profile's maximum;
+- top_quarter_share: the share of the post-peak increment carried by the
+  quarter of the points that gained most (0.25 if it were uniform, 1 if a
+  quarter of the volume took all of it): how concentrated the softening is,
+  independent of where;
+- max_eps_d_p and max_post_increment.
+
+A zone whose width follows the mesh has zone_width/h_z constant; one set by
+the specimen (its platens) or by a material length keeps zone_width
+constant. --png draws the post-peak increment of the first run of each
+mesh and every run's z-profile.
+"""
+import argparse
+import glob
+import os
+import sys
+
+import h5py
+import numpy
+
+HEIGHT = 0.08
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mesh_study import table  # noqa: E402
+
+
+def read_points(path):
+    with h5py.File(path, "r") as g:
+        return ({k: numpy.array(g[k]) for k in ("x", "z", "eps_d_p")},
+                float(numpy.array(g["time"])[0]))
+
+
+def grid(points, values):
+    """Values averaged over y on the (z, x) grid of point rows and columns."""
+    xs = numpy.unique(numpy.round(points["x"], 9))
+    zs = numpy.unique(numpy.round(points["z"], 9))
+    m = numpy.zeros((len(zs), len(xs)))
+    c = numpy.zeros_like(m)
+    i = numpy.searchsorted(zs, numpy.round(points["z"], 9))
+    j = numpy.searchsorted(xs, numpy.round(points["x"], 9))
+    numpy.add.at(m, (i, j), values)
+    numpy.add.at(c, (i, j), 1)
+    if (c == 0).any():
+        sys.exit("band_profile.py: the Gauss points do not fill a regular grid")
+    return xs, zs, m / c
+
+
+def half_width(zs, profile):
+    """Full width at half maximum of profile(zs) above its minimum, and the
+    position of its maximum; the half-maximum crossings are interpolated
+    linearly, and the domain's end is taken where the profile stays above.
+    A flat profile has no zone: nan for both."""
+    p = profile - profile.min()
+    if p.max() <= 1e-12 * max(abs(profile).max(), 1e-300):
+        return float("nan"), float("nan")  # a flat profile: no zone
+    half = 0.5 * p.max()
+    k = int(numpy.argmax(p))
+    i = k
+    while i > 0 and p[i - 1] > half:
+        i -= 1
+    lo = zs[0] if i == 0 else zs[i - 1] + (half - p[i - 1]) / (p[i] - p[i - 1]) * (zs[i] - zs[i - 1])
+    j = k
+    while j < len(p) - 1 and p[j + 1] > half:
+        j += 1
+    hi = zs[-1] if j == len(p) - 1 else zs[j] + (p[j] - half) / (p[j] - p[j + 1]) * (zs[j + 1] - zs[j])
+    return hi - lo, zs[k]
+
+
+def measure(directory):
+    files = sorted(glob.glob(os.path.join(directory, "gauss_points_*.h5")))
+    if len(files) < 2:
+        sys.exit(f"band_profile.py: {directory} has fewer than two gauss_points_*.h5 files")
+    head, rows = table(os.path.join(directory, "load_displacement.tsv"))
+    t = numpy.array([r[head.index("time")] for r in rows])
+    load = -numpy.array([r[head.index("F_z_5")] for r in rows])
+    t_peak = t[int(numpy.argmax(load))]
+    snapshots = [read_points(f) for f in files]
+    end, t_end = snapshots[-1]
+    before = [s for s in snapshots if s[1] <= t_peak + 1e-9]
+    ref, t_ref = max(before, key=lambda s: s[1])
+    increment = end["eps_d_p"] - ref["eps_d_p"]
+    xs, zs, total_grid = grid(end, end["eps_d_p"])
+    _, _, increment_grid = grid(end, increment)
+    width, centre = half_width(zs, total_grid.mean(axis=1))
+    post_width, _ = half_width(zs, increment_grid.mean(axis=1))
+    nz, nx = len(zs) // 2, len(xs) // 2
+    h = HEIGHT / nz
+    gained = numpy.sort(increment)[::-1]
+    share = float(gained[: len(gained) // 4].sum() / gained.sum())
+    return ({"run": os.path.basename(os.path.normpath(directory)),
+             "mesh": f"{nx},1,{nz}", "h_z[m]": h, "t_peak": t_peak,
+             "t_ref": t_ref, "t_end": t_end,
+             "zone_width[m]": width, "zone_width/h_z": width / h,
+             "post_zone_width[m]": post_width,
+             "post_zone_width/h_z": post_width / h,
+             "zone_centre[m]": centre, "top_quarter_share": share,
+             "max_eps_d_p": float(end["eps_d_p"].max()),
+             "max_post_increment": float(increment.max())},
+            (xs, zs, increment_grid, total_grid.mean(axis=1)))
+
+
+def plot(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    meshes = sorted({r["mesh"] for r, _ in results}, key=lambda m: int(m.split(",")[0]))
+    fig, axes = plt.subplots(1, len(meshes) + 1, figsize=(3.2 * (len(meshes) + 1), 4.6))
+    for ax, mesh in zip(axes, meshes):
+        row, (xs, zs, inc, _) = next((r, g) for r, g in results if r["mesh"] == mesh)
+        im = ax.pcolormesh(xs * 1e3, zs * 1e3, inc, shading="nearest", cmap="viridis")
+        ax.set_aspect("equal")
+        ax.set_title(f"{mesh} ({row['run']}):\n" r"$\Delta\varepsilon_d^p$ after the peak", fontsize=9)
+        ax.set_xlabel("x [mm]")
+        ax.set_ylabel("z [mm]")
+        fig.colorbar(im, ax=ax, shrink=0.7)
+    ax = axes[-1]
+    colours = dict(zip(meshes, ["C0", "C1", "C2", "C3", "C4"]))
+    for row, (_, zs, _, profile) in results:
+        ax.plot(profile / profile.max(), zs * 1e3, color=colours[row["mesh"]], lw=0.8,
+                label=row["mesh"])
+    handles, labels = ax.get_legend_handles_labels()
+    unique = dict(zip(labels, handles))
+    ax.legend(unique.values(), [f"mesh {m}" for m in unique], fontsize=8)
+    ax.set_xlabel(r"$\varepsilon_d^p$ (mean over x) / its maximum")
+    ax.set_ylabel("z [mm]")
+    ax.set_title("every run's profile at the end", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("runs", nargs="+", help="femxdem-bvp run folders")
+    p.add_argument("--out", default=None, help="TSV of the rows (default: standard output)")
+    p.add_argument("--png", default=None, help="figure of the maps and profiles")
+    a = p.parse_args()
+    for d in a.runs:
+        if not os.path.isdir(d):
+            sys.exit(f"band_profile.py: '{d}' is not a run folder")
+    results = [measure(d) for d in a.runs]
+    cols = list(results[0][0])
+    text = "\t".join(cols) + "\n" + "".join(
+        "\t".join(f"{r[c]:.6g}" if isinstance(r[c], float) else str(r[c]) for c in cols) + "\n"
+        for r, _ in results)
+    if a.out:
+        with open(a.out + ".part", "w") as f:
+            f.write(text)
+        os.replace(a.out + ".part", a.out)
+    print(text, end="")
+    if a.png:
+        plot(results, a.png)
+
+
+if __name__ == "__main__":
+    main()
