@@ -322,6 +322,21 @@ def grid(case, name):
                  for f in ((1.02, 0.96, 1.04) if label != "default,600 FIRE steps"
                            else (0.98, 1.02, 0.96, 1.04))]
         return [(label, {**fire300, **settings}) for label, settings in knobs]
+    if name == "relaxation-budget":
+        # The shipped strip's relaxation (damped to an unbalanced-force
+        # ratio of 1e-3, at most 1,000 steps; shipped since the seventeenth
+        # session) with a smaller budget: a lower cap or a looser
+        # tolerance, each with two floor rows, to fill the front between it
+        # and 300 FIRE steps.
+        floor = lambda f: {"Time stepping/Maximum step": repr(hs * f),
+                           "Time stepping/Initial step": repr(hs * f / 2)}
+        budgets = [("default,cap 500", {DEM + "Maximum relaxation steps": "500"}),
+                   ("default,cap 300", {DEM + "Maximum relaxation steps": "300"}),
+                   ("default,tol 3e-3", {DEM + "Relaxation tolerance": "3e-3"}),
+                   ("default,tol 1e-2", {DEM + "Relaxation tolerance": "1e-2"})]
+        return [(f"{label}{fl}", {**settings, **(floor(f) if f else {})})
+                for label, settings in budgets
+                for fl, f in (("", None), (",floor_0.98", 0.98), (",floor_1.02", 1.02))]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
@@ -706,7 +721,7 @@ def end_time_of(directory):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", required=True)
-    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "reference-knobs", "convergence", "stagnation", "secant", "continue", "fast"), default="full")
+    parser.add_argument("--grid", choices=("smoke", "key", "full", "reference-check", "reference-knobs", "relaxation-budget", "convergence", "stagnation", "secant", "continue", "fast"), default="full")
     parser.add_argument("--cases", default="cube")
     parser.add_argument("--work")
     parser.add_argument("--out")
