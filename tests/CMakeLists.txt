@@ -147,6 +147,12 @@ add_test(NAME app.localisation_map
 set_tests_properties(app.localisation_map PROPERTIES PASS_REGULAR_EXPRESSION "LOCALISATION_MAP_OK"
                      LABELS app)
 
+# scripts/extra_ctt.py names its runs as the committed 40 % CTTs (all six
+# found done) and refuses bad input (label app).
+add_test(NAME app.extra_ctt
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_extra_ctt.py)
+set_tests_properties(app.extra_ctt PROPERTIES PASS_REGULAR_EXPRESSION "EXTRA_CTT_OK" LABELS app)
+
 # benchmarks/stability/band_profile.py measures a synthetic zone (label app).
 add_test(NAME app.band_profile
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_band_profile.py)
