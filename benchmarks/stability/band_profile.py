@@ -14,26 +14,34 @@ The cells are equal and each has 2 x 2 x 2 Gauss points, so every point
 stands for the same volume and means over points are volume means.
 
 Per run it writes one row:
-- the mesh (cells in x and z, from the points' coordinates), h_z = H / n_z;
+- the mesh (cells in x and z, from the points' coordinates) and h_z (the
+  cell height, from the point rows: two rows per cell);
 - t_peak (the peak of the platen load F_z_5) and t_ref, the time of the
-  last Gauss-point file at or before the peak;
+  last Gauss-point file at or before the peak (with files every 4 steps, up
+  to 4 steps before it);
 - zone_width[m]: the full width at half maximum, in z, of the profile of
   eps_d_p averaged over x and y at the end (its minimum subtracted; linear
   interpolation between point rows; nan where the profile is flat), and
   zone_width/h_z;
-- post_zone_width[m]: the same for the post-peak increment
+- increment_zone_width[m] (and /h_z): the same for the increment
   eps_d_p(end) - eps_d_p(t_ref), where the softening happens;
-- zone_centre[m]: the height of the profile's maximum;
-- top_quarter_share: the share of the post-peak increment carried by the
-  quarter of the points that gained most (0.25 if it were uniform, 1 if a
-  quarter of the volume took all of it): how concentrated the softening is,
-  independent of where;
-- max_eps_d_p and max_post_increment.
+- increment_column_width_min[m], increment_column_width_mean[m]: the same
+  width taken column by column (each column of points in x, its profile
+  over z) instead of on the x-average, the narrowest and the mean. An
+  inclined band averaged over x spreads over about W tan(angle) in z
+  whatever its thickness; a column sees its thickness (over the cosine of
+  its angle);
+- zone_centre[m]: the height of the x-averaged profile's maximum at the end;
+- top_quarter_share: the share of the increment carried by the quarter of
+  the points that gained most (0.25 if it were uniform, 1 if a quarter of
+  the volume took all of it; nan if nothing was gained): how concentrated
+  the softening is, independent of where;
+- max_eps_d_p and max_increment.
 
-A zone whose width follows the mesh has zone_width/h_z constant; one set by
-the specimen (its platens) or by a material length keeps zone_width
-constant. --png draws the post-peak increment of the first run of each
-mesh and every run's z-profile.
+A zone whose width follows the mesh has its width / h_z constant; one set
+by the specimen (its platens) or by a material length keeps its width
+constant. --png draws the increment of the first run of each mesh and every
+run's x-averaged profile at the end.
 """
 import argparse
 import glob
@@ -43,7 +51,6 @@ import sys
 import h5py
 import numpy
 
-HEIGHT = 0.08
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mesh_study import table  # noqa: E402
 
@@ -52,6 +59,10 @@ def read_points(path):
     with h5py.File(path, "r") as g:
         return ({k: numpy.array(g[k]) for k in ("x", "z", "eps_d_p")},
                 float(numpy.array(g["time"])[0]))
+
+
+def fail(text):
+    sys.exit(f"band_profile.py: {text}")
 
 
 def grid(points, values):
@@ -65,15 +76,28 @@ def grid(points, values):
     numpy.add.at(m, (i, j), values)
     numpy.add.at(c, (i, j), 1)
     if (c == 0).any():
-        sys.exit("band_profile.py: the Gauss points do not fill a regular grid")
+        fail("the Gauss points do not fill a regular grid")
     return xs, zs, m / c
+
+
+def cell_size(coordinates, what):
+    """The cell size along one axis from its point rows (two per cell, at
+    g h and (1 - g) h in each cell: every second row is one cell apart);
+    refuses cells of unequal size."""
+    if len(coordinates) < 4 or len(coordinates) % 2:
+        fail(f"the points have {len(coordinates)} rows in {what}, not two per cell")
+    steps = coordinates[2:] - coordinates[:-2]
+    if numpy.ptp(steps) > 1e-6 * steps.mean():
+        fail(f"the cells are not of equal size in {what}")
+    return float(steps.mean())
 
 
 def half_width(zs, profile):
     """Full width at half maximum of profile(zs) above its minimum, and the
     position of its maximum; the half-maximum crossings are interpolated
-    linearly, and the domain's end is taken where the profile stays above.
-    A flat profile has no zone: nan for both."""
+    linearly, and where the profile stays above half at the first or last
+    point row, that row is the zone's end. A flat profile has no zone: nan
+    for both."""
     p = profile - profile.min()
     if p.max() <= 1e-12 * max(abs(profile).max(), 1e-300):
         return float("nan"), float("nan")  # a flat profile: no zone
@@ -93,33 +117,49 @@ def half_width(zs, profile):
 def measure(directory):
     files = sorted(glob.glob(os.path.join(directory, "gauss_points_*.h5")))
     if len(files) < 2:
-        sys.exit(f"band_profile.py: {directory} has fewer than two gauss_points_*.h5 files")
-    head, rows = table(os.path.join(directory, "load_displacement.tsv"))
+        fail(f"{directory} has fewer than two gauss_points_*.h5 files")
+    loads = os.path.join(directory, "load_displacement.tsv")
+    if not os.path.isfile(loads):
+        fail(f"{directory} has no load_displacement.tsv")
+    head, rows = table(loads)
+    if "F_z_5" not in head or "time" not in head or not rows:
+        fail(f"{loads} has no rows of time and F_z_5 (the biaxial case's platen)")
     t = numpy.array([r[head.index("time")] for r in rows])
     load = -numpy.array([r[head.index("F_z_5")] for r in rows])
     t_peak = t[int(numpy.argmax(load))]
     snapshots = [read_points(f) for f in files]
     end, t_end = snapshots[-1]
-    before = [s for s in snapshots if s[1] <= t_peak + 1e-9]
+    for (points, _), f in zip(snapshots, files):
+        if not all(numpy.array_equal(points[k], end[k]) for k in ("x", "z")):
+            fail(f"{f} holds other points (or another order) than {files[-1]}")
+    before = [s for s in snapshots[:-1] if s[1] <= t_peak + 1e-9]
+    if not before:
+        fail(f"{directory}: no Gauss-point file at or before the peak (t = {t_peak:g}) "
+             "other than the last")
     ref, t_ref = max(before, key=lambda s: s[1])
     increment = end["eps_d_p"] - ref["eps_d_p"]
     xs, zs, total_grid = grid(end, end["eps_d_p"])
     _, _, increment_grid = grid(end, increment)
-    width, centre = half_width(zs, total_grid.mean(axis=1))
-    post_width, _ = half_width(zs, increment_grid.mean(axis=1))
+    h = cell_size(zs, "z")
     nz, nx = len(zs) // 2, len(xs) // 2
-    h = HEIGHT / nz
+    cell_size(xs, "x")
+    width, centre = half_width(zs, total_grid.mean(axis=1))
+    increment_width, _ = half_width(zs, increment_grid.mean(axis=1))
+    columns = [half_width(zs, increment_grid[:, j])[0] for j in range(len(xs))]
     gained = numpy.sort(increment)[::-1]
-    share = float(gained[: len(gained) // 4].sum() / gained.sum())
+    share = (float(gained[: len(gained) // 4].sum() / gained.sum())
+             if gained.sum() > 0 else float("nan"))
     return ({"run": os.path.basename(os.path.normpath(directory)),
              "mesh": f"{nx},1,{nz}", "h_z[m]": h, "t_peak": t_peak,
              "t_ref": t_ref, "t_end": t_end,
              "zone_width[m]": width, "zone_width/h_z": width / h,
-             "post_zone_width[m]": post_width,
-             "post_zone_width/h_z": post_width / h,
+             "increment_zone_width[m]": increment_width,
+             "increment_zone_width/h_z": increment_width / h,
+             "increment_column_width_min[m]": float(numpy.min(columns)),
+             "increment_column_width_mean[m]": float(numpy.mean(columns)),
              "zone_centre[m]": centre, "top_quarter_share": share,
              "max_eps_d_p": float(end["eps_d_p"].max()),
-             "max_post_increment": float(increment.max())},
+             "max_increment": float(increment.max())},
             (xs, zs, increment_grid, total_grid.mean(axis=1)))
 
 
@@ -133,12 +173,12 @@ def plot(results, path):
         row, (xs, zs, inc, _) = next((r, g) for r, g in results if r["mesh"] == mesh)
         im = ax.pcolormesh(xs * 1e3, zs * 1e3, inc, shading="nearest", cmap="viridis")
         ax.set_aspect("equal")
-        ax.set_title(f"{mesh} ({row['run']}):\n" r"$\Delta\varepsilon_d^p$ after the peak", fontsize=9)
+        ax.set_title(f"{mesh} ({row['run']}):\n" r"$\Delta\varepsilon_d^p$ from t_ref to the end", fontsize=9)
         ax.set_xlabel("x [mm]")
         ax.set_ylabel("z [mm]")
         fig.colorbar(im, ax=ax, shrink=0.7)
     ax = axes[-1]
-    colours = dict(zip(meshes, ["C0", "C1", "C2", "C3", "C4"]))
+    colours = {m: f"C{k % 10}" for k, m in enumerate(meshes)}
     for row, (_, zs, _, profile) in results:
         ax.plot(profile / profile.max(), zs * 1e3, color=colours[row["mesh"]], lw=0.8,
                 label=row["mesh"])

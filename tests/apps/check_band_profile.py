@@ -1,11 +1,16 @@
 #!/usr/bin/python3
-"""benchmarks/stability/band_profile.py on synthetic runs: a Gaussian
-profile of eps_d_p in z (FWHM 20 mm at z = 40 mm) on the points of a
-4 x 1 x 8 mesh (2 x 2 x 2 Gauss points per cell) must come out as a zone
-20 mm wide (within a tenth of the point spacing's effect) at the right
-height; a uniform post-peak increment as a top-quarter share of 0.25 and no
-zone (nan); a folder without Gauss-point files is
-refused by name."""
+"""benchmarks/stability/band_profile.py on synthetic runs on the points of
+a 4 x 1 x 8 mesh (2 x 2 x 2 Gauss points per cell), files at t = 0, 0.2
+and 0.5, the load's peak at t = 0.25 (between files):
+- a run whose file at t_ref = 0.2 already holds a zone of its own (FWHM
+  10 mm at z = 20 mm) and which then gains an inclined zone (FWHM 20 mm in
+  every column, its centre z = 45 mm + (x - 20 mm)): each column's width of
+  the increment must come out 20 mm, the x-averaged one as wide as the
+  tilt makes it (computed here on a fine grid), and the end's width other
+  than the increment's;
+- a uniform increment: a top-quarter share of 0.25 and no zone (nan);
+- bad folders refused by name, with a non-zero exit and nothing on
+  standard output."""
 import os
 import subprocess
 import sys
@@ -17,6 +22,10 @@ import numpy as np
 script = os.path.join(os.path.dirname(__file__), "..", "..", "benchmarks", "stability",
                       "band_profile.py")
 g = 0.5 - 0.5 / np.sqrt(3)  # the 2-point Gauss abscissae in a unit cell: g, 1 - g
+SIGMA20 = 0.020 / (2 * np.sqrt(2 * np.log(2)))  # a Gaussian of FWHM 20 mm
+SIGMA10 = SIGMA20 / 2
+gauss = lambda z, c, s: np.exp(-0.5 * ((z - c) / s) ** 2)
+tilted = lambda x, z: 0.05 * gauss(z, 0.045 + (x - 0.020), SIGMA20)
 
 
 def points(n, length):
@@ -24,20 +33,21 @@ def points(n, length):
     return np.sort(np.concatenate([(np.arange(n) + g) * h, (np.arange(n) + 1 - g) * h]))
 
 
-def write_run(folder, eps_end, peak_time=0.2):
+def write_run(folder, at_ref, gained, files=True, loads=True):
     os.makedirs(folder)
     x, z = points(4, 0.04), points(8, 0.08)
-    X, Y, Z = np.meshgrid(x, [0.0009, 0.0031], z, indexing="ij")
-    X, Y, Z = X.ravel(), Y.ravel(), Z.ravel()
-    for k, (t, eps) in enumerate([(0.0, 0 * Z), (peak_time, 0.001 + 0 * Z), (0.5, eps_end(X, Z))]):
+    X, Y, Z = (a.ravel() for a in np.meshgrid(x, [0.0009, 0.0031], z, indexing="ij"))
+    snapshots = [(0.0, 0 * Z), (0.2, at_ref(X, Z)), (0.5, at_ref(X, Z) + gained(X, Z))]
+    for k, (t, eps) in enumerate(snapshots if files else []):
         with h5py.File(os.path.join(folder, f"gauss_points_{k:04d}.h5"), "w") as f:
             f["x"], f["y"], f["z"], f["eps_d_p"], f["time"] = X, Y, Z, eps, [t]
     times = np.linspace(0, 0.5, 21)
-    load = 200 * np.minimum(times / peak_time, 1) - 100 * np.maximum(times - peak_time, 0)
-    with open(os.path.join(folder, "load_displacement.tsv"), "w") as f:
-        f.write("step (-)\ttime (s)\tF_z_5 (N)\n")
-        for i, (t, l) in enumerate(zip(times, load)):
-            f.write(f"{i}\t{t:.6g}\t{-l:.6g}\n")
+    load = 200 * np.minimum(times / 0.25, 1) - 100 * np.maximum(times - 0.25, 0)
+    if loads:
+        with open(os.path.join(folder, "load_displacement.tsv"), "w") as f:
+            f.write("step (-)\ttime (s)\tF_z_5 (N)\n")
+            for i, (t, l) in enumerate(zip(times, load)):
+                f.write(f"{i}\t{t:.6g}\t{-l:.6g}\n")
 
 
 def rows(out):
@@ -46,36 +56,53 @@ def rows(out):
     return [dict(zip(head, l.split("\t"))) for l in lines[1:]]
 
 
+def fine_width(profile, z):
+    above = z[profile - profile.min() >= 0.5 * (profile - profile.min()).max()]
+    return above.max() - above.min()
+
+
 with tempfile.TemporaryDirectory() as work:
-    sigma = 0.020 / (2 * np.sqrt(2 * np.log(2)))
-    write_run(os.path.join(work, "gauss"),
-              lambda x, z: 0.001 + 0.05 * np.exp(-0.5 * ((z - 0.040) / sigma) ** 2))
-    write_run(os.path.join(work, "uniform"), lambda x, z: 0.011 + 0 * z)
+    write_run(os.path.join(work, "tilted"),
+              lambda x, z: 0.001 + 0.02 * gauss(z, 0.020, SIGMA10), tilted)
+    write_run(os.path.join(work, "uniform"), lambda x, z: 0.001 + 0 * z,
+              lambda x, z: 0.01 + 0 * z)
     png = os.path.join(work, "maps.png")
-    out = subprocess.run([sys.executable, script, os.path.join(work, "gauss"),
+    out = subprocess.run([sys.executable, script, os.path.join(work, "tilted"),
                           os.path.join(work, "uniform"), "--png", png,
                           "--out", os.path.join(work, "rows.tsv")],
                          capture_output=True, text=True, check=True).stdout
     print(out)
-    gauss, uniform = rows(out)
-    assert gauss["mesh"] == "4,1,8" and abs(float(gauss["h_z[m]"]) - 0.01) < 1e-12, gauss
-    assert abs(float(gauss["t_peak"]) - 0.2) < 1e-9 and abs(float(gauss["t_ref"]) - 0.2) < 1e-9
-    # linear interpolation between point rows 5 mm apart widens a Gaussian
-    # of FWHM 20 mm by at most a few per cent
-    assert 19.0e-3 <= float(gauss["zone_width[m]"]) <= 21.5e-3, gauss
-    assert 19.0e-3 <= float(gauss["post_zone_width[m]"]) <= 21.5e-3, gauss
-    assert abs(float(gauss["zone_width/h_z"]) - float(gauss["zone_width[m]"]) / 0.01) < 1e-4
-    assert abs(float(gauss["zone_centre[m]"]) - 0.040) <= 0.0035, gauss
-    assert 0.45 < float(gauss["top_quarter_share"]) < 1.0, gauss
+    tilt, uniform = rows(out)
+    assert tilt["mesh"] == "4,1,8" and abs(float(tilt["h_z[m]"]) - 0.01) < 1e-12, tilt
+    assert abs(float(tilt["t_peak"]) - 0.25) < 1e-9, tilt
+    assert abs(float(tilt["t_ref"]) - 0.2) < 1e-9, tilt  # the last file before the peak
+    # Each column sees the 20 mm zone (linear interpolation between point
+    # rows about 5 mm apart widens a Gaussian by a few per cent).
+    for c in ("increment_column_width_min[m]", "increment_column_width_mean[m]"):
+        assert 19.0e-3 <= float(tilt[c]) <= 21.5e-3, (c, tilt)
+    # The x-average of the tilted zone, on a fine grid at the 8 columns.
+    zf = np.linspace(0, 0.08, 8001)
+    expected = fine_width(np.mean([tilted(x, zf) for x in points(4, 0.04)], axis=0), zf)
+    assert expected > 0.03, expected
+    assert abs(float(tilt["increment_zone_width[m]"]) - expected) < 2e-3, (expected, tilt)
+    assert abs(float(tilt["increment_zone_width/h_z"])
+               - float(tilt["increment_zone_width[m]"]) / 0.01) < 1e-4, tilt
+    # The end holds the earlier zone too: its width is not the increment's.
+    assert abs(float(tilt["zone_width[m]"]) - float(tilt["increment_zone_width[m]"])) > 3e-3, tilt
+    assert 0.45 < float(tilt["top_quarter_share"]) < 1.0, tilt
+    assert abs(float(tilt["max_increment"]) - 0.05) < 0.01, tilt
     assert abs(float(uniform["top_quarter_share"]) - 0.25) < 1e-6, uniform
-    assert np.isnan(float(uniform["zone_width[m]"])), uniform  # no zone in a flat profile
-    assert np.isnan(float(uniform["zone_centre[m]"])), uniform
+    assert np.isnan(float(uniform["increment_zone_width[m]"])), uniform  # a flat profile
+    assert np.isnan(float(uniform["increment_column_width_min[m]"])), uniform
     assert open(os.path.join(work, "rows.tsv")).read() == out
     assert os.path.getsize(png) > 0
-    # a folder without Gauss-point files, and a path that is no folder
+    # Bad folders: empty, missing, without loads, not a folder.
     os.makedirs(os.path.join(work, "empty"))
-    for bad in ("empty", "missing"):
+    write_run(os.path.join(work, "noloads"), lambda x, z: 0 * z, tilted, loads=False)
+    open(os.path.join(work, "afile"), "w").close()
+    for bad, text in (("empty", "fewer than two"), ("missing", "not a run folder"),
+                      ("noloads", "no load_displacement.tsv"), ("afile", "not a run folder")):
         r = subprocess.run([sys.executable, script, os.path.join(work, bad)],
                            capture_output=True, text=True)
-        assert r.returncode != 0 and bad in r.stderr and r.stdout == "", (bad, r)
+        assert r.returncode != 0 and bad in r.stderr and text in r.stderr and r.stdout == "", (bad, r)
 print("BAND_PROFILE_OK")
