@@ -153,6 +153,12 @@ add_test(NAME app.extra_ctt
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_extra_ctt.py)
 set_tests_properties(app.extra_ctt PROPERTIES PASS_REGULAR_EXPRESSION "EXTRA_CTT_OK" LABELS app)
 
+# benchmarks/time_vs_error/plot_pareto.py: its old form, --group-floors and
+# --reference-peak on a synthetic grid, and its refusals (label app).
+add_test(NAME app.plot_pareto
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot_pareto.py)
+set_tests_properties(app.plot_pareto PROPERTIES PASS_REGULAR_EXPRESSION "PLOT_PARETO_OK" LABELS app)
+
 # benchmarks/stability/band_profile.py measures a synthetic zone (label app).
 add_test(NAME app.band_profile
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_band_profile.py)

@@ -10,12 +10,13 @@ marked, today's default marked, the chaotic floor shaded.
 Writes <prefix><case>_<measure>.png for each measure (default: peak_error
 and B_sigma_rms; default prefix: beside the first TSV). In the first form
 the second argument is the prefix.
-- --reference-peak N: the peak error of each row is |peak / N - 1| (a
-  reference given as a number, e.g. the mean of several reference runs)
-  instead of the TSV's peak_error (against the grid's reference run); the
-  floor rows are then left unshaded, as their floor columns are against
-  another run.
-- --default LABEL: the row marked as today's default (default: 'default').
+- --reference-peak N (the TSVs hold one case) or CASE=N,CASE=N: the peak
+  error of each row of that case is |peak / N - 1| (a reference given as a
+  number, e.g. the mean of several reference runs) instead of the TSV's
+  peak_error (against the grid's reference run); the floor shading is
+  then left out, as the floor columns are against another run.
+- --default LABEL: the row marked as today's default (default: 'default';
+  a label no row has is refused).
 - --cost: the vertical axis, wall time (default), CPU time or DEM
   particle-steps (the measure that does not depend on what else ran).
 - --note: a line under the title (the machine and conditions).
@@ -24,8 +25,12 @@ the second argument is the prefix.
   and the error of the mean (for the peak against --reference-peak, of the
   mean peak; otherwise the mean error), with a bar over its runs' range;
   the Pareto front is drawn over these points.
+- --print: every plotted point as a TSV row on standard output (case,
+  measure, name, cost, error, its runs' range, on the Pareto front).
 Rows from several TSVs are drawn together; a label that occurs in more
-than one is kept apart by its file's name.
+than one is kept apart by its file's name. Their peak_error, B_sigma_rms
+and curve_error columns are each against their own TSV's reference run (a
+warning says so); --reference-peak puts the peaks on one reference.
 """
 import argparse
 import csv
@@ -72,32 +77,49 @@ def arguments(argv):
     p.add_argument("inputs", nargs="+", help="run_grid.py TSVs (and, in the "
                    "first form, the output prefix)")
     p.add_argument("--prefix", default=None)
-    p.add_argument("--reference-peak", type=float, default=None)
+    p.add_argument("--reference-peak", default=None,
+                   help="N (one case in the TSVs) or CASE=N,CASE=N")
     p.add_argument("--default", default="default")
     p.add_argument("--cost", choices=sorted(COSTS), default="wall")
     p.add_argument("--measures", default="peak_error,B_sigma_rms")
     p.add_argument("--note", default="")
     p.add_argument("--group-floors", action="store_true")
+    p.add_argument("--print", action="store_true",
+                   help="also print every plotted point (TSV)")
     a = p.parse_args(argv[1:])
-    if len(a.inputs) == 2 and a.prefix is None and not a.inputs[1].endswith(".tsv"):
+    # The first form: TSV and a prefix that is not a file.
+    if len(a.inputs) == 2 and a.prefix is None and not os.path.isfile(a.inputs[1]):
         a.prefix = a.inputs.pop()
     for m in a.measures.split(","):
         if m not in MEASURES:
             p.error(f"--measures: unknown measure '{m}' (known: {', '.join(MEASURES)})")
-    if a.reference_peak is not None and not a.reference_peak > 0:
-        p.error(f"--reference-peak {a.reference_peak:g} must be positive")
     for path in a.inputs:
         if not os.path.isfile(path):
             p.error(f"'{path}' is not a file")
     if a.prefix is None:
         a.prefix = os.path.join(os.path.dirname(os.path.abspath(a.inputs[0])), "")
-    return a
+    folder = os.path.dirname(os.path.abspath(a.prefix + "x"))
+    if not os.path.isdir(folder):
+        p.error(f"the output prefix '{a.prefix}': no folder '{folder}'")
+    a.reference_peaks = {}
+    if a.reference_peak is not None:
+        for item in a.reference_peak.split(","):
+            case, sep, value = item.rpartition("=")
+            try:
+                peak = float(value)
+            except ValueError:
+                p.error(f"--reference-peak '{a.reference_peak}': '{value}' is not a number")
+            if not peak > 0 or not math.isfinite(peak):
+                p.error(f"--reference-peak '{a.reference_peak}': {value} must be positive")
+            a.reference_peaks[case if sep else None] = peak
+    return a, p
 
 
 def grouped(runs, pts, by_peak, reference_peak, cost_column):
-    """One point per setting ('L' with its 'L,floor_x' rows): its mean cost
-    and the error of its mean (of the mean peak when by_peak), and the range
-    of its runs' errors; a row named 'L (n runs)' stands for the group."""
+    """One point per setting ('L' with its 'L,floor_x' rows, from one TSV):
+    its mean cost and the error of its mean (of the mean peak when by_peak,
+    else the mean error), and the range of its runs' errors; a row named
+    'L (n runs)' stands for the group."""
     groups = {}
     for r, p in zip(runs, pts):
         groups.setdefault((r["file"], r["label"].split(",floor_")[0]), []).append((r, p))
@@ -110,13 +132,15 @@ def grouped(runs, pts, by_peak, reference_peak, cost_column):
                         / reference_peak - 1)
         else:
             error = sum(errs) / len(errs)
-        first = members[0][0]
+        first = next((r for r, _ in members if r["label"] == label), members[0][0])
+        suffix = first["name"][len(first["label"]):]  # ' [file]' where labels repeat
+        n = len(members)
         row = dict(first, label=label,
-                   name=f"{label.split('[')[0]} ({len(members)} run{'s' if len(members) > 1 else ''})")
-        row[cost_column] = repr(sum(costs) / len(costs))
+                   name=f"{label}{suffix} ({n} run{'s' if n > 1 else ''})")
+        row[cost_column] = repr(sum(costs) / n)
         out_runs.append(row)
-        out_pts.append((sum(costs) / len(costs), error))
-        out_ranges.append((min(errs), max(errs)) if len(members) > 1 else None)
+        out_pts.append((sum(costs) / n, error))
+        out_ranges.append((min(errs), max(errs)) if n > 1 else None)
     return out_runs, out_pts, out_ranges
 
 
@@ -137,49 +161,76 @@ def read_rows(paths):
 
 
 def main(argv):
-    a = arguments(argv)
-    rows = read_rows(a.inputs)
+    a, parser = arguments(argv)
+    try:
+        rows = read_rows(a.inputs)
+        for r in rows:
+            for c in ("case", "label", "peak", COSTS[a.cost][0]):
+                if r.get(c) is None:
+                    raise KeyError(c)
+    except (KeyError, csv.Error, UnicodeDecodeError) as e:
+        parser.error(f"the inputs are not run_grid.py TSVs (no column {e})")
+    cases = sorted({r["case"] for r in rows})
+    peaks = a.reference_peaks
+    if None in peaks and len(cases) > 1:
+        parser.error(f"--reference-peak {peaks[None]:g}: the TSVs hold {len(cases)} cases "
+                     f"({', '.join(cases)}): give CASE=N for each")
+    for case in peaks:
+        if case is not None and case not in cases:
+            parser.error(f"--reference-peak: no case '{case}' in the TSVs (they hold {', '.join(cases)})")
+    if not any(r["label"] == a.default for r in rows):
+        parser.error(f"--default '{a.default}': no row has this label")
     cost_column, cost_name = COSTS[a.cost]
-    for case in sorted({r["case"] for r in rows}):
-        runs = [r for r in rows if r["case"] == case
-                and not r["label"].startswith("reference")]
+    if a.print:
+        print("case\tmeasure\tname\tcost\terror\trange_low\trange_high\tpareto")
+    for case in cases:
+        all_runs = [r for r in rows if r["case"] == case
+                    and not r["label"].startswith("reference")]
+        reference_peak = peaks.get(case, peaks.get(None))
         for measure in a.measures.split(","):
             floor_key, name = MEASURES[measure]
-            if measure == "peak_error" and a.reference_peak is not None:
-                errors = [abs(number(r["peak"]) / a.reference_peak - 1) for r in runs]
-                name += f" against {a.reference_peak:g} N"
+            by_peak = measure == "peak_error" and reference_peak is not None
+            if by_peak:
+                errors = [abs(number(r["peak"]) / reference_peak - 1) for r in all_runs]
+                name += f" against {reference_peak:g} N"
             else:
-                errors = [number(r[measure]) for r in runs]
+                errors = [number(r[measure]) for r in all_runs]
                 name += " against the reference"
+                if len(a.inputs) > 1:
+                    print(f"plot_pareto.py: warning: {case} {measure}: each TSV's rows "
+                          "are against that TSV's own reference run", file=sys.stderr)
+            # Every floor row ('floor_x' of the old default, 'L,floor_x' of
+            # run L): the largest spread of any setting in the grid.
+            floors = [number(r.get(floor_key)) for r in all_runs
+                      if "floor_" in r["label"]]
+            floors = [x for x in floors if math.isfinite(x)]
+            runs = all_runs
             pts = [(number(r[cost_column]), e) for r, e in zip(runs, errors)]
             ranges = [None] * len(runs)
             if a.group_floors:
-                runs, pts, ranges = grouped(runs, pts, measure == "peak_error"
-                                            and a.reference_peak is not None,
-                                            a.reference_peak, cost_column)
+                runs, pts, ranges = grouped(runs, pts, by_peak, reference_peak, cost_column)
             fig, ax = plt.subplots(figsize=(7.5, 5))
-            # Every floor row ('floor_x' of the old default, 'L,floor_x' of
-            # run L): the largest spread of any setting in the grid.
-            floors = [number(r.get(floor_key)) for r in runs
-                      if "floor_" in r["label"]]
-            floors = [x for x in floors if math.isfinite(x)]
-            if floors and not (measure == "peak_error" and a.reference_peak is not None):
+            if floors and not by_peak:
                 ax.axvspan(1e-4, max(floors), color="0.9",
                            label="chaotic floor (step sequence, largest)")
-            for (t, e), r in zip(pts, runs):
+            front = pareto(pts)
+            for k, ((t, e), r) in enumerate(zip(pts, runs)):
                 if not (math.isfinite(t) and math.isfinite(e)):
                     continue
+                if a.print:
+                    lo, hi = ranges[k] if ranges[k] is not None else (e, e)
+                    print(f"{case}\t{measure}\t{r['name']}\t{t:.6g}\t{e:.6g}\t{lo:.6g}\t{hi:.6g}"
+                          f"\t{int(k in front)}")
                 e = max(e, 1e-4)
                 style = dict(marker="*", ms=14, color="C3") \
                     if r["label"] == a.default else dict(marker="o", ms=5,
                                                          color="C0")
                 ax.plot(e, t, linestyle="none", **style)
-                if ranges[runs.index(r)] is not None:
-                    lo, hi = (max(x, 1e-4) for x in ranges[runs.index(r)])
+                if ranges[k] is not None:
+                    lo, hi = (max(x, 1e-4) for x in ranges[k])
                     ax.plot([lo, hi], [t, t], "-", color=style["color"], lw=0.8)
                 ax.annotate(r["name"], (e, t), fontsize=6,
                             xytext=(3, 2), textcoords="offset points")
-            front = pareto(pts)
             if front:
                 ax.plot([max(pts[i][1], 1e-4) for i in front],
                         [pts[i][0] for i in front], "-o", color="C2", ms=11,
@@ -198,7 +249,7 @@ def main(argv):
             fig.savefig(out + ".tmp.png", dpi=110)
             os.replace(out + ".tmp.png", out)
             plt.close(fig)
-            print("wrote", out)
+            print(("# " if a.print else "") + "wrote", out)
     return 0
 
 

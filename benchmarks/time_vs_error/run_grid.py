@@ -327,16 +327,23 @@ def grid(case, name):
         # ratio of 1e-3, at most 1,000 steps; shipped since the seventeenth
         # session) with a smaller budget: a lower cap or a looser
         # tolerance, each with two floor rows, to fill the front between it
-        # and 300 FIRE steps.
+        # and 300 FIRE steps. The shipped default's own floor rows come
+        # first (with --against default, 'default' is the grid's baseline).
+        if case != "strip_small":
+            sys.exit(f"run_grid.py: the grid 'relaxation-budget' varies the "
+                     "tolerance and cap of the strip's shipped relaxation: "
+                     f"--cases strip_small, not {case}")
         floor = lambda f: {"Time stepping/Maximum step": repr(hs * f),
                            "Time stepping/Initial step": repr(hs * f / 2)}
-        budgets = [("default,cap 500", {DEM + "Maximum relaxation steps": "500"}),
+        budgets = [("default", {}),
+                   ("default,cap 500", {DEM + "Maximum relaxation steps": "500"}),
                    ("default,cap 300", {DEM + "Maximum relaxation steps": "300"}),
                    ("default,tol 3e-3", {DEM + "Relaxation tolerance": "3e-3"}),
                    ("default,tol 1e-2", {DEM + "Relaxation tolerance": "1e-2"})]
         return [(f"{label}{fl}", {**settings, **(floor(f) if f else {})})
                 for label, settings in budgets
-                for fl, f in (("", None), (",floor_0.98", 0.98), (",floor_1.02", 1.02))]
+                for fl, f in (("", None), (",floor_0.98", 0.98), (",floor_1.02", 1.02))
+                if (label, fl) != ("default", "")]
     if name == "reference-check":
         # The reference with one knob refined at a time: how far the
         # reference itself is from converged.
