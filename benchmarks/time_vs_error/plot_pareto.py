@@ -25,6 +25,8 @@ the second argument is the prefix.
   and the error of the mean (for the peak against --reference-peak, of the
   mean peak; otherwise the mean error), with a bar over its runs' range;
   the Pareto front is drawn over these points.
+- --exclude 'A;B': rows with these labels are left out (e.g. runs that
+  repeat another TSV's, bit for bit).
 - --print: every plotted point as a TSV row on standard output (case,
   measure, name, cost, error, its runs' range, on the Pareto front).
 Rows from several TSVs are drawn together; a label that occurs in more
@@ -84,6 +86,8 @@ def arguments(argv):
     p.add_argument("--measures", default="peak_error,B_sigma_rms")
     p.add_argument("--note", default="")
     p.add_argument("--group-floors", action="store_true")
+    p.add_argument("--exclude", default="",
+                   help="labels to leave out, ';' separated (labels hold ',')")
     p.add_argument("--print", action="store_true",
                    help="also print every plotted point (TSV)")
     a = p.parse_args(argv[1:])
@@ -170,6 +174,11 @@ def main(argv):
                     raise KeyError(c)
     except (KeyError, csv.Error, UnicodeDecodeError) as e:
         parser.error(f"the inputs are not run_grid.py TSVs (no column {e})")
+    excluded = set(filter(None, a.exclude.split(";")))
+    unknown = excluded - {r["label"] for r in rows}
+    if unknown:
+        parser.error(f"--exclude: no row has the label(s) {', '.join(sorted(unknown))}")
+    rows = [r for r in rows if r["label"] not in excluded]
     cases = sorted({r["case"] for r in rows})
     peaks = a.reference_peaks
     if None in peaks and len(cases) > 1:

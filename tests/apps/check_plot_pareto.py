@@ -3,7 +3,8 @@
 of two cases: the old 'TSV prefix' form writes both measures' figures;
 --group-floors makes one point per setting for every measure (mean cost,
 the error of the mean peak against --reference-peak, its runs' range) and
-marks the front; bad options are refused by name with a non-zero exit."""
+marks the front; --exclude leaves labels out; bad options are refused by name with a
+non-zero exit."""
 import os
 import subprocess
 import sys
@@ -61,7 +62,12 @@ with tempfile.TemporaryDirectory() as work:
     g = points[("b", "peak_error", "fast (1 run)")]
     assert abs(g[1] - 0.2) < 1e-9, g
     assert len([k for k in points if k[0] == "a" and k[1] == "peak_error"]) == 3, points
-    for args, text in (((tsv, "--reference-peak", "100"), "give CASE=N"),
+    r = call(tsv, "--prefix", os.path.join(work, "x_"), "--exclude", "slow;cheap", "--print",
+             "--measures", "peak_error")
+    assert r.returncode == 0 and "slow" not in r.stdout and "cheap" not in r.stdout, r
+    assert "default,floor_0.98" in r.stdout, r
+    for args, text in (((tsv, "--exclude", "slow;nope"), "nope"),
+                       ((tsv, "--reference-peak", "100"), "give CASE=N"),
                        ((tsv, "--reference-peak", "c=1"), "no case 'c'"),
                        ((tsv, "--reference-peak", "a=-1"), "must be positive"),
                        ((tsv, "--reference-peak", "a=x"), "'x' is not a number"),
