@@ -354,6 +354,11 @@ add_test(NAME stability.sweeps_smoke
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_sweeps_smoke.py
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stability_smoke)
 set_tests_properties(stability.sweeps_smoke PROPERTIES LABELS stability)
+# benchmarks/stability/run_all.sh (every study with one command): its dry
+# run lists every study of the README's table and names scripts that exist.
+add_test(NAME stability.run_all_dry
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_run_all.py ${PROJECT_BINARY_DIR})
+set_tests_properties(stability.run_all_dry PROPERTIES LABELS stability PASS_REGULAR_EXPRESSION RUN_ALL_OK)
 
 # The time-vs-error benchmark's smoke grid (label bench_smoke): the script
 # runs and its rows are complete; the figures are benchmarks/time_vs_error.

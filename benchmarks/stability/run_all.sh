@@ -1,0 +1,88 @@
+#!/bin/bash
+# Every stability study of issue 14 (docs/stability.md, docs/energy_balance.md)
+# with one command, in the order of benchmarks/stability/README.md's table:
+# the RVE sweeps on samples I and II, the 10^7-step holds, the energy
+# conservation runs, the extreme inputs, the biaxial mesh study and its
+# softening zones, and the cube's FEM x DEM convergence grid; with
+# --with-ensembles also the biaxial run-to-run floors of the 13 and 10 mm
+# meshes (six step sequences each, hours).
+#
+#   benchmarks/stability/run_all.sh [--build build] [--with-ensembles] [--dry-run]
+#
+# Everything is written under <build>/stability, <build>/mesh_study,
+# <build>/time_vs_error and <build>/stability_all (each step's log and the
+# times, times.tsv); nothing in the repository changes. Runs that the
+# scripts cache (sweeps, mesh-study and grid runs) are not repeated when the
+# command is started again. A step that fails stops the command with its
+# log named. On the 2-core development machine the steps' times in the
+# README's table add up to about an hour without the ensembles (measured
+# step by step in earlier sessions, not yet as one run).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$root/build
+ensembles=0
+dry=0
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --build) [[ $# -ge 2 ]] || { echo "run_all.sh: --build needs a folder" >&2; exit 1; }
+             build=$(cd "$2" 2>/dev/null && pwd) ||
+               { echo "run_all.sh: --build '$2': no such folder" >&2; exit 1; }; shift 2 ;;
+    --with-ensembles) ensembles=1; shift ;;
+    --dry-run) dry=1; shift ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "run_all.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
+  esac
+done
+# The steps are command lines run by eval: paths with blanks would split.
+[[ $root$build != *[[:space:]]* ]] || { echo "run_all.sh: the paths '$root', '$build' hold blanks" >&2; exit 1; }
+py=/usr/bin/python3
+s=$root/benchmarks/stability
+b=$build/benchmarks
+steps=(
+  "sweeps_I|$py $s/run_sweeps.py --build $build --tests ctt,csr"
+  "sweeps_I_rate_set|$py $s/run_sweeps.py --build $build --sweeps rate_set --tests csr"
+  "sweeps_II|$py $s/run_sweeps.py --build $build --sample II --sweeps rate,safety,damping,density,floor --tests ctt,csr"
+  "hold_fixed|$b/femxdem-long-hold $build/stability/sample_150.h5 fixed 10000000"
+  "hold_servo|$b/femxdem-long-hold $build/stability/sample_150.h5 servo 10000000"
+  "energy_gas|$b/femxdem-energy-conservation 1000000"
+  "energy_gas_safety_0.5|$b/femxdem-energy-conservation 1000000 --safety 0.5"
+  "energy_equilibrium|$b/femxdem-energy-conservation 1000000 --equilibrate 1e-6 --speed 1e-3"
+  "energy_fcc|$b/femxdem-energy-conservation 1000000 --fcc --speed 1e-3"
+  "extreme_inputs|$py $s/extreme_inputs.py --build $build"
+  "dense_library|bash -c 'ls $root/apps/bvp/samples/dense_II_150_s{1,2,3,4}.h5 > /dev/null 2>&1 || $root/apps/bvp/samples/make_library.sh $build/apps/femxdem-rve $root/apps/bvp/samples/dense_II_150.prm 4'"
+  "mesh_study|$py $s/mesh_study.py --build $build --meshes '2,1,4;3,1,6;4,1,8' --out $build/stability_all/mesh_study.tsv"
+  "band_profile|$py $s/band_profile.py $build/mesh_study/m214 $build/mesh_study/m316 $build/mesh_study/m418 --out $build/stability_all/band_profile.tsv --png $build/stability_all/band_profile.png"
+  "convergence_cube|$py $root/benchmarks/time_vs_error/run_grid.py --build $build --grid convergence --cases cube --out $build/stability_all/convergence_cube.tsv"
+)
+if [[ $ensembles == 1 ]]; then
+  steps+=(
+    "ensemble_3x1x6|$py $s/mesh_study.py --build $build --meshes 3,1,6 --step-factors 0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_3x1x6.tsv"
+    "ensemble_4x1x8|$py $s/mesh_study.py --build $build --meshes 4,1,8 --step-factors 0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_4x1x8.tsv"
+  )
+fi
+if [[ $dry == 1 ]]; then
+  for step in "${steps[@]}"; do echo "${step%%|*}: ${step#*|}"; done
+  exit 0
+fi
+for program in "$build/apps/femxdem-rve" "$build/apps/femxdem-bvp" "$b/femxdem-long-hold" \
+               "$b/femxdem-energy-conservation"; do
+  [[ -x $program ]] || { echo "run_all.sh: no $program: build first (cmake --build $build)" >&2; exit 1; }
+done
+out=$build/stability_all
+mkdir -p "$out" || exit 1
+printf 'step\tseconds\n' > "$out/times.tsv"
+start=$(date +%s)
+for step in "${steps[@]}"; do
+  name=${step%%|*}
+  command=${step#*|}
+  echo "run_all.sh: $name ($(date -u +%H:%M:%S), $(( $(date +%s) - start )) s so far)"
+  t0=$(date +%s)
+  eval "$command" > "$out/$name.log" 2>&1
+  rc=$?
+  printf '%s\t%d\n' "$name" $(( $(date +%s) - t0 )) >> "$out/times.tsv"
+  if [[ $rc != 0 ]]; then
+    echo "run_all.sh: step $name failed (exit $rc); its log: $out/$name.log" >&2
+    exit $rc
+  fi
+done
+echo "run_all.sh: all ${#steps[@]} steps done in $(( $(date +%s) - start )) s; times in $out/times.tsv"
