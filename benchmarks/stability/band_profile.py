@@ -18,7 +18,7 @@ Per run it writes one row:
   cell height, from the point rows: two rows per cell);
 - t_peak (the peak of the platen load F_z_5) and t_ref, the time of the
   last Gauss-point file at or before the peak (with files every 4 steps, up
-  to 4 steps before it);
+  to 3 steps before it);
 - zone_width[m]: the full width at half maximum, in z, of the profile of
   eps_d_p averaged over x and y at the end (its minimum subtracted; linear
   interpolation between point rows; nan where the profile is flat), and

@@ -1,22 +1,29 @@
 #!/bin/bash
-# Every stability study of issue 14 (docs/stability.md, docs/energy_balance.md)
-# with one command, in the order of benchmarks/stability/README.md's table:
-# the RVE sweeps on samples I and II, the 10^7-step holds, the energy
-# conservation runs, the extreme inputs, the biaxial mesh study and its
-# softening zones, and the cube's FEM x DEM convergence grid; with
-# --with-ensembles also the biaxial run-to-run floors of the 13 and 10 mm
-# meshes (six step sequences each, hours).
+# The commands of benchmarks/stability/README.md's table (issue 14,
+# docs/stability.md, docs/energy_balance.md) with one command, in turn: the
+# RVE sweeps on samples I and II, the 10^7-step holds, the energy
+# conservation runs (safety 0.5, 0.25, 0.125), the extreme inputs, the
+# biaxial mesh study and its softening zones, and the cube's FEM x DEM
+# convergence grid; with --with-ensembles also the biaxial run-to-run
+# floors of the 13 and 10 mm meshes (six step sequences each, hours, in
+# <build>/mesh_floor as the committed ones). Not in it: the other speeds of
+# docs/energy_balance.md, plot_long_hold.py, the 6 x 1 x 12 mesh.
 #
 #   benchmarks/stability/run_all.sh [--build build] [--with-ensembles] [--dry-run]
 #
-# Everything is written under <build>/stability, <build>/mesh_study,
-# <build>/time_vs_error and <build>/stability_all (each step's log and the
-# times, times.tsv); nothing in the repository changes. Runs that the
-# scripts cache (sweeps, mesh-study and grid runs) are not repeated when the
-# command is started again. A step that fails stops the command with its
-# log named. On the 2-core development machine the steps' times in the
-# README's table add up to about an hour without the ensembles (measured
-# step by step in earlier sessions, not yet as one run).
+# Results go under <build>/stability, <build>/extreme_inputs,
+# <build>/mesh_study (<build>/mesh_floor), <build>/time_vs_error and
+# <build>/stability_all (each step's log and the times, times.tsv). Only
+# two steps write into the source tree, into files git ignores: the
+# 150-sphere sample apps/bvp/samples/sample_150.h5 that extreme_inputs.py
+# and the cube grid use (made as scripts/quickstart.sh makes it, if
+# missing) and the dense sample-II library apps/bvp/samples/dense_II_150_s*
+# of the mesh study (likewise). Runs that the scripts cache (sweeps,
+# mesh-study and grid runs) are not repeated when the command is started
+# again. A step that fails stops the command with its log named. On the
+# 2-core development machine the steps' times in the README's table add up
+# to about an hour without the ensembles (measured step by step in earlier
+# sessions, not yet as one run).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$root/build
@@ -29,12 +36,16 @@ while [[ $# -gt 0 ]]; do
                { echo "run_all.sh: --build '$2': no such folder" >&2; exit 1; }; shift 2 ;;
     --with-ensembles) ensembles=1; shift ;;
     --dry-run) dry=1; shift ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^set -uo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_all.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
   esac
 done
-# The steps are command lines run by eval: paths with blanks would split.
-[[ $root$build != *[[:space:]]* ]] || { echo "run_all.sh: the paths '$root', '$build' hold blanks" >&2; exit 1; }
+# The steps are command lines run by eval: refuse paths that the shell
+# would read as more than a word.
+for path in "$root" "$build"; do
+  [[ $path =~ ^[A-Za-z0-9._/+-]+$ ]] ||
+    { echo "run_all.sh: the path '$path' holds characters other than letters, digits and ._/+-" >&2; exit 1; }
+done
 py=/usr/bin/python3
 s=$root/benchmarks/stability
 b=$build/benchmarks
@@ -45,9 +56,11 @@ steps=(
   "hold_fixed|$b/femxdem-long-hold $build/stability/sample_150.h5 fixed 10000000"
   "hold_servo|$b/femxdem-long-hold $build/stability/sample_150.h5 servo 10000000"
   "energy_gas|$b/femxdem-energy-conservation 1000000"
-  "energy_gas_safety_0.5|$b/femxdem-energy-conservation 1000000 --safety 0.5"
+  "energy_gas_safety_0.25|$b/femxdem-energy-conservation 1000000 --safety 0.25"
+  "energy_gas_safety_0.125|$b/femxdem-energy-conservation 1000000 --safety 0.125"
   "energy_equilibrium|$b/femxdem-energy-conservation 1000000 --equilibrate 1e-6 --speed 1e-3"
   "energy_fcc|$b/femxdem-energy-conservation 1000000 --fcc --speed 1e-3"
+  "sample_150|bash -c 'test -f $root/apps/bvp/samples/sample_150.h5 || (cd $root && $build/apps/femxdem-rve apps/bvp/samples/sample_150.prm > apps/bvp/samples/sample_150.log)'"
   "extreme_inputs|$py $s/extreme_inputs.py --build $build"
   "dense_library|bash -c 'ls $root/apps/bvp/samples/dense_II_150_s{1,2,3,4}.h5 > /dev/null 2>&1 || $root/apps/bvp/samples/make_library.sh $build/apps/femxdem-rve $root/apps/bvp/samples/dense_II_150.prm 4'"
   "mesh_study|$py $s/mesh_study.py --build $build --meshes '2,1,4;3,1,6;4,1,8' --out $build/stability_all/mesh_study.tsv"
@@ -56,8 +69,8 @@ steps=(
 )
 if [[ $ensembles == 1 ]]; then
   steps+=(
-    "ensemble_3x1x6|$py $s/mesh_study.py --build $build --meshes 3,1,6 --step-factors 0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_3x1x6.tsv"
-    "ensemble_4x1x8|$py $s/mesh_study.py --build $build --meshes 4,1,8 --step-factors 0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_4x1x8.tsv"
+    "ensemble_3x1x6|$py $s/mesh_study.py --build $build --work $build/mesh_floor --meshes 3,1,6 --step-factors 1,0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_3x1x6.tsv"
+    "ensemble_4x1x8|$py $s/mesh_study.py --build $build --work $build/mesh_floor --meshes 4,1,8 --step-factors 0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_4x1x8.tsv"
   )
 fi
 if [[ $dry == 1 ]]; then

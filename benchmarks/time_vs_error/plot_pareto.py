@@ -25,8 +25,9 @@ the second argument is the prefix.
   and the error of the mean (for the peak against --reference-peak, of the
   mean peak; otherwise the mean error), with a bar over its runs' range;
   the Pareto front is drawn over these points.
-- --exclude 'A;B': rows with these labels are left out (e.g. runs that
-  repeat another TSV's, bit for bit).
+- --exclude 'A;F:B': rows with label A (in every TSV) or with label B in
+  the TSV named F (without .tsv) are left out (e.g. runs that repeat
+  another TSV's, bit for bit).
 - --print: every plotted point as a TSV row on standard output (case,
   measure, name, cost, error, its runs' range, on the Pareto front).
 Rows from several TSVs are drawn together; a label that occurs in more
@@ -87,12 +88,15 @@ def arguments(argv):
     p.add_argument("--note", default="")
     p.add_argument("--group-floors", action="store_true")
     p.add_argument("--exclude", default="",
-                   help="labels to leave out, ';' separated (labels hold ',')")
+                   help="labels to leave out, ';' separated (labels hold ','), "
+                        "each LABEL (in every TSV) or FILE:LABEL (FILE: a TSV's "
+                        "name without .tsv)")
     p.add_argument("--print", action="store_true",
                    help="also print every plotted point (TSV)")
     a = p.parse_args(argv[1:])
-    # The first form: TSV and a prefix that is not a file.
-    if len(a.inputs) == 2 and a.prefix is None and not os.path.isfile(a.inputs[1]):
+    # The first form: TSV and a prefix (not a file, not named .tsv).
+    if (len(a.inputs) == 2 and a.prefix is None and not os.path.isfile(a.inputs[1])
+            and not a.inputs[1].endswith(".tsv")):
         a.prefix = a.inputs.pop()
     for m in a.measures.split(","):
         if m not in MEASURES:
@@ -175,10 +179,11 @@ def main(argv):
     except (KeyError, csv.Error, UnicodeDecodeError) as e:
         parser.error(f"the inputs are not run_grid.py TSVs (no column {e})")
     excluded = set(filter(None, a.exclude.split(";")))
-    unknown = excluded - {r["label"] for r in rows}
+    keys = lambda r: {r["label"], f"{r['file']}:{r['label']}"}
+    unknown = excluded - set().union(*(keys(r) for r in rows))
     if unknown:
         parser.error(f"--exclude: no row has the label(s) {', '.join(sorted(unknown))}")
-    rows = [r for r in rows if r["label"] not in excluded]
+    rows = [r for r in rows if not keys(r) & excluded]
     cases = sorted({r["case"] for r in rows})
     peaks = a.reference_peaks
     if None in peaks and len(cases) > 1:
@@ -222,6 +227,8 @@ def main(argv):
             if floors and not by_peak:
                 ax.axvspan(1e-4, max(floors), color="0.9",
                            label="chaotic floor (step sequence, largest)")
+                if a.print:
+                    print(f"# {case} {measure}: floor shaded up to {max(floors):.6g}")
             front = pareto(pts)
             for k, ((t, e), r) in enumerate(zip(pts, runs)):
                 if not (math.isfinite(t) and math.isfinite(e)):

@@ -772,6 +772,14 @@ def main():
             sys.exit(f"run_grid.py: --set '{item}' is not "
                      "'Subsection/Key=value'")
         extra[key] = value
+    # Every case's grid before any run: a grid refused for a case (or an
+    # --only label not in it) stops here, not after hours of runs.
+    only = set(filter(None, args.only.split(";")))
+    for case in cases:
+        labels = {r[0] for r in grid(case, args.grid)}
+        if only - labels:
+            sys.exit("run_grid.py: --only: not in the grid: " +
+                     ", ".join(sorted(only - labels)))
     rows = []
     for case in cases:
         ref_label = "reference_quick" if QUICK_REFERENCE else "reference"
@@ -786,15 +794,12 @@ def main():
                                   **extra},
                                  work, args.threads, args.rerun)
         end_time = end_time_of(reference)
-        directories = {}
-        only = set(filter(None, args.only.split(";")))
+        # The compared-with run is a row too (its errors against itself 0),
+        # and the run that floor rows 'default,floor_x' are measured against.
+        directories = {ref_label: reference}
         chosen = [r for r in grid(case, args.grid)
-                  if not only or r[0] in only]
-        if only - {r[0] for r in grid(case, args.grid)}:
-            sys.exit("run_grid.py: --only: not in the grid: " +
-                     ", ".join(sorted(only - {r[0] for r in
-                                              grid(case, args.grid)})))
-        first = ([] if args.against == "default" else
+                  if (not only or r[0] in only) and r[0] != ref_label]
+        first = ([(ref_label, {})] if args.against == "default" else
                  [(ref_label, reference_settings(case))])
         for label, settings in first + chosen:
             base = ({} if label == "default" or label.startswith("default,")

@@ -9,6 +9,7 @@ and 0.5, the load's peak at t = 0.25 (between files):
   tilt makes it (computed here on a fine grid), and the end's width other
   than the increment's;
 - a uniform increment: a top-quarter share of 0.25 and no zone (nan);
+- a level zone at z = 40 mm: its centre there and its width the columns';
 - bad folders refused by name, with a non-zero exit and nothing on
   standard output."""
 import os
@@ -33,14 +34,20 @@ def points(n, length):
     return np.sort(np.concatenate([(np.arange(n) + g) * h, (np.arange(n) + 1 - g) * h]))
 
 
-def write_run(folder, at_ref, gained, files=True, loads=True):
+def write_run(folder, at_ref, gained, files=True, loads=True, first=True, shuffle_last=False):
     os.makedirs(folder)
     x, z = points(4, 0.04), points(8, 0.08)
     X, Y, Z = (a.ravel() for a in np.meshgrid(x, [0.0009, 0.0031], z, indexing="ij"))
     snapshots = [(0.0, 0 * Z), (0.2, at_ref(X, Z)), (0.5, at_ref(X, Z) + gained(X, Z))]
+    if not first:
+        snapshots = snapshots[1:]
+        snapshots[0] = (0.3, snapshots[0][1])  # no file at or before the peak (0.25)
     for k, (t, eps) in enumerate(snapshots if files else []):
+        order = np.arange(len(X))[::-1] if shuffle_last and k == len(snapshots) - 1 \
+            else np.arange(len(X))
         with h5py.File(os.path.join(folder, f"gauss_points_{k:04d}.h5"), "w") as f:
-            f["x"], f["y"], f["z"], f["eps_d_p"], f["time"] = X, Y, Z, eps, [t]
+            f["x"], f["y"], f["z"], f["eps_d_p"], f["time"] = (
+                X[order], Y[order], Z[order], eps[order], [t])
     times = np.linspace(0, 0.5, 21)
     load = 200 * np.minimum(times / 0.25, 1) - 100 * np.maximum(times - 0.25, 0)
     if loads:
@@ -66,13 +73,15 @@ with tempfile.TemporaryDirectory() as work:
               lambda x, z: 0.001 + 0.02 * gauss(z, 0.020, SIGMA10), tilted)
     write_run(os.path.join(work, "uniform"), lambda x, z: 0.001 + 0 * z,
               lambda x, z: 0.01 + 0 * z)
+    write_run(os.path.join(work, "level"), lambda x, z: 0.001 + 0 * z,
+              lambda x, z: 0.05 * gauss(z, 0.040, SIGMA20))
     png = os.path.join(work, "maps.png")
     out = subprocess.run([sys.executable, script, os.path.join(work, "tilted"),
-                          os.path.join(work, "uniform"), "--png", png,
+                          os.path.join(work, "uniform"), os.path.join(work, "level"), "--png", png,
                           "--out", os.path.join(work, "rows.tsv")],
                          capture_output=True, text=True, check=True).stdout
     print(out)
-    tilt, uniform = rows(out)
+    tilt, uniform, level = rows(out)
     assert tilt["mesh"] == "4,1,8" and abs(float(tilt["h_z[m]"]) - 0.01) < 1e-12, tilt
     assert abs(float(tilt["t_peak"]) - 0.25) < 1e-9, tilt
     assert abs(float(tilt["t_ref"]) - 0.2) < 1e-9, tilt  # the last file before the peak
@@ -91,6 +100,12 @@ with tempfile.TemporaryDirectory() as work:
     assert abs(float(tilt["zone_width[m]"]) - float(tilt["increment_zone_width[m]"])) > 3e-3, tilt
     assert 0.45 < float(tilt["top_quarter_share"]) < 1.0, tilt
     assert abs(float(tilt["max_increment"]) - 0.05) < 0.01, tilt
+    # A level zone at z = 40 mm: its centre at the point row next to it
+    # (37.9 or 42.1 mm), as wide as each column.
+    assert abs(float(level["zone_centre[m]"]) - 0.040) < 0.0025, level
+    assert 19.0e-3 <= float(level["increment_zone_width[m]"]) <= 21.5e-3, level
+    assert abs(float(level["increment_zone_width[m]"])
+               - float(level["increment_column_width_min[m]"])) < 1e-9, level
     assert abs(float(uniform["top_quarter_share"]) - 0.25) < 1e-6, uniform
     assert np.isnan(float(uniform["increment_zone_width[m]"])), uniform  # a flat profile
     assert np.isnan(float(uniform["increment_column_width_min[m]"])), uniform
@@ -99,9 +114,13 @@ with tempfile.TemporaryDirectory() as work:
     # Bad folders: empty, missing, without loads, not a folder.
     os.makedirs(os.path.join(work, "empty"))
     write_run(os.path.join(work, "noloads"), lambda x, z: 0 * z, tilted, loads=False)
+    write_run(os.path.join(work, "shuffled"), lambda x, z: 0 * z, tilted, shuffle_last=True)
+    write_run(os.path.join(work, "late"), lambda x, z: 0 * z, tilted, first=False)
     open(os.path.join(work, "afile"), "w").close()
     for bad, text in (("empty", "fewer than two"), ("missing", "not a run folder"),
-                      ("noloads", "no load_displacement.tsv"), ("afile", "not a run folder")):
+                      ("noloads", "no load_displacement.tsv"), ("afile", "not a run folder"),
+                      ("shuffled", "other points (or another order)"),
+                      ("late", "no Gauss-point file at or before the peak")):
         r = subprocess.run([sys.executable, script, os.path.join(work, bad)],
                            capture_output=True, text=True)
         assert r.returncode != 0 and bad in r.stderr and text in r.stderr and r.stdout == "", (bad, r)

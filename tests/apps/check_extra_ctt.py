@@ -40,9 +40,18 @@ for name, d, text in jobs:
 
 # A .prm with other settings beside a run: reported and refused.
 with tempfile.TemporaryDirectory() as work:
-    with open(os.path.join(work, "I_ctt_25000_40pct.prm"), "w") as f:
-        f.write(jobs[0][2].replace("100000", "25000").replace("= 50", "= 25"))
+    data = os.path.join(root, "benchmarks", "paper_campaign", "data")
+    (_, _, text), = extra_ctt.plan(["I"], [25000.0], [1], 0.4, 50.0, data, work)
     args = ("--samples", "I", "--pressures", "25000", "--out", work, "--build", "/nonexistent")
+    prm = os.path.join(work, "I_ctt_25000_40pct.prm")
+    with open(prm, "w") as f:  # the planned .prm itself: a run to resume
+        f.write(text)
+    r = call(*args, "--dry-run")
+    assert r.returncode == 0 and r.stdout == "I_ctt_25000_40pct to run\n", r
+    slower = text.replace("Axial strain rate  = 50", "Axial strain rate  = 25")
+    assert slower != text
+    with open(prm, "w") as f:  # the same run at another rate only
+        f.write(slower)
     r = call(*args, "--dry-run")
     assert r.returncode == 0 and r.stdout == "I_ctt_25000_40pct differs\n", r
     r = call(*args)

@@ -3,7 +3,8 @@
 of two cases: the old 'TSV prefix' form writes both measures' figures;
 --group-floors makes one point per setting for every measure (mean cost,
 the error of the mean peak against --reference-peak, its runs' range) and
-marks the front; --exclude leaves labels out; bad options are refused by name with a
+marks the front; --exclude leaves labels out (in every TSV or one); the floor shading is
+drawn only against the grid's reference; bad options are refused by name with a
 non-zero exit."""
 import os
 import subprocess
@@ -62,10 +63,19 @@ with tempfile.TemporaryDirectory() as work:
     g = points[("b", "peak_error", "fast (1 run)")]
     assert abs(g[1] - 0.2) < 1e-9, g
     assert len([k for k in points if k[0] == "a" and k[1] == "peak_error"]) == 3, points
-    r = call(tsv, "--prefix", os.path.join(work, "x_"), "--exclude", "slow;cheap", "--print",
+    r = call(tsv, "--prefix", os.path.join(work, "x_"), "--exclude", "slow;grid:cheap", "--print",
              "--measures", "peak_error")
     assert r.returncode == 0 and "slow" not in r.stdout and "cheap" not in r.stdout, r
     assert "default,floor_0.98" in r.stdout, r
+    # The floor shading (against the grid's reference, not --reference-peak):
+    # the largest floor column of the floor rows, 0.01.
+    assert "# a peak_error: floor shaded up to 0.01" in r.stdout, r
+    r = call(tsv, "--prefix", os.path.join(work, "x_"), "--reference-peak", "a=100,b=50",
+             "--print", "--measures", "peak_error")
+    assert r.returncode == 0 and "floor shaded" not in r.stdout, r
+    # A second TSV that does not exist is not taken for a prefix.
+    r = call(tsv, os.path.join(work, "typo.tsv"))
+    assert r.returncode != 0 and "typo.tsv" in r.stderr, r
     for args, text in (((tsv, "--exclude", "slow;nope"), "nope"),
                        ((tsv, "--reference-peak", "100"), "give CASE=N"),
                        ((tsv, "--reference-peak", "c=1"), "no case 'c'"),

@@ -1,10 +1,13 @@
 #!/usr/bin/python3
-"""benchmarks/stability/run_all.sh --dry-run: it lists every study of the
-stability README's table (and the ensembles with --with-ensembles), and
-every script and program it names exists; bad arguments are refused.
+"""benchmarks/stability/run_all.sh --dry-run: every command of the
+stability README's table (the build folder put in, '[...]' options left
+out, 'fixed|servo' both) is among its steps, word for word in order (with
+--with-ensembles for the ensemble command), every script and program the
+steps name exists, no step repeats another, and bad arguments are refused.
     check_run_all.py <build dir>"""
 import os
 import re
+import shlex
 import subprocess
 import sys
 
@@ -20,25 +23,44 @@ def dry(*args):
     return [l.split(": ", 1) for l in r.stdout.splitlines()]
 
 
-steps = dry()
-names = [n for n, _ in steps]
-assert names == ["sweeps_I", "sweeps_I_rate_set", "sweeps_II", "hold_fixed", "hold_servo",
-                 "energy_gas", "energy_gas_safety_0.5", "energy_equilibrium", "energy_fcc",
-                 "extreme_inputs", "dense_library", "mesh_study", "band_profile",
-                 "convergence_cube"], names
-assert [n for n, _ in dry("--with-ensembles")][-2:] == ["ensemble_3x1x6", "ensemble_4x1x8"]
-named = 0
+steps = dry("--with-ensembles")
+assert [n for n, _ in dry()] == [n for n, _ in steps][:-2], "the ensembles only with --with-ensembles"
+commands = [c for _, c in steps]
+assert len(set(commands)) == len(commands), "a step repeats another"
+
+
+def contains(words, command):
+    """words appear in command's words in this order (paths as given)."""
+    it = iter(shlex.split(command.replace("bash -c '", "").rstrip("'")))
+    return all(any(w == c for c in it) for w in words)
+
+
+readme = open(os.path.join(root, "benchmarks", "stability", "README.md")).read()
+table = re.findall(r"^\| `((?:benchmarks|build/benchmarks)/[^`]*)` \|", readme, re.M)
+assert len(table) >= 10, table
+checked = 0
+for entry in table:
+    entry = re.sub(r"\s*\[[^]]*\]", "", entry).replace("\\|", "|")
+    variants = [entry]
+    if "fixed|servo" in entry:
+        variants = [entry.replace("fixed|servo", m) for m in ("fixed", "servo")]
+    for v in variants:
+        words = []
+        for w in shlex.split(v):
+            if "<" in w or w == "...":
+                continue  # placeholders of the README (run folders)
+            if w.startswith("build/") or w == "build":
+                w = build + w[len("build"):]
+            elif w.startswith("benchmarks/"):
+                w = os.path.join(root, w)
+            words.append(w)
+        assert any(contains(words, c) for c in commands), (v, words)
+        checked += 1
+assert checked >= 12, checked
 for name, command in steps:
-    for token in re.findall(r"[^\s';|]+", command):
+    for token in re.findall(r"[^\s';|()]+", command):
         if token.endswith((".py", ".sh")) or os.path.basename(token).startswith("femxdem-"):
             assert os.path.isfile(token), (name, token)
-            named += 1
-assert named >= 14, named
-# Every study of the README's table is among the steps.
-readme = open(os.path.join(root, "benchmarks", "stability", "README.md")).read()
-for tool in set(re.findall(r"`(?:benchmarks/stability/|build/benchmarks/)([a-z_-]+)", readme)):
-    if tool != "run_all.sh" and tool != "plot_long_hold":
-        assert any(tool in c for _, c in steps), tool
 for args, text in ((("--bogus",), "unknown argument '--bogus'"),
                    (("--build", "/nonexistent"), "no such folder")):
     r = subprocess.run(["bash", script, *args, "--dry-run"], capture_output=True, text=True)
