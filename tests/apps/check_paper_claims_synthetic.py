@@ -417,6 +417,24 @@ for folder, sample, verdict in ((base, "I", "yes"), (os.path.join(root, "softeni
 r = subprocess.run([sys.executable, cs_script, os.path.join(root, "no_such.tsv")], capture_output=True, text=True)
 if r.returncode == 0:
     bad.append("critical_state_windows.py accepted a missing series")
+# --against: the baseline's two samples at the same critical state; the
+# critical_state_differs campaign's at another q; against a sample II still
+# softening, no verdict; a missing second series refused.
+for campaign, other, verdict in (("baseline", "baseline", "| yes |"),
+                                 ("critical_state_differs", "critical_state_differs", "| no |"),
+                                 ("baseline", "softening_at_end_II", "| (not both at a critical state) |")):
+    mine = os.path.join(root, campaign, "seed_1", "I_ctt_100000", "series.tsv")
+    theirs = os.path.join(root, other, "seed_1", "II_ctt_100000", "series.tsv")
+    r = subprocess.run([sys.executable, cs_script, mine, "--against", theirs],
+                       capture_output=True, text=True)
+    rows = [line for line in r.stdout.splitlines() if line.startswith("| 20 % |")]
+    if r.returncode != 0 or len(rows) != 1 or not rows[0].endswith(verdict):
+        bad.append(f"critical_state_windows.py --against ({campaign}, {other}): exit "
+                   f"{r.returncode}: {r.stdout[-300:]}")
+r = subprocess.run([sys.executable, cs_script, os.path.join(base, "seed_1", "I_ctt_100000", "series.tsv"),
+                    "--against", os.path.join(root, "no_such.tsv")], capture_output=True, text=True)
+if r.returncode == 0 or "no_such.tsv" not in r.stderr:
+    bad.append("critical_state_windows.py --against accepted a missing series")
 
 # The figures of the campaign (Debian's matplotlib): nine PNGs (Figs. 4-12).
 try:
