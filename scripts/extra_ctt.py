@@ -27,12 +27,11 @@ import concurrent.futures
 import math
 import os
 import sys
-import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from paper_campaign import ROOT, SAMPLES, case_prm, run  # noqa: E402
+from paper_campaign import ROOT, SAMPLES, case_prm_text, run  # noqa: E402
 
 
 def fail(text):
@@ -89,10 +88,7 @@ def plan(samples, pressures, seeds, final, rate, data, out):
                     f"  set Axial strain rate  = {rate:g}",
                     f"  set Final axial strain = {final:g}",
                     f"  set Confining pressure = {s3:g}"])
-                with tempfile.TemporaryDirectory() as tmp:
-                    case_prm(os.path.join(tmp, "x.prm"), SAMPLES[sample], packing, d, lines)
-                    text = open(os.path.join(tmp, "x.prm")).read()
-                jobs.append((name, d, text))
+                jobs.append((name, d, case_prm_text(SAMPLES[sample], packing, d, lines)))
     return jobs
 
 

@@ -105,7 +105,13 @@ end
 
 def case_prm(path, strength, packing, directory, lines):
     with open(path, "w") as f:
-        f.write(f"""subsection Contact model
+        f.write(case_prm_text(strength, packing, directory, lines))
+
+
+def case_prm_text(strength, packing, directory, lines):
+    """The .prm of one bonded case: bond strength, packing, element-test
+    lines and output folder."""
+    return (f"""subsection Contact model
   set Bond compressive strength = {strength:g}
 end
 subsection Sample
