@@ -56,7 +56,14 @@ COMPRESSION = ("1d", "csr_1.0", "csr_0.7", "csr_0.4")
 SAMPLES = ("I", "II")
 
 
+def state_difference(q_a, e_a, q_b, e_b):
+    """Two states' relative q difference (over their mean q) and their void
+    ratios' difference, as claim same_critical_state compares them."""
+    return abs(q_a - q_b) / (0.5 * (q_a + q_b)), abs(e_a - e_b)
+
+
 # ---------------------------------------------------------------- reading
+
 def seed_folders(root):
     """The campaign's seed folders seed_<k>, sorted; not seed_1_n<N> (the
     larger RVEs)."""
@@ -470,8 +477,9 @@ def shear_claims(seeds):
         if not both:
             same.append({"_not_run": "no sigma_3 at which both samples reach a critical state"})
             continue
-        same.append({"max_dq": max(abs(x[1] - y[1]) / (0.5 * (x[1] + y[1])) for x, y in both),
-                     "max_de": max(abs(x[2] - y[2]) for x, y in both), "pressures": len(both)})
+        differences = [state_difference(x[1], x[2], y[1], y[2]) for x, y in both]
+        same.append({"max_dq": max(dq for dq, _ in differences),
+                     "max_de": max(de for _, de in differences), "pressures": len(both)})
     decide("same_critical_state", same, lambda m: m["max_dq"] <= SAME_DQ and m["max_de"] <= SAME_DE,
            f"at every sigma_3 where both are at a critical state: |q_I - q_II|/q <= {SAME_DQ:g}, "
            f"|e_I - e_II| <= {SAME_DE:g}")

@@ -28,7 +28,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from check_paper_claims import (CS_DE, CS_DQ, SAME_DE, SAME_DQ, cs_window,  # noqa: E402
-                                shear_part)
+                                shear_part, state_difference)
 from series_io import read_series  # noqa: E402
 
 
@@ -98,8 +98,7 @@ def main():
         t = theirs[end]
         if t is None:
             continue
-        dq = abs(r["q"] - t["q"]) / (0.5 * (r["q"] + t["q"]))
-        de = abs(r["e"] - t["e"])
+        dq, de = state_difference(r["q"], r["e"], t["q"], t["e"])
         same = ("yes" if dq <= SAME_DQ and de <= SAME_DE else "no") \
             if r["holds"] and t["holds"] else "(not both at a critical state)"
         print(f"| {100 * end:g} % | {r['q'] / 1e3:.0f} | {r['e']:.3f} | {'yes' if r['holds'] else 'no'} "
