@@ -159,6 +159,13 @@ add_test(NAME app.plot_pareto
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot_pareto.py)
 set_tests_properties(app.plot_pareto PROPERTIES PASS_REGULAR_EXPRESSION "PLOT_PARETO_OK" LABELS app)
 
+# scripts/critical_state_pairs.py on the committed 40 % runs of seed 1: the
+# same critical state at 100 kPa (35 %), not at 200 kPa (25 %); a seed without
+# runs is refused with nothing on standard output (label app).
+add_test(NAME app.critical_state_pairs
+         COMMAND bash -c "set -o pipefail; out=$(${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/critical_state_pairs.py) && echo \"$out\" | grep -q '^| 100 kPa .*| 35 %: yes (0.05, 0.003) |' && echo \"$out\" | grep -q '^| 200 kPa .*| 25 %: no (0.14, 0.034) |' && test $(echo \"$out\" | grep -c '^| [0-9]* kPa') = 5 && ! ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/critical_state_pairs.py --seed 9 > pairs9.txt 2> /dev/null && test ! -s pairs9.txt && echo PAIRS_OK")
+set_tests_properties(app.critical_state_pairs PROPERTIES PASS_REGULAR_EXPRESSION "PAIRS_OK" LABELS app)
+
 # benchmarks/stability/band_profile.py measures a synthetic zone (label app).
 add_test(NAME app.band_profile
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_band_profile.py)
