@@ -20,7 +20,9 @@
 # missing) and the dense sample-II library apps/bvp/samples/dense_II_150_s*
 # of the mesh study (likewise). Runs that the scripts cache (sweeps,
 # mesh-study and grid runs) are not repeated when the command is started
-# again. A step that fails stops the command with its log named. On the
+# again. A step that fails is reported with its log named and the others
+# still run; the command then exits 1, naming the failed steps (sample II's
+# undamped sweep value is one: docs/stability.md, "Sample II"). On the
 # 2-core development machine the steps' times in the README's table add up
 # to about an hour without the ensembles (measured step by step in earlier
 # sessions, not yet as one run).
@@ -85,6 +87,7 @@ out=$build/stability_all
 mkdir -p "$out" || exit 1
 printf 'step\tseconds\n' > "$out/times.tsv"
 start=$(date +%s)
+failed=()
 for step in "${steps[@]}"; do
   name=${step%%|*}
   command=${step#*|}
@@ -95,7 +98,11 @@ for step in "${steps[@]}"; do
   printf '%s\t%d\n' "$name" $(( $(date +%s) - t0 )) >> "$out/times.tsv"
   if [[ $rc != 0 ]]; then
     echo "run_all.sh: step $name failed (exit $rc); its log: $out/$name.log" >&2
-    exit $rc
+    failed+=("$name")
   fi
 done
+if [[ ${#failed[@]} -gt 0 ]]; then
+  echo "run_all.sh: ${#steps[@]} steps in $(( $(date +%s) - start )) s; failed: ${failed[*]} (logs in $out); times in $out/times.tsv" >&2
+  exit 1
+fi
 echo "run_all.sh: all ${#steps[@]} steps done in $(( $(date +%s) - start )) s; times in $out/times.tsv"
