@@ -52,7 +52,7 @@ import h5py
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mesh_study import table  # noqa: E402
+from mesh_study import platen_load  # noqa: E402
 
 
 def read_points(path):
@@ -121,11 +121,10 @@ def measure(directory):
     loads = os.path.join(directory, "load_displacement.tsv")
     if not os.path.isfile(loads):
         fail(f"{directory} has no load_displacement.tsv")
-    head, rows = table(loads)
-    if "F_z_5" not in head or "time" not in head or not rows:
+    curve = platen_load(loads)
+    if curve is None:
         fail(f"{loads} has no rows of time and F_z_5 (the biaxial case's platen)")
-    t = numpy.array([r[head.index("time")] for r in rows])
-    load = -numpy.array([r[head.index("F_z_5")] for r in rows])
+    t, load = curve
     t_peak = t[int(numpy.argmax(load))]
     snapshots = [read_points(f) for f in files]
     end, t_end = snapshots[-1]

@@ -90,11 +90,19 @@ def table(path):
     return [column_name(h) for h in rows[0]], [[float(v) for v in r] for r in rows[1:]]
 
 
+def platen_load(path):
+    """Time and the platen load F_z on boundary id 5 (compression positive)
+    of a run's load_displacement.tsv; None where the file lacks them."""
+    head, rows = table(path)
+    if "F_z_5" not in head or "time" not in head or not rows:
+        return None
+    return (numpy.array([r[head.index("time")] for r in rows]),
+            -numpy.array([r[head.index("F_z_5")] for r in rows]))
+
+
 def measures(name, directory, mesh, factor=1.0):
     nx, ny, nz = (int(v) for v in mesh.split(","))
-    head, rows = table(os.path.join(directory, "load_displacement.tsv"))
-    t = numpy.array([r[head.index("time")] for r in rows])
-    f = -numpy.array([r[head.index("F_z_5")] for r in rows])
+    t, f = platen_load(os.path.join(directory, "load_displacement.tsv"))
     k = int(numpy.argmax(f))
     shead, srows = table(os.path.join(directory, "run_statistics.tsv"))
     stat = dict(zip(shead, srows[0]))
