@@ -31,6 +31,11 @@ reference on the reference's strains). Runs are cached in --work (default
 <build>/stability): a run directory whose series.tsv exists for the same
 .prm text is not repeated. --smoke: two values per sweep, 0.5 % strain (the
 ctest stability.sweeps_smoke checks only that the script works).
+--expected-failures SWEEP=VALUE[;...]: runs known not to finish (sample
+II's undamped CTT and CSR, damping=0: docs/stability.md, "Sample II",
+whose isotropic stage cannot reach equilibrium); their failure is
+reported but does not make the exit status 1 (a run that then finishes is
+reported too). Any other failed run makes it 1.
 """
 import argparse
 import concurrent.futures
@@ -282,6 +287,8 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--final-strain", type=float, default=0.03)
     parser.add_argument("--smoke", action="store_true")
+    parser.add_argument("--expected-failures", default="",
+                        help="SWEEP=VALUE[;...]: runs expected to fail")
     parser.add_argument("--sample", choices=tuple(SAMPLES), default="I",
                         help="I: sample_150 (default); II: dense sample II "
                              "(its runs in <work>/sample_II)")
@@ -298,6 +305,16 @@ def main():
         if name not in SWEEPS:
             sys.exit(f"run_sweeps.py: unknown sweep '{name}' (known: "
                      f"{', '.join(SWEEPS)})")
+    expected = set()
+    for item in filter(None, args.expected_failures.split(";")):
+        name, _, value = item.partition("=")
+        try:
+            if name not in SWEEPS:
+                raise ValueError
+            expected.add((name, float(value)))
+        except ValueError:
+            sys.exit(f"run_sweeps.py: --expected-failures '{item}': not "
+                     "SWEEP=VALUE with a known sweep")
     tests = args.tests.split(",")
     for t in tests:
         if t not in ("ctt", "csr"):
@@ -341,9 +358,16 @@ def main():
                     r = measures(done[(test, sweep, v)],
                                  whole_loading=sweep == "rate_set")
                 except (OSError, ValueError) as e:
-                    print(f"  {test} {sweep} {v:g}: failed ({e})")
-                    status = 1
+                    if (sweep, float(v)) in expected:
+                        print(f"  {test} {sweep} {v:g}: failed, as expected "
+                              f"({e})")
+                    else:
+                        print(f"  {test} {sweep} {v:g}: failed ({e})")
+                        status = 1
                     continue
+                if (sweep, float(v)) in expected:
+                    print(f"  {test} {sweep} {v:g}: finished, although "
+                          "expected to fail")
                 r["value"] = v
                 rows.append(r)
             ref = next((r for r in rows if r["value"] == spec["reference"]),

@@ -17,11 +17,16 @@ docs/stability.md says:
     the measured inertial number of the approaches within a factor 1.5 of
     the set one (measured 1.14e-3 and 8.7e-3: the rate reaches the RVE,
     where the servo-capped CSR stayed below 6e-4), and the same end state
-    after equilibration (|de| <= 1e-3; measured 7e-5).
+    after equilibration (|de| <= 1e-3; measured 7e-5);
+  - --expected-failures: with a femxdem-rve that fails the damping-0.5 run
+    (a wrapper in a fake build folder), the damping sweep exits 1, and 0
+    when that run is named as expected to fail (sample II's undamped CTT in
+    run_all.sh); a malformed entry is refused.
     usage: check_sweeps_smoke.py <build dir> <work dir>
 """
 import csv
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -83,6 +88,37 @@ for set_i in (1e-3, 1e-2):
 check(abs(float(c[1e-2]["e_dev"])) <= 1e-3,
       f"CSR at I = 1e-2 vs 1e-3: end e {float(c[1e-2]['e_dev']):+.2e} "
       "(|de| <= 1e-3)")
+# --expected-failures, on a femxdem-rve that fails one run.
+fake = os.path.join(work, "fake_build")
+os.makedirs(os.path.join(fake, "apps"), exist_ok=True)
+wrapper = os.path.join(fake, "apps", "femxdem-rve")
+with open(wrapper, "w") as f:
+    f.write("#!/bin/bash\n"
+            "if grep -q 'Local damping = 0.5$' \"$1\"; then echo refused; "
+            "exit 1; fi\n"
+            f"exec {shlex.quote(os.path.join(os.path.abspath(build), 'apps', 'femxdem-rve'))}"
+            " \"$@\"\n")
+os.chmod(wrapper, 0o755)
+fake_work = os.path.join(work, "expected_failures")
+os.makedirs(fake_work, exist_ok=True)
+shutil.copy(os.path.join(work, "sample_150.h5"), fake_work)
+
+
+def sweep_damping(*extra):
+    p = subprocess.run([sys.executable, script, "--build", fake, "--smoke",
+                        "--work", fake_work, "--tests", "ctt", "--sweeps",
+                        "damping", *extra], capture_output=True, text=True)
+    return p.returncode, p.stdout + p.stderr
+
+
+code, out = sweep_damping()
+check(code == 1, f"a failed run makes the exit status 1 (got {code})")
+code, out = sweep_damping("--expected-failures", "damping=0.5")
+check(code == 0 and "failed, as expected" in out,
+      f"an expected failure does not (exit {code})")
+code, out = sweep_damping("--expected-failures", "dampng=0.5")
+check(code != 0 and "--expected-failures 'dampng=0.5'" in out,
+      "a malformed --expected-failures is refused by name")
 if failures:
     print(f"{len(failures)} failed")
     sys.exit(1)
