@@ -13,6 +13,12 @@ femxdem_add_gtest(contact_law_test dem dem/contact_law_test.cc)
 femxdem_add_gtest(hertz_mindlin_test dem dem/hertz_mindlin_test.cc)
 femxdem_add_gtest(neighbor_search_test dem dem/neighbor_search_test.cc)
 femxdem_add_gtest(rve_test rve dem/rve_test.cc)
+# Two of its tests belong to issue 14's stability checks as well: run them
+# again under the label stability (ctest -L stability then covers them).
+add_test(NAME stability.large_strain_and_blow_up
+         COMMAND rve_test --gtest_filter=PeriodicRve.LargeStrainLosesNoContact:PeriodicRve.BlowUpStopsWithAnError)
+set_tests_properties(stability.large_strain_and_blow_up PROPERTIES LABELS stability
+                     PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 2 tests")
 femxdem_add_gtest(allocation_test rve dem/allocation_test.cc)
 femxdem_add_gtest(packing_text_test dem dem/packing_text_test.cc)
 femxdem_add_gtest(rve_state_hdf5_test rve dem/rve_state_hdf5_test.cc)
@@ -170,6 +176,11 @@ set_tests_properties(app.critical_state_pairs PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME app.band_profile
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_band_profile.py)
 set_tests_properties(app.band_profile PROPERTIES PASS_REGULAR_EXPRESSION "BAND_PROFILE_OK"
+                     LABELS app)
+# benchmarks/stability/plot_mesh_study.py plots synthetic load tables.
+add_test(NAME app.plot_mesh_study
+         COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot_mesh_study.py)
+set_tests_properties(app.plot_mesh_study PROPERTIES PASS_REGULAR_EXPRESSION "PLOT_MESH_STUDY_OK"
                      LABELS app)
 
 # The paper-claims checker reports every claim, 'not-run' when its inputs are missing.
@@ -461,6 +472,13 @@ femxdem_hostile(bvp.mesh_untagged "'4: xyz': the mesh has no boundary id 4 \\(it
 # A DEM time step above the critical one, or a million times below it:
 # refused at the start, naming both (not NaN widths or a minute of steps).
 femxdem_hostile(rve.time_step_large "Time step = 0.001 s is above the critical time step [0-9.e-]+ s" ${rve} ${hostile_dir}/rve_time_step_large.prm)
+# The same refusal leaves no series.tsv, no .part file and no nan or inf in
+# any file written (label stability too: issue 14's time step above critical).
+add_test(NAME hostile.rve.time_step_large_outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_rve_refused_outputs.sh ${rve}
+                 ${hostile_dir}/rve_time_step_large.prm "Time step = 0.001 s is above the critical time step")
+set_tests_properties(hostile.rve.time_step_large_outputs PROPERTIES LABELS "hostile;app;stability"
+                     PASS_REGULAR_EXPRESSION REFUSED_CLEANLY)
 femxdem_hostile(rve.time_step_tiny "Time step = 1e-300 s is below 1e-6 of the critical time step" ${rve} ${hostile_dir}/rve_time_step_tiny.prm)
 # femxdem-rve-analyze: a series of another test passed as --ctt is refused.
 femxdem_hostile(rve_analyze.not_a_ctt "isotropic_series.tsv' is not a conventional triaxial test \\(--ctt\\)"

@@ -100,24 +100,43 @@ CASES = {
 }
 
 
+# Columns whose nan is a defined 'undefined' (docs/outputs.md).
+UNDEFINED_SOMETIMES = ("B_sigma", "eta_f")
+ENERGY = ("boundary_work", "stored_energy", "kinetic_energy", "dissipated_",
+          "energy_imbalance")
+
+
 def tables_with_nan(directory):
-    """The .tsv files under directory that hold a NaN or inf cell (a NaN
-    B_sigma of a point where p <= 0 is a defined 'undefined': only the
-    solver's load and step tables and RVE-mode series are checked)."""
+    """The .tsv files under directory that hold a NaN or inf cell. Every
+    column of every table is checked but those whose value is undefined by
+    definition in some rows, written as nan (docs/outputs.md): B_sigma and
+    eta_f (of a point where p <= 0, or before the envelope applies) in any
+    table, and the energy columns of an RVE series' row 0."""
     bad, checked = [], 0
     for base, _, files in os.walk(directory):
         for f in files:
-            if not f.endswith(".tsv") or f == "summary.tsv":
+            if not f.endswith(".tsv"):
                 continue
             checked += 1
             path = os.path.join(base, f)
             with open(path) as h:
-                next(h, None)
+                header = None
                 for line in h:
-                    if any(not math.isfinite(float(x)) for x in
-                           line.split("\t") if re.fullmatch(
-                               r"[-+]?(nan|inf|[0-9.eE+-]+)", x.strip(),
-                               re.I)):
+                    if line.startswith("#") or not line.strip():
+                        continue
+                    cells = line.rstrip("\n").split("\t")
+                    if header is None:
+                        header = cells
+                        continue
+                    steps = [x for n, x in zip(header, cells)
+                             if n.split(" (")[0] == "step"]
+                    first_row = steps == ["0"]
+                    if any(not math.isfinite(float(x)) for name, x in
+                           zip(header, cells)
+                           if not name.startswith(UNDEFINED_SOMETIMES)
+                           and not (first_row and name.startswith(ENERGY))
+                           and re.fullmatch(r"[-+]?(nan|inf|[0-9.eE+-]+)",
+                                            x.strip(), re.I)):
                         bad.append(os.path.relpath(path, directory))
                         break
     return bad, checked
