@@ -1,13 +1,17 @@
 #!/bin/bash
 # The commands of benchmarks/stability/README.md's table (issue 14,
 # docs/stability.md, docs/energy_balance.md) with one command, in turn: the
-# RVE sweeps on samples I and II, the 10^7-step holds, the energy
-# conservation runs (safety 0.5, 0.25, 0.125), the extreme inputs, the
-# biaxial mesh study and its softening zones, and the cube's FEM x DEM
-# convergence grid; with --with-ensembles also the biaxial run-to-run
-# floors of the 13 and 10 mm meshes (six step sequences each, hours, in
-# <build>/mesh_floor as the committed ones). Not in it: the other speeds of
-# docs/energy_balance.md, plot_long_hold.py, the 6 x 1 x 12 mesh.
+# RVE sweeps on samples I and II, the energy balance over whole element
+# tests (a CTT, undamped too, and a 1D compression), the 10^7-step holds,
+# the energy conservation runs (safety 0.5, 0.25, 0.125; the packing
+# about its equilibrium; the FCC lattice), the extreme inputs, the biaxial
+# mesh study with its load curves and softening zones, and the cube's
+# FEM x DEM convergence grid; with --with-ensembles also the biaxial
+# run-to-run floors of the 13 and 10 mm meshes (six step sequences each,
+# hours, in <build>/mesh_floor as the committed ones). Not in it: the other
+# speeds of docs/energy_balance.md, plot_long_hold.py, the 6 x 1 x 12 mesh
+# and the small triaxial's convergence grid (benchmarks/time_vs_error,
+# hours).
 #
 #   benchmarks/stability/run_all.sh [--build build] [--with-ensembles] [--dry-run]
 #
@@ -22,10 +26,11 @@
 # mesh-study and grid runs) are not repeated when the command is started
 # again. A step that fails is reported with its log named and the others
 # still run; the command then exits 1, naming the failed steps (sample II's
-# undamped sweep value is one: docs/stability.md, "Sample II"). On the
-# 2-core development machine the steps' times in the README's table add up
-# to about an hour without the ensembles (measured step by step in earlier
-# sessions, not yet as one run).
+# undamped sweep value fails by design, docs/stability.md "Sample II", and
+# is passed to run_sweeps.py as an expected failure). On the idle 2-core
+# development machine, from a fresh build folder (nothing cached), it ran
+# end to end in 2,801 s (47 min) without the ensembles and exited 0
+# (2026-12-18; the step times in benchmarks/stability/README.md).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$root/build
@@ -42,41 +47,66 @@ while [[ $# -gt 0 ]]; do
     *) echo "run_all.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
   esac
 done
-# The steps are command lines run by eval: refuse paths that the shell
-# would read as more than a word.
-for path in "$root" "$build"; do
-  [[ $path =~ ^[A-Za-z0-9._/+-]+$ ]] ||
-    { echo "run_all.sh: the path '$path' holds characters other than letters, digits and ._/+-" >&2; exit 1; }
-done
 py=/usr/bin/python3
 s=$root/benchmarks/stability
 b=$build/benchmarks
-steps=(
-  "sweeps_I|$py $s/run_sweeps.py --build $build --tests ctt,csr"
-  "sweeps_I_rate_set|$py $s/run_sweeps.py --build $build --sweeps rate_set --tests csr"
-  "sweeps_II|$py $s/run_sweeps.py --build $build --sample II --sweeps rate,safety,damping,density,floor --tests ctt,csr"
-  "hold_fixed|$b/femxdem-long-hold $build/stability/sample_150.h5 fixed 10000000"
-  "hold_servo|$b/femxdem-long-hold $build/stability/sample_150.h5 servo 10000000"
-  "energy_gas|$b/femxdem-energy-conservation 1000000"
-  "energy_gas_safety_0.25|$b/femxdem-energy-conservation 1000000 --safety 0.25"
-  "energy_gas_safety_0.125|$b/femxdem-energy-conservation 1000000 --safety 0.125"
-  "energy_equilibrium|$b/femxdem-energy-conservation 1000000 --equilibrate 1e-6 --speed 1e-3"
-  "energy_fcc|$b/femxdem-energy-conservation 1000000 --fcc --speed 1e-3"
-  "sample_150|bash -c 'test -f $root/apps/bvp/samples/sample_150.h5 || (cd $root && $build/apps/femxdem-rve apps/bvp/samples/sample_150.prm > apps/bvp/samples/sample_150.log)'"
-  "extreme_inputs|$py $s/extreme_inputs.py --build $build"
-  "dense_library|bash -c 'ls $root/apps/bvp/samples/dense_II_150_s{1,2,3,4}.h5 > /dev/null 2>&1 || $root/apps/bvp/samples/make_library.sh $build/apps/femxdem-rve $root/apps/bvp/samples/dense_II_150.prm 4'"
-  "mesh_study|$py $s/mesh_study.py --build $build --meshes '2,1,4;3,1,6;4,1,8' --out $build/stability_all/mesh_study.tsv"
-  "band_profile|$py $s/band_profile.py $build/mesh_study/m214 $build/mesh_study/m316 $build/mesh_study/m418 --out $build/stability_all/band_profile.tsv --png $build/stability_all/band_profile.png"
-  "convergence_cube|$py $root/benchmarks/time_vs_error/run_grid.py --build $build --grid convergence --cases cube --out $build/stability_all/convergence_cube.tsv"
-)
+# The steps: each a name and its words, kept as one string split on the
+# unit separator (no eval: the words are passed as they are, so paths may
+# hold spaces and quotes, though not a newline or that separator).
+sep=$'\x1f'
+steps=()
+step() { # step NAME WORD...
+  local name=$1 IFS=$sep
+  shift
+  steps+=("$name$sep$*")
+}
+step sweeps_I $py "$s/run_sweeps.py" --build "$build" --tests ctt,csr
+step sweeps_I_rate_set $py "$s/run_sweeps.py" --build "$build" --sweeps rate_set --tests csr
+step sweeps_II $py "$s/run_sweeps.py" --build "$build" --sample II --sweeps rate,safety,damping,density,floor \
+  --tests ctt,csr --expected-failures damping=0
+step energy_balance $py "$s/energy_runs.py" --build "$build" --out "$build/stability_all/energy_balance.tsv"
+step hold_fixed "$b/femxdem-long-hold" "$build/stability/sample_150.h5" fixed 10000000
+step hold_servo "$b/femxdem-long-hold" "$build/stability/sample_150.h5" servo 10000000
+step energy_gas "$b/femxdem-energy-conservation" 1000000
+step energy_gas_safety_0.25 "$b/femxdem-energy-conservation" 1000000 --safety 0.25
+step energy_gas_safety_0.125 "$b/femxdem-energy-conservation" 1000000 --safety 0.125
+step energy_equilibrium "$b/femxdem-energy-conservation" 1000000 --equilibrate 1e-6 --speed 1e-3
+step energy_fcc "$b/femxdem-energy-conservation" 1000000 --fcc --speed 1e-3
+# The two samples in the source tree (git ignores them), made only if
+# missing; the paths are the scripts' arguments, not part of their text.
+step sample_150 bash -c 'test -f "$1/apps/bvp/samples/sample_150.h5" || (cd "$1" && "$2" apps/bvp/samples/sample_150.prm > apps/bvp/samples/sample_150.log)' \
+  sample_150 "$root" "$build/apps/femxdem-rve"
+step extreme_inputs $py "$s/extreme_inputs.py" --build "$build"
+step dense_library bash -c 'ls "$1"/dense_II_150_s{1,2,3,4}.h5 > /dev/null 2>&1 || "$3" "$2" "$1/dense_II_150.prm" 4' \
+  dense_library "$root/apps/bvp/samples" "$build/apps/femxdem-rve" "$root/apps/bvp/samples/make_library.sh"
+step mesh_study $py "$s/mesh_study.py" --build "$build" --meshes '2,1,4;3,1,6;4,1,8' --out "$build/stability_all/mesh_study.tsv"
+step band_profile $py "$s/band_profile.py" "$build/mesh_study/m214" "$build/mesh_study/m316" "$build/mesh_study/m418" \
+  --out "$build/stability_all/band_profile.tsv" --png "$build/stability_all/band_profile.png"
+step mesh_study_load $py "$s/plot_mesh_study.py" "$build/mesh_study/m214" "$build/mesh_study/m316" \
+  "$build/mesh_study/m418" --png "$build/stability_all/mesh_study_load.png"
+step convergence_cube $py "$root/benchmarks/time_vs_error/run_grid.py" --build "$build" --grid convergence --cases cube \
+  --out "$build/stability_all/convergence_cube.tsv"
 if [[ $ensembles == 1 ]]; then
-  steps+=(
-    "ensemble_3x1x6|$py $s/mesh_study.py --build $build --work $build/mesh_floor --meshes 3,1,6 --step-factors 1,0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_3x1x6.tsv"
-    "ensemble_4x1x8|$py $s/mesh_study.py --build $build --work $build/mesh_floor --meshes 4,1,8 --step-factors 0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out $build/stability_all/ensemble_4x1x8.tsv"
-  )
+  step ensemble_3x1x6 $py "$s/mesh_study.py" --build "$build" --work "$build/mesh_floor" --meshes 3,1,6 \
+    --step-factors 1,0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out "$build/stability_all/ensemble_3x1x6.tsv"
+  step ensemble_4x1x8 $py "$s/mesh_study.py" --build "$build" --work "$build/mesh_floor" --meshes 4,1,8 \
+    --step-factors 0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out "$build/stability_all/ensemble_4x1x8.tsv"
 fi
+words_of() { # words_of STEP: the step's name, then its words, into $name and ${words[@]}
+  IFS=$sep read -r -a words <<< "$1"
+  name=${words[0]}
+  words=("${words[@]:1}")
+}
 if [[ $dry == 1 ]]; then
-  for step in "${steps[@]}"; do echo "${step%%|*}: ${step#*|}"; done
+  for entry in "${steps[@]}"; do
+    words_of "$entry"
+    line="$name:"
+    for w in "${words[@]}"; do
+      if [[ $w =~ ^[A-Za-z0-9._/+,=:@%-]+$ ]]; then line+=" $w"
+      else line+=" '${w//\'/\'\\\'\'}'"; fi
+    done
+    echo "$line"
+  done
   exit 0
 fi
 for program in "$build/apps/femxdem-rve" "$build/apps/femxdem-bvp" "$b/femxdem-long-hold" \
@@ -88,12 +118,11 @@ mkdir -p "$out" || exit 1
 printf 'step\tseconds\n' > "$out/times.tsv"
 start=$(date +%s)
 failed=()
-for step in "${steps[@]}"; do
-  name=${step%%|*}
-  command=${step#*|}
+for entry in "${steps[@]}"; do
+  words_of "$entry"
   echo "run_all.sh: $name ($(date -u +%H:%M:%S), $(( $(date +%s) - start )) s so far)"
   t0=$(date +%s)
-  eval "$command" > "$out/$name.log" 2>&1
+  "${words[@]}" > "$out/$name.log" 2>&1
   rc=$?
   printf '%s\t%d\n' "$name" $(( $(date +%s) - t0 )) >> "$out/times.tsv"
   if [[ $rc != 0 ]]; then

@@ -2,7 +2,8 @@
 """benchmarks/stability/run_all.sh --dry-run: every command of the
 stability README's table (the build folder put in, '[...]' options left
 out, 'fixed|servo' both) is among its steps, word for word in order (with
---with-ensembles for the ensemble command), every script and program the
+--with-ensembles for the ensemble command), each command a step of its own
+(so a step changed cannot hide behind another that holds the same words), every script and program the
 steps name exists, no step repeats another, and bad arguments are refused.
     check_run_all.py <build dir>"""
 import os
@@ -31,7 +32,7 @@ assert len(set(commands)) == len(commands), "a step repeats another"
 
 def contains(words, command):
     """words appear in command's words in this order (paths as given)."""
-    it = iter(shlex.split(command.replace("bash -c '", "").rstrip("'")))
+    it = iter(shlex.split(command))
     return all(any(w == c for c in it) for w in words)
 
 
@@ -39,6 +40,7 @@ readme = open(os.path.join(root, "benchmarks", "stability", "README.md")).read()
 table = re.findall(r"^\| `((?:benchmarks|build/benchmarks)/[^`]*)` \|", readme, re.M)
 assert len(table) >= 10, table
 checked = 0
+candidates = []
 for entry in table:
     entry = re.sub(r"\s*\[[^]]*\]", "", entry).replace("\\|", "|")
     variants = [entry]
@@ -54,11 +56,32 @@ for entry in table:
             elif w.startswith("benchmarks/"):
                 w = os.path.join(root, w)
             words.append(w)
-        assert any(contains(words, c) for c in commands), (v, words)
+        candidates.append((v, [i for i, c in enumerate(commands)
+                               if contains(words, c)]))
+        assert candidates[-1][1], (v, words)
         checked += 1
+
+
+def assign(k, taken):
+    """Each README command its own step (augmenting paths): a step that
+    only one command's words fit cannot be claimed by another one."""
+    for i in candidates[k][1]:
+        if i in seen:
+            continue
+        seen.add(i)
+        if i not in taken or assign(taken[i], taken):
+            taken[i] = k
+            return True
+    return False
+
+
+taken = {}
+for k in range(len(candidates)):
+    seen = set()
+    assert assign(k, taken), ("no step of its own", candidates[k][0])
 assert checked >= 12, checked
 for name, command in steps:
-    for token in re.findall(r"[^\s';|()]+", command):
+    for token in shlex.split(command):
         if token.endswith((".py", ".sh")) or os.path.basename(token).startswith("femxdem-"):
             assert os.path.isfile(token), (name, token)
 for args, text in ((("--bogus",), "unknown argument '--bogus'"),
