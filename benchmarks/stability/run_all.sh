@@ -14,6 +14,9 @@
 # hours).
 #
 #   benchmarks/stability/run_all.sh [--build build] [--with-ensembles] [--dry-run]
+#                                   [--only STEP[,STEP...]]
+#
+# --only runs the steps named (as --dry-run lists them) and no others.
 #
 # Results go under <build>/stability, <build>/extreme_inputs,
 # <build>/mesh_study (<build>/mesh_floor), <build>/time_vs_error and
@@ -36,6 +39,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$root/build
 ensembles=0
 dry=0
+only=
 while [[ $# -gt 0 ]]; do
   case $1 in
     --build) [[ $# -ge 2 ]] || { echo "run_all.sh: --build needs a folder" >&2; exit 1; }
@@ -43,6 +47,8 @@ while [[ $# -gt 0 ]]; do
                { echo "run_all.sh: --build '$2': no such folder" >&2; exit 1; }; shift 2 ;;
     --with-ensembles) ensembles=1; shift ;;
     --dry-run) dry=1; shift ;;
+    --only) [[ $# -ge 2 ]] || { echo "run_all.sh: --only needs step names" >&2; exit 1; }
+            only=,$2,; shift 2 ;;
     -h|--help) sed -n '2,/^set -uo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_all.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
   esac
@@ -97,6 +103,21 @@ words_of() { # words_of STEP: the step's name, then its words, into $name and ${
   name=${words[0]}
   words=("${words[@]:1}")
 }
+# --only NAME[,NAME]: those steps alone, each name checked.
+if [[ -n $only ]]; then
+  chosen=()
+  for entry in "${steps[@]}"; do
+    words_of "$entry"
+    [[ $only == *,$name,* ]] && chosen+=("$entry")
+  done
+  IFS=, read -r -a wanted <<< "${only:1:${#only}-2}"
+  for w in "${wanted[@]}"; do
+    found=0
+    for entry in "${chosen[@]}"; do words_of "$entry"; [[ $name == "$w" ]] && found=1; done
+    [[ $found == 1 ]] || { echo "run_all.sh: --only: no step '$w' (see --dry-run)" >&2; exit 1; }
+  done
+  steps=("${chosen[@]}")
+fi
 if [[ $dry == 1 ]]; then
   for entry in "${steps[@]}"; do
     words_of "$entry"

@@ -3,8 +3,11 @@
 stability README's table (the build folder put in, '[...]' options left
 out, 'fixed|servo' both) is among its steps, word for word in order (with
 --with-ensembles for the ensemble command), each command a step of its own
-(so a step changed cannot hide behind another that holds the same words), every script and program the
-steps name exists, no step repeats another, and bad arguments are refused.
+(so a step changed cannot hide behind another that holds the same
+words), every script and program the steps name exists, no step repeats
+another, and bad arguments are refused; then --only runs two steps for
+real on stub programs (words intact through a path with a space and a
+quote, logs, times, a failing step named and the exit 1).
     check_run_all.py <build dir>"""
 import os
 import re
@@ -88,4 +91,34 @@ for args, text in ((("--bogus",), "unknown argument '--bogus'"),
                    (("--build", "/nonexistent"), "no such folder")):
     r = subprocess.run(["bash", script, *args, "--dry-run"], capture_output=True, text=True)
     assert r.returncode != 0 and text in r.stderr, (args, r)
+# A real run of two steps on stub programs in a fake build folder whose
+# path holds a space and a quote: each stub gets its words intact, each
+# step its log and time, and a failing step is named and makes the exit 1.
+import tempfile  # noqa: E402
+fake = os.path.join(tempfile.mkdtemp(), "fake b'uild")
+for program in ("apps/femxdem-rve", "apps/femxdem-bvp",
+                "benchmarks/femxdem-long-hold",
+                "benchmarks/femxdem-energy-conservation"):
+    path = os.path.join(fake, program)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write('#!/bin/bash\nprintf "[%s]" "$@"; echo\n'
+                '[[ $1 == *servo* || $2 == servo ]] && exit 3\nexit 0\n')
+    os.chmod(path, 0o755)
+r = subprocess.run(["bash", script, "--build", fake, "--only",
+                    "hold_fixed,energy_gas"], capture_output=True, text=True)
+assert r.returncode == 0, r
+log = open(os.path.join(fake, "stability_all", "hold_fixed.log")).read()
+assert log.strip() == f"[{fake}/stability/sample_150.h5][fixed][10000000]", log
+times = open(os.path.join(fake, "stability_all", "times.tsv")).read().split("\n")
+assert [t.split("\t")[0] for t in times if t][1:] == ["hold_fixed", "energy_gas"], times
+r = subprocess.run(["bash", script, "--build", fake, "--only",
+                    "hold_servo,energy_gas"], capture_output=True, text=True)
+assert r.returncode == 1 and "step hold_servo failed (exit 3)" in r.stderr \
+    and "failed: hold_servo " in r.stderr, r
+r = subprocess.run(["bash", script, "--build", fake, "--only", "nope"],
+                   capture_output=True, text=True)
+assert r.returncode == 1 and "no step 'nope'" in r.stderr, r
+import shutil  # noqa: E402
+shutil.rmtree(os.path.dirname(fake))
 print("RUN_ALL_OK")
