@@ -4,7 +4,7 @@ Gauss-point files of mesh_study.py's runs (issue 14, section 2;
 docs/stability.md "Mesh refinement", "The softening zone's width").
 
     benchmarks/stability/band_profile.py RUN_DIR [RUN_DIR ...] [--out rows.tsv]
-        [--png maps.png]
+        [--png maps.png] [--until T]
 
 Each RUN_DIR is one femxdem-bvp run of
 apps/bvp/cases/plane_strain_biaxial/small.prm (W = 0.04 m wide in x,
@@ -37,6 +37,10 @@ Per run it writes one row:
   the volume took all of it; nan if nothing was gained): how concentrated
   the softening is, independent of where;
 - max_eps_d_p and max_increment.
+
+--until T: as if each run had ended at its last Gauss-point file at or
+before t = T (the load and its peak, too, only up to T): runs of meshes
+that did not all reach the end time are compared at the same time.
 
 A zone whose width follows the mesh has its width / h_z constant; one set
 by the specimen (its platens) or by a material length keeps its width
@@ -114,10 +118,15 @@ def half_width(zs, profile):
     return hi - lo, zs[k]
 
 
-def measure(directory):
+def measure(directory, until=None):
     files = sorted(glob.glob(os.path.join(directory, "gauss_points_*.h5")))
+    snapshots = [read_points(f) for f in files]
+    if until is not None:
+        kept = [k for k, s in enumerate(snapshots) if s[1] <= until + 1e-9]
+        files, snapshots = [files[k] for k in kept], [snapshots[k] for k in kept]
     if len(files) < 2:
-        fail(f"{directory} has fewer than two gauss_points_*.h5 files")
+        fail(f"{directory} has fewer than two gauss_points_*.h5 files"
+             + ("" if until is None else f" at or before t = {until:g}"))
     loads = os.path.join(directory, "load_displacement.tsv")
     if not os.path.isfile(loads):
         fail(f"{directory} has no load_displacement.tsv")
@@ -125,8 +134,9 @@ def measure(directory):
     if curve is None:
         fail(f"{loads} has no rows of time and F_z_5 (the biaxial case's platen)")
     t, load = curve
+    if until is not None:
+        t, load = t[t <= until + 1e-9], load[t <= until + 1e-9]
     t_peak = t[int(numpy.argmax(load))]
-    snapshots = [read_points(f) for f in files]
     end, t_end = snapshots[-1]
     for (points, _), f in zip(snapshots, files):
         if not all(numpy.array_equal(points[k], end[k]) for k in ("x", "z")):
@@ -196,11 +206,13 @@ def main():
     p.add_argument("runs", nargs="+", help="femxdem-bvp run folders")
     p.add_argument("--out", default=None, help="TSV of the rows (default: standard output)")
     p.add_argument("--png", default=None, help="figure of the maps and profiles")
+    p.add_argument("--until", type=float, default=None,
+                   help="end each run at its last file at or before this time")
     a = p.parse_args()
     for d in a.runs:
         if not os.path.isdir(d):
             sys.exit(f"band_profile.py: '{d}' is not a run folder")
-    results = [measure(d) for d in a.runs]
+    results = [measure(d, a.until) for d in a.runs]
     cols = list(results[0][0])
     text = "\t".join(cols) + "\n" + "".join(
         "\t".join(f"{r[c]:.6g}" if isinstance(r[c], float) else str(r[c]) for c in cols) + "\n"

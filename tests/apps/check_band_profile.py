@@ -110,6 +110,17 @@ with tempfile.TemporaryDirectory() as work:
     assert np.isnan(float(uniform["increment_zone_width[m]"])), uniform  # a flat profile
     assert np.isnan(float(uniform["increment_column_width_min[m]"])), uniform
     assert open(os.path.join(work, "rows.tsv")).read() == out
+    # --until 0.3: the run ends at its file of t = 0.2, so the increment is
+    # the earlier 10 mm zone (from the file at t = 0), the peak still 0.25.
+    cut = rows(subprocess.run([sys.executable, script, os.path.join(work, "tilted"),
+                               "--until", "0.3"], capture_output=True, text=True,
+                              check=True).stdout)[0]
+    assert abs(float(cut["t_end"]) - 0.2) < 1e-9 and float(cut["t_ref"]) == 0, cut
+    assert abs(float(cut["t_peak"]) - 0.25) < 1e-9, cut
+    assert 9.0e-3 <= float(cut["increment_column_width_min[m]"]) <= 11.5e-3, cut
+    cut = subprocess.run([sys.executable, script, os.path.join(work, "tilted"),
+                          "--until", "0.1"], capture_output=True, text=True)
+    assert cut.returncode != 0 and "at or before t = 0.1" in cut.stderr, cut
     assert os.path.getsize(png) > 0
     # Bad folders: empty, missing, without loads, not a folder.
     os.makedirs(os.path.join(work, "empty"))
