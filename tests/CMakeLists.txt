@@ -177,6 +177,13 @@ add_test(NAME app.band_profile
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_band_profile.py)
 set_tests_properties(app.band_profile PROPERTIES PASS_REGULAR_EXPRESSION "BAND_PROFILE_OK"
                      LABELS app)
+# benchmarks/time_vs_error/plot_convergence.py on the committed cube
+# convergence rows: the Newton tolerance's first order (1.12 from 3e-2 to
+# 1e-2), the load step's change from the default at the finer value, the
+# floor; a case without rows is refused.
+add_test(NAME app.plot_convergence
+         COMMAND bash -c "set -o pipefail; out=$(${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/time_vs_error/plot_convergence.py ${PROJECT_SOURCE_DIR}/benchmarks/time_vs_error/results_2026-12-18_cube_convergence.tsv --png conv.png) && echo \"$out\" | grep -q '^  0.01: curve 2.89%, peak 1.22%  order 1.12$' && echo \"$out\" | grep -q '^  0.025: curve 2.32%, peak 1.09%$' && echo \"$out\" | grep -q '^  1e-05: curve 1.47%' && echo \"$out\" | grep -q '^floor (curve against the default): 1.28% - 1.51%$' && test -s conv.png && ! ${FEMXDEM_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/time_vs_error/plot_convergence.py ${PROJECT_SOURCE_DIR}/benchmarks/time_vs_error/results_2026-12-18_cube_convergence.tsv --case strip_small --png conv2.png 2> /dev/null && test ! -e conv2.png && echo CONVERGENCE_PLOT_OK")
+set_tests_properties(app.plot_convergence PROPERTIES PASS_REGULAR_EXPRESSION "CONVERGENCE_PLOT_OK" LABELS app)
 # benchmarks/stability/plot_mesh_study.py plots synthetic load tables.
 add_test(NAME app.plot_mesh_study
          COMMAND ${FEMXDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot_mesh_study.py)

@@ -16,7 +16,12 @@
 #   benchmarks/stability/run_all.sh [--build build] [--with-ensembles] [--dry-run]
 #                                   [--only STEP[,STEP...]]
 #
-# --only runs the steps named (as --dry-run lists them) and no others.
+# --only runs the steps named (as --dry-run lists them) and no others; what
+# they read must exist: the holds and energy_balance read the sample that
+# sweeps_I prepares, extreme_inputs and convergence_cube the one of the
+# sample_150 step, mesh_study the dense_library, band_profile and
+# mesh_study_load the mesh_study runs, convergence_cube_plot its rows. An
+# --only run writes its times to times_only.tsv, not over times.tsv.
 #
 # Results go under <build>/stability, <build>/extreme_inputs,
 # <build>/mesh_study (<build>/mesh_floor), <build>/time_vs_error and
@@ -47,7 +52,8 @@ while [[ $# -gt 0 ]]; do
                { echo "run_all.sh: --build '$2': no such folder" >&2; exit 1; }; shift 2 ;;
     --with-ensembles) ensembles=1; shift ;;
     --dry-run) dry=1; shift ;;
-    --only) [[ $# -ge 2 ]] || { echo "run_all.sh: --only needs step names" >&2; exit 1; }
+    --only) [[ $# -ge 2 && $2 =~ ^[^,]+(,[^,]+)*$ ]] ||
+              { echo "run_all.sh: --only needs step names separated by commas (see --dry-run)" >&2; exit 1; }
             only=,$2,; shift 2 ;;
     -h|--help) sed -n '2,/^set -uo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_all.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
@@ -92,6 +98,8 @@ step mesh_study_load $py "$s/plot_mesh_study.py" "$build/mesh_study/m214" "$buil
   "$build/mesh_study/m418" --png "$build/stability_all/mesh_study_load.png"
 step convergence_cube $py "$root/benchmarks/time_vs_error/run_grid.py" --build "$build" --grid convergence --cases cube \
   --out "$build/stability_all/convergence_cube.tsv"
+step convergence_cube_plot $py "$root/benchmarks/time_vs_error/plot_convergence.py" \
+  "$build/stability_all/convergence_cube.tsv" --case cube --png "$build/stability_all/convergence_cube.png"
 if [[ $ensembles == 1 ]]; then
   step ensemble_3x1x6 $py "$s/mesh_study.py" --build "$build" --work "$build/mesh_floor" --meshes 3,1,6 \
     --step-factors 1,0.98,1.02,0.96,1.04,0.99,1.01 --threads 1 --out "$build/stability_all/ensemble_3x1x6.tsv"
@@ -108,13 +116,14 @@ if [[ -n $only ]]; then
   chosen=()
   for entry in "${steps[@]}"; do
     words_of "$entry"
-    [[ $only == *,$name,* ]] && chosen+=("$entry")
+    [[ $only == *,"$name",* ]] && chosen+=("$entry")
   done
   IFS=, read -r -a wanted <<< "${only:1:${#only}-2}"
   for w in "${wanted[@]}"; do
     found=0
     for entry in "${chosen[@]}"; do words_of "$entry"; [[ $name == "$w" ]] && found=1; done
-    [[ $found == 1 ]] || { echo "run_all.sh: --only: no step '$w' (see --dry-run)" >&2; exit 1; }
+    [[ $found == 1 ]] ||
+      { echo "run_all.sh: --only: no step '$w' (see --dry-run; the ensembles need --with-ensembles)" >&2; exit 1; }
   done
   steps=("${chosen[@]}")
 fi
@@ -136,7 +145,9 @@ for program in "$build/apps/femxdem-rve" "$build/apps/femxdem-bvp" "$b/femxdem-l
 done
 out=$build/stability_all
 mkdir -p "$out" || exit 1
-printf 'step\tseconds\n' > "$out/times.tsv"
+times=$out/times.tsv
+[[ -z $only ]] || times=$out/times_only.tsv
+printf 'step\tseconds\n' > "$times"
 start=$(date +%s)
 failed=()
 for entry in "${steps[@]}"; do
@@ -145,14 +156,14 @@ for entry in "${steps[@]}"; do
   t0=$(date +%s)
   "${words[@]}" > "$out/$name.log" 2>&1
   rc=$?
-  printf '%s\t%d\n' "$name" $(( $(date +%s) - t0 )) >> "$out/times.tsv"
+  printf '%s\t%d\n' "$name" $(( $(date +%s) - t0 )) >> "$times"
   if [[ $rc != 0 ]]; then
     echo "run_all.sh: step $name failed (exit $rc); its log: $out/$name.log" >&2
     failed+=("$name")
   fi
 done
 if [[ ${#failed[@]} -gt 0 ]]; then
-  echo "run_all.sh: ${#steps[@]} steps in $(( $(date +%s) - start )) s; failed: ${failed[*]} (logs in $out); times in $out/times.tsv" >&2
+  echo "run_all.sh: ${#steps[@]} steps in $(( $(date +%s) - start )) s; failed: ${failed[*]} (logs in $out); times in $times" >&2
   exit 1
 fi
-echo "run_all.sh: all ${#steps[@]} steps done in $(( $(date +%s) - start )) s; times in $out/times.tsv"
+echo "run_all.sh: all ${#steps[@]} steps done in $(( $(date +%s) - start )) s; times in $times"

@@ -110,15 +110,19 @@ r = subprocess.run(["bash", script, "--build", fake, "--only",
 assert r.returncode == 0, r
 log = open(os.path.join(fake, "stability_all", "hold_fixed.log")).read()
 assert log.strip() == f"[{fake}/stability/sample_150.h5][fixed][10000000]", log
-times = open(os.path.join(fake, "stability_all", "times.tsv")).read().split("\n")
+times = open(os.path.join(fake, "stability_all", "times_only.tsv")).read().split("\n")
+assert not os.path.exists(os.path.join(fake, "stability_all", "times.tsv"))
 assert [t.split("\t")[0] for t in times if t][1:] == ["hold_fixed", "energy_gas"], times
 r = subprocess.run(["bash", script, "--build", fake, "--only",
                     "hold_servo,energy_gas"], capture_output=True, text=True)
 assert r.returncode == 1 and "step hold_servo failed (exit 3)" in r.stderr \
     and "failed: hold_servo " in r.stderr, r
-r = subprocess.run(["bash", script, "--build", fake, "--only", "nope"],
-                   capture_output=True, text=True)
-assert r.returncode == 1 and "no step 'nope'" in r.stderr, r
+for only, text in (("nope", "no step 'nope'"), ("hold", "no step 'hold'"),
+                   ("", "needs step names"), ("hold_fixed,", "needs step names"),
+                   (",", "needs step names")):
+    r = subprocess.run(["bash", script, "--build", fake, "--only", only],
+                       capture_output=True, text=True)
+    assert r.returncode == 1 and text in r.stderr, (only, r)
 import shutil  # noqa: E402
 shutil.rmtree(os.path.dirname(fake))
 print("RUN_ALL_OK")
