@@ -28,8 +28,9 @@ ratio and B_N at the end, the mean inertial number of the shearing stage
 (the series' own column), steps and wall time; q_peak_dev (relative to the
 sweep's reference) and curve_dev (relative L2 of q(eps_1) against the
 reference on the reference's strains). Runs are cached in --work (default
-<build>/stability): a run directory whose series.tsv exists for the same
-.prm text is not repeated. --smoke: two values per sweep, 0.5 % strain (the
+<build>/stability): a run directory whose series.tsv (or, for a run that
+failed, its exit_code file) exists for the same .prm text is not
+repeated. --smoke: two values per sweep, 0.5 % strain (the
 ctest stability.sweeps_smoke checks only that the script works).
 --expected-failures SWEEP=VALUE[;...]: runs known not to finish (sample
 II's undamped CTT and CSR, damping=0: docs/stability.md, "Sample II",
@@ -174,9 +175,15 @@ def run_one(build, work, sample, test, sweep, value, final_strain,
                     bond_strength)
     prm = os.path.join(directory, "case.prm")
     series = os.path.join(directory, "series.tsv")
-    if (os.path.exists(series) and os.path.exists(prm)
-            and open(prm).read() == text):
+    failed = os.path.join(directory, "exit_code")
+    # Cached: the same .prm finished (its series) or failed (its exit code
+    # kept: a run that cannot finish, such as sample II's undamped one, is
+    # not repeated either).
+    if (os.path.exists(prm) and open(prm).read() == text
+            and (os.path.exists(series) or os.path.exists(failed))):
         return directory
+    if os.path.exists(failed):
+        os.remove(failed)
     with open(prm, "w") as f:
         f.write(text)
     start = time.time()
@@ -185,8 +192,11 @@ def run_one(build, work, sample, test, sweep, value, final_strain,
                                 prm], stdout=out, stderr=subprocess.STDOUT)
     with open(os.path.join(directory, "wall_time"), "w") as f:
         f.write(f"{time.time() - start:.3f}\n")
-    if code != 0 and os.path.exists(series):
-        os.remove(series)
+    if code != 0:
+        if os.path.exists(series):
+            os.remove(series)
+        with open(failed, "w") as f:
+            f.write(f"{code}\n")
     print(f"  {test} {sweep:8s} {value:<8g} exit {code} "
           f"{time.time() - start:7.1f} s", flush=True)
     return directory

@@ -21,7 +21,8 @@ docs/stability.md says:
   - --expected-failures: with a femxdem-rve that fails the damping-0.5 run
     (a wrapper in a fake build folder), the damping sweep exits 1, and 0
     when that run is named as expected to fail (sample II's undamped CTT in
-    run_all.sh); a malformed entry is refused.
+    run_all.sh), the failed run is not repeated by the second sweep (its
+    exit code is cached with its .prm); a malformed entry is refused.
     usage: check_sweeps_smoke.py <build dir> <work dir>
 """
 import csv
@@ -95,6 +96,7 @@ wrapper = os.path.join(fake, "apps", "femxdem-rve")
 with open(wrapper, "w") as f:
     f.write("#!/bin/bash\n"
             "if grep -q 'Local damping = 0.5$' \"$1\"; then echo refused; "
+            f"echo x >> {shlex.quote(os.path.join(work, 'failed_calls'))}; "
             "exit 1; fi\n"
             f"exec {shlex.quote(os.path.join(os.path.abspath(build), 'apps', 'femxdem-rve'))}"
             " \"$@\"\n")
@@ -116,6 +118,8 @@ check(code == 1, f"a failed run makes the exit status 1 (got {code})")
 code, out = sweep_damping("--expected-failures", "damping=0.5")
 check(code == 0 and "failed, as expected" in out,
       f"an expected failure does not (exit {code})")
+calls = len(open(os.path.join(work, "failed_calls")).readlines())
+check(calls == 1, f"a failed run is cached, not repeated ({calls} calls)")
 code, out = sweep_damping("--expected-failures", "dampng=0.5")
 check(code != 0 and "--expected-failures 'dampng=0.5'" in out,
       "a malformed --expected-failures is refused by name")
