@@ -200,7 +200,10 @@ def main():
     parser.add_argument("--build", required=True)
     parser.add_argument("--out", default=None)
     parser.add_argument("--only", default="")
-    parser.add_argument("--timeout", type=float, default=600)
+    # The slowest case, the DEM pressure ramp, took 407 s on the idle
+    # 2-core machine and went past 600 s beside a two-thread run
+    # (2026-12-18): the limit that calls a run a hang is 1800 s.
+    parser.add_argument("--timeout", type=float, default=1800)
     parser.add_argument("--sample", default="",
                         help="the 150-sphere sample for the FEM x DEM cases "
                              "(default: the shipped case's "
