@@ -36,9 +36,11 @@
 # still run; the command then exits 1, naming the failed steps (sample II's
 # undamped sweep value fails by design, docs/stability.md "Sample II", and
 # is passed to run_sweeps.py as an expected failure). On the idle 2-core
-# development machine, from a fresh build folder (nothing cached), it ran
-# end to end in 2,801 s (47 min) without the ensembles and exited 0
-# (2026-12-18; the step times in benchmarks/stability/README.md).
+# development machine, from a fresh build folder (nothing cached), its
+# first form (17 steps, run by eval) ran end to end in 2,801 s (47 min)
+# without the ensembles and exited 0; this form then reran all 19 steps
+# with the cached runs reused (2026-12-18; the step times in
+# benchmarks/stability/README.md).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$root/build
