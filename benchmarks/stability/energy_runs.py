@@ -25,6 +25,10 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "..", "scripts"))
+from series_io import read_table  # noqa: E402
+
 TERMS = ("stored_energy", "kinetic_energy", "dissipated_sliding",
          "dissipated_rolling", "dissipated_twisting", "dissipated_damping",
          "dissipated_bond_breakage", "dissipated_fire")
@@ -59,20 +63,11 @@ def prm_text(name, sample, directory):
 
 
 def last_row(series):
-    """The header's column names (units stripped) and the last row."""
-    header, last = None, None
-    with open(series) as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            fields = line.rstrip("\n").split("\t")
-            if header is None:
-                header = [c.split(" (")[0] for c in fields]
-            else:
-                last = fields
-    if header is None or last is None:
+    """The last row by column name (units stripped: scripts/series_io.py)."""
+    names, rows = read_table(series)
+    if not rows:
         raise ValueError(f"{series}: no rows")
-    return dict(zip(header, (float(x) for x in last)))
+    return dict(zip(names, (float(x) for x in rows[-1])))
 
 
 def run(build, work, sample, name):

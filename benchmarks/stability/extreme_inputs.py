@@ -23,6 +23,8 @@ import time
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 OVERRIDE = os.path.join(ROOT, "scripts", "prm_override.py")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from series_io import read_table  # noqa: E402
 
 # RVE mode: a small CTT whose inputs are pushed to an extreme. Base: 200
 # spheres, compacted and sheared to 1 % axial strain.
@@ -119,26 +121,21 @@ def tables_with_nan(directory):
                 continue
             checked += 1
             path = os.path.join(base, f)
-            with open(path) as h:
-                header = None
-                for line in h:
-                    if line.startswith("#") or not line.strip():
-                        continue
-                    cells = line.rstrip("\n").split("\t")
-                    if header is None:
-                        header = cells
-                        continue
-                    steps = [x for n, x in zip(header, cells)
-                             if n.split(" (")[0] == "step"]
-                    first_row = steps == ["0"]
-                    if any(not math.isfinite(float(x)) for name, x in
-                           zip(header, cells)
-                           if not name.startswith(UNDEFINED_SOMETIMES)
-                           and not (first_row and name.startswith(ENERGY))
-                           and re.fullmatch(r"[-+]?(nan|inf|[0-9.eE+-]+)",
-                                            x.strip(), re.I)):
-                        bad.append(os.path.relpath(path, directory))
-                        break
+            try:
+                header, rows = read_table(path)  # bare column names
+            except SystemExit:
+                continue  # no column names: an empty table, nothing to check
+            for cells in rows:
+                steps = [x for n, x in zip(header, cells) if n == "step"]
+                first_row = steps == ["0"]
+                if any(not math.isfinite(float(x)) for name, x in
+                       zip(header, cells)
+                       if not name.startswith(UNDEFINED_SOMETIMES)
+                       and not (first_row and name.startswith(ENERGY))
+                       and re.fullmatch(r"[-+]?(nan|inf|[0-9.eE+-]+)",
+                                        x.strip(), re.I)):
+                    bad.append(os.path.relpath(path, directory))
+                    break
     return bad, checked
 
 

@@ -120,11 +120,11 @@ if [[ -n $only ]]; then
     words_of "$entry"
     [[ $only == *,"$name",* ]] && chosen+=("$entry")
   done
+  names=,
+  for entry in "${chosen[@]}"; do words_of "$entry"; names+=$name,; done
   IFS=, read -r -a wanted <<< "${only:1:${#only}-2}"
   for w in "${wanted[@]}"; do
-    found=0
-    for entry in "${chosen[@]}"; do words_of "$entry"; [[ $name == "$w" ]] && found=1; done
-    [[ $found == 1 ]] ||
+    [[ $names == *,"$w",* ]] ||
       { echo "run_all.sh: --only: no step '$w' (see --dry-run; the ensembles need --with-ensembles)" >&2; exit 1; }
   done
   steps=("${chosen[@]}")
