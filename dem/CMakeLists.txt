@@ -15,7 +15,19 @@ add_library(femxdem_dem
   io/packing_text.cc
   io/rve_state_bytes.cc
 )
-target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR})
+# The contact-law registry (the enum ContactLaw, ContactLawKernels, the
+# laws' includes), made from the registration line of every
+# laws/<name>_kernel.h into the build tree (cmake/contact_law_registry.cmake).
+# A new kernel header, or an edit of one, reruns it.
+include(${PROJECT_SOURCE_DIR}/cmake/contact_law_registry.cmake)
+file(GLOB FEMXDEM_LAW_KERNEL_HEADERS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/laws/*_kernel.h)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${FEMXDEM_LAW_KERNEL_HEADERS})
+femxdem_write_contact_law_registry(${CMAKE_CURRENT_SOURCE_DIR}/laws
+                                   ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(femxdem_dem PUBLIC ${PROJECT_SOURCE_DIR}
+                                              ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(femxdem_dem PUBLIC Eigen3::Eigen)
 target_compile_features(femxdem_dem PUBLIC cxx_std_17)
 target_compile_options(femxdem_dem PRIVATE ${FEMXDEM_WARNINGS})

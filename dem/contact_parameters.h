@@ -11,21 +11,27 @@
  * docs/model.md.
  */
 
+#include "dem/laws/law_registry.h"
+
 #include <string>
 
 namespace femxdem::dem
 {
-  /** The contact laws (dem/laws/law_list.h: their registry, in this
-   *  order; docs/model.md section 1). */
+#define FEMXDEM_CONTACT_LAW_ENUMERATOR(id, name, Interaction, bonds) name = id,
+  /** The contact laws (docs/model.md section 1), ContactLaw::<name> = <id>,
+   *  made by the build from each law's registration line
+   *  (dem/laws/law_registration.h; dem/README.md, "Adding a contact law"):
+   *  - bonded_rolling_twisting (0): the paper's law, linear springs,
+   *    rolling and twisting, van der Waals, cementation bonds (eqs. 1-16;
+   *    dem/laws/bonded_rolling_twisting_kernel.h);
+   *  - hertz_mindlin (1): Hertz-Mindlin with the paper's rolling and
+   *    twisting resistance and van der Waals, no bonds (docs/model.md
+   *    §1.10; dem/laws/hertz_mindlin_kernel.h). */
   enum class ContactLaw
   {
-    /** The paper's law: linear springs, rolling and twisting, van der Waals,
-     *  cementation bonds (eqs. 1-16). */
-    bonded_rolling_twisting,
-    /** Hertz-Mindlin with the paper's rolling and twisting resistance and
-     *  van der Waals, no bonds (docs/model.md §1.10). */
-    hertz_mindlin
+    FEMXDEM_CONTACT_LAWS(FEMXDEM_CONTACT_LAW_ENUMERATOR)
   };
+#undef FEMXDEM_CONTACT_LAW_ENUMERATOR
 
   /** The .prm name of @p law: "bonded rolling twisting", "hertz mindlin". */
   std::string

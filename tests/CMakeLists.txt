@@ -46,6 +46,12 @@ add_test(NAME meta.model_tags
 add_test(NAME meta.model_tags_detects
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_model_tags.sh ${PROJECT_SOURCE_DIR} --self-test)
 set_tests_properties(meta.model_tags meta.model_tags_detects PROPERTIES LABELS meta)
+# The contact-law registry made from the laws' registration lines: a third
+# law needs only its two files; bad lines are refused naming their file.
+add_test(NAME meta.law_registry
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_law_registry.sh
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(meta.law_registry PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION LAW_REGISTRY_OK)
 add_test(NAME meta.compare_series
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_series.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_series.py ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.series)

@@ -27,6 +27,7 @@
 
 #include "dem/contact_parameters.h"
 #include "dem/laws/lanes.h"
+#include "dem/laws/law_registration.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -374,10 +375,10 @@ namespace femxdem::dem::lanes
         const Vec  &rolling_trial  = sliders.rolling_trial;
         const Real &twisting_trial = sliders.twisting_trial;
         const auto &h              = out.history;
-        const Real  shear2    = O::dot(h.shear_force, h.shear_force);
-        const Real  rolling2  = O::dot(h.rolling_moment, h.rolling_moment);
-        const Real  twisting2 = h.twisting_moment * h.twisting_moment;
-        const Real  delta     = kinematics.overlap;
+        const Real  shear2         = O::dot(h.shear_force, h.shear_force);
+        const Real  rolling2       = O::dot(h.rolling_moment, h.rolling_moment);
+        const Real  twisting2      = h.twisting_moment * h.twisting_moment;
+        const Real  delta          = kinematics.overlap;
         Real normal = O::broadcast(0.5) * stiffness.normal * delta * delta;
         if constexpr (Adhesion)
           normal =
@@ -843,6 +844,12 @@ namespace femxdem::dem::lanes
 
   // compute_group<4, ...> compiled for AVX2: law_list.h
   // (compute_group_avx2, avx2_available).
+
+  // The law's registration (law_registration.h): ContactLaw 0.
+  FEMXDEM_CONTACT_LAW(0,
+                      bonded_rolling_twisting,
+                      LinearSpringInteraction,
+                      with_bonds)
 } // namespace femxdem::dem::lanes
 
 #endif

@@ -7,8 +7,6 @@
 // it only when lanes::avx2_available().
 #include "dem/laws/law_list.h"
 
-#include <type_traits>
-
 namespace femxdem::dem::lanes
 {
   template <class Interaction, bool Bonds, bool Rolling, bool Adhesion>
@@ -38,31 +36,24 @@ namespace femxdem::dem::lanes
   FEMXDEM_INSTANTIATE(I, false, false, true)  \
   FEMXDEM_INSTANTIATE(I, false, true, false)  \
   FEMXDEM_INSTANTIATE(I, false, true, true)
-#define FEMXDEM_INSTANTIATE_WITHOUT_BONDS(I)                      \
-  static_assert(!I::has_bonds,                                    \
-                #I " has bonds: FEMXDEM_INSTANTIATE_WITH_BONDS"); \
-  FEMXDEM_INSTANTIATE_FEATURES(I)
-#define FEMXDEM_INSTANTIATE_WITH_BONDS(I)                             \
-  static_assert(I::has_bonds, #I " has no bonds: ..._WITHOUT_BONDS"); \
-  FEMXDEM_INSTANTIATE_FEATURES(I)                                     \
-  FEMXDEM_INSTANTIATE(I, true, false, false)                          \
-  FEMXDEM_INSTANTIATE(I, true, false, true)                           \
-  FEMXDEM_INSTANTIATE(I, true, true, false)                           \
+#define FEMXDEM_INSTANTIATE_without_bonds(I) FEMXDEM_INSTANTIATE_FEATURES(I)
+#define FEMXDEM_INSTANTIATE_with_bonds(I)    \
+  FEMXDEM_INSTANTIATE_FEATURES(I)            \
+  FEMXDEM_INSTANTIATE(I, true, false, false) \
+  FEMXDEM_INSTANTIATE(I, true, false, true)  \
+  FEMXDEM_INSTANTIATE(I, true, true, false)  \
   FEMXDEM_INSTANTIATE(I, true, true, true)
+  // Every law of the registry (law_registry.h, made by the build from the
+  // laws' registration lines, as ContactLawKernels is), so none can be left
+  // out: its has_bonds is checked against the line's bonds word where the
+  // line stands (law_registration.h).
+#define FEMXDEM_INSTANTIATE_LAW(id, name, Interaction, bonds) \
+  FEMXDEM_INSTANTIATE_##bonds(Interaction)
 
-  FEMXDEM_INSTANTIATE_WITH_BONDS(LinearSpringInteraction)
-  FEMXDEM_INSTANTIATE_WITHOUT_BONDS(HertzMindlinInteraction)
-#undef FEMXDEM_INSTANTIATE_WITH_BONDS
-#undef FEMXDEM_INSTANTIATE_WITHOUT_BONDS
+  FEMXDEM_CONTACT_LAWS(FEMXDEM_INSTANTIATE_LAW)
+#undef FEMXDEM_INSTANTIATE_LAW
+#undef FEMXDEM_INSTANTIATE_with_bonds
+#undef FEMXDEM_INSTANTIATE_without_bonds
 #undef FEMXDEM_INSTANTIATE_FEATURES
 #undef FEMXDEM_INSTANTIATE
-
-  // A law added to the registry is a compile error here until this list
-  // names it; a law named here but not instantiated above is a link error
-  // (never a silently older kernel).
-  static_assert(std::is_same_v<ContactLawKernels,
-                               InteractionList<LinearSpringInteraction,
-                                               HertzMindlinInteraction>>,
-                "instantiate every law of ContactLawKernels (law_list.h) "
-                "in contact_lanes_avx2.cc");
 } // namespace femxdem::dem::lanes

@@ -14,9 +14,8 @@
  */
 
 #include "dem/contact_parameters.h"
-#include "dem/laws/bonded_rolling_twisting.h"
-#include "dem/laws/hertz_mindlin.h"
 #include "dem/laws/law_list.h"
+#include "dem/laws/law_traits.h"
 
 namespace femxdem::dem
 {

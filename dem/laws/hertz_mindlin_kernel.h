@@ -30,6 +30,7 @@
  */
 
 #include "dem/laws/bonded_rolling_twisting_kernel.h"
+#include "dem/laws/law_registration.h"
 
 namespace femxdem::dem::lanes
 {
@@ -84,6 +85,9 @@ namespace femxdem::dem::lanes
                                                old));
     }
   };
+
+  // The law's registration (law_registration.h): ContactLaw 1.
+  FEMXDEM_CONTACT_LAW(1, hertz_mindlin, HertzMindlinInteraction, without_bonds)
 } // namespace femxdem::dem::lanes
 
 #endif

@@ -3,14 +3,16 @@
 
 /**
  * @file
- * The registry of contact laws: one line, ContactLawKernels, lists every
- * law's interaction policy (its per-step update on W contacts at a time), in
- * the order of the enum ContactLaw. What the engine does per law is
+ * The registry of contact laws: ContactLawKernels lists every law's
+ * interaction policy (its per-step update on W contacts at a time), in the
+ * order of the enum ContactLaw. Both are made by the build from the one
+ * registration line in each law's kernel header (law_registration.h,
+ * cmake/contact_law_registry.cmake). What the engine does per law is
  * generated from this list or checked against it at compile time
  * (dem/README.md, "Adding a contact law"):
  * - PeriodicRve's feature dispatch (rve.cc: law index x 8 + bonds, rolling,
  *   adhesion) and its four-lane AVX2 kernels (contact_lanes_avx2.cc, whose
- *   explicit instantiations a static_assert checks against this list);
+ *   explicit instantiations are made from the same registration lines);
  * - the law's name, per-pair constants and stiffnesses at an overlap
  *   (LawTraits, specialised in the law's own header; contact_law.h).
  *
@@ -27,8 +29,8 @@
  * unit includes it (lanes.h).
  */
 
-#include "dem/laws/bonded_rolling_twisting_kernel.h"
-#include "dem/laws/hertz_mindlin_kernel.h"
+#include "dem/laws/law_kernels.h"
+#include "dem/laws/law_registry.h"
 
 #include <cstddef>
 
@@ -42,9 +44,9 @@ namespace femxdem::dem
   };
 
   /** Every contact law, in the order of ContactLaw (checked in
-   *  contact_law.h). Adding a law adds its policy here. */
-  using ContactLawKernels = InteractionList<lanes::LinearSpringInteraction,
-                                            lanes::HertzMindlinInteraction>;
+   *  contact_law.h): made by the build from the laws' registration lines
+   *  (law_registration.h; law_registry.h is generated). */
+  using ContactLawKernels = InteractionList<FEMXDEM_CONTACT_LAW_POLICIES>;
 
   /** The number of contact laws. */
   constexpr int n_contact_laws = ContactLawKernels::size;
