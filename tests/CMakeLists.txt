@@ -52,6 +52,13 @@ add_test(NAME meta.law_registry
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_law_registry.sh
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
 set_tests_properties(meta.law_registry PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION LAW_REGISTRY_OK)
+# ... and the engine built from a copy of dem/ with a made-up third law added
+# as its two files only (meta/law_plugin/): registered everywhere, its
+# kernel run on one, two and four lanes (about a minute: it compiles dem/).
+add_test(NAME meta.law_plugin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_law_plugin.sh
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/law_plugin_work ${CMAKE_CXX_COMPILER})
+set_tests_properties(meta.law_plugin PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION LAW_PLUGIN_OK TIMEOUT 900)
 add_test(NAME meta.compare_series
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_series.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/apps/compare_series.py ${CMAKE_CURRENT_SOURCE_DIR}/apps/rve_demo.series)

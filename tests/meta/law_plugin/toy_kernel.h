@@ -1,0 +1,46 @@
+#ifndef femxdem_dem_laws_toy_kernel_h
+#define femxdem_dem_laws_toy_kernel_h
+
+// A made-up third contact law for meta.law_plugin (not part of femxdem): the
+// Hertz-Mindlin interaction with twice its normal force. The test copies
+// dem/ into a scratch folder, adds this file and toy.h to its laws/, edits
+// nothing else, and builds the engine with it.
+
+#include "dem/laws/hertz_mindlin_kernel.h"
+#include "dem/laws/law_registration.h"
+
+namespace femxdem::dem::lanes
+{
+  struct ToyInteraction
+  {
+    static constexpr bool has_bonds         = false;
+    static constexpr bool overlap_dependent = true;
+
+    static double
+    stiffness_scale(const double overlap)
+    {
+      return HertzMindlinInteraction::stiffness_scale(overlap);
+    }
+
+    template <int W, bool Rolling, bool Adhesion, bool Energy>
+    static FEMXDEM_KERNEL_INLINE ParticleOutcome<W>
+                                 interact(const ContactParameters &parameters,
+                                          const PairConstants<W>  &constants,
+                                          const Kinematics<W>     &kinematics,
+                                          const ParticleState<W>  &old)
+    {
+      ParticleOutcome<W> out =
+        HertzMindlinInteraction::interact<W, Rolling, Adhesion, Energy>(
+          parameters,
+          constants,
+          kinematics,
+          old);
+      out.normal_force = Ops<W>::broadcast(2.) * out.normal_force;
+      return out;
+    }
+  };
+
+  FEMXDEM_CONTACT_LAW(2, toy, ToyInteraction, without_bonds)
+} // namespace femxdem::dem::lanes
+
+#endif
