@@ -58,6 +58,11 @@ namespace femxdem::dem
     std::vector<std::int32_t> bond;
     /** Total force on particle 2 in the last step (0 if inactive) [N]. */
     std::vector<Eigen::Vector3d> force;
+    /** The law's own history (lanes::LawHistorySize; empty for a law that
+     *  keeps only the sliders' history): law_history_size(law) values per
+     *  pair, pair k's from k x that size, in the order of the law's
+     *  law_history_names [their units]. */
+    std::vector<double> law_history;
 
     std::size_t
     size() const
@@ -74,6 +79,7 @@ namespace femxdem::dem
       history.clear();
       bond.clear();
       force.clear();
+      law_history.clear();
     }
 
     bool
@@ -81,7 +87,8 @@ namespace femxdem::dem
     {
       return keys == other.keys && image_shift == other.image_shift &&
              normal == other.normal && history == other.history &&
-             bond == other.bond && force == other.force;
+             bond == other.bond && force == other.force &&
+             law_history == other.law_history;
     }
   };
 

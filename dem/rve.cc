@@ -176,10 +176,20 @@ namespace femxdem::dem
       }
     stiffness_translational.resize(n);
     stiffness_rotational.resize(n);
+    fit_law_history(false);
     update_pair_stiffnesses();
     select_features();
     if (!current.needs_rebuild) // else the first step's rebuild sets it
       update_time_step();
+  }
+
+  void
+  PeriodicRve::fit_law_history(const bool reset)
+  {
+    law_history_values     = law_history_size(rve_parameters.contact.law);
+    const std::size_t size = law_history_values * current.pairs.size();
+    if (reset || current.pairs.law_history.size() != size)
+      current.pairs.law_history.assign(size, 0.);
   }
 
   void
@@ -211,6 +221,8 @@ namespace femxdem::dem
     changed.validate(); // a law without energy tracking, say
     const bool law_changed = contact.law != rve_parameters.contact.law;
     rve_parameters.contact = contact;
+    if (law_changed)
+      fit_law_history(true);
     update_pair_stiffnesses();
     select_features();
     // Another law has other stiffnesses, hence another critical step.
@@ -405,9 +417,11 @@ namespace femxdem::dem
         fresh.history.reserve(c);
         fresh.bond.reserve(c);
         fresh.force.reserve(c);
+        fresh.law_history.reserve(c * law_history_values);
         fresh_active.reserve(c);
       }
-    std::size_t o = 0;
+    const std::size_t n_law = law_history_values;
+    std::size_t       o     = 0;
     for (const PairCandidate &c : candidates)
       {
         while (o < old.size() && old.keys[o] < c.key)
@@ -420,6 +434,9 @@ namespace femxdem::dem
           {
             fresh.normal.push_back(old.normal[o]);
             fresh.history.push_back(old.history[o]);
+            fresh.law_history.insert(fresh.law_history.end(),
+                                     old.law_history.begin() + o * n_law,
+                                     old.law_history.begin() + (o + 1) * n_law);
             fresh.force.back() = old.force[o];
             fresh_active.push_back(current.pair_active[o]);
           }
@@ -431,6 +448,7 @@ namespace femxdem::dem
               (p.reduced_position[j] + c.image_shift - p.reduced_position[i]);
             fresh.normal.push_back(branch.normalized());
             fresh.history.emplace_back();
+            fresh.law_history.insert(fresh.law_history.end(), n_law, 0.);
             fresh_active.push_back(0);
           }
       }
@@ -550,6 +568,7 @@ namespace femxdem::dem
     view.bond             = pairs.bond.data();
     view.stiffness = reinterpret_cast<const double *>(pair_stiffnesses.data());
     view.history   = reinterpret_cast<double *>(pairs.history.data());
+    view.law_history = pairs.law_history.data();
     view.bond_properties =
       reinterpret_cast<const double *>(bonds.properties.data());
     view.bond_history      = reinterpret_cast<double *>(bonds.history.data());
@@ -635,7 +654,10 @@ namespace femxdem::dem
                                                   o.twisting_moment,
                                                 s.twisting);
               }
-            pairs.history[k]       = ParticleContactHistory();
+            pairs.history[k] = ParticleContactHistory();
+            std::fill_n(pairs.law_history.begin() + k * law_history_values,
+                        law_history_values,
+                        0.);
             pairs.force[k]         = Eigen::Vector3d::Zero();
             current.pair_active[k] = 0;
           }

@@ -325,6 +325,12 @@ namespace femxdem::dem
     rebuild_needed() const;
     void
     select_features();
+    /** Sizes current.pairs.law_history for the law
+     *  (law_history_values per pair): zeros where it held another count, or
+     *  always where @p reset (the law changed: another law's own history
+     *  does not carry over). */
+    void
+    fit_law_history(bool reset);
 
     /** 4 where lanes::avx2_available(), else 2. */
     static int
@@ -340,6 +346,8 @@ namespace femxdem::dem
 
     /** Which instantiation of run_steps the scene uses. */
     int feature_index = 0;
+    /** law_history_size() of the law: values of its own history per pair. */
+    std::size_t law_history_values = 0;
     /** The given time step was checked against the critical one (once per
      *  engine, at its first neighbour-list build). */
     bool time_step_checked = false;

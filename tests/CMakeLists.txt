@@ -57,7 +57,8 @@ set_tests_properties(meta.law_registry PROPERTIES LABELS meta PASS_REGULAR_EXPRE
 # kernel run on one, two and four lanes (about a minute: it compiles dem/).
 add_test(NAME meta.law_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_law_plugin.sh
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/law_plugin_work ${CMAKE_CXX_COMPILER})
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/law_plugin_work ${CMAKE_CXX_COMPILER}
+                 ${CMAKE_COMMAND})
 set_tests_properties(meta.law_plugin PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION LAW_PLUGIN_OK TIMEOUT 900)
 add_test(NAME meta.compare_series
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_compare_series.sh

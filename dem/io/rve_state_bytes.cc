@@ -12,8 +12,12 @@ namespace femxdem::dem
     /** Version 03 adds the energy accounts, field by field; 01 images
      *  (without them) are still read, with empty accounts. (02, the
      *  accounts as a raw struct with its padding, existed for one day of
-     *  development and is refused.) */
+     *  development and is refused.) Version 04 is 03 with the law's own
+     *  pair history (PairList::law_history) after it, written only for a
+     *  state that has one, so that the image of every other state stays
+     *  03, byte for byte. */
     constexpr char magic[8]    = {'F', 'X', 'D', 'R', 'V', 'E', '0', '3'};
+    constexpr char magic_04[8] = {'F', 'X', 'D', 'R', 'V', 'E', '0', '4'};
     constexpr char magic_01[8] = {'F', 'X', 'D', 'R', 'V', 'E', '0', '1'};
 
     template <class T>
@@ -70,7 +74,9 @@ namespace femxdem::dem
                       << n << " elements does not fit the buffer");
         need(n * sizeof(T));
         v.resize(n);
-        std::memcpy(static_cast<void *>(v.data()), b.data() + pos, n * sizeof(T));
+        std::memcpy(static_cast<void *>(v.data()),
+                    b.data() + pos,
+                    n * sizeof(T));
         pos += n * sizeof(T);
       }
     };
@@ -102,7 +108,10 @@ namespace femxdem::dem
     /** The one list of fields, used for writing and for reading. */
     template <class Visitor, class State>
     void
-    visit(Visitor &&f, State &s, const bool with_energy = true)
+    visit(Visitor  &&f,
+          State     &s,
+          const bool with_energy      = true,
+          const bool with_law_history = false)
     {
       auto &p = s.particles;
       f(p.reduced_position);
@@ -137,6 +146,8 @@ namespace femxdem::dem
       f(s.measurements);
       if (with_energy)
         visit_energy(f, s.energy);
+      if (with_law_history)
+        f(s.pairs.law_history);
     }
   } // namespace
 
@@ -152,26 +163,36 @@ namespace femxdem::dem
   void
   append_rve_state_bytes(const RveState &state, std::vector<char> &bytes)
   {
-    bytes.insert(bytes.end(), magic, magic + 8);
-    visit([&](const auto &field) { put(bytes, field); }, state);
+    const bool law_history = !state.pairs.law_history.empty();
+    bytes.insert(bytes.end(),
+                 law_history ? magic_04 : magic,
+                 (law_history ? magic_04 : magic) + 8);
+    visit([&](const auto &field) { put(bytes, field); },
+          state,
+          true,
+          law_history);
   }
 
   RveState
   read_rve_state_bytes(const std::vector<char> &bytes, std::size_t &position)
   {
-    const bool current_version =
-      position + 8 <= bytes.size() &&
-      std::memcmp(bytes.data() + position, magic, 8) == 0;
-    DEM_REQUIRE(current_version ||
-                  (position + 8 <= bytes.size() &&
-                   std::memcmp(bytes.data() + position, magic_01, 8) == 0),
-                "not an RVE state image (magic 'FXDRVE03' or 'FXDRVE01' "
-                "missing at offset "
+    auto is = [&](const char(&m)[8]) {
+      return position + 8 <= bytes.size() &&
+             std::memcmp(bytes.data() + position, m, 8) == 0;
+    };
+    const bool law_history     = is(magic_04);
+    const bool current_version = law_history || is(magic);
+    DEM_REQUIRE(current_version || is(magic_01),
+                "not an RVE state image (magic 'FXDRVE04', 'FXDRVE03' or "
+                "'FXDRVE01' missing at offset "
                   << position << ")");
     position += 8;
     RveState state;
     Reader   r{bytes, position};
-    visit([&](auto &field) { r.get(field); }, state, current_version);
+    visit([&](auto &field) { r.get(field); },
+          state,
+          current_version,
+          law_history);
     DEM_REQUIRE(state.particles.position.size() ==
                     state.particles.radius.size() &&
                   state.pairs.normal.size() == state.pairs.keys.size() &&

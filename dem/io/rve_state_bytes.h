@@ -8,7 +8,9 @@
  * back compares equal and continues identically. Layout: magic
  * "FXDRVE03", then each array as (uint64 count, raw elements) in a fixed
  * order, then the scalars, the measurements and the energy accounts
- * ("FXDRVE01" images, without the accounts, are still read). Machine-endian
+ * ("FXDRVE01" images, without the accounts, are still read). A state whose
+ * law keeps its own pair history (PairList::law_history) is "FXDRVE04":
+ * the same, then that array. Machine-endian
  * (checkpoints are for restarts on the same kind of machine). No HDF5, no
  * allocation beyond the buffer.
  */

@@ -2,6 +2,7 @@
 
 #include "dem/assert.h"
 #include "dem/io/write_atomically.h"
+#include "dem/laws/contact_law.h"
 
 #include <hdf5.h>
 
@@ -453,9 +454,9 @@ namespace femxdem::dem
         w.matrix(g, "reference_h", s.cell.reference_h);
       }
       {
-        Handle                       g(group("pairs"), H5Gclose);
-        const PairList              &pl = s.pairs;
-        const std::size_t            m  = pl.size();
+        Handle            g(group("pairs"), H5Gclose);
+        const PairList   &pl = s.pairs;
+        const std::size_t m  = pl.size();
         w.dataset(g, "keys", H5T_NATIVE_UINT64, pl.keys.data(), m, 1);
         w.vectors(g, "image_shift", pl.image_shift);
         w.vectors(g, "normal", pl.normal);
@@ -463,6 +464,22 @@ namespace femxdem::dem
         w.dataset(g, "bond", H5T_NATIVE_INT32, pl.bond.data(), m, 1);
         w.vectors(g, "force", pl.force);
         w.dataset(g, "active", H5T_NATIVE_UINT8, s.pair_active.data(), m, 1);
+        // The law's own history (lanes::LawHistorySize), where it has one:
+        // m x N, its columns named by the law.
+        const std::size_t n_law = law_history_size(parameters.law);
+        if (n_law > 0 && pl.law_history.size() == m * n_law)
+          {
+            w.dataset(g,
+                      "law_history",
+                      H5T_NATIVE_DOUBLE,
+                      pl.law_history.data(),
+                      m,
+                      n_law);
+            std::string names;
+            for (std::size_t f = 0; f < n_law; ++f)
+              names += (f > 0 ? " " : "") + law_history_name(parameters.law, f);
+            w.string_attribute(g, "law_history_columns", names);
+          }
       }
       {
         Handle              g(group("bonds"), H5Gclose);
@@ -519,7 +536,7 @@ namespace femxdem::dem
       if (!(s.energy == EnergyAccounts()))
         {
           Handle                g(group("energy"), H5Gclose);
-          const EnergyAccounts &e = s.energy;
+          const EnergyAccounts &e       = s.energy;
           const std::uint8_t    started = e.started;
           w.attribute(g, "started", H5T_NATIVE_UINT8, &started);
           w.matrix(g, "volume_stress", e.volume_stress);
@@ -642,6 +659,17 @@ namespace femxdem::dem
       r.vectors(g, "force", m, pl.force);
       s.pair_active.resize(m);
       r.dataset(g, "active", H5T_NATIVE_UINT8, s.pair_active.data(), m, 1);
+      if (H5Lexists(g, "law_history", H5P_DEFAULT) > 0)
+        {
+          const std::size_t n_law = r.shape(g, "law_history").second;
+          pl.law_history.resize(m * n_law);
+          r.dataset(g,
+                    "law_history",
+                    H5T_NATIVE_DOUBLE,
+                    pl.law_history.data(),
+                    m,
+                    n_law);
+        }
     }
     {
       Handle            g(group("bonds"), H5Gclose);
@@ -707,8 +735,8 @@ namespace femxdem::dem
         EnergyAccounts &e       = s.energy;
         std::uint8_t    started = 0;
         r.attribute(g, "started", H5T_NATIVE_UINT8, &started);
-        e.started         = started != 0;
-        e.volume_stress   = r.matrix(g, "volume_stress");
+        e.started       = started != 0;
+        e.volume_stress = r.matrix(g, "volume_stress");
         for_each_energy_scalar(e, [&](const char *name, double &v) {
           r.attribute(g, name, H5T_NATIVE_DOUBLE, &v);
         });
@@ -742,6 +770,17 @@ namespace femxdem::dem
                       H5T_NATIVE_DOUBLE,
                       &contents.parameters.poisson_ratio);
         }
+    }
+    {
+      const std::size_t n_law = law_history_size(contents.parameters.law);
+      const std::size_t m     = s.pairs.size();
+      DEM_REQUIRE(s.pairs.law_history.empty() ||
+                    s.pairs.law_history.size() == m * n_law,
+                  "'" << file_name << "': pairs/law_history has "
+                      << (m > 0 ? s.pairs.law_history.size() / m : 0)
+                      << " columns; the law '"
+                      << to_string(contents.parameters.law) << "' keeps "
+                      << n_law);
     }
     if (H5Lexists(file, "metadata", H5P_DEFAULT) > 0)
       {

@@ -31,6 +31,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 /** The kernel's parts are inlined into compute_group(): as out-of-line
  *  templates they would cost a call per group, and the AVX2 unit would
@@ -633,6 +634,9 @@ namespace femxdem::dem::lanes
     // Cell and step.
     const double *velocity_gradient; ///< L, 9, column-major [1/s]
     double        dt;                ///< [s]
+    /** The law's own history, LawHistorySize<Interaction> values per pair
+     *  (unused by a law without one). */
+    double *law_history;
   };
 
   /** What finishing a contact needs, per contact of a group. */
@@ -650,6 +654,73 @@ namespace femxdem::dem::lanes
     double elastic[max_width], sliding[max_width], rolling[max_width],
       twisting[max_width], breakage[max_width];
   };
+
+  /** The law's own per-pair history on W lanes: N values per contact,
+   *  value[f] the f-th of the law's law_history_names. */
+  template <int W, std::size_t N>
+  struct LawHistory
+  {
+    typename Ops<W>::Real value[N];
+  };
+
+  /**
+   * The number of values of per-pair history that law @p Interaction keeps
+   * beside the sliders' (ParticleState, which every law shares): its
+   * `static constexpr std::size_t law_history_size` where it declares one,
+   * else 0. A law with N > 0 also declares `static constexpr const char
+   * *law_history_names[N]` (their HDF5 names) and takes them in and out of
+   * its interact() as two more arguments, `const LawHistory<W, N> &old_law`
+   * and `LawHistory<W, N> &new_law` (pure: the old values in, the new ones
+   * out). The engine keeps them in PairList::law_history, zero for a new
+   * pair and once a pair stops being active, as the sliders' history.
+   */
+  template <class Interaction, class = void>
+  struct LawHistorySize : std::integral_constant<std::size_t, 0>
+  {};
+  template <class Interaction>
+  struct LawHistorySize<Interaction,
+                        std::void_t<decltype(Interaction::law_history_size)>>
+    : std::integral_constant<std::size_t, Interaction::law_history_size>
+  {};
+
+  /** @p Interaction's interact() on contacts @p k of block @p v, with the
+   *  law's own history gathered from and scattered to v.law_history where
+   *  the law has one (LawHistorySize). */
+  template <int W, class Interaction, bool Rolling, bool Adhesion, bool Energy>
+  FEMXDEM_KERNEL_INLINE ParticleOutcome<W>
+  interact_with_law_history(const ContactParameters &parameters,
+                            const PairConstants<W>  &constants,
+                            const Kinematics<W>     &kinematics,
+                            const ParticleState<W>  &old,
+                            const BlockView         &v,
+                            const std::size_t (&k)[W])
+  {
+    constexpr std::size_t N = LawHistorySize<Interaction>::value;
+    if constexpr (N == 0)
+      return Interaction::template interact<W, Rolling, Adhesion, Energy>(
+        parameters,
+        constants,
+        kinematics,
+        old);
+    else
+      {
+        using O = Ops<W>;
+        LawHistory<W, N> old_law, new_law;
+        for (std::size_t f = 0; f < N; ++f)
+          old_law.value[f] = O::gather(v.law_history, k, N, f);
+        const ParticleOutcome<W> out =
+          Interaction::template interact<W, Rolling, Adhesion, Energy>(
+            parameters,
+            constants,
+            kinematics,
+            old,
+            old_law,
+            new_law);
+        for (std::size_t f = 0; f < N; ++f)
+          O::scatter(v.law_history, k, N, f, new_law.value[f]);
+        return out;
+      }
+  }
 
   /**
    * Contacts near[t], ..., near[t + W - 1] of block @p v: kinematics and the
@@ -744,11 +815,22 @@ namespace femxdem::dem::lanes
         old.twisting_moment =
           O::gather(v.history, k, PH::size, PH::twisting_moment);
       }
-    const ParticleOutcome<W> particle =
-      Interaction::template interact<W, Rolling, Adhesion, Energy>(parameters,
-                                                                   stiffness,
-                                                                   kin,
-                                                                   old);
+    ParticleOutcome<W> particle;
+    if constexpr (LawHistorySize<Interaction>::value == 0)
+      particle =
+        Interaction::template interact<W, Rolling, Adhesion, Energy>(parameters,
+                                                                     stiffness,
+                                                                     kin,
+                                                                     old);
+    else
+      particle =
+        interact_with_law_history<W, Interaction, Rolling, Adhesion, Energy>(
+          parameters,
+          stiffness,
+          kin,
+          old,
+          v,
+          k);
     O::scatter_vec(v.history,
                    k,
                    PH::size,

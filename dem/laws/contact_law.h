@@ -118,6 +118,30 @@ namespace femxdem::dem
     });
   }
 
+  /** The number of values of @p law's own per-pair history
+   *  (lanes::LawHistorySize: 0 for a law that keeps only the sliders'). */
+  inline std::size_t
+  law_history_size(const ContactLaw law)
+  {
+    return internal::dispatch<std::size_t>(law, [](auto l) {
+      return lanes::LawHistorySize<typename decltype(l)::kernel>::value;
+    });
+  }
+
+  /** The name of value @p f (< law_history_size()) of @p law's own per-pair
+   *  history (its HDF5 name). */
+  inline std::string
+  law_history_name(const ContactLaw law, const std::size_t f)
+  {
+    return internal::dispatch<std::string>(law, [f](auto l) {
+      using Kernel = typename decltype(l)::kernel;
+      if constexpr (lanes::LawHistorySize<Kernel>::value == 0)
+        return std::string();
+      else
+        return std::string(Kernel::law_history_names[f]);
+    });
+  }
+
   /** Whether @p law's kernel computes the energy terms
    *  (docs/energy_balance.md). */
   inline bool

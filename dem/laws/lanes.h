@@ -34,6 +34,17 @@ namespace femxdem::dem::lanes
   /** Widest lane count of any kernel (ContactResults are sized for it). */
   inline constexpr int max_width = 4;
 
+/** Every function of Ops is inlined into its caller: as out-of-line
+ *  functions the AVX2 unit would emit copies that baseline code shares by
+ *  name (a crash on processors without AVX2; meta.avx_confined), which the
+ *  compiler does once a law's kernel grows (meta.law_plugin's third law
+ *  made it outline Rotation::rotate_tangential). */
+#if defined(__GNUC__)
+#  define FEMXDEM_LANES_INLINE [[gnu::always_inline]]
+#else
+#  define FEMXDEM_LANES_INLINE
+#endif
+
   /** Lane types of width W: values and the masks of their comparisons. */
   template <int W>
   struct LaneTypes;
@@ -70,7 +81,7 @@ namespace femxdem::dem::lanes
       Real x, y, z;
     };
 
-    static Real
+    FEMXDEM_LANES_INLINE static Real
     broadcast(const double value)
     {
       if constexpr (W == 1)
@@ -83,7 +94,7 @@ namespace femxdem::dem::lanes
           return r;
         }
     }
-    static Mask
+    FEMXDEM_LANES_INLINE static Mask
     broadcast_mask(const bool value)
     {
       if constexpr (W == 1)
@@ -97,7 +108,7 @@ namespace femxdem::dem::lanes
         }
     }
     /** Lane @p s of @p r. */
-    static double
+    FEMXDEM_LANES_INLINE static double
     get(const Real &r, const int s)
     {
       if constexpr (W == 1)
@@ -105,7 +116,7 @@ namespace femxdem::dem::lanes
       else
         return r[s];
     }
-    static bool
+    FEMXDEM_LANES_INLINE static bool
     get(const Mask &m, const int s)
     {
       if constexpr (W == 1)
@@ -113,7 +124,7 @@ namespace femxdem::dem::lanes
       else
         return m[s] != 0;
     }
-    static void
+    FEMXDEM_LANES_INLINE static void
     set(Mask &m, const int s, const bool value)
     {
       if constexpr (W == 1)
@@ -121,7 +132,7 @@ namespace femxdem::dem::lanes
       else
         m[s] = value ? -1 : 0;
     }
-    static Mask
+    FEMXDEM_LANES_INLINE static Mask
     mask_not(const Mask m)
     {
       if constexpr (W == 1)
@@ -129,7 +140,7 @@ namespace femxdem::dem::lanes
       else
         return ~m;
     }
-    static Mask
+    FEMXDEM_LANES_INLINE static Mask
     mask_and(const Mask a, const Mask b)
     {
       if constexpr (W == 1)
@@ -137,7 +148,7 @@ namespace femxdem::dem::lanes
       else
         return a & b;
     }
-    static bool
+    FEMXDEM_LANES_INLINE static bool
     any(const Mask m)
     {
       if constexpr (W == 1)
@@ -150,40 +161,40 @@ namespace femxdem::dem::lanes
           return r != 0;
         }
     }
-    static Vec
+    FEMXDEM_LANES_INLINE static Vec
     add(const Vec &a, const Vec &b)
     {
       return {a.x + b.x, a.y + b.y, a.z + b.z};
     }
-    static Vec
+    FEMXDEM_LANES_INLINE static Vec
     sub(const Vec &a, const Vec &b)
     {
       return {a.x - b.x, a.y - b.y, a.z - b.z};
     }
-    static Vec
+    FEMXDEM_LANES_INLINE static Vec
     scale(const Real s, const Vec &a)
     {
       return {s * a.x, s * a.y, s * a.z};
     }
     /** (a0 b0 + a1 b1) + a2 b2. */
-    static Real
+    FEMXDEM_LANES_INLINE static Real
     dot(const Vec &a, const Vec &b)
     {
       return a.x * b.x + a.y * b.y + a.z * b.z;
     }
-    static Vec
+    FEMXDEM_LANES_INLINE static Vec
     cross(const Vec &a, const Vec &b)
     {
       return {a.y * b.z - a.z * b.y,
               a.z * b.x - a.x * b.z,
               a.x * b.y - a.y * b.x};
     }
-    static Vec
+    FEMXDEM_LANES_INLINE static Vec
     select(const Mask m, const Vec &a, const Vec &b)
     {
       return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
     }
-    static Real
+    FEMXDEM_LANES_INLINE static Real
     sqrt(const Real a)
     {
       if constexpr (W == 1)
@@ -209,7 +220,7 @@ namespace femxdem::dem::lanes
         }
     }
     /** |a| (the sign bit cleared, as std::abs). */
-    static Real
+    FEMXDEM_LANES_INLINE static Real
     abs(const Real a)
     {
       if constexpr (W == 1)
@@ -225,7 +236,7 @@ namespace femxdem::dem::lanes
         }
     }
     /** std::copysign(magnitude, sign) per lane. */
-    static Real
+    FEMXDEM_LANES_INLINE static Real
     copysign(const Real magnitude, const Real sign)
     {
       if constexpr (W == 1)
@@ -242,7 +253,7 @@ namespace femxdem::dem::lanes
         }
     }
     /** Lanes of a[index[s] * stride + offset]. */
-    static Real
+    FEMXDEM_LANES_INLINE static Real
     gather(const double *a,
            const std::size_t (&index)[W],
            const std::size_t stride,
@@ -259,7 +270,7 @@ namespace femxdem::dem::lanes
         }
     }
     /** Lanes of the three doubles at a[index[s] * stride + offset]. */
-    static Vec
+    FEMXDEM_LANES_INLINE static Vec
     gather_vec(const double *a,
                const std::size_t (&index)[W],
                const std::size_t stride,
@@ -269,7 +280,7 @@ namespace femxdem::dem::lanes
               gather(a, index, stride, offset + 1),
               gather(a, index, stride, offset + 2)};
     }
-    static void
+    FEMXDEM_LANES_INLINE static void
     scatter(double *a,
             const std::size_t (&index)[W],
             const std::size_t stride,
@@ -279,7 +290,7 @@ namespace femxdem::dem::lanes
       for (int s = 0; s < W; ++s)
         a[index[s] * stride + offset] = get(v, s);
     }
-    static void
+    FEMXDEM_LANES_INLINE static void
     scatter_vec(double *a,
                 const std::size_t (&index)[W],
                 const std::size_t stride,
@@ -291,7 +302,7 @@ namespace femxdem::dem::lanes
       scatter(a, index, stride, offset + 2, v.z);
     }
     /** out[c][s] = component c of lane s. */
-    static void
+    FEMXDEM_LANES_INLINE static void
     store(double (&out)[3][max_width], const Vec &v)
     {
       for (int s = 0; s < W; ++s)
@@ -308,7 +319,7 @@ namespace femxdem::dem::lanes
       Real r[3][3];
 
       /** R v (the order of the file comment). */
-      Vec
+      FEMXDEM_LANES_INLINE Vec
       apply(const Vec &v) const
       {
         return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
@@ -319,7 +330,7 @@ namespace femxdem::dem::lanes
       /** Carry a tangential vector with the contact frame (spec K7, 2.6):
        *  R v, then the projection onto the tangent plane of @p normal
        *  (removing round-off drift only: R is orthogonal). */
-      Vec
+      FEMXDEM_LANES_INLINE Vec
       rotate_tangential(const Vec &v, const Vec &normal) const
       {
         const Vec  rotated = apply(v);
@@ -329,7 +340,7 @@ namespace femxdem::dem::lanes
     };
 
     /** Cayley rotation R = I + g ([q]x + [q]x^2) (docs/model.md 2.6). */
-    static Rotation
+    FEMXDEM_LANES_INLINE static Rotation
     cayley_rotation(const Vec &q, const Real g)
     {
       const Real one = broadcast(1.);

@@ -2,9 +2,11 @@
 #define femxdem_dem_laws_toy_kernel_h
 
 // A made-up third contact law for meta.law_plugin (not part of femxdem): the
-// Hertz-Mindlin interaction with twice its normal force. The test copies
-// dem/ into a scratch folder, adds this file and toy.h to its laws/, edits
-// nothing else, and builds the engine with it.
+// Hertz-Mindlin interaction with twice its normal force, keeping one value
+// of history of its own per pair (lanes::LawHistorySize), the largest
+// overlap it has seen [m]. The test copies dem/ into a scratch folder, adds
+// this file and toy.h to its laws/, edits nothing else, and builds the
+// engine with it. Start a new law from these two files.
 
 #include "dem/laws/hertz_mindlin_kernel.h"
 #include "dem/laws/law_registration.h"
@@ -15,6 +17,9 @@ namespace femxdem::dem::lanes
   {
     static constexpr bool has_bonds         = false;
     static constexpr bool overlap_dependent = true;
+    /** Its own per-pair history: one value, named for the HDF5 files. */
+    static constexpr std::size_t law_history_size     = 1;
+    static constexpr const char *law_history_names[1] = {"max_overlap"};
 
     static double
     stiffness_scale(const double overlap)
@@ -27,7 +32,9 @@ namespace femxdem::dem::lanes
                                  interact(const ContactParameters &parameters,
                                           const PairConstants<W>  &constants,
                                           const Kinematics<W>     &kinematics,
-                                          const ParticleState<W>  &old)
+                                          const ParticleState<W>  &old,
+                                          const LawHistory<W, 1>  &old_law,
+                                          LawHistory<W, 1>        &new_law)
     {
       ParticleOutcome<W> out =
         HertzMindlinInteraction::interact<W, Rolling, Adhesion, Energy>(
@@ -36,6 +43,9 @@ namespace femxdem::dem::lanes
           kinematics,
           old);
       out.normal_force = Ops<W>::broadcast(2.) * out.normal_force;
+      new_law.value[0] = kinematics.overlap > old_law.value[0] ?
+                           kinematics.overlap :
+                           old_law.value[0];
       return out;
     }
   };

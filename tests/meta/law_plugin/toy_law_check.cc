@@ -1,17 +1,23 @@
 // meta.law_plugin's program: built against a copy of dem/ whose laws/ holds
 // the made-up law of toy_kernel.h and toy.h and nothing else edited. Checks
 // that the law is registered everywhere the engine asks (its enum value,
-// .prm name, list of names, bonds and energy flags) and that the engine runs
-// its kernel: every active contact of a packing carries twice the
-// Hertz-Mindlin normal force, and the 2- and 4-lane kernels (the latter
-// from the AVX2 unit) give the one-lane state bitwise. Prints LAW_PLUGIN_OK.
+// .prm name, list of names, bonds and energy flags, its own history's size
+// and names) and that the engine runs its kernel: every active contact of a
+// packing carries twice the Hertz-Mindlin normal force, the law's own
+// history holds each touching pair's largest overlap, survives neighbour
+// rebuilds and goes through the HDF5 file and the byte image, and the 2-
+// and 4-lane kernels (the latter from the AVX2 unit) give the one-lane state
+// bitwise. Exits 0 when every check passes.
 #include "dem/assert.h"
 #include "dem/contact_parameters.h"
+#include "dem/io/rve_state_bytes.h"
+#include "dem/io/rve_state_hdf5.h"
 #include "dem/laws/contact_law.h"
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <string>
 
@@ -44,6 +50,12 @@ main()
   check(!law_has_bonds(ContactLaw::toy), "law_has_bonds");
   check(law_overlap_dependent(ContactLaw::toy), "law_overlap_dependent");
   check(!law_tracks_energy(ContactLaw::toy), "law_tracks_energy");
+  check(law_history_size(ContactLaw::toy) == 1, "law_history_size");
+  check(law_history_name(ContactLaw::toy, 0) == "max_overlap",
+        "law_history_name");
+  check(law_history_size(ContactLaw::hertz_mindlin) == 0 &&
+          law_history_size(ContactLaw::bonded_rolling_twisting) == 0,
+        "the other laws keep no history of their own");
 
   // A packing compacted under Hertz-Mindlin, evaluated by both laws at the
   // same positions (no attraction, so F_n . n is the law's normal force).
@@ -85,9 +97,79 @@ main()
       }
   check(compared > 150, "active contacts: " + std::to_string(compared));
 
+  // The law's own history: none under Hertz-Mindlin; under the toy, one
+  // value per pair, each touching pair's overlap after one evaluation.
+  check(a.pairs.law_history.empty(), "Hertz-Mindlin keeps no law history");
+  check(b.pairs.law_history.size() == b.pairs.size(),
+        "toy law history: " + std::to_string(b.pairs.law_history.size()) +
+          " values for " + std::to_string(b.pairs.size()) + " pairs");
+  std::size_t recorded = 0;
+  for (std::size_t k = 0; k < b.pairs.size(); ++k)
+    if (b.pair_active[k])
+      {
+        const double r1 = b.particles.radius[key_first(b.pairs.keys[k])];
+        const double r2 = b.particles.radius[key_second(b.pairs.keys[k])];
+        const Eigen::Vector3d branch =
+          b.particles.position[key_second(b.pairs.keys[k])] -
+          b.particles.position[key_first(b.pairs.keys[k])] +
+          b.cell.h * b.pairs.image_shift[k];
+        const double overlap = r1 + r2 - branch.norm();
+        if (overlap > 0. &&
+            std::abs(b.pairs.law_history[k] - overlap) <= 1e-9 * overlap)
+          ++recorded;
+      }
+  check(recorded == compared,
+        "pairs whose law history is their overlap: " +
+          std::to_string(recorded) + " of " + std::to_string(compared));
+
+  // Shear it through neighbour rebuilds: the history is kept by pair, and
+  // never falls below the overlap of a touching pair.
+  Eigen::Matrix3d shear = Eigen::Matrix3d::Zero();
+  shear(0, 1)           = 2000.;
+  doubled.set_control(CellControl::velocity_gradient_control(shear));
+  const std::uint64_t rebuilds = doubled.state().n_rebuilds;
+  doubled.run(3000);
+  const RveState &c = doubled.state();
+  check(c.n_rebuilds > rebuilds, "no neighbour rebuild in the shear");
+  check(c.pairs.law_history.size() == c.pairs.size(),
+        "law history after rebuilds");
+  double largest = 0.;
+  for (const double v : c.pairs.law_history)
+    largest = std::max(largest, v);
+  check(largest > 0., "the law history is empty after the shear");
+
+  // Through the HDF5 file and the byte image, and back.
+  write_rve_state_hdf5("toy_state.h5", c, toy.contact, {});
+  const RveStateFileContents read = read_rve_state_hdf5("toy_state.h5");
+  check(read.parameters.law == ContactLaw::toy, "HDF5: the law");
+  check(read.state == c, "HDF5: the state (with its law history) read back");
+  std::vector<char> image;
+  append_rve_state_bytes(c, image);
+  check(std::memcmp(image.data(), "FXDRVE04", 8) == 0,
+        "byte image of a state with law history: not FXDRVE04");
+  std::size_t position = 0;
+  check(read_rve_state_bytes(image, position) == c,
+        "byte image: the state read back");
+  std::vector<char> plain;
+  append_rve_state_bytes(a, plain);
+  check(std::memcmp(plain.data(), "FXDRVE03", 8) == 0,
+        "byte image of a state without law history: not FXDRVE03");
+  // A continued run from the read state goes on as the original.
+  PeriodicRve original(toy, c), restarted(toy, read.state);
+  original.set_control(CellControl::velocity_gradient_control(shear));
+  restarted.set_control(CellControl::velocity_gradient_control(shear));
+  original.run(500);
+  restarted.run(500);
+  check(original.state() == restarted.state(), "restart from the HDF5 file");
+
 #ifndef FEMXDEM_NATIVE_BUILD
   const bool has_four = PeriodicRve(toy, a).contact_lanes_in_use() == 4;
   std::cout << "four lanes (AVX2): " << (has_four ? "yes" : "no") << "\n";
+#  ifdef FEMXDEM_PLUGIN_HAS_AVX2_UNIT
+  check(has_four == static_cast<bool>(__builtin_cpu_supports("avx2")),
+        "the AVX2 unit is built and the processor has AVX2, but the engine "
+        "does not use four lanes");
+#  endif
   Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
   L(0, 1)           = 2000.;
   for (const int width : {2, 4})
@@ -106,6 +188,6 @@ main()
     }
 #endif
   if (failures == 0)
-    std::cout << "LAW_PLUGIN_OK\n";
+    std::cout << "toy_law_check: all checks passed\n";
   return failures == 0 ? 0 : 1;
 }
