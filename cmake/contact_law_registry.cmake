@@ -16,11 +16,15 @@
 # - law_kernels.h: an include of every <name>_kernel.h (plain data; the AVX2
 #   unit includes it);
 # - law_traits.h: an include of every <name>.h, the law's traits (Eigen).
-# The ids must be 0, 1, 2, ... without gaps or repeats (they are the enum
-# values that checkpoints store); a file without its line, with two lines,
-# a name that is not its file's, a bad policy or bonds word, or a missing
-# <name>.h is an error that names the file. A file is rewritten only when
-# its text changes, so a reconfigure rebuilds nothing that did not change.
+# The ids must be 0, 1, 2, ... without gaps, repeats or leading zeros (they
+# index the list and the engine's feature table; files store a law by its
+# name); a file without its line, with two lines, a name that is not its
+# file's, a bad id, policy or bonds word, or a missing <name>.h is an error
+# that names the file. The line is read as text: comments and #if around it
+# are not seen (the compiler confirms each line read, law_registration.h).
+# Every <name>_kernel.h of the folder is a law's: the suffix is reserved. A
+# file is rewritten only when its text changes, so a reconfigure rebuilds
+# nothing that did not change.
 #
 # In a CMake project:  femxdem_write_contact_law_registry(<law dir> <out dir>)
 # As a script:         cmake -DLAW_DIR=<dir> -DOUT_DIR=<dir> -P contact_law_registry.cmake
@@ -42,6 +46,7 @@ function(femxdem_write_contact_law_registry law_dir out_dir)
     message(FATAL_ERROR "contact-law registry: no <name>_kernel.h in ${law_dir}")
   endif()
   set(ids)
+  set(registered "")
   foreach(kernel IN LISTS kernels)
     get_filename_component(file_name "${kernel}" NAME)
     string(REGEX REPLACE "_kernel\\.h$" "" file_law "${file_name}")
@@ -56,10 +61,10 @@ function(femxdem_write_contact_law_registry law_dir out_dir)
         "at the start of a line; a <name>_kernel.h needs exactly one")
     endif()
     string(REGEX REPLACE "[ \t\n]" "" line "${lines}")
-    if(NOT line MATCHES "^FEMXDEM_CONTACT_LAW\\(([0-9]+),([a-z][a-z0-9_]*),([A-Za-z_][A-Za-z0-9_]*),(with_bonds|without_bonds)\\)$")
+    if(NOT line MATCHES "^FEMXDEM_CONTACT_LAW\\((0|[1-9][0-9]*),([a-z][a-z0-9_]*),([A-Za-z_][A-Za-z0-9_]*),(with_bonds|without_bonds)\\)$")
       message(FATAL_ERROR
         "contact-law registry: ${kernel}: '${lines}' is not "
-        "FEMXDEM_CONTACT_LAW(<id 0, 1, ...>, <name>, <Policy>, with_bonds|without_bonds)")
+        "FEMXDEM_CONTACT_LAW(<id 0, 1, ... without leading zeros>, <name>, <Policy>, with_bonds|without_bonds)")
     endif()
     set(id "${CMAKE_MATCH_1}")
     set(name "${CMAKE_MATCH_2}")
@@ -74,14 +79,15 @@ function(femxdem_write_contact_law_registry law_dir out_dir)
       message(FATAL_ERROR
         "contact-law registry: ${kernel} has no traits header ${law_dir}/${name}.h")
     endif()
-    if(DEFINED law_${id})
+    if(DEFINED _femxdem_law_${id})
       message(FATAL_ERROR
         "contact-law registry: id ${id} is registered twice: by "
-        "${law_${id}_file} and by ${kernel}")
+        "${_femxdem_law_${id}_file} and by ${kernel}")
     endif()
-    set(law_${id} "${name};${policy};${bonds}")
-    set(law_${id}_file "${kernel}")
+    set(_femxdem_law_${id} "${name};${policy};${bonds}")
+    set(_femxdem_law_${id}_file "${kernel}")
     list(APPEND ids ${id})
+    string(APPEND registered "\n  id ${id}: ${kernel}")
   endforeach()
 
   list(LENGTH ids n_laws)
@@ -91,14 +97,14 @@ function(femxdem_write_contact_law_registry law_dir out_dir)
   set(traits_includes "")
   math(EXPR last "${n_laws} - 1")
   foreach(id RANGE 0 ${last})
-    if(NOT DEFINED law_${id})
+    if(NOT DEFINED _femxdem_law_${id})
       message(FATAL_ERROR
         "contact-law registry: no law has id ${id}; the ids of the "
-        "${n_laws} laws in ${law_dir} must be 0 to ${last}")
+        "${n_laws} laws in ${law_dir} must be 0 to ${last}. Registered:${registered}")
     endif()
-    list(GET law_${id} 0 name)
-    list(GET law_${id} 1 policy)
-    list(GET law_${id} 2 bonds)
+    list(GET _femxdem_law_${id} 0 name)
+    list(GET _femxdem_law_${id} 1 policy)
+    list(GET _femxdem_law_${id} 2 bonds)
     string(APPEND calls " \\\n  X(${id}, ${name}, ${policy}, ${bonds})")
     if(id EQUAL 0)
       string(APPEND policies "lanes::${policy}")
@@ -121,6 +127,7 @@ function(femxdem_write_contact_law_registry law_dir out_dir)
 endfunction()
 
 if(CMAKE_SCRIPT_MODE_FILE AND DEFINED LAW_DIR)
+  cmake_minimum_required(VERSION 3.13) # the project's policies
   if(NOT DEFINED OUT_DIR)
     message(FATAL_ERROR "usage: cmake -DLAW_DIR=<dir> -DOUT_DIR=<dir> -P contact_law_registry.cmake")
   endif()

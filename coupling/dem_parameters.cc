@@ -100,12 +100,8 @@ namespace femxdem::coupling
     prm.declare_entry("Contact law",
                       dem::to_string(defaults.law),
                       dealii::Patterns::Selection(dem::contact_law_names("|")),
-                      "The contact law (docs/model.md section 1): the "
-                      "paper's bonded law (eqs. 1-16), or Hertz-Mindlin with "
-                      "the paper's rolling and twisting resistance and no "
-                      "bonds (§1.10; uses Young modulus and Poisson ratio "
-                      "instead of Particle modulus and Stiffness ratio, and "
-                      "needs Sample/Install bonds = false)");
+                      "The contact law (docs/model.md section 1): " +
+                        dem::contact_law_descriptions());
     for_each_contact_entry(defaults,
                            [&](const char   *name,
                                const double &value,

@@ -82,6 +82,20 @@ namespace femxdem::dem
     return names;
   }
 
+  std::string
+  contact_law_descriptions()
+  {
+    std::string text;
+    int         index = 0;
+    internal::for_each_law(ContactLawKernels(), [&](auto l) {
+      if (index > 0)
+        text += index + 1 == n_contact_laws ? ", or " : ", ";
+      text += decltype(l)::traits::description;
+      ++index;
+    });
+    return text;
+  }
+
   ContactLaw
   parse_contact_law(const std::string &name)
   {

@@ -19,14 +19,10 @@ namespace femxdem::dem
 {
 #define FEMXDEM_CONTACT_LAW_ENUMERATOR(id, name, Interaction, bonds) name = id,
   /** The contact laws (docs/model.md section 1), ContactLaw::<name> = <id>,
-   *  made by the build from each law's registration line
-   *  (dem/laws/law_registration.h; dem/README.md, "Adding a contact law"):
-   *  - bonded_rolling_twisting (0): the paper's law, linear springs,
-   *    rolling and twisting, van der Waals, cementation bonds (eqs. 1-16;
-   *    dem/laws/bonded_rolling_twisting_kernel.h);
-   *  - hertz_mindlin (1): Hertz-Mindlin with the paper's rolling and
-   *    twisting resistance and van der Waals, no bonds (docs/model.md
-   *    §1.10; dem/laws/hertz_mindlin_kernel.h). */
+   *  made by the build from the registration line of every
+   *  dem/laws/<name>_kernel.h (dem/laws/law_registration.h; dem/README.md,
+   *  "Adding a contact law"; the list is the generated
+   *  <build dir>/generated/dem/laws/law_registry.h). */
   enum class ContactLaw
   {
     FEMXDEM_CONTACT_LAWS(FEMXDEM_CONTACT_LAW_ENUMERATOR)
@@ -42,6 +38,11 @@ namespace femxdem::dem
   std::string
   contact_law_names(const std::string &separator,
                     const std::string &quote = "");
+
+  /** What every law is (LawTraits::description), in the order of the
+   *  registry, joined as "A, B, or C" (the .prm help of Contact law). */
+  std::string
+  contact_law_descriptions();
 
   /** The law named @p name (to_string()); throws dem::Error naming it and
    *  the known names otherwise. */

@@ -50,7 +50,7 @@ set_tests_properties(meta.model_tags meta.model_tags_detects PROPERTIES LABELS m
 # law needs only its two files; bad lines are refused naming their file.
 add_test(NAME meta.law_registry
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/meta/check_law_registry.sh
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_COMMAND})
 set_tests_properties(meta.law_registry PROPERTIES LABELS meta PASS_REGULAR_EXPRESSION LAW_REGISTRY_OK)
 # ... and the engine built from a copy of dem/ with a made-up third law added
 # as its two files only (meta/law_plugin/): registered everywhere, its

@@ -112,8 +112,11 @@ namespace femxdem::dem
   template <>
   struct LawTraits<lanes::LinearSpringInteraction>
   {
-    static constexpr ContactLaw  id   = ContactLaw::bonded_rolling_twisting;
-    static constexpr const char *name = "bonded rolling twisting";
+    static constexpr ContactLaw id = ContactLaw::bonded_rolling_twisting;
+    /** What the law is, for the .prm help (contact_law_descriptions()). */
+    static constexpr const char *description =
+      "the paper's bonded law (eqs. 1-16)";
+    static constexpr const char *name          = "bonded rolling twisting";
     static constexpr bool        tracks_energy = true;
 
     static PairStiffness

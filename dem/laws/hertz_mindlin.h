@@ -71,6 +71,11 @@ namespace femxdem::dem
   {
     static constexpr ContactLaw  id   = ContactLaw::hertz_mindlin;
     static constexpr const char *name = "hertz mindlin";
+    /** What the law is, for the .prm help (contact_law_descriptions()). */
+    static constexpr const char *description =
+      "Hertz-Mindlin with the paper's rolling and twisting resistance and no "
+      "bonds (§1.10; uses Young modulus and Poisson ratio instead of Particle "
+      "modulus and Stiffness ratio, and needs Sample/Install bonds = false)";
     /** Its kernel computes no energy terms (HM6). */
     static constexpr bool tracks_energy = false;
 

@@ -30,6 +30,7 @@
  */
 
 #include "dem/laws/law_kernels.h"
+#include "dem/laws/law_registration.h"
 #include "dem/laws/law_registry.h"
 
 #include <cstddef>
@@ -47,6 +48,9 @@ namespace femxdem::dem
    *  contact_law.h): made by the build from the laws' registration lines
    *  (law_registration.h; law_registry.h is generated). */
   using ContactLawKernels = InteractionList<FEMXDEM_CONTACT_LAW_POLICIES>;
+
+  // Every law the build read is one the compiler saw (law_registration.h).
+  FEMXDEM_CONTACT_LAWS(FEMXDEM_CONFIRM_CONTACT_LAW)
 
   /** The number of contact laws. */
   constexpr int n_contact_laws = ContactLawKernels::size;
@@ -79,7 +83,8 @@ namespace femxdem::dem
    *  header for its interaction policy (bonded_rolling_twisting.h,
    *  hertz_mindlin.h):
    *  - static constexpr ContactLaw id; static constexpr const char *name
-   *    (its .prm and HDF5 name);
+   *    (its .prm and HDF5 name); static constexpr const char *description
+   *    (what it is, for the .prm help);
    *  - static constexpr bool tracks_energy: whether its kernel computes the
    *    energy terms (docs/energy_balance.md);
    *  - static PairStiffness constants(parameters, radius_1, radius_2): the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check_law_registry.sh <repo root> <C++ compiler>: the contact-law registry
+# check_law_registry.sh <repo root> <C++ compiler> [<cmake>]: the contact-law registry
 # (cmake/contact_law_registry.cmake, dem/laws/law_registration.h) made from
 # the laws' registration lines:
 # - on dem/laws it lists the two laws in the order of their ids;
@@ -11,11 +11,13 @@
 #   name that is not its file's, no traits header, a bad bonds word) stops
 #   the build's configuration with a message naming the file;
 # - the line's C++ form refuses a bonds word that the policy's has_bonds
-#   contradicts.
+#   contradicts, and the compiler refuses a line that the build read but did
+#   not compile (in a comment or an #if 0), which the build cannot tell.
 # Prints LAW_REGISTRY_OK.
 set -u
-root=${1:?usage: check_law_registry.sh <repo root> <C++ compiler>}
-cxx=${2:?usage: check_law_registry.sh <repo root> <C++ compiler>}
+root=${1:?usage: check_law_registry.sh <repo root> <C++ compiler> [<cmake>]}
+cxx=${2:?usage: check_law_registry.sh <repo root> <C++ compiler> [<cmake>]}
+cmake=${3:-cmake}
 script=$root/cmake/contact_law_registry.cmake
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -25,7 +27,7 @@ fail() {
 }
 
 generate() { # generate <law dir> <out dir>: exit status of the script
-  cmake -DLAW_DIR="$1" -DOUT_DIR="$2" -P "$script" > "$2.log" 2>&1
+  "$cmake" -DLAW_DIR="$1" -DOUT_DIR="$2" -P "$script" > "$2.log" 2>&1
 }
 
 # 1. The repository's laws.
@@ -91,6 +93,7 @@ refused "a repeated id" "a_toy_kernel.h"
 grep -q "id 1 is registered twice" "$work/bad.txt" || fail "repeated id: $(cat "$work/bad.log")"
 set_toy 'FEMXDEM_CONTACT_LAW(3, a_toy, ToyInteraction, without_bonds)'
 refused "a missing id" "no law has id 2"
+grep -q "id 3: .*a_toy_kernel.h" "$work/bad.txt" || fail "the missing-id message does not list the files: $(cat "$work/bad.log")"
 set_toy '// no registration'
 refused "no line" "a_toy_kernel.h has 0 lines"
 set_toy "$(printf 'FEMXDEM_CONTACT_LAW(2, a_toy, ToyInteraction, without_bonds)\nFEMXDEM_CONTACT_LAW(3, a_toy, ToyInteraction, without_bonds)')"
@@ -101,23 +104,53 @@ set_toy 'FEMXDEM_CONTACT_LAW(2, a_toy, ToyInteraction, no_bonds)'
 refused "a bad bonds word" "a_toy_kernel.h"
 set_toy 'FEMXDEM_CONTACT_LAW(two, a_toy, ToyInteraction, without_bonds)'
 refused "an id that is not a number" "a_toy_kernel.h"
+set_toy 'FEMXDEM_CONTACT_LAW(02, a_toy, ToyInteraction, without_bonds)'
+refused "an id with a leading zero" "a_toy_kernel.h"
 set_toy 'FEMXDEM_CONTACT_LAW(2, a_toy, ToyInteraction, without_bonds)'
 rm "$laws/a_toy.h"
 refused "no traits header" "no traits header .*a_toy.h"
 
-# 5. The C++ line checks has_bonds.
+# 5. The C++ line checks has_bonds, and the compiler confirms each line the
+#    build read (a line in a comment or an #if 0 is read, not compiled).
+compiles() { # compiles <name> <source text>: ok or refused, log in $work/<name>.log
+  printf '%s\n' "$2" > "$work/$1.cc"
+  if "$cxx" -std=c++17 -fsyntax-only -I"$root" "$work/$1.cc" > "$work/$1.log" 2>&1; then
+    echo ok
+  else
+    echo refused
+  fi
+}
 for case in "false without_bonds ok" "true with_bonds ok" "false with_bonds refused" "true without_bonds refused"; do
   read -r has word expect <<< "$case"
-  printf '#include "dem/laws/law_registration.h"\nstruct P { static constexpr bool has_bonds = %s; };\nFEMXDEM_CONTACT_LAW(0, p, P, %s)\n' \
-    "$has" "$word" > "$work/line.cc"
-  if "$cxx" -std=c++17 -fsyntax-only -I"$root" "$work/line.cc" > "$work/line.log" 2>&1; then
-    got=ok
-  else
-    got=refused
-  fi
+  got=$(compiles line "#include \"dem/laws/law_registration.h\"
+namespace femxdem::dem::lanes {
+struct P { static constexpr bool has_bonds = $has; };
+FEMXDEM_CONTACT_LAW(0, p, P, $word)
+}
+FEMXDEM_CONFIRM_CONTACT_LAW(0, p, P, $word)")
   [[ $got == "$expect" ]] || fail "has_bonds = $has with $word: $got ($(cat "$work/line.log"))"
   if [[ $got == refused ]]; then
     grep -q "has_bonds does not match" "$work/line.log" || fail "message: $(cat "$work/line.log")"
   fi
 done
+for hidden in "/* FEMXDEM_CONTACT_LAW(0, p, P, without_bonds) */" "#if 0
+FEMXDEM_CONTACT_LAW(0, p, P, without_bonds)
+#endif"; do
+  got=$(compiles hidden "#include \"dem/laws/law_registration.h\"
+namespace femxdem::dem::lanes {
+struct P { static constexpr bool has_bonds = false; };
+$hidden
+}
+FEMXDEM_CONFIRM_CONTACT_LAW(0, p, P, without_bonds)")
+  [[ $got == refused ]] || fail "a line the compiler did not see was confirmed: $hidden"
+  grep -q "the compiler did not see that line" "$work/hidden.log" ||
+    fail "message for a hidden line: $(cat "$work/hidden.log")"
+done
+# ... and the CMake side reads such a line (the documented limitation the
+# compiler's confirmation covers).
+printf 'struct ToyInteraction {};\n#if 0\nFEMXDEM_CONTACT_LAW(2, a_toy, ToyInteraction, without_bonds)\n#endif\n' > "$laws/a_toy_kernel.h"
+echo '// traits' > "$laws/a_toy.h"
+generate "$laws" "$work/hidden_reg" || fail "a line in #if 0: $(cat "$work/hidden_reg.log")"
+grep -q 'X(2, a_toy, ToyInteraction, without_bonds)' "$work/hidden_reg/dem/laws/law_registry.h" ||
+  fail "the #if 0 line is not read (update the documented limitation)"
 echo LAW_REGISTRY_OK

@@ -14,6 +14,7 @@ namespace femxdem::dem
   {
     static constexpr ContactLaw  id            = ContactLaw::toy;
     static constexpr const char *name          = "toy";
+    static constexpr const char *description   = "a made-up test law";
     static constexpr bool        tracks_energy = false;
 
     static PairStiffness
