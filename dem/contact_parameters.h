@@ -29,12 +29,12 @@ namespace femxdem::dem
   };
 #undef FEMXDEM_CONTACT_LAW_ENUMERATOR
 
-  /** The .prm name of @p law: "bonded rolling twisting", "hertz mindlin". */
+  /** The .prm name of @p law (its LawTraits::name), e.g. "hertz mindlin". */
   std::string
   to_string(ContactLaw law);
 
   /** The names of every law (to_string()), each between @p quote, joined
-   *  by @p separator: "bonded rolling twisting|hertz mindlin". */
+   *  by @p separator, e.g. "bonded rolling twisting|hertz mindlin". */
   std::string
   contact_law_names(const std::string &separator,
                     const std::string &quote = "");

@@ -408,7 +408,8 @@ namespace femxdem::dem
     fresh.clear();
     fresh_active.clear();
     // Grow with 25 % headroom so that later rebuilds do not allocate.
-    if (fresh.keys.capacity() < candidates.size())
+    if (fresh.keys.capacity() < candidates.size() ||
+        fresh.law_history.capacity() < candidates.size() * law_history_values)
       {
         const std::size_t c = candidates.size() + candidates.size() / 4;
         fresh.keys.reserve(c);
@@ -701,6 +702,12 @@ namespace femxdem::dem
     if (!active)
       {
         pairs.force[k].setZero();
+        // A bonded pair apart whose bond broke: its own history goes, as
+        // when select_near_pairs drops a pair.
+        if constexpr (lanes::LawHistorySize<Interaction>::value > 0)
+          std::fill_n(pairs.law_history.begin() + k * law_history_values,
+                      law_history_values,
+                      0.);
         return;
       }
     pairs.force[k] = f2;

@@ -193,11 +193,14 @@ namespace femxdem::dem
           state,
           current_version,
           law_history);
-    DEM_REQUIRE(state.particles.position.size() ==
-                    state.particles.radius.size() &&
-                  state.pairs.normal.size() == state.pairs.keys.size() &&
-                  state.bonds.history.size() == state.bonds.keys.size(),
-                "RVE state image: inconsistent array sizes");
+    DEM_REQUIRE(
+      state.particles.position.size() == state.particles.radius.size() &&
+        state.pairs.normal.size() == state.pairs.keys.size() &&
+        state.bonds.history.size() == state.bonds.keys.size() &&
+        (state.pairs.law_history.empty() ||
+         (!state.pairs.keys.empty() &&
+          state.pairs.law_history.size() % state.pairs.keys.size() == 0)),
+      "RVE state image: inconsistent array sizes");
     return state;
   }
 } // namespace femxdem::dem

@@ -467,6 +467,13 @@ namespace femxdem::dem
         // The law's own history (lanes::LawHistorySize), where it has one:
         // m x N, its columns named by the law.
         const std::size_t n_law = law_history_size(parameters.law);
+        DEM_REQUIRE(pl.law_history.size() == m * n_law ||
+                      (n_law > 0 && pl.law_history.empty()),
+                    "'" << file_name << "': the state holds "
+                        << pl.law_history.size()
+                        << " values of law history for " << m
+                        << " pairs; the law '" << to_string(parameters.law)
+                        << "' keeps " << n_law << " per pair");
         if (n_law > 0 && pl.law_history.size() == m * n_law)
           {
             w.dataset(g,
@@ -771,6 +778,21 @@ namespace femxdem::dem
                       &contents.parameters.poisson_ratio);
         }
     }
+    if (!s.pairs.law_history.empty())
+      {
+        Handle            g(group("pairs"), H5Gclose);
+        const std::string names = r.string_attribute(g, "law_history_columns");
+        std::string       expected;
+        for (std::size_t f = 0; f < law_history_size(contents.parameters.law);
+             ++f)
+          expected +=
+            (f > 0 ? " " : "") + law_history_name(contents.parameters.law, f);
+        DEM_REQUIRE(names == expected,
+                    "'" << file_name << "': pairs/law_history has the columns '"
+                        << names << "'; the law '"
+                        << to_string(contents.parameters.law) << "' keeps '"
+                        << expected << "'");
+      }
     {
       const std::size_t n_law = law_history_size(contents.parameters.law);
       const std::size_t m     = s.pairs.size();

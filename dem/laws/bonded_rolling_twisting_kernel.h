@@ -705,9 +705,14 @@ namespace femxdem::dem::lanes
     else
       {
         using O = Ops<W>;
-        LawHistory<W, N> old_law, new_law;
+        static_assert(std::extent_v<decltype(Interaction::law_history_names)> ==
+                        N,
+                      "law_history_names must name law_history_size values");
+        LawHistory<W, N> old_law;
         for (std::size_t f = 0; f < N; ++f)
           old_law.value[f] = O::gather(v.law_history, k, N, f);
+        // A value the law does not write stays the old one.
+        LawHistory<W, N>         new_law = old_law;
         const ParticleOutcome<W> out =
           Interaction::template interact<W, Rolling, Adhesion, Energy>(
             parameters,

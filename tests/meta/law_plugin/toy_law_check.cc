@@ -16,9 +16,12 @@
 #include "dem/rve.h"
 #include "dem/sample_generation.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <iostream>
+#include <map>
 #include <string>
 
 using namespace femxdem::dem;
@@ -50,8 +53,9 @@ main()
   check(!law_has_bonds(ContactLaw::toy), "law_has_bonds");
   check(law_overlap_dependent(ContactLaw::toy), "law_overlap_dependent");
   check(!law_tracks_energy(ContactLaw::toy), "law_tracks_energy");
-  check(law_history_size(ContactLaw::toy) == 1, "law_history_size");
-  check(law_history_name(ContactLaw::toy, 0) == "max_overlap",
+  check(law_history_size(ContactLaw::toy) == 2, "law_history_size");
+  check(law_history_name(ContactLaw::toy, 0) == "max_overlap" &&
+          law_history_name(ContactLaw::toy, 1) == "touching_steps",
         "law_history_name");
   check(law_history_size(ContactLaw::hertz_mindlin) == 0 &&
           law_history_size(ContactLaw::bonded_rolling_twisting) == 0,
@@ -97,46 +101,103 @@ main()
       }
   check(compared > 150, "active contacts: " + std::to_string(compared));
 
-  // The law's own history: none under Hertz-Mindlin; under the toy, one
-  // value per pair, each touching pair's overlap after one evaluation.
+  // The law's own history: none under Hertz-Mindlin; under the toy, two
+  // values per pair, zero in a state that had none.
   check(a.pairs.law_history.empty(), "Hertz-Mindlin keeps no law history");
-  check(b.pairs.law_history.size() == b.pairs.size(),
+  check(b.pairs.law_history.size() == 2 * b.pairs.size(),
         "toy law history: " + std::to_string(b.pairs.law_history.size()) +
           " values for " + std::to_string(b.pairs.size()) + " pairs");
-  std::size_t recorded = 0;
-  for (std::size_t k = 0; k < b.pairs.size(); ++k)
-    if (b.pair_active[k])
-      {
-        const double r1 = b.particles.radius[key_first(b.pairs.keys[k])];
-        const double r2 = b.particles.radius[key_second(b.pairs.keys[k])];
-        const Eigen::Vector3d branch =
-          b.particles.position[key_second(b.pairs.keys[k])] -
-          b.particles.position[key_first(b.pairs.keys[k])] +
-          b.cell.h * b.pairs.image_shift[k];
-        const double overlap = r1 + r2 - branch.norm();
-        if (overlap > 0. &&
-            std::abs(b.pairs.law_history[k] - overlap) <= 1e-9 * overlap)
-          ++recorded;
-      }
-  check(recorded == compared,
-        "pairs whose law history is their overlap: " +
-          std::to_string(recorded) + " of " + std::to_string(compared));
 
-  // Shear it through neighbour rebuilds: the history is kept by pair, and
-  // never falls below the overlap of a touching pair.
+  // Step by step through a shear with neighbour rebuilds, every pair's two
+  // values must be those tracked here by pair key: a pair that touched in
+  // the step (overlap >= 0 at the positions its force was computed at)
+  // has the largest overlap so far and one more touching step; any other
+  // pair has zeros (a new pair, or one that stopped touching and was
+  // dropped from the contacts).
+  PeriodicRve     tracked(toy, a);
   Eigen::Matrix3d shear = Eigen::Matrix3d::Zero();
-  shear(0, 1)           = 2000.;
-  doubled.set_control(CellControl::velocity_gradient_control(shear));
-  const std::uint64_t rebuilds = doubled.state().n_rebuilds;
-  doubled.run(3000);
-  const RveState &c = doubled.state();
-  check(c.n_rebuilds > rebuilds, "no neighbour rebuild in the shear");
-  check(c.pairs.law_history.size() == c.pairs.size(),
-        "law history after rebuilds");
-  double largest = 0.;
-  for (const double v : c.pairs.law_history)
-    largest = std::max(largest, v);
-  check(largest > 0., "the law history is empty after the shear");
+  shear(0, 1)           = 2e4;
+  tracked.set_control(CellControl::velocity_gradient_control(shear));
+  std::map<std::uint64_t, std::array<double, 2>> expected;
+  const std::uint64_t rebuilds0      = tracked.state().n_rebuilds;
+  std::size_t         checked_values = 0, mismatches = 0, longest = 0;
+  for (int step = 0; step < 3000 && mismatches == 0; ++step)
+    {
+      const RveState before = tracked.state();
+      tracked.run(1);
+      const RveState                                &after = tracked.state();
+      std::map<std::uint64_t, std::array<double, 2>> next;
+      for (std::size_t k = 0; k < after.pairs.size(); ++k)
+        {
+          const std::uint64_t   key = after.pairs.keys[k];
+          const std::uint32_t   i = key_first(key), j = key_second(key);
+          const Eigen::Vector3d branch =
+            before.particles.position[j] - before.particles.position[i] +
+            before.cell.h * after.pairs.image_shift[k];
+          const double r =
+            before.particles.radius[i] + before.particles.radius[j];
+          const double overlap = r - branch.norm();
+          const auto   old =
+            expected.count(key) ? expected[key] : std::array<double, 2>{0., 0.};
+          std::array<double, 2> e =
+            overlap >= 0. ?
+              std::array<double, 2>{std::max(old[0], overlap), old[1] + 1.} :
+              std::array<double, 2>{0., 0.};
+          const double got_0 = after.pairs.law_history[2 * k];
+          const double got_1 = after.pairs.law_history[2 * k + 1];
+          if (std::abs(overlap) < 1e-12 * r)
+            e = {got_0, got_1}; // touching by round-off: the kernel decides
+          else if (std::abs(got_0 - e[0]) > 1e-9 * r || got_1 != e[1])
+            {
+              check(false,
+                    "step " + std::to_string(step) + ", pair " +
+                      std::to_string(k) + ": law history " +
+                      std::to_string(got_0) + ", " + std::to_string(got_1) +
+                      "; expected " + std::to_string(e[0]) + ", " +
+                      std::to_string(e[1]));
+              ++mismatches;
+              break;
+            }
+          checked_values += 2;
+          longest   = std::max(longest, std::size_t(e[1]));
+          next[key] = e;
+        }
+      expected.swap(next);
+    }
+  const RveState &c = tracked.state();
+  check(c.n_rebuilds >= rebuilds0 + 2,
+        "neighbour rebuilds in the shear: " +
+          std::to_string(c.n_rebuilds - rebuilds0));
+  check(longest > 100, "no pair touched for long: " + std::to_string(longest));
+  std::cout << "law history tracked: " << checked_values << " values, "
+            << c.n_rebuilds - rebuilds0 << " rebuilds, longest contact "
+            << longest << " steps\n";
+
+  // Another law drops it; the toy again starts from zeros.
+  {
+    PeriodicRve switched(toy, c);
+    switched.set_contact_parameters(hertz.contact);
+    check(switched.state().pairs.law_history.empty(),
+          "Hertz-Mindlin after the toy keeps law history");
+    switched.set_contact_parameters(toy.contact);
+    const auto &h = switched.state().pairs.law_history;
+    check(h.size() == 2 * c.pairs.size() &&
+            std::all_of(h.begin(), h.end(), [](double v) { return v == 0.; }),
+          "the toy after Hertz-Mindlin does not start from zeros");
+  }
+  // A state with the toy's history cannot be written as another law's.
+  {
+    bool refused = false;
+    try
+      {
+        write_rve_state_hdf5("wrong_law.h5", c, hertz.contact, {});
+      }
+    catch (const Error &)
+      {
+        refused = true;
+      }
+    check(refused, "a state with the toy's history written as Hertz-Mindlin");
+  }
 
   // Through the HDF5 file and the byte image, and back.
   write_rve_state_hdf5("toy_state.h5", c, toy.contact, {});
