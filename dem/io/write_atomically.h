@@ -116,7 +116,9 @@ namespace femxdem::dem
       check();
     }
 
-    /** Closes PATH.part and renames it over PATH. */
+    /** Closes PATH.part and renames it over PATH. A failed rename (PATH a
+     *  directory, say) removes PATH.part and throws naming both and the
+     *  system's reason, as write_file_atomically(). */
     void
     commit()
     {
@@ -124,8 +126,15 @@ namespace femxdem::dem
       errno = 0;
       out.close();
       check();
-      DEM_REQUIRE(std::rename(partial.c_str(), path.c_str()) == 0,
-                  "cannot rename '" << partial << "' to '" << path << "'");
+      errno              = 0;
+      const int renamed  = std::rename(partial.c_str(), path.c_str());
+      const int rename_e = errno;
+      if (renamed != 0)
+        std::remove(partial.c_str());
+      DEM_REQUIRE(renamed == 0,
+                  "cannot rename '" << partial << "' to '" << path << "' ("
+                                    << std::strerror(rename_e)
+                                    << "); the partial file was removed");
     }
 
     const std::string &

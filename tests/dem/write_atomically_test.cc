@@ -57,6 +57,34 @@ TEST(AtomicOutputFile, FileAppearsOnlyAtCommit)
   EXPECT_FALSE(fs::exists(d / "series.tsv.part"));
 }
 
+TEST(AtomicOutputFile, FailedRenameRemovesThePartialFile)
+{
+  // PATH is a folder that is not empty: the rename at commit() fails; the
+  // error names both files and the reason, and PATH.part is gone.
+  const fs::path d    = fresh_directory("femxdem_atomic_rename");
+  const fs::path path = d / "series.tsv";
+  fs::create_directories(path / "inside");
+  AtomicOutputFile file(path.string());
+  file.stream() << "1\n";
+  std::string message;
+  try
+    {
+      file.commit();
+    }
+  catch (const femxdem::dem::Error &e)
+    {
+      message = e.what();
+    }
+  EXPECT_NE(message.find("cannot rename '" + path.string() + ".part' to '" +
+                         path.string() + "' ("),
+            std::string::npos)
+    << message;
+  EXPECT_NE(message.find("; the partial file was removed"), std::string::npos)
+    << message;
+  EXPECT_FALSE(fs::exists(d / "series.tsv.part"));
+  EXPECT_TRUE(fs::is_directory(path / "inside"));
+}
+
 TEST(AtomicOutputFile, UnwritableFolderIsNamed)
 {
   const fs::path d = fresh_directory("femxdem_atomic_missing");
