@@ -383,106 +383,16 @@ namespace femxdem::coupling
       fem::MaterialResponse
       evaluate(const Tensor<2, 3> &grad_u, const double) override
       {
-        if (grad_u == committed_grad_u)
-          {
-            // The solver asks for the committed response after a failed
-            // step: the trial states of that step are not continued from.
-            last_is_trial  = false;
-            engine_valid   = false;
-            step_dem_steps = 0;
-            ++rve_counters().cached;
-            return committed_response;
-          }
-        if (has_trial && grad_u == trial_grad_u)
-          {
-            last_is_trial = true;
-            ++rve_counters().cached;
-            return trial_response;
-          }
+        if (const fem::MaterialResponse *cached = cached_response(grad_u))
+          return *cached;
         if (parameters.elastic_prediction && predict(grad_u))
           return trial_response;
-        // The increment from the committed DEM state (after predicted steps
-        // it carries their pending strain).
-        const Eigen::Matrix3d D = to_eigen(grad_u - dem_grad_u);
-        // Continue from the engine's trial state when this trial is a small
-        // correction of it (Continue trials below); else re-run the whole
-        // increment from the committed state.
-        const Eigen::Matrix3d C = to_eigen(grad_u - engine_grad_u);
-        const bool            continued =
-          parameters.continue_below > 0 && engine_valid &&
-          C.cwiseAbs().maxCoeff() <=
-            parameters.continue_below * D.cwiseAbs().maxCoeff();
-        const Eigen::Matrix3d &applied = continued ? C : D;
-        const double           dt      = sample->parameters.time_step;
-        std::uint64_t          n       = increment_steps(applied);
-        if (parameters.steps_per_step && !continued)
-          {
-            // One number of DEM steps for all the trials of a load step, so
-            // that the stress is a continuous function of the trial strain
-            // (a step more or less changes the DEM trajectory); recomputed
-            // when a trial would exceed 1.25x Maximum strain per step.
-            if (step_dem_steps == 0 || n > step_dem_steps + step_dem_steps / 4)
-              step_dem_steps = n;
-            n = step_dem_steps;
-          }
+        const Increment increment = plan_increment(grad_u);
         try
           {
-            engine_valid = false;
-            if (continued)
-              ++rve_counters().continued;
-            else
-              {
-                ++rve_counters().full;
-                engine.set_state(committed_state);
-              }
-            engine.stop_fire(); // also after a relaxation that threw
-            engine.set_control(dem::CellControl::velocity_gradient_control(
-              applied / (double(n) * dt)));
-            engine.run(n);
-            std::uint64_t steps = n;
-            if (parameters.relaxation_steps > 0 ||
-                parameters.relaxation_tolerance > 0 ||
-                parameters.relaxation_stress_tolerance > 0)
-              {
-                engine.set_control(dem::CellControl::velocity_gradient_control(
-                  Eigen::Matrix3d::Zero()));
-                if (parameters.relaxation_fire)
-                  {
-                    dem::FireRelaxation fire;
-                    fire.max_time_step_factor =
-                      parameters.fire_time_step_factor;
-                    engine.start_fire(fire);
-                  }
-                engine.run(parameters.relaxation_steps);
-                steps += parameters.relaxation_steps;
-                steps += relax();
-                engine.stop_fire();
-              }
-            dem_particle_steps() += steps * engine.state().particles.size();
+            run_increment(increment);
             trial_response = respond(engine, !network_tangent_per_step());
-            if (network_tangent_per_step())
-              trial_response.tangent = committed_response.tangent;
-            if (parameters.tangent == RveModelParameters::Tangent::probe)
-              {
-                std::uint64_t probed = 0;
-                trial_response.tangent =
-                  probe_tangent(engine,
-                                parameters.probe_strain,
-                                parameters.probe_steps,
-                                sample->parameters.time_step,
-                                probed);
-                dem_particle_steps() += probed;
-              }
-            if (parameters.tangent ==
-                RveModelParameters::Tangent::sample_secant)
-              trial_response.tangent =
-                secant_tangent(sample_stiffness(),
-                               symmetrize(grad_u - committed_grad_u),
-                               trial_response.stress -
-                                 committed_response.stress,
-                               committed_response.stress,
-                               committed_response.tangent,
-                               parameters.secant_minimum);
+            set_trial_tangent(grad_u);
           }
         catch (const std::exception &e)
           {
@@ -500,6 +410,134 @@ namespace femxdem::coupling
         last_is_trial   = true;
         trial_predicted = false;
         return trial_response;
+      }
+
+      /** The committed response, for a solver that asks for it after a
+       *  failed step (the trial states of that step are not continued
+       *  from), or the last trial's, asked for again; else null. */
+      const fem::MaterialResponse *
+      cached_response(const Tensor<2, 3> &grad_u)
+      {
+        if (grad_u == committed_grad_u)
+          {
+            last_is_trial  = false;
+            engine_valid   = false;
+            step_dem_steps = 0;
+            ++rve_counters().cached;
+            return &committed_response;
+          }
+        if (has_trial && grad_u == trial_grad_u)
+          {
+            last_is_trial = true;
+            ++rve_counters().cached;
+            return &trial_response;
+          }
+        return nullptr;
+      }
+
+      /** A DEM increment to run: its strain increment (displacement
+       *  gradient), whether it continues the engine's trial state, and its
+       *  number of DEM steps. */
+      struct Increment
+      {
+        Eigen::Matrix3d applied;
+        bool            continued;
+        std::uint64_t   n;
+      };
+
+      /** The increment towards @p grad_u: from the committed DEM state
+       *  (after predicted steps it carries their pending strain), or from
+       *  the engine's trial state when this trial is a small correction of
+       *  it (Continue trials below). */
+      Increment
+      plan_increment(const Tensor<2, 3> &grad_u)
+      {
+        const Eigen::Matrix3d D = to_eigen(grad_u - dem_grad_u);
+        const Eigen::Matrix3d C = to_eigen(grad_u - engine_grad_u);
+        const bool            continued =
+          parameters.continue_below > 0 && engine_valid &&
+          C.cwiseAbs().maxCoeff() <=
+            parameters.continue_below * D.cwiseAbs().maxCoeff();
+        const Eigen::Matrix3d &applied = continued ? C : D;
+        std::uint64_t          n       = increment_steps(applied);
+        if (parameters.steps_per_step && !continued)
+          {
+            // One number of DEM steps for all the trials of a load step, so
+            // that the stress is a continuous function of the trial strain
+            // (a step more or less changes the DEM trajectory); recomputed
+            // when a trial would exceed 1.25x Maximum strain per step.
+            if (step_dem_steps == 0 || n > step_dem_steps + step_dem_steps / 4)
+              step_dem_steps = n;
+            n = step_dem_steps;
+          }
+        return {applied, continued, n};
+      }
+
+      /** Runs @p increment on the engine at a constant velocity gradient,
+       *  then the relaxation, and counts its particle-steps. */
+      void
+      run_increment(const Increment &increment)
+      {
+        const double dt = sample->parameters.time_step;
+        engine_valid    = false;
+        if (increment.continued)
+          ++rve_counters().continued;
+        else
+          {
+            ++rve_counters().full;
+            engine.set_state(committed_state);
+          }
+        engine.stop_fire(); // also after a relaxation that threw
+        engine.set_control(dem::CellControl::velocity_gradient_control(
+          increment.applied / (double(increment.n) * dt)));
+        engine.run(increment.n);
+        std::uint64_t steps = increment.n;
+        if (parameters.relaxation_steps > 0 ||
+            parameters.relaxation_tolerance > 0 ||
+            parameters.relaxation_stress_tolerance > 0)
+          {
+            engine.set_control(dem::CellControl::velocity_gradient_control(
+              Eigen::Matrix3d::Zero()));
+            if (parameters.relaxation_fire)
+              {
+                dem::FireRelaxation fire;
+                fire.max_time_step_factor = parameters.fire_time_step_factor;
+                engine.start_fire(fire);
+              }
+            engine.run(parameters.relaxation_steps);
+            steps += parameters.relaxation_steps;
+            steps += relax();
+            engine.stop_fire();
+          }
+        dem_particle_steps() += steps * engine.state().particles.size();
+      }
+
+      /** The trial's tangent where it is not the response's own: the
+       *  committed one (network tangent once per step), a probe, or the
+       *  sample secant towards @p grad_u. */
+      void
+      set_trial_tangent(const Tensor<2, 3> &grad_u)
+      {
+        if (network_tangent_per_step())
+          trial_response.tangent = committed_response.tangent;
+        if (parameters.tangent == RveModelParameters::Tangent::probe)
+          {
+            std::uint64_t probed   = 0;
+            trial_response.tangent = probe_tangent(engine,
+                                                   parameters.probe_strain,
+                                                   parameters.probe_steps,
+                                                   sample->parameters.time_step,
+                                                   probed);
+            dem_particle_steps() += probed;
+          }
+        if (parameters.tangent == RveModelParameters::Tangent::sample_secant)
+          trial_response.tangent =
+            secant_tangent(sample_stiffness(),
+                           symmetrize(grad_u - committed_grad_u),
+                           trial_response.stress - committed_response.stress,
+                           committed_response.stress,
+                           committed_response.tangent,
+                           parameters.secant_minimum);
       }
 
       /**

@@ -728,30 +728,52 @@ namespace femxdem::dem
     sums.touching += touching;
 
     if (servo_active)
+      add_contact_servo_stiffness<Features>(k,
+                                            l,
+                                            i,
+                                            j,
+                                            b,
+                                            touching,
+                                            bonded,
+                                            branch);
+  }
+
+  template <class Features>
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  inline void
+  PeriodicRve::add_contact_servo_stiffness(const std::size_t      k,
+                                           const std::size_t      l,
+                                           const std::uint32_t    i,
+                                           const std::uint32_t    j,
+                                           const std::int32_t     b,
+                                           const bool             touching,
+                                           const bool             bonded,
+                                           const Eigen::Vector3d &branch)
+  {
+    using Interaction               = typename Features::interaction;
+    const ParticleArrays &p         = current.particles;
+    PairStiffness         stiffness = pair_stiffnesses[k];
+    if constexpr (Interaction::overlap_dependent)
       {
-        PairStiffness stiffness = pair_stiffnesses[k];
-        if constexpr (Interaction::overlap_dependent)
-          {
-            const double scale = Interaction::stiffness_scale(
-              p.radius[i] + p.radius[j] - std::sqrt(block.squared_distance[l]));
-            stiffness.normal *= scale;
-            stiffness.shear *= scale;
-          }
-        double k_n = touching ? stiffness.normal : 0.;
-        double k_t = touching ? stiffness.shear : 0.;
-        if (bonded)
-          {
-            k_n += bonds.properties[b].normal_stiffness;
-            k_t += bonds.properties[b].shear_stiffness;
-          }
-        add_servo_stiffness(servo_stiffness,
-                            branch.squaredNorm(),
-                            Eigen::Vector3d(block.nx[l],
-                                            block.ny[l],
-                                            block.nz[l]),
-                            k_n,
-                            k_t);
+        const double scale = Interaction::stiffness_scale(
+          p.radius[i] + p.radius[j] - std::sqrt(block.squared_distance[l]));
+        stiffness.normal *= scale;
+        stiffness.shear *= scale;
       }
+    double k_n = touching ? stiffness.normal : 0.;
+    double k_t = touching ? stiffness.shear : 0.;
+    if (bonded)
+      {
+        k_n += current.bonds.properties[b].normal_stiffness;
+        k_t += current.bonds.properties[b].shear_stiffness;
+      }
+    add_servo_stiffness(servo_stiffness,
+                        branch.squaredNorm(),
+                        Eigen::Vector3d(block.nx[l], block.ny[l], block.nz[l]),
+                        k_n,
+                        k_t);
   }
 
   template <class Features>

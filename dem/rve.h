@@ -286,6 +286,19 @@ namespace femxdem::dem
                    const lanes::ContactResults &r,
                    int                          s,
                    ForceSums                   &sums);
+    /** The servo's stiffness share of the active pair @p k (block position
+     *  @p l, particles @p i, @p j, bond @p b): its particle stiffnesses at
+     *  the current overlap where it touches, plus its bond's. */
+    template <class Features>
+    void
+    add_contact_servo_stiffness(std::size_t            k,
+                                std::size_t            l,
+                                std::uint32_t          i,
+                                std::uint32_t          j,
+                                std::int32_t           b,
+                                bool                   touching,
+                                bool                   bonded,
+                                const Eigen::Vector3d &branch);
     /** The energy terms of one evaluation into the accounts. */
     void
     add_energy_terms(const ForceSums &sums, double dt);
