@@ -29,6 +29,25 @@
 
 namespace femxdem::dem
 {
+  /** Renames the complete file @p temporary over @p path; if that fails,
+   *  removes @p temporary and throws naming both, the system's reason and
+   *  @p removed_note. */
+  inline void
+  rename_over(const std::string &temporary,
+              const std::string &path,
+              const char        *removed_note)
+  {
+    errno              = 0;
+    const int renamed  = std::rename(temporary.c_str(), path.c_str());
+    const int rename_e = errno;
+    if (renamed != 0)
+      std::remove(temporary.c_str());
+    DEM_REQUIRE(renamed == 0,
+                "cannot rename '" << temporary << "' to '" << path << "' ("
+                                  << std::strerror(rename_e) << ")"
+                                  << removed_note);
+  }
+
   inline void
   write_file_atomically(const std::string &path,
                         const char        *data,
@@ -53,14 +72,7 @@ namespace femxdem::dem
                       << (reason.empty() ? "" : " (" + reason + ")")
                       << (partial ? "; the partial file was removed" : ""));
       }
-    errno              = 0;
-    const int renamed  = std::rename(temporary.c_str(), path.c_str());
-    const int rename_e = errno;
-    if (renamed != 0)
-      std::remove(temporary.c_str());
-    DEM_REQUIRE(renamed == 0,
-                "cannot rename '" << temporary << "' to '" << path << "' ("
-                                  << std::strerror(rename_e) << ")");
+    rename_over(temporary, path, "");
   }
 
   inline void
@@ -126,15 +138,7 @@ namespace femxdem::dem
       errno = 0;
       out.close();
       check();
-      errno              = 0;
-      const int renamed  = std::rename(partial.c_str(), path.c_str());
-      const int rename_e = errno;
-      if (renamed != 0)
-        std::remove(partial.c_str());
-      DEM_REQUIRE(renamed == 0,
-                  "cannot rename '" << partial << "' to '" << path << "' ("
-                                    << std::strerror(rename_e)
-                                    << "); the partial file was removed");
+      rename_over(partial, path, "; the partial file was removed");
     }
 
     const std::string &

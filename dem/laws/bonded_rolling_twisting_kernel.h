@@ -683,9 +683,10 @@ namespace femxdem::dem::lanes
     : std::integral_constant<std::size_t, Interaction::law_history_size>
   {};
 
-  /** @p Interaction's interact() on contacts @p k of block @p v, with the
-   *  law's own history gathered from and scattered to v.law_history where
-   *  the law has one (LawHistorySize). */
+  /** @p Interaction's interact() on contacts @p k of block @p v for a law
+   *  with history of its own (LawHistorySize > 0; compute_group calls a law
+   *  without one directly): its values gathered from v.law_history, the
+   *  new ones scattered back. */
   template <int W, class Interaction, bool Rolling, bool Adhesion, bool Energy>
   FEMXDEM_KERNEL_INLINE ParticleOutcome<W>
   interact_with_law_history(const ContactParameters &parameters,
@@ -695,36 +696,26 @@ namespace femxdem::dem::lanes
                             const BlockView         &v,
                             const std::size_t (&k)[W])
   {
+    using O                 = Ops<W>;
     constexpr std::size_t N = LawHistorySize<Interaction>::value;
-    if constexpr (N == 0)
-      return Interaction::template interact<W, Rolling, Adhesion, Energy>(
-        parameters,
-        constants,
-        kinematics,
-        old);
-    else
-      {
-        using O = Ops<W>;
-        static_assert(std::extent_v<decltype(Interaction::law_history_names)> ==
-                        N,
-                      "law_history_names must name law_history_size values");
-        LawHistory<W, N> old_law;
-        for (std::size_t f = 0; f < N; ++f)
-          old_law.value[f] = O::gather(v.law_history, k, N, f);
-        // A value the law does not write stays the old one.
-        LawHistory<W, N>         new_law = old_law;
-        const ParticleOutcome<W> out =
-          Interaction::template interact<W, Rolling, Adhesion, Energy>(
-            parameters,
-            constants,
-            kinematics,
-            old,
-            old_law,
-            new_law);
-        for (std::size_t f = 0; f < N; ++f)
-          O::scatter(v.law_history, k, N, f, new_law.value[f]);
-        return out;
-      }
+    static_assert(N > 0, "a law without history of its own: call interact()");
+    static_assert(std::extent_v<decltype(Interaction::law_history_names)> == N,
+                  "law_history_names must name law_history_size values");
+    LawHistory<W, N> old_law;
+    for (std::size_t f = 0; f < N; ++f)
+      old_law.value[f] = O::gather(v.law_history, k, N, f);
+    // A value the law does not write stays the old one.
+    LawHistory<W, N>         new_law = old_law;
+    const ParticleOutcome<W> out =
+      Interaction::template interact<W, Rolling, Adhesion, Energy>(parameters,
+                                                                   constants,
+                                                                   kinematics,
+                                                                   old,
+                                                                   old_law,
+                                                                   new_law);
+    for (std::size_t f = 0; f < N; ++f)
+      O::scatter(v.law_history, k, N, f, new_law.value[f]);
+    return out;
   }
 
   /**
