@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# rve_size_floor.sh <build dir> [work dir]: the chaotic floor of the cube
+# rve_size_floor.sh <build dir> [work dir] [--with-reference]: the chaotic floor of the cube
 # FEM x DEM case (apps/bvp/cases/cube_element/ctt.prm, 8 RVEs, as shipped)
 # against the RVE size (issue 12: is the 0.02 RMS B_sigma goal reachable?).
 # Prepares bonded samples of 300 and 1000 spheres as sample_150.prm does
@@ -11,8 +11,19 @@
 # (all rows, with a column rve_spheres). The B_sigma of every size uses the
 # eq-27 envelope fitted to the 150-sphere sample (the case's). Runs and
 # samples are cached: a second call repeats nothing. About 3 min on 2 cores.
+# --with-reference: then, for the 1,000-sphere sample, the cube's
+# quasi-static reference (run_grid.py's reference_settings) and the shipped
+# case with one of the reference's knobs each (half the load step, Newton at
+# 1e-3, 5e-6 per DEM step), against it: <work>/rve_1000_knobs.tsv (about
+# 6 min more).
 set -euo pipefail
-build=$(cd "${1:?usage: rve_size_floor.sh <build dir> [work dir]}" && pwd)
+with_reference=0
+args=()
+for a in "$@"; do
+  if [[ $a == --with-reference ]]; then with_reference=1; else args+=("$a"); fi
+done
+set -- "${args[@]}"
+build=$(cd "${1:?usage: rve_size_floor.sh <build dir> [work dir] [--with-reference]}" && pwd)
 work=${2:-$build/rve_size}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -63,3 +74,18 @@ for n in (150, 300, 1000):
           f"{rng('floor_peak'):>12} {rng('floor_curve'):>12} {rng('floor_B_sigma_rms'):>14} ({mean_b:.3f})")
 print(f"wrote {work}/rve_size_floor.tsv")
 PY
+if ((with_reference)); then
+  /usr/bin/python3 "$here/run_grid.py" --build "$build" --grid convergence --cases cube \
+    --only 'default;default,step x0.5;default,tol=1e-3;default,strain/step=5e-6' \
+    --set "Material 0/dem rve/Sample files=$work/sample_1000.h5" \
+    --work "$work/w1000" --out "$work/rve_1000_knobs.tsv" > "$work/knobs_1000.log" 2>&1 ||
+    { tail "$work/knobs_1000.log" >&2; exit 1; }
+  /usr/bin/python3 - "$work/rve_1000_knobs.tsv" << 'PY'
+import csv, sys
+print("1,000 spheres, against their quasi-static reference:")
+for r in csv.DictReader(open(sys.argv[1]), delimiter="\t"):
+    print(f"  {r['label']:<26} wall {float(r['wall_time(s)']):7.1f} s  Newton {r['newton_iterations']:>4}"
+          f"  peak {float(r['peak']):9.0f} N  error {100 * float(r['peak_error']):5.2f} %"
+          f"  curve {100 * float(r['curve_error']):5.2f} %  B_sigma RMS {float(r['B_sigma_rms']):.3f}")
+PY
+fi
