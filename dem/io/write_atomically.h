@@ -30,22 +30,20 @@
 namespace femxdem::dem
 {
   /** Renames the complete file @p temporary over @p path; if that fails,
-   *  removes @p temporary and throws naming both, the system's reason and
-   *  @p removed_note. */
+   *  removes @p temporary and throws naming both and the system's reason
+   *  (and "; the partial file was removed" where the removal succeeded). */
   inline void
-  rename_over(const std::string &temporary,
-              const std::string &path,
-              const char        *removed_note)
+  rename_over(const std::string &temporary, const std::string &path)
   {
-    errno              = 0;
-    const int renamed  = std::rename(temporary.c_str(), path.c_str());
-    const int rename_e = errno;
-    if (renamed != 0)
-      std::remove(temporary.c_str());
+    errno               = 0;
+    const int  renamed  = std::rename(temporary.c_str(), path.c_str());
+    const int  rename_e = errno;
+    const bool removed  = renamed != 0 && std::remove(temporary.c_str()) == 0;
     DEM_REQUIRE(renamed == 0,
-                "cannot rename '" << temporary << "' to '" << path << "' ("
-                                  << std::strerror(rename_e) << ")"
-                                  << removed_note);
+                "cannot rename '"
+                  << temporary << "' to '" << path << "' ("
+                  << std::strerror(rename_e) << ")"
+                  << (removed ? "; the partial file was removed" : ""));
   }
 
   inline void
@@ -72,7 +70,7 @@ namespace femxdem::dem
                       << (reason.empty() ? "" : " (" + reason + ")")
                       << (partial ? "; the partial file was removed" : ""));
       }
-    rename_over(temporary, path, "");
+    rename_over(temporary, path);
   }
 
   inline void
@@ -138,7 +136,7 @@ namespace femxdem::dem
       errno = 0;
       out.close();
       check();
-      rename_over(partial, path, "; the partial file was removed");
+      rename_over(partial, path);
     }
 
     const std::string &
