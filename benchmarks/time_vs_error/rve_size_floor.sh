@@ -10,7 +10,10 @@
 # default run). Writes <work>/rve_<n>.tsv and <work>/rve_size_floor.tsv
 # (all rows, with a column rve_spheres). The B_sigma of every size uses the
 # eq-27 envelope fitted to the 150-sphere sample (the case's). Runs and
-# samples are cached: a second call repeats nothing. About 3 min on 2 cores.
+# samples are cached: a second call repeats nothing (run_grid.py's cache
+# knows the sample by its path only: after re-preparing a sample, changing
+# sample_150.h5 or rebuilding, pass another work dir or --rerun through
+# run_grid.py by hand). About 3 min on 2 cores.
 # --with-reference: then, for the 1,000-sphere sample, the cube's
 # quasi-static reference (run_grid.py's reference_settings) and the shipped
 # case with one of the reference's knobs each (half the load step, Newton at
@@ -20,8 +23,14 @@ set -euo pipefail
 with_reference=0
 args=()
 for a in "$@"; do
-  if [[ $a == --with-reference ]]; then with_reference=1; else args+=("$a"); fi
+  case $a in
+    --with-reference) with_reference=1 ;;
+    -*) echo "$0: unknown option '$a' (see the header)" >&2; exit 2 ;;
+    *) args+=("$a") ;;
+  esac
 done
+((${#args[@]} >= 1 && ${#args[@]} <= 2)) ||
+  { echo "usage: rve_size_floor.sh <build dir> [work dir] [--with-reference]" >&2; exit 2; }
 set -- "${args[@]}"
 build=$(cd "${1:?usage: rve_size_floor.sh <build dir> [work dir] [--with-reference]}" && pwd)
 work=${2:-$build/rve_size}
@@ -82,10 +91,12 @@ if ((with_reference)); then
     { tail "$work/knobs_1000.log" >&2; exit 1; }
   /usr/bin/python3 - "$work/rve_1000_knobs.tsv" << 'PY'
 import csv, sys
-print("1,000 spheres, against their quasi-static reference:")
-for r in csv.DictReader(open(sys.argv[1]), delimiter="\t"):
+print("1,000 spheres, against their quasi-static reference (peak: signed):")
+rows = list(csv.DictReader(open(sys.argv[1]), delimiter="\t"))
+ref = float(next(r for r in rows if r["label"] == "reference")["peak"])
+for r in rows:
     print(f"  {r['label']:<26} wall {float(r['wall_time(s)']):7.1f} s  Newton {r['newton_iterations']:>4}"
-          f"  peak {float(r['peak']):9.0f} N  error {100 * float(r['peak_error']):5.2f} %"
+          f"  peak {float(r['peak']):9.0f} N  {100 * (float(r['peak']) / ref - 1):+6.2f} %"
           f"  curve {100 * float(r['curve_error']):5.2f} %  B_sigma RMS {float(r['B_sigma_rms']):.3f}")
 PY
 fi
