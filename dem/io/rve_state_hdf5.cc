@@ -482,10 +482,9 @@ namespace femxdem::dem
                       pl.law_history.data(),
                       m,
                       n_law);
-            std::string names;
-            for (std::size_t f = 0; f < n_law; ++f)
-              names += (f > 0 ? " " : "") + law_history_name(parameters.law, f);
-            w.string_attribute(g, "law_history_columns", names);
+            w.string_attribute(g,
+                               "law_history_columns",
+                               law_history_columns(parameters.law));
           }
       }
       {
@@ -782,11 +781,8 @@ namespace femxdem::dem
       {
         Handle            g(group("pairs"), H5Gclose);
         const std::string names = r.string_attribute(g, "law_history_columns");
-        std::string       expected;
-        for (std::size_t f = 0; f < law_history_size(contents.parameters.law);
-             ++f)
-          expected +=
-            (f > 0 ? " " : "") + law_history_name(contents.parameters.law, f);
+        const std::string expected =
+          law_history_columns(contents.parameters.law);
         DEM_REQUIRE(names == expected,
                     "'" << file_name << "': pairs/law_history has the columns '"
                         << names << "'; the law '"

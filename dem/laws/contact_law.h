@@ -142,6 +142,17 @@ namespace femxdem::dem
     });
   }
 
+  /** The names of @p law's own per-pair history, joined by spaces (the
+   *  HDF5 attribute law_history_columns; empty for a law without one). */
+  inline std::string
+  law_history_columns(const ContactLaw law)
+  {
+    std::string names;
+    for (std::size_t f = 0; f < law_history_size(law); ++f)
+      names += (f > 0 ? " " : "") + law_history_name(law, f);
+    return names;
+  }
+
   /** Whether @p law's kernel computes the energy terms
    *  (docs/energy_balance.md). */
   inline bool
